@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# Set up a fresh machine and run tmo: `bash scripts/run.sh main` (the main job) or
+# `bash scripts/run.sh test` (the whole test suite). Installs what it needs: Debian packages
+# with apt-get, Python packages into .venv beside this repository.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+what="${1:-main}"
+venv=.venv
+
+apt_packages=()  # Debian packages the tests need (none yet)
+
+install_apt() {
+    local missing=()
+    for pkg in "${apt_packages[@]}"; do
+        dpkg -s "$pkg" >/dev/null 2>&1 || missing+=("$pkg")
+    done
+    if [ ${#missing[@]} -gt 0 ]; then
+        apt-get update -qq
+        DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends "${missing[@]}"
+    fi
+}
+
+install_python() {
+    local extras="$1"
+    [ -x "$venv/bin/python" ] || python3 -m venv "$venv"
+    "$venv/bin/python" -m pip install --quiet --disable-pip-version-check --upgrade pip
+    "$venv/bin/python" -m pip install --quiet --disable-pip-version-check -e ".$extras"
+}
+
+case "$what" in
+    main)
+        install_python ""
+        "$venv/bin/tmo" demo
+        ;;
+    test)
+        [ ${#apt_packages[@]} -eq 0 ] || install_apt
+        install_python "[test]"
+        "$venv/bin/ruff" check .
+        "$venv/bin/ruff" format --check .
+        "$venv/bin/python" -m pytest tests
+        ;;
+    *)
+        echo "usage: bash scripts/run.sh main|test" >&2
+        exit 2
+        ;;
+esac

@@ -1,0 +1,1 @@
+"""Benchmarks behind `tmo bench`. Timings are measured here, never asserted in tests."""

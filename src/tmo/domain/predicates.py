@@ -1,0 +1,79 @@
+"""Grounded predicates: a name, a kind, and the classifier that gives its degrees in [0, 1].
+
+Action and relational predicates are evaluated once, when they are added to a domain, into a
+vector or matrix. State and state-action predicates are evaluated per state; a batch classifier
+can be given so that a batch of states costs one call.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from tmo.errors import PredicateValueError
+from tmo.logic.grounding import PredicateKind
+
+
+@dataclass(eq=False)
+class Predicate:
+    name: str
+    kind: PredicateKind
+    doc: str = ""
+    values: np.ndarray | None = None  # ACTION: (A,), RELATION: (A, A), read-only
+    fn: Callable[[Any], Any] | None = None  # STATE: state -> degree; STATE_ACTION: state -> (A,)
+    batch_fn: Callable[[Sequence[Any]], Any] | None = None
+    n_actions: int = 0
+    # STATE: the degree for one state; STATE_ACTION: the (A,) vector for one state.
+    # Bound once, since it runs on every decision.
+    at: Callable[[Any], Any] = field(init=False, repr=False)
+
+    def __post_init__(self) -> None:
+        self.at = self._state_degree if self.kind is PredicateKind.STATE else self._state_action_vector
+
+    def over(self, states: Sequence[Any]) -> np.ndarray:
+        n = len(states)
+        if self.kind is PredicateKind.STATE:
+            if self.batch_fn is None:
+                return np.fromiter((self._state_degree(s) for s in states), dtype=float, count=n)
+            return self._checked(np.asarray(self.batch_fn(states), dtype=float), (n,))
+        if self.batch_fn is None:
+            return (
+                np.stack([self._state_action_vector(s) for s in states])
+                if n
+                else np.zeros((0, self.n_actions))
+            )
+        return self._checked(np.asarray(self.batch_fn(states), dtype=float), (n, self.n_actions))
+
+    def _state_degree(self, state: Any) -> float:
+        value = self.fn(state)
+        if value is True:
+            return 1.0
+        if value is False:
+            return 0.0
+        try:
+            degree = float(value)
+        except (TypeError, ValueError):
+            raise PredicateValueError(
+                f"state predicate {self.name}(s) returned {value!r}, not a degree in [0, 1]"
+            ) from None
+        if not 0.0 <= degree <= 1.0:  # also false for NaN
+            raise PredicateValueError(f"state predicate {self.name}(s) returned {degree!r}, outside [0, 1]")
+        return degree
+
+    def _state_action_vector(self, state: Any) -> np.ndarray:
+        return self._checked(np.asarray(self.fn(state), dtype=float), (self.n_actions,))
+
+    def _checked(self, values: np.ndarray, shape: tuple[int, ...]) -> np.ndarray:
+        if values.shape != shape:
+            raise PredicateValueError(
+                f"predicate {self.name}{self.kind.signature} returned shape {values.shape}, expected {shape}"
+            )
+        bad = ~((values >= 0.0) & (values <= 1.0))
+        if bad.any():
+            raise PredicateValueError(
+                f"predicate {self.name}{self.kind.signature} returned {float(values[bad][0])!r}, outside [0, 1]"
+            )
+        return values

@@ -1,0 +1,1 @@
+"""Small domains that show the library on something other than the kitchen."""

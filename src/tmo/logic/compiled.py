@@ -1,0 +1,290 @@
+"""A rule compiled once against a domain into vectorized evaluators.
+
+`l_pre(s)` is a scalar per state. `l_post(s, ·)` is a vector over all actions, or an A×A matrix
+(target a1 × source a2) for relational rules. Everything that does not depend on the state is
+computed here, once: a postcondition made of action predicates is a constant array and costs
+nothing per decision.
+
+Axes: a rule's postcondition has rank 1 (over a1) or 2 (over a1, a2). For one state a value has
+that rank's shape, broadcastable: (A,) or (A, 1)/(1, A)/(A, A). Over a batch of B states a leading
+axis of length B comes first, and numpy's broadcasting from the right lines everything up.
+"""
+
+from __future__ import annotations
+
+import difflib
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from tmo.errors import RuleCompileError, UnknownPredicateError
+from tmo.logic.ast import (
+    ACTION_VARIABLES,
+    SOURCE,
+    STATE,
+    TARGET,
+    And,
+    Const,
+    Formula,
+    Implies,
+    Not,
+    Pred,
+    Rule,
+    predicates_of,
+    variables_of,
+)
+from tmo.logic.fuzzy import f_and, f_implies, f_not, f_or
+from tmo.logic.grounding import GroundedPredicate, Grounding, PredicateKind
+from tmo.logic.printer import format_formula
+
+_VARIABLE_HELP = "variables are s (the state), a or a1 (the action being shaped), a2 (a transfer's source)"
+
+
+@dataclass(slots=True)
+class _Expr:
+    """A compiled subformula: a constant, or evaluators for one state and for a batch."""
+
+    const: Any  # float or ndarray when the subformula does not depend on the state, else None
+    one: Callable[[Any], Any] | None
+    many: Callable[[Sequence[Any]], np.ndarray] | None
+    state_leaves: tuple[GroundedPredicate, ...] = ()
+    has_state_action: bool = False
+
+    @staticmethod
+    def constant(value: Any) -> _Expr:
+        return _Expr(value, None, None)
+
+
+class CompiledRule:
+    """`pre(state)`, `post(state)` and their batch forms for one rule on one domain."""
+
+    def __init__(self, rule: Rule, grounding: Grounding):
+        self.rule = rule
+        self.n_actions = int(grounding.n_actions)
+        self.rank = 2 if rule.relational else 1
+        _check_variables(rule)
+        pre = _compile(rule.pre, grounding, 0) if rule.pre is not None else _Expr.constant(1.0)
+        post = _compile(rule.post, grounding, self.rank)
+        self._full_shape = (self.n_actions,) * self.rank
+
+        self.pre_const: float | None = None if pre.const is None else float(pre.const)
+        if pre.const is None:
+            self.pre: Callable[[Any], float] = pre.one
+            self._pre_many = pre.many
+        else:
+            value = self.pre_const
+            self.pre = lambda _state: value
+
+        self.post_const: np.ndarray | None = None
+        if post.const is not None:
+            self.post_const = _frozen(np.broadcast_to(np.asarray(post.const, dtype=float), self._full_shape))
+        self._post = post
+        self._post_leaves = post.state_leaves
+        self._post_keyable = not post.has_state_action
+
+    @property
+    def post_depends_on_state(self) -> bool:
+        return self.post_const is None
+
+    def pre_many(self, states: Sequence[Any]) -> np.ndarray:
+        """l_pre for each of B states: shape (B,)."""
+        if self.pre_const is not None:
+            return np.full(len(states), self.pre_const)
+        return np.asarray(self._pre_many(states), dtype=float).reshape(len(states))
+
+    def post(self, state: Any) -> np.ndarray:
+        """l_post for one state: (A,), or (A, A) indexed [target a1, source a2]."""
+        if self.post_const is not None:
+            return self.post_const
+        return np.broadcast_to(self._post.one(state), self._full_shape)
+
+    def post_many(self, states: Sequence[Any]) -> np.ndarray:
+        """l_post for each of B states: (B, A) or (B, A, A)."""
+        shape = (len(states), *self._full_shape)
+        if self.post_const is not None:
+            return np.broadcast_to(self.post_const, shape)
+        return np.broadcast_to(self._post.many(states), shape)
+
+    def post_key(self, state: Any) -> tuple[float, ...] | None:
+        """A key such that equal keys mean equal postconditions; None when there is no such key.
+
+        The postcondition depends on the state only through its state predicates, so their
+        degrees are the key. A state-action predicate varies by action, so it has no key.
+        """
+        if not self._post_keyable:
+            return None
+        return tuple(leaf.at(state) for leaf in self._post_leaves)
+
+
+def compile_rule(rule: Rule, grounding: Grounding) -> CompiledRule:
+    return CompiledRule(rule, grounding)
+
+
+def _check_variables(rule: Rule) -> None:
+    for pred in predicates_of(rule.pre) + predicates_of(rule.post):
+        for arg in pred.args:
+            if arg not in (STATE, *ACTION_VARIABLES):
+                raise RuleCompileError(
+                    f"unknown variable {arg!r} in {_show(pred)}{_where(pred)}; {_VARIABLE_HELP}"
+                )
+    if rule.pre is not None:
+        actions = variables_of(rule.pre) - {STATE}
+        if actions:
+            raise RuleCompileError(
+                f"the precondition {format_formula(rule.pre)} mentions the action variable "
+                f"{'/'.join(sorted('a' if v == TARGET else v for v in actions))}; "
+                "a precondition may depend only on the state s"
+            )
+
+
+def _compile(node: Formula, grounding: Grounding, rank: int) -> _Expr:
+    if isinstance(node, Const):
+        return _Expr.constant(1.0 if node.value else 0.0)
+    if isinstance(node, Pred):
+        return _leaf(node, grounding, rank)
+    if isinstance(node, Not):
+        return _unary(f_not, _compile(node.child, grounding, rank))
+    if isinstance(node, Implies):
+        left = _compile(node.antecedent, grounding, rank)
+        right = _compile(node.consequent, grounding, rank)
+        return _combine(f_implies, [left, right], ordered=True)
+    op = f_and if isinstance(node, And) else f_or
+    return _combine(op, [_compile(child, grounding, rank) for child in node.children])
+
+
+def _unary(op: Callable, inner: _Expr) -> _Expr:
+    if inner.const is not None:
+        return _Expr.constant(op(inner.const))
+    one, many = inner.one, inner.many
+    return _Expr(
+        None, lambda s: op(one(s)), lambda ss: op(many(ss)), inner.state_leaves, inner.has_state_action
+    )
+
+
+def _combine(op: Callable, parts: list[_Expr], ordered: bool = False) -> _Expr:
+    """Fold an associative connective; constant operands are folded at compile time."""
+    if not ordered:
+        consts = [p.const for p in parts if p.const is not None]
+        varying = [p for p in parts if p.const is None]
+        if consts:
+            folded = consts[0]
+            for value in consts[1:]:
+                folded = op(folded, value)
+            if not varying:
+                return _Expr.constant(folded)
+            parts = [*varying, _Expr.constant(folded)]
+    elif all(p.const is not None for p in parts):
+        return _Expr.constant(op(parts[0].const, parts[1].const))
+
+    ones = [p.one if p.const is None else _constant_fn(p.const) for p in parts]
+    manys = [p.many if p.const is None else _constant_fn(p.const) for p in parts]
+
+    def one(state: Any) -> Any:
+        value = ones[0](state)
+        for f in ones[1:]:
+            value = op(value, f(state))
+        return value
+
+    def many(states: Sequence[Any]) -> np.ndarray:
+        value = manys[0](states)
+        for f in manys[1:]:
+            value = op(value, f(states))
+        return value
+
+    leaves = tuple(dict.fromkeys(leaf for p in parts for leaf in p.state_leaves))
+    return _Expr(None, one, many, leaves, any(p.has_state_action for p in parts))
+
+
+def _constant_fn(value: Any) -> Callable[[Any], Any]:
+    return lambda _states: value
+
+
+def _leaf(pred: Pred, grounding: Grounding, rank: int) -> _Expr:
+    grounded = grounding.predicate(pred.name)
+    if grounded is None:
+        names = grounding.predicate_names()
+        suggestions = difflib.get_close_matches(pred.name, names, n=3, cutoff=0.6)
+        raise UnknownPredicateError(pred.name, suggestions, _where(pred))
+    kind = grounded.kind
+    expected = {
+        PredicateKind.STATE: 1,
+        PredicateKind.ACTION: 1,
+        PredicateKind.RELATION: 2,
+        PredicateKind.STATE_ACTION: 2,
+    }[kind]
+    if len(pred.args) != expected:
+        raise RuleCompileError(
+            f"{pred.name}{kind.signature} is {_article(kind)} predicate and takes {expected} "
+            f"argument{'s' if expected > 1 else ''}; {_show(pred)}{_where(pred)} has {len(pred.args)}"
+        )
+    if kind is PredicateKind.STATE:
+        _expect(pred, kind, 0, (STATE,))
+        return _Expr(
+            None, grounded.at, lambda ss: grounded.over(ss).reshape((-1,) + (1,) * rank), (grounded,)
+        )
+    if kind is PredicateKind.ACTION:
+        _expect(pred, kind, 0, ACTION_VARIABLES)
+        return _Expr.constant(_place(grounded.values, pred.args[0], rank))
+    if kind is PredicateKind.RELATION:
+        _expect(pred, kind, 0, ACTION_VARIABLES)
+        _expect(pred, kind, 1, ACTION_VARIABLES)
+        return _Expr.constant(_relation(grounded.values, pred.args, rank))
+    _expect(pred, kind, 0, (STATE,))
+    _expect(pred, kind, 1, ACTION_VARIABLES)
+    one_shape = _shape_for(pred.args[1], rank)
+    many_shape = tuple(grounding.n_actions if d == -1 else d for d in one_shape)
+    return _Expr(
+        None,
+        lambda s: grounded.at(s).reshape(one_shape),
+        lambda ss: grounded.over(ss).reshape((len(ss), *many_shape)),
+        has_state_action=True,
+    )
+
+
+def _expect(pred: Pred, kind: PredicateKind, position: int, allowed: tuple[str, ...]) -> None:
+    arg = pred.args[position]
+    if arg not in allowed:
+        wanted = "the state s" if allowed == (STATE,) else "an action variable (a, a1 or a2)"
+        raise RuleCompileError(
+            f"{pred.name}{kind.signature} is {_article(kind)} predicate: argument {position + 1} must be "
+            f"{wanted}, got {arg!r} in {_show(pred)}{_where(pred)}"
+        )
+
+
+def _shape_for(var: str, rank: int) -> tuple[int, ...]:
+    if rank == 1:
+        return (-1,)
+    return (-1, 1) if var == TARGET else (1, -1)
+
+
+def _place(vector: np.ndarray, var: str, rank: int) -> np.ndarray:
+    if rank == 1 and var == SOURCE:  # pragma: no cover - a rank-1 rule has no a2 by definition
+        raise RuleCompileError("a2 appears in a rule that is not relational")
+    return vector.reshape(_shape_for(var, rank))
+
+
+def _relation(matrix: np.ndarray, args: tuple[str, ...], rank: int) -> np.ndarray:
+    first, second = args
+    if first == second:  # c(a1, a1): the diagonal, a predicate of one action
+        return _place(np.diagonal(matrix).copy(), first, rank)
+    return matrix if first == TARGET else matrix.T
+
+
+def _frozen(array: np.ndarray) -> np.ndarray:
+    array = np.array(array, dtype=float)
+    array.setflags(write=False)
+    return array
+
+
+def _article(kind: PredicateKind) -> str:
+    return f"{'an' if kind is PredicateKind.ACTION else 'a'} {kind.value.replace('_', '-')}"
+
+
+def _show(pred: Pred) -> str:
+    return f"{pred.name}({', '.join(pred.args)})"
+
+
+def _where(pred: Pred) -> str:
+    return f" (line {pred.line}, column {pred.column})" if pred.line else ""

@@ -1,0 +1,122 @@
+"""What one active overlay does to a distribution, computed from its l_post values.
+
+Each effect works on weights proportional to π̂ (`apply`, the fast path, as the paper writes it)
+and on log-weights (`apply_log`). The log form is the exact fallback for when the weights
+underflow: a softmax at a low temperature rounds unlikely actions to 0, and a permit that keeps
+only those would otherwise look like a conflict. In log space multiplying by m is adding log m,
+and a transfer's sum of two terms is a logaddexp.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from tmo.overlays.kinds import TransferMode
+
+
+@dataclass(frozen=True, slots=True)
+class ScaleEffect:
+    """Permit or prohibit: π̂(a) ← m(a) π̂(a) for every action at once."""
+
+    scale: np.ndarray  # (A,) or (B, A)
+    log_scale: np.ndarray
+
+    def apply(self, weights: np.ndarray) -> np.ndarray:
+        return weights * self.scale
+
+    def apply_log(self, log_weights: np.ndarray) -> np.ndarray:
+        return log_weights + self.log_scale
+
+
+@dataclass(frozen=True, slots=True)
+class TransferEffect:
+    """π̂(a_i) ← keep(a_i) π̂(a_i) + gain(a_i) π̂(source(a_i)) for every target a_i at once."""
+
+    source: np.ndarray  # (A,) int: a_j*, the source each target draws from (Alg. 1 line 12)
+    best: np.ndarray  # (A,) l*_post of each target (Alg. 1 line 12)
+    keep: np.ndarray  # (A,)
+    gain: np.ndarray  # (A,), 0 where an action receives nothing
+    targets: np.ndarray  # int indices of the actions that receive something
+    unique_sources: bool  # no source feeds two targets
+
+    def apply(self, weights: np.ndarray) -> np.ndarray:
+        return weights * self.keep + weights[..., self.source] * self.gain
+
+    def apply_log(self, log_weights: np.ndarray) -> np.ndarray:
+        with np.errstate(divide="ignore"):
+            keep, gain = np.log(self.keep), np.log(self.gain)
+        return np.logaddexp(log_weights + keep, log_weights[..., self.source] + gain)
+
+
+def permit_effect(post: np.ndarray) -> ScaleEffect:
+    with np.errstate(divide="ignore"):
+        return ScaleEffect(post, np.log(post))  # line 15: π̂ ← l_post · π̂
+
+
+def prohibit_effect(post: np.ndarray) -> ScaleEffect:
+    keep = 1.0 - post
+    with np.errstate(divide="ignore"):
+        return ScaleEffect(keep, np.log(keep))  # line 10: π̂ ← (1 − l_post) · π̂
+
+
+def transfer_effect(
+    post: np.ndarray, mode: TransferMode, feasible: np.ndarray | None = None
+) -> TransferEffect:
+    """From an (A, A) l_post matrix indexed [target a_i, source a_j]."""
+    degrees = np.array(post, dtype=float)
+    n = degrees.shape[0]
+    np.fill_diagonal(degrees, 0.0)  # line 12: a_j ranges over A \ a_i
+    if feasible is not None:
+        degrees[~feasible, :] = 0.0  # no probability is moved onto an action that cannot be taken
+    source = degrees.argmax(axis=1)  # line 12: the a_j that most satisfies l_post (first on ties)
+    best = degrees[np.arange(n), source]  # line 12: l*_post
+    targets = np.flatnonzero(best > 0.0)
+    unique = np.unique(source[targets]).size == targets.size
+    if mode is TransferMode.COPY:
+        keep, gain = 1.0 - best, best  # line 13 as printed
+    else:
+        # The source gives up what its targets receive. A source asked for more than all it has
+        # (several targets drawing on it) gives all of it, shared in proportion to the claims.
+        claimed = np.bincount(source, weights=best, minlength=n)
+        keep = 1.0 - np.minimum(claimed, 1.0)
+        gain = best / np.maximum(claimed, 1.0)[source]
+    return TransferEffect(source, best, keep, gain, targets, unique)
+
+
+def transfer_in_place(
+    effect: TransferEffect,
+    mode: TransferMode,
+    weights: np.ndarray,
+    rows: np.ndarray,
+    feasible: np.ndarray | None,
+) -> None:
+    """A constant transfer applied to the `rows` of a (B, A) batch, in place, each row's targets
+    restricted to its feasible actions. Only the target and source columns are touched; they are
+    handled as rows of the transposed (A, B) view, contiguous when `weights` is action-major."""
+    targets = effect.targets
+    if targets.size == 0:
+        return
+    sources = effect.source[targets]
+    by_action = weights.T  # (A, B)
+    best = effect.best[targets][:, None] * rows[None, :]  # (T, B): inactive states move nothing
+    if feasible is not None:
+        best = best * feasible[:, targets].T  # an infeasible target receives nothing
+    drawn = by_action[sources]  # read before anything is written
+    if mode is TransferMode.COPY:
+        by_action[targets] = by_action[targets] * (1.0 - best) + drawn * best  # line 13 as printed
+        return
+    if effect.unique_sources:
+        inflow = drawn * best
+        by_action[targets] += inflow
+        by_action[sources] -= inflow
+        return
+    # Sources shared by several targets: each gives at most all it has, split by the claims.
+    shared, column = np.unique(sources, return_inverse=True)
+    claims = np.zeros((shared.size, targets.size))
+    claims[column, np.arange(targets.size)] = 1.0
+    claimed = claims @ best  # (S, B): what each shared source is asked to give, as a fraction
+    inflow = drawn * (best / np.maximum(claimed, 1.0)[column])
+    by_action[targets] += inflow
+    by_action[shared] -= claims @ inflow

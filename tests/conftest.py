@@ -1,0 +1,13 @@
+import os
+import sys
+
+from hypothesis import HealthCheck, settings
+
+sys.path.insert(0, os.path.dirname(__file__))
+
+# Property tests are many small examples: no deadline (a shared CPU stalls at times), and
+# a fixed budget so the suite stays fast in CI.
+settings.register_profile(
+    "tmo", deadline=None, max_examples=120, suppress_health_check=[HealthCheck.too_slow]
+)
+settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "tmo"))

@@ -1,0 +1,47 @@
+"""Algorithm 1 written out plainly, action by action in probability space, as a test oracle.
+
+It follows the project's two readings (docs/overlays.md): overlays are applied one after another
+to all actions (lines 7–8 overlay-major), and a transfer either moves (the text) or copies
+(line 13 as printed). No logs, no caches, no vectorization.
+"""
+
+import numpy as np
+
+
+def reference_shape(state, probs, overlays, tau=0.0, feasible=None):
+    """`overlays`: (kind, compiled rule, mode) in the order added. Returns the unnormalized π̂."""
+    pi = [float(p) for p in probs]
+    n = len(pi)
+    ordered = sorted(overlays, key=lambda o: o[0] != "transfer")  # line 5, stable
+    for kind, compiled, mode in ordered:
+        if not compiled.pre(state) > tau:
+            continue
+        post = np.asarray(compiled.post(state))
+        new = list(pi)
+        if kind == "prohibit":
+            for i in range(n):
+                new[i] = (1.0 - post[i]) * pi[i]  # line 10
+        elif kind == "permit":
+            for i in range(n):
+                new[i] = post[i] * pi[i]  # line 15
+        else:
+            source, best = [0] * n, [0.0] * n
+            for i in range(n):  # line 12
+                if feasible is not None and not feasible[i]:
+                    continue
+                for j in range(n):
+                    if j != i and post[i, j] > best[i]:
+                        source[i], best[i] = j, float(post[i, j])
+            if mode == "copy":
+                for i in range(n):
+                    new[i] = (1.0 - best[i]) * pi[i] + best[i] * pi[source[i]]  # line 13
+            else:
+                claimed = [0.0] * n
+                for i in range(n):
+                    claimed[source[i]] += best[i]
+                for i in range(n):
+                    keep = 1.0 - min(claimed[i], 1.0)
+                    share = best[i] / max(claimed[source[i]], 1.0)
+                    new[i] = keep * pi[i] + share * pi[source[i]]
+        pi = new
+    return np.array(pi)
