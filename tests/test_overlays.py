@@ -405,3 +405,22 @@ def test_batch_errors_name_the_row():
         stack.apply_batch([{}, {}, {}], log_weights)
     with pytest.raises(PolicyInputError, match="expected"):
         stack.apply_batch([{}, {}], log_weights)
+
+
+@pytest.mark.parametrize(
+    ("mode", "degree", "expected"),
+    [
+        ("move", 1.0, [0.0, 0.7, 0.3]),
+        ("copy", 1.0, [0.4, 0.4, 0.2]),
+        ("move", 0.5, [0.3, 0.4, 0.3]),
+        ("copy", 0.5, [0.48, 0.28, 0.24]),
+    ],
+)
+def test_the_worked_example_of_docs_overlays(mode, degree, expected):
+    domain = Domain("doc", ["stir(do)", "stir(say)", "wait"])
+    domain.add_relation_by_key("alternative", lambda a: a.functor)
+    domain.add_action_predicate("say", lambda a: degree if a.args == ("say",) else 0.0)
+    stack = OverlayStack(domain, transfer_mode=mode)
+    stack.add("transfer", "alternative(a1, a2) & say(a1)")
+    probs = stack.apply(None, np.log(np.array([0.6, 0.1, 0.3]))).probs
+    np.testing.assert_allclose(probs, expected)

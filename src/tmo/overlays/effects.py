@@ -102,7 +102,7 @@ def transfer_in_place(
     by_action = weights.T  # (A, B)
     best = effect.best[targets][:, None] * rows[None, :]  # (T, B): inactive states move nothing
     if feasible is not None:
-        best = best * feasible[:, targets].T  # an infeasible target receives nothing
+        best *= feasible.T[targets]  # an infeasible target receives nothing
     drawn = by_action[sources]  # read before anything is written
     if mode is TransferMode.COPY:
         by_action[targets] = by_action[targets] * (1.0 - best) + drawn * best  # line 13 as printed

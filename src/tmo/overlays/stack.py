@@ -284,9 +284,9 @@ class OverlayStack:
         ids = tuple(oid for oid, _ in self._sorted)
         vanished = ~(total[:, 0] > _UNDERFLOW)
         if not vanished.any():
-            return BatchShaped(np.divide(weights, total, order="C"), ids, active, {})
+            return BatchShaped(weights / total, ids, active, {})
         # Rare: underflow or a conflict in some states; those rows take the one-state path.
-        probs = np.divide(weights, np.where(vanished[:, None], 1.0, total), order="C")
+        probs = weights / np.where(vanished[:, None], 1.0, total)
         dropped: dict[int, tuple[int, ...]] = {}
         for b in np.flatnonzero(vanished):
             row_feasible = None if feasible is None else feasible[b]
@@ -320,7 +320,7 @@ class OverlayStack:
         for bit, overlay in enumerate(overlays):
             on = (patterns >> bit) & 1 == 1
             table[on] *= overlay.effect(None).scale
-        weights *= table[which]
+        weights *= table.T[:, which].T  # gathered action-major, like `weights`
 
     def __repr__(self) -> str:
         return f"OverlayStack({len(self)} overlays, τ={self.tau}, transfers {self.transfer_mode.value})"
@@ -332,12 +332,14 @@ _PLAN_CACHE = 1024  # composed effects kept per stack (sets of active overlays �
 _UNDERFLOW = 1e-250
 
 
-def clipped_exp(shifted: np.ndarray, possible: np.ndarray) -> np.ndarray:
+def clipped_exp(shifted: np.ndarray, possible: np.ndarray | bool, clip: bool = True) -> np.ndarray:
     """exp(shifted) where `possible`, else 0, in place, kept on numpy's fast path: exp is several
     times slower on −inf and on results below the normal range, so clip at −700 first. That
     changes only weights below e^−700 of the largest; a state left with nothing but such weights
-    has a total under _UNDERFLOW and is redone exactly in log space."""
-    np.maximum(shifted, -700.0, out=shifted)
+    has a total under _UNDERFLOW and is redone exactly in log space. `clip=False` when the caller
+    knows nothing is below −700."""
+    if clip:
+        np.maximum(shifted, -700.0, out=shifted)
     weights = np.exp(shifted, out=shifted)
     weights *= possible
     return weights

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable, Sequence
 from functools import partial
 from typing import Any
@@ -57,13 +58,19 @@ class OverlayPolicy:
             return self.stack.apply_batch(states, self.log_weights(values, feasible), feasible)
         # From Q-values the weights need no −inf log-weights first: shift each row by its
         # largest Q, exponentiate, zero the infeasible. Rows that underflow are redone exactly.
-        q = checked_values(values, "Q-values")
+        q = values if type(values) is np.ndarray and values.dtype == np.float64 else np.asarray(values, float)
         self.stack._check_batch(states, q, feasible)
         possible = True if feasible is None else checked_mask(feasible, q.shape)
-        shifted = np.subtract(q, q.max(axis=1, keepdims=True), order="F")
+        # One pass for the lowest Q: NaN and ±inf show in it or in the row maxima, and it tells
+        # whether any weight can fall below e^-700, for which the exp must be clipped.
+        lowest, top = q.min(), q.max(axis=1, keepdims=True)
+        highest = top.max()
+        if not (math.isfinite(lowest) and math.isfinite(highest)):
+            checked_values(q, "Q-values")  # raises, naming the entry
+        shifted = np.subtract(q, top, order="F")
         if self.temperature != 1.0:
             shifted /= self.temperature
-        weights = clipped_exp(shifted, possible)
+        weights = clipped_exp(shifted, possible, clip=(highest - lowest) / self.temperature > 700.0)
         return self.stack.apply_batch_weights(
             states,
             weights,

@@ -1,0 +1,45 @@
+"""The command line: demo, rule, bench overlays."""
+
+import io
+import json
+
+from rich.console import Console
+from typer.testing import CliRunner
+
+from tmo.cli import app
+from tmo.demo import run_demo
+
+runner = CliRunner()
+
+
+def test_demo_runs_and_restores_the_base_exactly():
+    shown = run_demo(Console(file=io.StringIO()))
+    assert shown["restored_exactly"] is True
+    assert shown["base"] != shown["after 3"]  # the transfer changed the top actions
+    assert all("carry" not in action for action in shown["after 3"])
+    assert all(a.startswith(("move", "charge")) for a in shown["battery low"])
+
+
+def test_demo_command():
+    result = runner.invoke(app, ["demo"])
+    assert result.exit_code == 0, result.output
+    assert "restored exactly: True" in result.output
+
+
+def test_rule_command_prints_canonical_forms_and_reports_errors():
+    result = runner.invoke(app, ["rule", "IF p(s) THEN q(a) AND NOT r(a)"])
+    assert result.exit_code == 0
+    assert "p(s) → q(a) ∧ ¬r(a)" in result.output and "p(s) -> q(a) & ~r(a)" in result.output
+    bad = runner.invoke(app, ["rule", "p(s) -> q(a"])
+    assert bad.exit_code == 2 and "column 12" in bad.output
+
+
+def test_bench_overlays_json_has_the_documented_keys():
+    result = runner.invoke(app, ["bench", "overlays", "--json", "--decisions", "400", "--batch", "200"])
+    assert result.exit_code == 0, result.output
+    report = json.loads(result.output)
+    for key in ("median_us_per_decision", "floor_median_us", "states_per_second_batched", "ratio_to_floor"):
+        assert report[key] > 0
+    assert report["actions"] >= 100 and len(report["overlays"]) == 4
+    unknown = runner.invoke(app, ["bench", "overlays", "--backend", "nope"])
+    assert unknown.exit_code == 2
