@@ -10,4 +10,7 @@ sys.path.insert(0, os.path.dirname(__file__))
 settings.register_profile(
     "tmo", deadline=None, max_examples=120, suppress_health_check=[HealthCheck.too_slow]
 )
+settings.register_profile(
+    "thorough", deadline=None, max_examples=2000, suppress_health_check=[HealthCheck.too_slow]
+)
 settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "tmo"))

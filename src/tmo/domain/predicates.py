@@ -49,10 +49,9 @@ class Predicate:
 
     def _state_degree(self, state: Any) -> float:
         value = self.fn(state)
-        if value is True:
-            return 1.0
-        if value is False:
-            return 0.0
+        kind = type(value)
+        if kind is bool or kind is np.bool_:
+            return 1.0 if value else 0.0
         try:
             degree = float(value)
         except (TypeError, ValueError):

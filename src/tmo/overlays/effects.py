@@ -42,12 +42,13 @@ class TransferEffect:
     unique_sources: bool  # no source feeds two targets
 
     def apply(self, weights: np.ndarray) -> np.ndarray:
-        return weights * self.keep + weights[..., self.source] * self.gain
+        """One state's weights, shape (A,); batches go through transfer_in_place."""
+        return weights * self.keep + weights[self.source] * self.gain
 
     def apply_log(self, log_weights: np.ndarray) -> np.ndarray:
         with np.errstate(divide="ignore"):
             keep, gain = np.log(self.keep), np.log(self.gain)
-        return np.logaddexp(log_weights + keep, log_weights[..., self.source] + gain)
+        return np.logaddexp(log_weights + keep, log_weights[self.source] + gain)
 
 
 def permit_effect(post: np.ndarray) -> ScaleEffect:
@@ -99,20 +100,23 @@ def transfer_in_place(
     if targets.size == 0:
         return
     sources = effect.source[targets]
+    degrees = effect.best[targets][:, None]  # (T, 1)
     by_action = weights.T  # (A, B)
-    best = effect.best[targets][:, None] * rows[None, :]  # (T, B): inactive states move nothing
-    if feasible is not None:
-        best *= feasible.T[targets]  # an infeasible target receives nothing
+    moving = rows[None, :] if feasible is None else feasible.T[targets] & rows[None, :]  # (T, B)
     drawn = by_action[sources]  # read before anything is written
     if mode is TransferMode.COPY:
-        by_action[targets] = by_action[targets] * (1.0 - best) + drawn * best  # line 13 as printed
+        gain = moving * degrees
+        by_action[targets] = by_action[targets] * (1.0 - gain) + drawn * gain  # line 13 as printed
         return
     if effect.unique_sources:
-        inflow = drawn * best
-        by_action[targets] += inflow
-        by_action[sources] -= inflow
+        drawn *= moving
+        if not (degrees == 1.0).all():
+            drawn *= degrees
+        by_action[targets] += drawn
+        by_action[sources] -= drawn
         return
     # Sources shared by several targets: each gives at most all it has, split by the claims.
+    best = moving * degrees
     shared, column = np.unique(sources, return_inverse=True)
     claims = np.zeros((shared.size, targets.size))
     claims[column, np.arange(targets.size)] = 1.0
