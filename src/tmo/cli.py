@@ -38,6 +38,45 @@ def rule(text: Annotated[str, typer.Argument(help="a rule, e.g. 'p(s) -> q(a)'")
     console.print(prefix + format_rule(parsed, ascii=True), highlight=False)
 
 
+@app.command()
+def meals(
+    count: Annotated[bool, typer.Option("--count", help="print only how many there are")] = False,
+) -> None:
+    """List every meal preference of the kitchen task (with its id, steps and orderings)."""
+    from tmo.kitchen.meals import all_meals, meal_plan
+
+    catalogue = all_meals()
+    if count:
+        typer.echo(len(catalogue))
+        return
+    from rich.table import Table
+
+    table = Table(title=f"{len(catalogue)} meal preferences")
+    for column in ("id", "meal", "steps", "orderings"):
+        table.add_column(column, justify="right" if column != "meal" else "left")
+    for meal in catalogue:
+        htn = meal_plan(meal).htn
+        table.add_row(str(meal.index), str(meal), str(len(htn)), str(htn.count_orderings()))
+    console.print(table)
+
+
+@bench_app.command("env")
+def bench_env(
+    as_json: Annotated[bool, typer.Option("--json", help="print one JSON object")] = False,
+    steps: Annotated[int, typer.Option(help="environment steps timed")] = 100_000,
+) -> None:
+    """Kitchen environment steps per second, the simulated person judging every one."""
+    from tmo.bench.env import run
+
+    result = run(steps=steps)
+    if as_json:
+        typer.echo(json.dumps(result))
+        return
+    console.print(
+        f"[bold]tmo/Kitchen-v0[/]: {result['steps_per_second']:,} steps/s ({result['steps']:,} steps)"
+    )
+
+
 @bench_app.command("overlays")
 def bench_overlays(
     as_json: Annotated[bool, typer.Option("--json", help="print one JSON object")] = False,
