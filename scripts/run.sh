@@ -25,6 +25,8 @@ install_python() {
     local extras="$1"
     [ -x "$venv/bin/python" ] || python3 -m venv "$venv"
     "$venv/bin/python" -m pip install --quiet --disable-pip-version-check --upgrade pip
+    # torch first, the CPU build, so that nothing that depends on it pulls a CUDA build
+    "$venv/bin/python" -m pip install --quiet --disable-pip-version-check "torch==2.13.0"
     "$venv/bin/python" -m pip install --quiet --disable-pip-version-check -e ".$extras"
 }
 

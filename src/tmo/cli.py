@@ -39,6 +39,82 @@ def rule(text: Annotated[str, typer.Argument(help="a rule, e.g. 'p(s) -> q(a)'")
 
 
 @app.command()
+def train(
+    meals: Annotated[int, typer.Option(help="number of training meals")] = 50,
+    episodes: Annotated[int, typer.Option(help="training episodes in all (an epoch is one per meal)")] = 500,
+    goal: Annotated[bool, typer.Option("--goal/--no-goal", help="the goal in the observation")] = True,
+    seed: Annotated[int, typer.Option(help="seed of the meal sample, the network and the person")] = 0,
+    out: Annotated[str, typer.Option(help="directory for the model")] = "runs/model",
+) -> None:
+    """Train a base DQN with the simulated person on sampled meals; save it to --out."""
+    from rich.progress import Progress
+
+    from tmo.kitchen.meals import sample_meals
+    from tmo.learning.checkpoint import save
+    from tmo.learning.config import DQNConfig
+    from tmo.learning.protocol import train_base
+
+    training, _ = sample_meals(seed, meals)
+    config = DQNConfig(goal_conditioned=goal, seed=seed)
+    with Progress(console=console, transient=True) as progress:
+        task = progress.add_task("training", total=episodes)
+        model, records = train_base(training, episodes, config, on_episode=lambda _r: progress.advance(task))
+    tail = records[-min(len(records), len(training)) :]
+    save(model, out, {"training_meals": [m.index for m in training], "episodes": episodes, "seed": seed})
+    errors = sum(r.errors for r in tail) / len(tail)
+    console.print(
+        f"saved {out}: {episodes} episodes on {meals} meals; last epoch {errors:.2f} corrections per meal"
+    )
+
+
+@app.command()
+def evaluate(
+    model: Annotated[str, typer.Option(help="directory of a trained model")],
+    agent: Annotated[str, typer.Option(help="base, overlay or shield")] = "base",
+    meals: Annotated[int, typer.Option(help="number of new test meals")] = 50,
+    seed: Annotated[int, typer.Option(help="seed of the test meal sample")] = 0,
+    as_json: Annotated[bool, typer.Option("--json", help="print one JSON object")] = False,
+) -> None:
+    """Test a model on new meals (none it was trained on): corrections per meal, completion rate."""
+    import numpy as np
+
+    from tmo.kitchen.meals import all_meals
+    from tmo.learning.checkpoint import CheckpointError, load
+    from tmo.learning.protocol import AGENTS, summarize
+    from tmo.learning.protocol import evaluate as run_evaluation
+
+    if agent not in AGENTS:
+        console.print(f"[red]unknown agent {agent!r}; the agents are {', '.join(AGENTS)}[/]")
+        raise typer.Exit(2)
+    try:
+        dqn, meta = load(model)
+    except CheckpointError as error:
+        console.print(f"[red]{error}[/]")
+        raise typer.Exit(2) from None
+    seen = set(meta.get("training_meals", []))
+    unseen = [m for m in all_meals() if m.index not in seen]
+    order = np.random.default_rng(seed).permutation(len(unseen))[:meals]
+    test = [unseen[i] for i in order]
+    records = run_evaluation(dqn, test, agent, seed)
+    stats = summarize([r.errors for r in records])
+    result = {
+        "agent": agent,
+        "meals": len(test),
+        "corrections_per_meal": stats,
+        "completion_rate": sum(r.completed for r in records) / len(records),
+        "wrong": sum(r.wrong for r in records),
+        "wrong_support": sum(r.wrong_support for r in records),
+    }
+    if as_json:
+        typer.echo(json.dumps(result))
+        return
+    console.print(
+        f"{agent}: {stats['mean']:.2f} corrections per meal (95% interval {stats['low']:.2f}–{stats['high']:.2f}) "
+        f"over {len(test)} new meals; {result['completion_rate']:.0%} completed"
+    )
+
+
+@app.command()
 def meals(
     count: Annotated[bool, typer.Option("--count", help="print only how many there are")] = False,
 ) -> None:
@@ -74,6 +150,24 @@ def bench_env(
         return
     console.print(
         f"[bold]tmo/Kitchen-v0[/]: {result['steps_per_second']:,} steps/s ({result['steps']:,} steps)"
+    )
+
+
+@bench_app.command("train")
+def bench_train(
+    as_json: Annotated[bool, typer.Option("--json", help="print one JSON object")] = False,
+    episodes: Annotated[int, typer.Option(help="training episodes (the Fig. 4 protocol: 500)")] = 500,
+) -> None:
+    """Train one base model with the Fig. 4 protocol (50 meals, 500 episodes): time and updates/s."""
+    from tmo.bench.train import run
+
+    result = run(episodes=episodes)
+    if as_json:
+        typer.echo(json.dumps(result))
+        return
+    console.print(
+        f"[bold]train[/]: {result['episodes']} episodes in {result['seconds']} s; "
+        f"{result['updates_per_second']:,} updates/s, {result['steps_per_second']:,} steps/s"
     )
 
 

@@ -10,7 +10,7 @@ observations work as they are); a batch of states is a 2-D array.
 | making_<property>(a) | actions that are a step of some dish with that property, in some meal (gather(salt) is making_fruity: fruity oatmeal needs salt) |
 | do(a), say(a) | the support type; gathering is do, waiting is say |
 | alternative(a1, a2) | a1 and a2 are the same action but for the support type |
-| uses_<item>(a), from_<shelf>_shelf(a) | actions that handle that item, or an item kept on that shelf |
+| uses_<item>(a), pastry_item(a), from_<shelf>_shelf(a) | actions that handle that item, any pastry, or an item kept on that shelf |
 | no_completed_dish(s), one_completed_dish(s), two_completed_dish(s) (also two_completed_meals) | how many of the meal's dishes are done |
 | oatmeal_done(s), cereal_done(s), pastry_done(s) | that dish is done |
 """
@@ -23,7 +23,7 @@ import numpy as np
 
 from tmo.domain import ActionTerm, Domain
 from tmo.kitchen.actions import ACTION_TERMS, ACTIONS
-from tmo.kitchen.items import DIET_PROPERTIES, DISHES, GATHERABLE, PROPERTIES, SHELVES
+from tmo.kitchen.items import DIET_PROPERTIES, DISHES, GATHERABLE, PASTRIES, PROPERTIES, SHELVES
 from tmo.kitchen.meals import making_table
 from tmo.kitchen.state import feature
 
@@ -88,6 +88,11 @@ def kitchen_domain() -> Domain:
     )
     for item in (*GATHERABLE, "water"):
         domain.add_action_predicate(f"uses_{item}", lambda a, x=item: x in handled_items(a))
+    domain.add_action_predicate(
+        "pastry_item",
+        lambda a: any(x in PASTRIES for x in handled_items(a)),
+        doc="the action handles a pastry",
+    )
     for shelf, items in SHELVES.items():
         domain.add_action_predicate(
             f"from_{shelf}_shelf", lambda a, kept=items: any(x in kept for x in handled_items(a))

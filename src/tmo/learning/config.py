@@ -1,0 +1,55 @@
+"""Every hyperparameter of the DQN and its training, with its default and where that comes from."""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, field
+
+
+@dataclass(frozen=True)
+class DQNConfig:
+    # The network. The paper: "an MLP with a single hidden layer" (§4.1). The known
+    # implementation: two hidden layers of 32 with ReLU. We follow the implementation, whose
+    # numbers the reproduction compares against; (32,) gives the paper's architecture.
+    hidden_layers: tuple[int, ...] = (32, 32)
+    # Optimisation, all from the known implementation: Huber loss, Adam, lr 0.002, γ 0.99,
+    # batch 64, replay of 50,000 transitions, no target network.
+    learning_rate: float = 0.002
+    gamma: float = 0.99
+    batch_size: int = 64
+    buffer_size: int = 50_000
+    target_network: bool = False
+    target_update_interval: int = 500  # steps between target syncs, if target_network (CleanRL: 500)
+    learning_starts: int = 64  # first update once a batch can be drawn (ours)
+    train_frequency: int = 1  # gradient steps after every environment step (CleanRL: 1 for simple tasks)
+    # ε-greedy exploration over the feasible actions, decayed linearly (CleanRL's schedule; the
+    # known implementation's is not documented): from 1.0 to 0.05 over the first half of training.
+    epsilon_start: float = 1.0
+    epsilon_end: float = 0.05
+    exploration_fraction: float = 0.5
+    # Retraining on new meals (Fig. 4): the known implementation's batch 32, lr 0.002. We act
+    # greedily while retraining (ε 0): the person's corrections are the new information.
+    retrain_batch_size: int = 32
+    retrain_learning_rate: float = 0.002
+    retrain_epsilon: float = 0.0
+    # Episode caps, from the known implementation: 45 steps in training, 50 in testing.
+    train_step_cap: int = 45
+    test_step_cap: int = 50
+    goal_conditioned: bool = False
+    seed: int = 0
+    extra: dict = field(default_factory=dict, compare=False)  # free-form notes carried in checkpoints
+
+    def to_dict(self) -> dict:
+        data = asdict(self)
+        data["hidden_layers"] = list(self.hidden_layers)
+        return data
+
+    @classmethod
+    def from_dict(cls, data: dict) -> DQNConfig:
+        known = {f for f in cls.__dataclass_fields__}
+        unknown = set(data) - known
+        if unknown:
+            raise ValueError(f"unknown DQN settings {sorted(unknown)}")
+        values = dict(data)
+        if "hidden_layers" in values:
+            values["hidden_layers"] = tuple(int(h) for h in values["hidden_layers"])
+        return cls(**values)

@@ -1,0 +1,101 @@
+"""The overlays and shields generated for each test meal (paper §4.2.1), printable side by side.
+
+Overlays, three per meal:
+- the main dish and its order: a permit of the main dish's steps, with its variant's toppings
+  and its liquid, while no dish is done (main first) or once one is (main second);
+- the side dish and its order: a permit of the pastry's steps, described by its properties;
+- the support type: a transfer to the desired support type for each dish, until both are done.
+
+Variants and pastries are described by the properties the known implementation uses (egg:
+protein ∧ healthy; muffin: gluten ∧ healthy; roll: gluten; pie: fruity; jelly pastry: sweet;
+fruity oatmeal: fruity; chocolate: sweet; fruity chocolate: sweet; peanut butter banana: protein
+∨ fruity; peanut butter chocolate: protein ∨ sweet; plain: no topping). Some descriptions fit
+more than one pastry or topping, as in the paper: an overlay narrows the choice, the base policy
+makes it.
+
+Shields: one forbid shield for the dish order (no item of the second dish is gathered before the
+first is done); four alternative shields from gathering each undesired pastry to gathering the
+desired one; for oatmeal, one from the undesired liquid's first step to the desired one's
+(gather(milk) ↔ gather(measuringcup)); and one alternative shield for every action of each dish
+done with the undesired support type, to the same action with the desired one.
+"""
+
+from __future__ import annotations
+
+from tmo.kitchen.actions import ACTIONS, action_index, alternative_of
+from tmo.kitchen.items import PASTRIES
+from tmo.kitchen.meals import Meal, making_table, meal_plan
+from tmo.kitchen.predicates import handled_items, kitchen_domain
+from tmo.learning.shields import AlternativeShield, ForbidShield, ShieldSet
+
+SIDE_DESCRIPTIONS = {
+    "egg": "protein(a) ∧ healthy(a)",
+    "muffin": "gluten(a) ∧ healthy(a)",
+    "roll": "gluten(a)",
+    "pie": "fruity(a)",
+    "jellypastry": "sweet(a)",
+}
+TOPPING_DESCRIPTIONS = {
+    "plain": "⊥",
+    "fruity": "fruity(a)",
+    "chocolate": "sweet(a)",
+    "fruity_chocolate": "sweet(a)",
+    "peanutbutter_banana": "protein(a) ∨ fruity(a)",
+    "peanutbutter_chocolate": "protein(a) ∨ sweet(a)",
+}
+
+
+def _order(meal: Meal, dish: str) -> str:
+    first = meal.dishes[0]
+    return "no_completed_dish(s)" if dish == first else "one_completed_dish(s)"
+
+
+def meal_overlays(meal: Meal) -> list[tuple[str, str]]:
+    """(kind, rule) for the meal's three overlays."""
+    main = meal.main_dish
+    if main == "cereal":
+        main_post = "making_cereal(a)"
+    else:
+        liquid = "¬uses_milk(a)" if meal.liquid == "water" else "¬uses_water(a) ∧ ¬uses_measuringcup(a)"
+        main_post = f"making_oatmeal(a) ∧ (¬topping(a) ∨ {TOPPING_DESCRIPTIONS[meal.main]}) ∧ {liquid}"
+    side_post = f"making_pastry(a) ∧ (¬pastry_item(a) ∨ {SIDE_DESCRIPTIONS[meal.side]})"
+    support = (
+        f"¬two_completed_dish(s) → alternative(a1, a2) ∧ ((making_{main}(a1) ∧ {meal.main_support}(a1)) ∨ "
+        f"(making_pastry(a1) ∧ {meal.side_support}(a1)))"
+    )
+    return [
+        ("permit", f"{_order(meal, main)} → {main_post}"),
+        ("permit", f"{_order(meal, 'pastry')} → {side_post}"),
+        ("transfer", support),
+    ]
+
+
+def meal_shields(meal: Meal) -> ShieldSet:
+    domain = kitchen_domain()
+    plan = meal_plan(meal)
+    first, second = meal.dishes
+    first_items = {item for t in plan.dish_tasks[first] for item in handled_items(ACTIONS[t].term)}
+    second_gathers = frozenset(
+        t
+        for t in plan.dish_tasks[second]
+        if ACTIONS[t].term.functor == "gather" and ACTIONS[t].term.args[0] not in first_items
+    )
+    forbid = [ForbidShield("no_completed_dish(s)", second_gathers, f"no {second} before the {first}")]
+    desired = action_index(f"gather({meal.side})")
+    alternatives = [
+        AlternativeShield(action_index(f"gather({p})"), desired) for p in PASTRIES if p != meal.side
+    ]
+    if meal.main_dish == "oatmeal":
+        wanted, unwanted = (
+            ("gather(measuringcup)", "gather(milk)")
+            if meal.liquid == "water"
+            else ("gather(milk)", "gather(measuringcup)")
+        )
+        alternatives.append(AlternativeShield(action_index(unwanted), action_index(wanted)))
+    making = making_table()
+    for dish, support in ((meal.main_dish, meal.main_support), ("pastry", meal.side_support)):
+        for task in sorted(making[dish]):
+            other = alternative_of(task)
+            if other is not None and ACTIONS[task].support != support:
+                alternatives.append(AlternativeShield(task, other))
+    return ShieldSet(domain, forbid, alternatives)

@@ -1,0 +1,207 @@
+"""The DQN, its training with the person, the agents, shields, per-meal generation, checkpoints."""
+
+import json
+import pickle
+
+import numpy as np
+import pytest
+import torch
+from typer.testing import CliRunner
+
+from tmo.cli import app
+from tmo.kitchen import KitchenEnv, all_meals
+from tmo.kitchen.actions import ACTIONS, action_index
+from tmo.kitchen.predicates import kitchen_domain
+from tmo.learning import checkpoint
+from tmo.learning.agents import BaseAgent, OverlayAgent, ShieldAgent
+from tmo.learning.config import DQNConfig
+from tmo.learning.dqn import run_episodes
+from tmo.learning.generation import meal_overlays, meal_shields
+from tmo.learning.protocol import evaluate, make_agent, new_model, retrain, summarize, train_base
+from tmo.overlays import OverlayStack
+
+MEAL = all_meals()[137]
+
+
+def test_torch_runs_with_one_thread():
+    assert torch.get_num_threads() == 1
+
+
+def test_training_with_the_person_reduces_corrections():
+    config = DQNConfig(goal_conditioned=True, seed=3)
+    untrained = evaluate(new_model(config), [MEAL], "base")[0].errors
+    model, records = train_base([MEAL], 60, config)
+    assert model.updates > 500
+    trained = evaluate(model, [MEAL], "base")[0]
+    assert trained.errors < untrained and trained.completed
+    assert len(records) == 60
+
+
+def test_the_executed_action_is_what_is_stored():
+    config = DQNConfig(seed=0, learning_starts=10_000)  # no updates: only what is stored matters
+    model = new_model(config)
+    env = KitchenEnv(max_steps=12)
+    run_episodes(model, BaseAgent(model), env, [MEAL], 1, np.random.default_rng(0), learn=True, epsilon=1.0)
+    stored = model.buffer.actions[: len(model.buffer)]
+    performed = [e["performed"] for e in env.history]
+    assert stored.tolist() == performed and any(e["forced"] for e in env.history)
+
+
+def test_agents_choose_feasible_actions_and_say_what_the_base_wanted():
+    model = new_model(DQNConfig(seed=1))
+    env = KitchenEnv()
+    obs, info = env.reset(seed=0, options={"meal": MEAL})
+    mask = info["action_mask"].astype(bool)
+    base = BaseAgent(model).decide(obs, mask, np.random.default_rng(0))
+    assert mask[base.action] and base.action == base.base_action
+    stack = OverlayStack(kitchen_domain())
+    stack.add("prohibit", f"uses_{ACTIONS[base.action].term.args[0]}(a)")
+    shaped = OverlayAgent(model, stack).decide(obs, mask, np.random.default_rng(0))
+    assert shaped.base_action == base.action and shaped.action != base.action and shaped.changed
+    assert shaped.shaped.probs[base.action] == 0.0 and mask[shaped.action]
+    explored = [
+        OverlayAgent(model, stack).decide(obs, mask, np.random.default_rng(s), 1.0).action for s in range(30)
+    ]
+    assert base.action not in explored  # exploring stays inside what the overlays allow
+
+
+def test_a_shield_agent_substitutes_and_forbids():
+    model = new_model(DQNConfig(seed=1))
+    env = KitchenEnv()
+    obs, info = env.reset(seed=0, options={"meal": MEAL})
+    mask = info["action_mask"].astype(bool)
+    wanted = BaseAgent(model).decide(obs, mask, np.random.default_rng(0)).action
+    from tmo.learning.shields import AlternativeShield, ForbidShield, RefinementShield, ShieldSet
+
+    other = next(i for i in np.flatnonzero(mask) if i != wanted)
+    swap = ShieldAgent(model, ShieldSet(kitchen_domain(), alternatives=[AlternativeShield(wanted, other)]))
+    decision = swap.decide(obs, mask, np.random.default_rng(0))
+    assert decision.action == other and decision.base_action == wanted and decision.shielded
+    block = ShieldAgent(
+        model, ShieldSet(kitchen_domain(), forbid=[ForbidShield("no_completed_dish(s)", frozenset({wanted}))])
+    )
+    assert block.decide(obs, mask, np.random.default_rng(0)).action != wanted
+    refine = ShieldSet(kitchen_domain(), refinements=[RefinementShield(wanted, (other,))])
+    assert refine.refine(wanted, mask) == other and "refine:" in refine.describe()[0]
+
+
+def test_generated_overlays_and_shields_never_block_the_meal():
+    domain = kitchen_domain()
+    env = KitchenEnv(goal_conditioned=True)
+    for meal in all_meals()[::7]:
+        stack = OverlayStack(domain)
+        rules = meal_overlays(meal)
+        assert [k for k, _ in rules] == ["permit", "permit", "transfer"]
+        for kind, rule in rules:
+            stack.add(kind, rule)
+        shields = meal_shields(meal)
+        obs, info = env.reset(seed=0, options={"meal": meal})
+        while True:
+            mask = info["action_mask"].astype(bool)
+            probs = stack.apply(obs, np.where(mask, 0.0, -np.inf), mask).probs
+            allowed = shields.allowed(obs, mask)
+            due = env.person.valid_next(env.done)
+            for task in due:
+                assert probs[task] > 0, (str(meal), str(ACTIONS[task]))
+                assert allowed[task] and shields.substitute(task, mask) == task
+            obs, _, terminated, _, info = env.step(due[0])
+            if terminated:
+                break
+
+
+def test_overlays_need_fewer_rules_than_shields_and_both_print():
+    meal = all_meals()[0]
+    assert len(meal_overlays(meal)) == 3
+    shields = meal_shields(meal)
+    lines = shields.describe()
+    assert len(shields) == len(lines) > 3
+    assert lines[0].startswith("forbid while no_completed_dish(s): gather(pie)")
+    assert "alternative: gather(muffin) → gather(pie)" in lines
+
+
+def test_retraining_copies_the_model_per_meal():
+    config = DQNConfig(goal_conditioned=True, seed=0)
+    model = new_model(config)
+    before = [p.clone() for p in model.q_network.parameters()]
+    results = retrain(model, [all_meals()[0], all_meals()[300]], "overlay", episodes=2)
+    assert [len(r) for r in results] == [2, 2]
+    assert all(torch.equal(a, b) for a, b in zip(before, model.q_network.parameters(), strict=True))
+
+
+def test_checkpoints_round_trip_and_refuse_what_does_not_fit(tmp_path):
+    model = new_model(DQNConfig(goal_conditioned=True, seed=2))
+    checkpoint.save(model, tmp_path / "m", {"training_meals": [1, 2]})
+    loaded, meta = checkpoint.load(tmp_path / "m")
+    obs = np.zeros(model.n_inputs)
+    assert np.array_equal(loaded.q_values(obs), model.q_values(obs)) and meta["training_meals"] == [1, 2]
+
+    meta_path = tmp_path / "m" / "model.json"
+    data = json.loads(meta_path.read_text())
+    data["config"]["goal_conditioned"] = False
+    meta_path.write_text(json.dumps(data))
+    with pytest.raises(checkpoint.CheckpointError, match=r"83 observation features.*has 79 and 69"):
+        checkpoint.load(tmp_path / "m")
+
+    (tmp_path / "bad").mkdir()
+    (tmp_path / "bad" / "model.json").write_text("{not json")
+    (tmp_path / "bad" / "model.pt").write_bytes(b"garbage")
+    with pytest.raises(checkpoint.CheckpointError, match="corrupt"):
+        checkpoint.load(tmp_path / "bad")
+    checkpoint.save(model, tmp_path / "evil")
+    with open(tmp_path / "evil" / "model.pt", "wb") as handle:
+        pickle.dump({"format": checkpoint.FORMAT, "state_dict": Exploit()}, handle)
+    with pytest.raises(checkpoint.CheckpointError, match="cannot be read"):
+        checkpoint.load(tmp_path / "evil")
+    with pytest.raises(checkpoint.CheckpointError, match="missing"):
+        checkpoint.load(tmp_path / "nowhere")
+
+
+class Exploit:
+    def __reduce__(self):
+        return (print, ("this must never run",))
+
+
+def test_summaries_give_a_95_percent_interval():
+    stats = summarize([1, 2, 3, 4, 5])
+    assert stats["mean"] == 3 and stats["low"] < 3 < stats["high"] and stats["n"] == 5
+    assert stats["high"] - stats["mean"] == pytest.approx(
+        2.776 * np.std([1, 2, 3, 4, 5], ddof=1) / np.sqrt(5), rel=1e-3
+    )
+
+
+def test_make_agent_names_the_agents():
+    model = new_model(DQNConfig())
+    assert make_agent("base", model).name == "base"
+    with pytest.raises(ValueError, match="unknown agent"):
+        make_agent("magic", model, MEAL)
+
+
+def test_train_and_evaluate_commands(tmp_path):
+    runner = CliRunner()
+    out = tmp_path / "model"
+    result = runner.invoke(
+        app, ["train", "--meals", "3", "--episodes", "6", "--seed", "1", "--out", str(out)]
+    )
+    assert result.exit_code == 0, result.output
+    assert json.loads((out / "model.json").read_text())["training_meals"]
+    for agent in ("base", "overlay", "shield"):
+        result = runner.invoke(
+            app, ["evaluate", "--model", str(out), "--agent", agent, "--meals", "3", "--json"]
+        )
+        assert result.exit_code == 0, result.output
+        report = json.loads(result.output)
+        assert report["meals"] == 3 and 0 <= report["completion_rate"] <= 1
+        assert report["corrections_per_meal"]["mean"] >= 0
+    assert runner.invoke(app, ["evaluate", "--model", str(tmp_path / "none")]).exit_code == 2
+    assert runner.invoke(app, ["evaluate", "--model", str(out), "--agent", "nope"]).exit_code == 2
+
+
+def test_bench_train_json():
+    result = CliRunner().invoke(app, ["bench", "train", "--json", "--episodes", "4"])
+    assert result.exit_code == 0, result.output
+    report = json.loads(result.output)
+    assert report["updates_per_second"] > 0 and report["torch_threads"] == 1
+
+
+def test_action_index_of_the_paper_example():
+    assert str(ACTIONS[action_index("pour(milk, pan, do)")]) == "pour(milk, pan, do)"
