@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+from pathlib import Path
 from typing import Annotated
 
 import typer
@@ -114,6 +115,91 @@ def evaluate(
     )
 
 
+def _default_model() -> Path:
+    """A goal-conditioned base model (50 meals, 500 episodes, seed 0), trained once and cached."""
+    import os
+
+    from tmo.kitchen.meals import sample_meals
+    from tmo.learning.checkpoint import save
+    from tmo.learning.config import DQNConfig
+    from tmo.learning.protocol import train_base
+
+    cache = Path(os.environ.get("TMO_CACHE", Path.home() / ".cache" / "tmo")) / "models" / "goal-50x500-seed0"
+    if (cache / "model.pt").is_file():
+        return cache
+    from rich.progress import Progress
+
+    training, _ = sample_meals(0, 50)
+    with Progress(console=console, transient=True) as progress:
+        task = progress.add_task("training a base model (once; it is cached)", total=500)
+        model, _ = train_base(
+            training, 500, DQNConfig(goal_conditioned=True, seed=0), lambda _r: progress.advance(task)
+        )
+    save(model, cache, {"training_meals": [m.index for m in training], "episodes": 500, "seed": 0})
+    return cache
+
+
+@app.command()
+def session(
+    model: Annotated[
+        str | None, typer.Option(help="a trained model (default: one trained once and cached)")
+    ] = None,
+    meal: Annotated[int, typer.Option(help="the person's meal preference (an id from `tmo meals`)")] = 137,
+    seed: Annotated[int, typer.Option(help="seed of the simulated person's choices")] = 0,
+    script: Annotated[str | None, typer.Option(help="inputs, one per line (directives, step, run)")] = None,
+    out: Annotated[str | None, typer.Option(help="write the transcript (JSON) here")] = None,
+    journal: Annotated[
+        str | None, typer.Option(help="journal the session here (default for interactive use)")
+    ] = None,
+    resume: Annotated[str | None, typer.Option(help="resume the session journaled in this file")] = None,
+    overlays: Annotated[
+        bool, typer.Option("--overlays/--no-overlays", help="apply the directives' overlays")
+    ] = True,
+) -> None:
+    """The robot works through a meal; steer it with directives, corrections and questions."""
+    import datetime
+
+    from tmo.errors import TmoError
+    from tmo.session import terminal
+
+    try:
+        if resume:
+            active = terminal.resume(Path(resume))
+            console.print(f"resumed {resume}: {len(active.events)} inputs replayed")
+        else:
+            if journal is None and script is None:
+                stamp = datetime.datetime.now().strftime("%Y%m%d-%H%M%S")
+                journal = f"runs/sessions/session-{stamp}.jsonl"
+            if journal:
+                Path(journal).parent.mkdir(parents=True, exist_ok=True)
+            model_dir = Path(model) if model else _default_model()
+            catalogue = all_meals_or_exit(meal)
+            active = terminal.start(model_dir, catalogue, seed, Path(journal) if journal else None, overlays)
+            if journal:
+                console.print(f"journal: {journal} (resume with: tmo session --resume {journal})")
+        if script:
+            transcript = terminal.run_script(active, Path(script).read_text(encoding="utf-8").splitlines())
+        else:
+            terminal.interactive(active, console)
+            transcript = active.transcript()
+    except (TmoError, OSError) as error:
+        console.print(f"[red]{error}[/]")
+        raise typer.Exit(2) from None
+    if out:
+        terminal.save_transcript(transcript, Path(out))
+        console.print(f"transcript: {out}")
+
+
+def all_meals_or_exit(meal: int):
+    from tmo.kitchen.meals import all_meals
+
+    catalogue = all_meals()
+    if not 0 <= meal < len(catalogue):
+        console.print(f"[red]no meal {meal}: the meals are numbered 0 to {len(catalogue) - 1} (tmo meals)[/]")
+        raise typer.Exit(2)
+    return catalogue[meal]
+
+
 @app.command()
 def meals(
     count: Annotated[bool, typer.Option("--count", help="print only how many there are")] = False,
@@ -151,6 +237,21 @@ def bench_env(
     console.print(
         f"[bold]tmo/Kitchen-v0[/]: {result['steps_per_second']:,} steps/s ({result['steps']:,} steps)"
     )
+
+
+@bench_app.command("directives")
+def bench_directives(
+    as_json: Annotated[bool, typer.Option("--json", help="print one JSON object")] = False,
+    samples: Annotated[int, typer.Option(help="directives timed")] = 2000,
+) -> None:
+    """From a directive's text to the first decision shaped by its overlays."""
+    from tmo.bench.directives import run
+
+    result = run(samples=samples)
+    if as_json:
+        typer.echo(json.dumps(result))
+        return
+    console.print(f"[bold]directives[/]: median {result['median_ms']} ms, p90 {result['p90_ms']} ms")
 
 
 @bench_app.command("train")

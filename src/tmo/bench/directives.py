@@ -1,0 +1,61 @@
+"""`tmo bench directives`: from a directive's text to the first decision shaped by it.
+
+Each timed sample reads one sentence (the case studies' and the task's templates, in turn),
+compiles the overlays it asks for into a fresh stack, and shapes one decision of the kitchen
+with a fixed Q-vector and mask.
+"""
+
+from __future__ import annotations
+
+import platform
+from typing import Any
+
+import numpy as np
+
+from tmo.bench.timing import median, per_call_us, percentile
+from tmo.kitchen import KitchenEnv
+from tmo.kitchen.lexicon import kitchen_lexicon
+from tmo.kitchen.predicates import kitchen_domain
+from tmo.language.directives import Interpreter, NewOverlays
+from tmo.overlays import OverlayStack
+from tmo.policies import OverlayPolicy
+
+SENTENCES = (
+    "Let's make the pastry first, and then let's make the oatmeal",
+    "let's make something fruity!",
+    "don't use anything with dairy.",
+    "You make the rest of the oatmeal",
+    "first let's make oatmeal, then a pastry",
+    "you make the oatmeal and I'll make the pastry",
+    "don't use any ingredients from the top shelf",
+    "hey robot, please dont use anythign with diary",
+)
+
+
+def run(samples: int = 2000, seed: int = 0) -> dict[str, Any]:
+    domain = kitchen_domain()
+    interpreter = Interpreter(kitchen_lexicon())
+    env = KitchenEnv(goal_conditioned=True)
+    obs, info = env.reset(seed=seed)
+    mask = info["action_mask"].astype(bool)
+    q = np.random.default_rng(seed).normal(size=domain.n_actions)
+    counter = iter(range(10**9))
+
+    def one() -> int:
+        text = SENTENCES[next(counter) % len(SENTENCES)]
+        meaning = interpreter.interpret(text)
+        assert isinstance(meaning, NewOverlays)
+        stack = OverlayStack(domain)
+        for kind, rule in meaning.overlays:
+            stack.add(kind, rule)
+        return OverlayPolicy(stack).distribution(obs, q, mask).greedy()
+
+    times_ms = [t / 1000.0 for t in per_call_us(one, samples, warmup=50)]
+    return {
+        "benchmark": "directives",
+        "samples": samples,
+        "sentences": len(SENTENCES),
+        "median_ms": round(median(times_ms), 3),
+        "p90_ms": round(percentile(times_ms, 0.9), 3),
+        "python": platform.python_version(),
+    }

@@ -1,0 +1,145 @@
+"""Explanations: overlays in plain English, the robot's current strategy, and answers to
+"why X?" and "why not Y?" read off the trace of a decision."""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+
+import numpy as np
+
+from tmo.logic.ast import And, Const, Formula, Implies, Not, Or, Pred, Rule
+from tmo.overlays import Shaped
+
+STATE_PHRASES = {
+    "no_completed_dish": "no dish is done yet",
+    "one_completed_dish": "one dish is done",
+    "two_completed_dish": "both dishes are done",
+}
+
+
+def describe_rule(kind: str, rule: Rule, dish_names: Sequence[str] = ()) -> str:
+    """A rule in English, for overlays that came as rules rather than as sentences."""
+    when = f"while {_phrase(rule.pre, dish_names)}, " if rule.pre is not None else ""
+    if kind == "transfer":
+        return f"{when}I take the alternative of each step that is {_phrase(_without_relation(rule.post), dish_names)}"
+    verb = "I only do" if kind == "permit" else "I never do"
+    return f"{when}{verb} {_phrase(rule.post, dish_names)}"
+
+
+def _without_relation(formula: Formula) -> Formula:
+    if isinstance(formula, And):
+        kept = [c for c in formula.children if not (isinstance(c, Pred) and len(c.args) == 2)]
+        return kept[0] if len(kept) == 1 else And(tuple(kept)) if kept else Const(True)
+    return formula
+
+
+def _phrase(formula: Formula, dishes: Sequence[str]) -> str:
+    if isinstance(formula, Const):
+        return "anything" if formula.value else "nothing"
+    if isinstance(formula, Not):
+        inner = formula.child
+        if isinstance(inner, Pred) and inner.name == "two_completed_dish":
+            return "the meal is not done"
+        return f"not {_phrase(inner, dishes)}"
+    if isinstance(formula, And):
+        return " and ".join(_phrase(c, dishes) for c in formula.children)
+    if isinstance(formula, Or):
+        return "either " + " or ".join(_phrase(c, dishes) for c in formula.children)
+    if isinstance(formula, Implies):
+        return f"if {_phrase(formula.antecedent, dishes)} then {_phrase(formula.consequent, dishes)}"
+    return _predicate(formula, dishes)
+
+
+def _predicate(pred: Pred, dishes: Sequence[str]) -> str:
+    name = pred.name
+    if name in STATE_PHRASES:
+        return STATE_PHRASES[name]
+    if name.startswith("making_"):
+        what = name.removeprefix("making_")
+        return (
+            f"steps of the {what}" if what in dishes else f"steps toward something {what.replace('_', '-')}"
+        )
+    if name.startswith("uses_"):
+        return f"steps with the {name.removeprefix('uses_')}"
+    if name.startswith("from_") and name.endswith("_shelf"):
+        return f"anything from the {name[5:-6].replace('_', ' ')} shelf"
+    if name == "do":
+        return "what I do myself"
+    if name == "say":
+        return "telling you how"
+    return f"anything {name.replace('_', '-')}"
+
+
+# -- decisions -------------------------------------------------------------------------------
+
+Describe = Callable[[int], str]  # overlay id -> its description, as the person knows it
+
+
+def why(
+    shaped: Shaped, chosen: int, names: Sequence[str], describe: Describe, numbered: Callable[[int], int]
+) -> str:
+    """Why the robot chose `chosen`, from the trace of that decision."""
+    trace = shaped.trace
+    base_best = int(np.argmax(shaped.base_probs))
+    p_base, p_now = shaped.base_probs[chosen], shaped.probs[chosen]
+    if trace is None or not trace.active_steps:
+        return f"I chose {names[chosen]} because my policy prefers it here ({p_base:.0%}); no rule changed anything."
+    if base_best == chosen:
+        return (
+            f"I chose {names[chosen]} because my policy prefers it here ({p_base:.0%} before the rules, "
+            f"{p_now:.0%} after them)."
+        )
+    blocker = _first_step_lowering(trace, base_best)
+    helper = _first_step_raising(trace, chosen)
+    parts = [f"My policy preferred {names[base_best]} ({shaped.base_probs[base_best]:.0%})"]
+    if blocker is not None:
+        effect = "rules it out" if trace.final[base_best] == 0 else "makes it less likely"
+        parts.append(f"but rule {numbered(blocker.overlay_id)} — {describe(blocker.overlay_id)} — {effect}")
+    if helper is not None and helper is not blocker:
+        parts.append(
+            f"and rule {numbered(helper.overlay_id)} — {describe(helper.overlay_id)} — favours {names[chosen]}"
+        )
+    return ", ".join(parts) + f"; so I chose {names[chosen]} ({p_now:.0%})."
+
+
+def why_not(
+    shaped: Shaped,
+    candidates: Sequence[int],
+    subject: str,
+    names: Sequence[str],
+    feasible: np.ndarray | None,
+    describe: Describe,
+    numbered: Callable[[int], int],
+) -> str:
+    """Why the robot is not doing anything about `subject` (the actions `candidates`)."""
+    if not candidates:
+        return f"I have no action with {subject}."
+    chosen = int(np.argmax(shaped.probs))
+    if feasible is not None and not feasible[list(candidates)].any():
+        return f"Nothing with the {subject} can be done right now: its steps are not possible in this state."
+    possible = [c for c in candidates if feasible is None or feasible[c]]
+    best = max(possible, key=lambda c: shaped.probs[c])
+    if shaped.probs[best] == 0 and shaped.trace is not None:
+        blocker = _first_step_lowering(shaped.trace, max(possible, key=lambda c: shaped.base_probs[c]))
+        if blocker is not None:
+            return f"Because rule {numbered(blocker.overlay_id)} — {describe(blocker.overlay_id)} — rules out the {subject}."
+    if best == chosen:
+        return f"I am about to: {names[best]}."
+    return (
+        f"My policy rates {names[chosen]} higher ({shaped.probs[chosen]:.0%}) than anything with the {subject} "
+        f"(best: {names[best]}, {shaped.probs[best]:.0%})."
+    )
+
+
+def _first_step_lowering(trace, action: int):
+    for step in trace.active_steps:
+        if step.after[action] < step.before[action] * (1 - 1e-9) and action in step.changed():
+            return step
+    return None
+
+
+def _first_step_raising(trace, action: int):
+    for step in trace.active_steps:
+        if step.after[action] > step.before[action] * (1 + 1e-9) and action in step.changed():
+            return step
+    return None

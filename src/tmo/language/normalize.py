@@ -1,0 +1,74 @@
+"""From a person's sentence to clean tokens: case, punctuation, contractions, filler, typos."""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+from rapidfuzz import fuzz, process
+
+CONTRACTIONS = {
+    "don't": "do not", "dont": "do not", "doesn't": "does not", "didn't": "did not", "didnt": "did not",
+    "let's": "let us", "lets": "let us", "i'll": "i will", "ill": "i will", "you'll": "you will",
+    "what's": "what is", "whats": "what is", "isn't": "is not", "i'd": "i would", "we'll": "we will",
+    "won't": "will not", "can't": "cannot", "i'm": "i am", "it's": "it is", "that's": "that is",
+    "wasn't": "was not", "aren't": "are not", "shouldn't": "should not", "why'd": "why did",
+}  # fmt: skip
+LEADING_FILLER = {
+    "hey",
+    "hi",
+    "hello",
+    "ok",
+    "okay",
+    "robot",
+    "so",
+    "now",
+    "alright",
+    "um",
+    "uh",
+    "well",
+    "and",
+    "oh",
+    "right",
+    "then",
+}
+ANYWHERE_FILLER = {"please", "pls", "kindly", "just", "actually", "maybe"}
+TRAILING_FILLER = {"please", "thanks", "now", "ok", "okay", "robot"}
+NUMBER_WORDS = {
+    "one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8, "nine": 9, "ten": 10,
+    "first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6,
+}  # fmt: skip
+MAX_DIRECTIVE_LENGTH = 500
+
+
+@dataclass(frozen=True)
+class Tokens:
+    words: tuple[str, ...]
+    question: bool  # a question mark was typed
+    text: str  # the cleaned sentence
+
+
+def normalize(text: str, known_words: set[str], fuzzy_cutoff: float = 80.0) -> Tokens:
+    """Lowercase, expand contractions, drop punctuation and filler, correct typos of known words."""
+    cleaned = text.lower().replace("’", "'").replace("`", "'")
+    question = "?" in cleaned
+    cleaned = cleaned.replace("thank you", " ")
+    words = []
+    for raw in re.findall(r"[a-z0-9']+", cleaned):
+        words.extend(CONTRACTIONS.get(raw, raw.replace("'", "")).split())
+    while len(words) > 1 and words[0] in LEADING_FILLER:
+        words.pop(0)
+    words = [w for w in words if w not in ANYWHERE_FILLER]
+    while len(words) > 1 and words[-1] in TRAILING_FILLER:
+        words.pop()
+    vocabulary = sorted(known_words)
+    corrected = [_correct(w, known_words, vocabulary, fuzzy_cutoff) for w in words]
+    return Tokens(tuple(corrected), question, " ".join(corrected))
+
+
+def _correct(word: str, known: set[str], vocabulary: list[str], cutoff: float) -> str:
+    """A typo of a known word becomes that word; short words and numbers are left alone."""
+    if word in known or len(word) < 4 or word.isdigit():
+        return word
+    match = process.extractOne(word, vocabulary, scorer=fuzz.ratio, score_cutoff=cutoff)
+    return match[0] if match else word

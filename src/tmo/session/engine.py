@@ -1,0 +1,329 @@
+"""The session: the robot works through a meal with its base policy and the person's overlays.
+
+Every input is a directive, a correction, a question, or `step` / `run`. The session is
+deterministic given its model, meal and seed, so a journal of inputs replays it exactly.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from tmo.errors import TmoError
+from tmo.kitchen import KitchenEnv
+from tmo.kitchen.actions import ACTIONS, action_index
+from tmo.kitchen.env import feasible_actions
+from tmo.kitchen.lexicon import kitchen_lexicon, spoken
+from tmo.kitchen.meals import Meal
+from tmo.kitchen.predicates import handled_items, kitchen_domain
+from tmo.kitchen.state import feature
+from tmo.language.directives import (
+    Ambiguous,
+    Context,
+    Correction,
+    Interpreter,
+    NewOverlays,
+    NotUnderstood,
+    OverlayNote,
+    Question,
+    Removal,
+)
+from tmo.language.explain import why, why_not
+from tmo.learning.dqn import DQN
+from tmo.logic.printer import format_rule
+from tmo.overlays import OverlayStack, Shaped
+from tmo.policies import OverlayPolicy
+from tmo.session.journal import Journal
+
+NAMES = tuple(str(a) for a in ACTIONS)
+STEP_WORDS = {"step", "s", "next", "go"}
+
+
+@dataclass
+class RuleGroup:
+    """One directive's overlays, numbered to the person as one rule."""
+
+    ids: list[int]
+    rules: list[str]  # "kind: rule", canonical
+    description: str
+    keywords: frozenset[str]
+    source: str
+    goal: tuple[str, ...] | None
+
+
+class Session:
+    def __init__(
+        self,
+        model: DQN,
+        meal: Meal,
+        seed: int = 0,
+        journal: Journal | None = None,
+        temperature: float = 1.0,
+        use_overlays: bool = True,
+    ):
+        self.model = model
+        self.meal = meal
+        self.seed = seed
+        self.journal = journal
+        self.use_overlays = use_overlays
+        self.domain = kitchen_domain()
+        self.interpreter = Interpreter(kitchen_lexicon())
+        self.stack = OverlayStack(self.domain)
+        self.policy = OverlayPolicy(self.stack, "q_values", temperature)
+        self.groups: list[RuleGroup] = []
+        self.goal: tuple[str, ...] = ()
+        self.env = KitchenEnv(
+            goal_conditioned=model.config.goal_conditioned, max_steps=model.config.test_step_cap
+        )
+        self.obs, self.info = self.env.reset(seed=seed, options={"meal": meal, "high_level_goal": True})
+        self.env.set_goal(dishes=())  # no goal until the person gives one
+        self.obs = self._observe()
+        self.finished = False
+        self.events: list[dict[str, Any]] = []
+        self.last: tuple[Shaped, int] | None = None
+
+    # -- inputs ---------------------------------------------------------------------------
+
+    def handle(self, text: str) -> dict[str, Any]:
+        """One line from the person. Journaled before it is acted on, so nothing is lost."""
+        if self.journal is not None:
+            self.journal.record(text)
+        command = text.strip().lower()
+        if command in STEP_WORDS:
+            event = self._steps("step", 1)
+        elif command == "run" or command.startswith("run "):
+            count = command.split()[1] if len(command.split()) > 1 else ""
+            event = self._steps("run", int(count) if count.isdigit() else self.env.max_steps)
+        else:
+            event = self._directive(text)
+        event["input"] = text
+        event["overlays"] = self.rules()
+        self.events.append(event)
+        return event
+
+    def _directive(self, text: str) -> dict[str, Any]:
+        meaning = self.interpreter.interpret(text, self._context())
+        understood: dict[str, Any] = {"kind": meaning.kind}
+        event: dict[str, Any] = {"input": text, "understood": understood}
+        if isinstance(meaning, NewOverlays):
+            group = self._add(meaning, text)
+            understood.update(rules_added=group.rules, description=group.description)
+            if meaning.goal:
+                understood["goal"] = list(meaning.goal)
+            event["reply"] = meaning.reply + (
+                "" if self.use_overlays else " (overlays are off: noted, not applied)"
+            )
+        elif isinstance(meaning, Removal):
+            removed = self._remove(meaning)
+            understood["rules_removed"] = [rule for group in removed for rule in group.rules]
+            event["reply"] = (
+                "OK: I forget " + "; ".join(f"“{g.description}”" for g in removed) + "."
+                if removed
+                else "There are no rules to forget."
+            )
+        elif isinstance(meaning, Correction):
+            event["reply"] = self._correct(meaning)
+            understood.update(action=meaning.action, dish_complete=meaning.dish_complete)
+        elif isinstance(meaning, Question):
+            understood.update(asks=meaning.asks, subject=meaning.subject)
+            event["reply"] = self.answer(meaning)
+        elif isinstance(meaning, Ambiguous | NotUnderstood):
+            event["reply"] = meaning.reply
+            if isinstance(meaning, NotUnderstood):
+                understood["suggestions"] = list(meaning.suggestions)
+        return event
+
+    def _add(self, meaning: NewOverlays, text: str) -> RuleGroup:
+        ids, rules = [], []
+        for kind, rule in meaning.overlays:
+            if self.use_overlays:
+                ids.append(self.stack.add(kind, rule))
+                rules.append(str(self.stack.get(ids[-1]).overlay))
+            else:
+                rules.append(f"{kind}: {rule}")
+        group = RuleGroup(ids, rules, meaning.description, meaning.keywords, text, meaning.goal)
+        self.groups.append(group)
+        if meaning.goal:
+            self._set_goal(meaning.goal)
+        return group
+
+    def _remove(self, meaning: Removal) -> list[RuleGroup]:
+        if not self.groups:
+            return []
+        if meaning.which == "all":
+            removed, self.groups = self.groups, []
+        elif meaning.which == "last":
+            removed = [self.groups.pop()]
+        elif meaning.position is not None and 1 <= meaning.position <= len(self.groups):
+            removed = [self.groups.pop(meaning.position - 1)]
+        else:
+            return []
+        for group in removed:
+            for overlay_id in group.ids:
+                self.stack.remove(overlay_id)
+        if any(g.goal for g in removed):  # the goal goes with the rule that set it
+            earlier = [g.goal for g in self.groups if g.goal]
+            self._set_goal(earlier[-1] if earlier else ())
+        return removed
+
+    def _correct(self, meaning: Correction) -> str:
+        if meaning.dish_complete:
+            self.env._state[feature(f"done({meaning.dish_complete})")] = 1
+            self.obs = self._observe()
+            return f"OK: the {meaning.dish_complete} is complete."
+        index = action_index(meaning.action)
+        if not self.env.action_masks()[index] and self.env.pending != index:
+            return f"I cannot {spoken(meaning.action).rstrip('.').removeprefix('I ').removeprefix('Please ').lower()} right now."
+        self.env.pending = index
+        return f"OK: next, {spoken(meaning.action)[0].lower() + spoken(meaning.action)[1:]}"
+
+    def _set_goal(self, dishes: tuple[str, ...]) -> None:
+        self.goal = tuple(dishes)
+        self.env.set_goal(dishes=self.goal)
+        self.obs = self._observe()
+
+    def _observe(self) -> np.ndarray:
+        return (
+            np.concatenate((self.env.state, self.env.goal)) if self.env.goal_conditioned else self.env.state
+        )
+
+    # -- acting ---------------------------------------------------------------------------
+
+    def decide(self) -> tuple[Shaped, int, int]:
+        """The next decision: the shaped distribution (with its trace), the action, the base's."""
+        mask = self.env.action_masks()
+        q = self.model.q_values(self.obs)
+        shaped = self.policy.distribution(self.obs, q, mask, trace=True)
+        base = int(np.argmax(np.where(mask, q, -np.inf)))
+        return shaped, shaped.greedy(), base
+
+    def _steps(self, command: str, count: int) -> dict[str, Any]:
+        actions = []
+        for _ in range(count):
+            if self.finished:
+                break
+            shaped, action, base = self.decide()
+            self.last = (shaped, action)
+            _, reward, terminated, truncated, info = self.env.step(action)
+            self.obs = self._observe()
+            performed = info["performed"]
+            actions.append(
+                {
+                    "step": info["step"],
+                    "action": NAMES[performed],
+                    "base_action": NAMES[base],
+                    "changed_by_overlays": base != action,
+                    "forced": info["forced"],
+                    "judgement": info["judgement"],
+                    "correction": None if info["correction"] is None else NAMES[info["correction"]],
+                    "robot_says": spoken(NAMES[performed]),
+                    "reward": reward,
+                    "dish_completed": info["dish_completed"],
+                    "active_rules": self._active_rules(shaped),
+                }
+            )
+            self.finished = terminated or truncated
+        reply = "The meal is done." if self.finished and not actions else ""
+        return {"input": command, "actions": actions, "reply": reply}
+
+    def _active_rules(self, shaped: Shaped) -> list[int]:
+        active = set(shaped.active)
+        return [n for n, g in enumerate(self.groups, 1) if active & set(g.ids)]
+
+    # -- what the person can see and ask ----------------------------------------------------
+
+    def rules(self) -> list[dict[str, Any]]:
+        return [{"number": n, "says": g.description, "rules": g.rules} for n, g in enumerate(self.groups, 1)]
+
+    def candidates(self, k: int = 5) -> list[dict[str, Any]]:
+        shaped, _, _ = self.decide()
+        order = np.argsort(-shaped.probs, kind="stable")[:k]
+        base_order = np.argsort(-shaped.base_probs, kind="stable")[:k]
+        keep = list(dict.fromkeys([*order.tolist(), *base_order.tolist()]))
+        return [
+            {"action": NAMES[i], "base": float(shaped.base_probs[i]), "shaped": float(shaped.probs[i])}
+            for i in keep
+        ]
+
+    def answer(self, question: Question) -> str:
+        if question.asks == "rules":
+            if not self.groups:
+                return "There are no rules: I follow my own policy."
+            return " ".join(
+                f"Rule {r['number']}: {r['says']} ({'; '.join(r['rules'])})." for r in self.rules()
+            )
+        if question.asks == "strategy":
+            return self.strategy()
+        if question.asks == "why":
+            if self.last is None:
+                return "I have not done anything yet."
+            shaped, action = self.last
+            return why(shaped, action, NAMES, self._describe, self._number)
+        # Against what is physically possible now, not just the pending correction.
+        possible = feasible_actions(self.env.state)
+        shaped = self.policy.distribution(self.obs, self.model.q_values(self.obs), possible, trace=True)
+        subject = question.subject or ""
+        candidates = [
+            i
+            for i, a in enumerate(ACTIONS)
+            if subject and (subject in handled_items(a.term) or subject in str(a))
+        ]
+        answer = why_not(shaped, candidates, subject or "that", NAMES, possible, self._describe, self._number)
+        if self.env.pending is not None:
+            answer = f"First I do what was corrected: {NAMES[self.env.pending]}. " + answer
+        return answer
+
+    def strategy(self) -> str:
+        goal = (
+            f"We are making the {' and then the '.join(self.goal)}." if self.goal else "I have no goal yet."
+        )
+        if not self.groups:
+            return f"{goal} I follow my own policy: no rules are in force."
+        shaped, action, _ = self.decide()
+        active = set(shaped.active)
+        now = [g.description for g in self.groups if active & set(g.ids)]
+        later = [g.description for g in self.groups if g.ids and not active & set(g.ids)]
+        parts = [goal]
+        if now:
+            parts.append("Right now: " + "; ".join(now) + ".")
+        if later:
+            parts.append("Not in force at this point: " + "; ".join(later) + ".")
+        parts.append(f"Next I would: {spoken(NAMES[action])}")
+        return " ".join(parts)
+
+    def _describe(self, overlay_id: int) -> str:
+        for group in self.groups:
+            if overlay_id in group.ids:
+                return group.description
+        return format_rule(self.stack.get(overlay_id).overlay.rule)
+
+    def _number(self, overlay_id: int) -> int:
+        for n, group in enumerate(self.groups, 1):
+            if overlay_id in group.ids:
+                return n
+        return 0
+
+    def _context(self) -> Context:
+        notes = tuple(OverlayNote(n, g.description, g.keywords) for n, g in enumerate(self.groups, 1))
+        return Context(notes, self.goal)
+
+    # -- the record -------------------------------------------------------------------------
+
+    def transcript(self) -> dict[str, Any]:
+        return {
+            "format": "tmo-transcript/1",
+            "meal": str(self.meal),
+            "meal_id": self.meal.index,
+            "seed": self.seed,
+            "overlays_on": self.use_overlays,
+            "events": self.events,
+            "errors": dict(self.env.errors),
+            "steps": self.env.steps,
+            "completed": bool(self.finished and self.env.person.meal_complete(self.env.done)),
+        }
+
+
+class SessionError(TmoError, ValueError):
+    """A session that cannot start or resume."""

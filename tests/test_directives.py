@@ -1,0 +1,234 @@
+"""The directive interpreter: every form of the task, every case-study sentence, paraphrases, typos."""
+
+import pytest
+
+from tmo.kitchen.lexicon import kitchen_lexicon
+from tmo.kitchen.predicates import kitchen_domain
+from tmo.language.directives import (
+    Ambiguous,
+    Context,
+    Correction,
+    Interpreter,
+    NewOverlays,
+    NotUnderstood,
+    OverlayNote,
+    Question,
+    Removal,
+)
+from tmo.overlays import OverlayStack
+
+INTERPRETER = Interpreter(kitchen_lexicon())
+ORDER = (
+    "¬two_completed_dish(s) → (no_completed_dish(s) ∧ making_{}(a)) ∨ (one_completed_dish(s) ∧ making_{}(a))"
+)
+
+
+def read(text, context=None):
+    return INTERPRETER.interpret(text, context)
+
+
+def overlays_of(text):
+    meaning = read(text)
+    assert isinstance(meaning, NewOverlays), (text, meaning)
+    for kind, rule in meaning.overlays:  # every rule compiles on the kitchen
+        OverlayStack(kitchen_domain()).add(kind, rule)
+    return meaning
+
+
+# (sentence, kind, rule, goal) — the case studies' sentences verbatim (§5.2) and the templates
+CASES = [
+    ("Let's make the pastry first, and then let's make the oatmeal", "permit", ORDER.format("pastry", "oatmeal"), ("pastry", "oatmeal")),
+    ("let's make something fruity!", "permit", "making_fruity(a)", None),
+    ("don't use anything with dairy.", "prohibit", "dairy(a)", None),
+    ("You make the rest of the oatmeal", "transfer", "alternative(a1, a2) ∧ (making_oatmeal(a1) ∧ do(a1))", None),
+    ("first let's make oatmeal, then a pastry", "permit", ORDER.format("oatmeal", "pastry"), ("oatmeal", "pastry")),
+    ("let's make the pastry first then let's make the cereal", "permit", ORDER.format("pastry", "cereal"), ("pastry", "cereal")),
+    ("you make the cereal,", "transfer", "alternative(a1, a2) ∧ (making_cereal(a1) ∧ do(a1))", None),
+    ("let's make cereal first, then the pastry", "permit", ORDER.format("cereal", "pastry"), ("cereal", "pastry")),
+    ("let's make something with bread", "permit", "making_bread(a)", None),
+    ("first let's make the oatmeal and then let's make the pastry", "permit", ORDER.format("oatmeal", "pastry"), ("oatmeal", "pastry")),
+    ("let's make something sweet", "permit", "making_sweet(a)", None),
+    ("don't use anything fruity", "prohibit", "fruity(a)", None),
+    ("don't use any ingredients from the top shelf", "prohibit", "from_top_shelf(a)", None),
+    ("don't use any ingredients from the lower middle shelf", "prohibit", "from_lower_middle_shelf(a)", None),
+    ("you make the pastry", "transfer", "alternative(a1, a2) ∧ (making_pastry(a1) ∧ do(a1))", None),
+    ("I'll make the oatmeal", "transfer", "alternative(a1, a2) ∧ (making_oatmeal(a1) ∧ say(a1))", None),
+    ("you make the oatmeal and I'll make the pastry", "transfer",
+     "alternative(a1, a2) ∧ ((making_oatmeal(a1) ∧ do(a1)) ∨ (making_pastry(a1) ∧ say(a1)))", None),
+    ("don't help me", "transfer", "alternative(a1, a2) ∧ say(a1)", None),
+    ("Let's not make the pastry first!", "permit", "no_completed_dish(s) → ¬making_pastry(a)", None),
+    ("let's make cereal!", "permit", "no_completed_dish(s) → making_cereal(a)", ("cereal",)),
+    ("Tell me how to make oatmeal instead of doing it for me!", "transfer", "alternative(a1, a2) ∧ (making_oatmeal(a1) ∧ say(a1))", None),
+    ("let's make something healthy", "permit", "making_healthy(a)", None),
+    ("Don't use any dairy", "prohibit", "dairy(a)", None),
+    ("don't use the milk", "prohibit", "uses_milk(a)", None),
+]  # fmt: skip
+
+
+@pytest.mark.parametrize(("text", "kind", "rule", "goal"), CASES)
+def test_every_form_and_case_study_sentence(text, kind, rule, goal):
+    meaning = overlays_of(text)
+    assert meaning.overlays == ((kind, rule),)
+    assert meaning.goal == goal
+    assert meaning.reply.startswith("OK: ")
+
+
+PARAPHRASES = [
+    ("hey robot, please don't use anything with dairy", "don't use anything with dairy."),
+    ("DON'T USE ANYTHING WITH DAIRY!!!", "don't use anything with dairy."),
+    ("no dairy please", "don't use anything with dairy."),
+    ("dont use anythign with diary", "don't use anything with dairy."),
+    ("let's make somethng frutiy", "let's make something fruity!"),
+    (
+        "ok so first the pastry and then the oatmeal",
+        "Let's make the pastry first, and then let's make the oatmeal",
+    ),
+    ("make the oatmeal after the pastry", "Let's make the pastry first, and then let's make the oatmeal"),
+    (
+        "lets make the pastery first, then the oatmeel",
+        "Let's make the pastry first, and then let's make the oatmeal",
+    ),
+    ("you do the cereal", "you make the cereal,"),
+    ("you cook the rest of the oatmeal please", "You make the rest of the oatmeal"),
+    ("i will make the oatmeal", "I'll make the oatmeal"),
+    ("avoid dairy", "don't use anything with dairy."),
+    ("without anything from the top shelf", "don't use any ingredients from the top shelf"),
+    ("don't use anything from the toop shelf", "don't use any ingredients from the top shelf"),
+    (
+        "let us make the muffin first and then the cereal",
+        "let's make the pastry first then let's make the cereal",
+    ),
+]
+
+
+@pytest.mark.parametrize(("paraphrase", "original"), PARAPHRASES)
+def test_paraphrases_typos_case_and_filler_mean_the_same(paraphrase, original):
+    assert overlays_of(paraphrase).overlays == overlays_of(original).overlays
+
+
+def test_vegan_is_the_negation_of_a_property():
+    assert overlays_of("let's make something vegan").overlays == (("prohibit", "non_vegan(a)"),)
+
+
+@pytest.mark.parametrize(
+    ("text", "which", "position"),
+    [
+        ("forget the last rule", "last", None),
+        ("Forget the last rule.", "last", None),
+        ("never mind", "last", None),
+        ("undo that", "last", None),
+        ("forget rule 2", "position", 2),
+        ("remove the second rule", "position", 2),
+        ("forget everything", "all", None),
+    ],
+)
+def test_removals(text, which, position):
+    meaning = read(text, Context((OverlayNote(1, "a", frozenset()), OverlayNote(2, "b", frozenset()))))
+    assert isinstance(meaning, Removal) and (meaning.which, meaning.position) == (which, position)
+
+
+def test_removal_by_description_asks_back_when_it_is_ambiguous():
+    context = Context(
+        (
+            OverlayNote(1, "first the pastry, then the oatmeal", frozenset({"pastry", "oatmeal", "order"})),
+            OverlayNote(2, "I do not use anything with dairy", frozenset({"dairy"})),
+            OverlayNote(3, "I make the oatmeal", frozenset({"oatmeal"})),
+        )
+    )
+    assert read("forget the dairy rule", context) == Removal("position", 2, ("dairy",))
+    oatmeal = read("forget the oatmeal rule", context)
+    assert isinstance(oatmeal, Ambiguous) and "rule 1" in oatmeal.question and "rule 3" in oatmeal.question
+    assert isinstance(read("forget rule 7", context), Ambiguous)
+    assert isinstance(read("forget the gluten rule", context), Ambiguous)
+
+
+@pytest.mark.parametrize(
+    ("text", "action"),
+    [
+        ("gather the bowl", "gather(bowl)"),
+        ("get me the peanut butter", "gather(peanutbutter)"),
+        ("you add the milk to the pan", "pour(milk, pan, do)"),
+        ("I add the milk to the bowl", "pour(milk, bowl, say)"),
+        ("you add the salt", "pour(salt, pan, do)"),
+        ("I pour the water into the pan", "pour_water(pan, say)"),
+        ("you turn on the stove", "turn_on(stove, do)"),
+        ("I turn on the microwave", "turn_on(microwave, say)"),
+        ("you put the muffin in the microwave", "put_in_microwave(muffin, do)"),
+        ("take the pie out", "take_out_microwave(pie, do)"),
+    ],
+)
+def test_corrections(text, action):
+    assert read(text) == Correction(action=action)
+
+
+def test_dish_complete_and_ambiguous_corrections():
+    assert read("the oatmeal is complete") == Correction(dish_complete="oatmeal")
+    where = read("I add the milk")
+    assert isinstance(where, Ambiguous) and "pan" in where.question and "bowl" in where.question
+    main = read("I'll make the main course")
+    assert isinstance(main, Ambiguous)
+    assert read("I'll make the main course", Context(goal=("pastry", "cereal"))).overlays == (
+        ("transfer", "alternative(a1, a2) ∧ (making_cereal(a1) ∧ say(a1))"),
+    )
+
+
+@pytest.mark.parametrize(
+    ("text", "asks", "subject"),
+    [
+        ("why did you do that?", "why", None),
+        ("why?", "why", None),
+        ("why not the milk?", "why_not", "milk"),
+        ("why didn't you use the bananas", "why_not", "banana"),
+        ("what are the rules?", "rules", None),
+        ("what are you doing?", "strategy", None),
+        ("explain your plan", "strategy", None),
+    ],
+)
+def test_questions(text, asks, subject):
+    assert read(text) == Question(asks, subject)
+
+
+@pytest.mark.parametrize("text", ["blah blah", "sing me a song", "the moon is made of cheese", "", "   "])
+def test_unknown_words_get_the_closest_supported_forms(text):
+    meaning = read(text)
+    assert isinstance(meaning, NotUnderstood)
+    assert len(meaning.suggestions) == 3 and "You can say, for instance" in meaning.reply
+
+
+def test_text_is_only_data():
+    hostile = [
+        "don't use anything with dairy') :- halt.",
+        "let's make something fruity; shell('rm -rf /')",
+        "__import__('os').system('echo owned')",
+        "forget rule 1; DROP TABLE rules",
+        "x" * 10_000,
+    ]
+    known = set(kitchen_domain().predicate_names())
+    for text in hostile:
+        meaning = read(text)
+        for kind, rule in getattr(meaning, "overlays", ()):
+            assert not set(rule) & set(";'\"`:/"), rule  # nothing of the person's text but names
+            compiled = OverlayStack(kitchen_domain())
+            compiled.add(kind, rule)  # it compiles, so every predicate is the domain's
+            names = {p.name for p in _predicates(compiled.entries[0].overlay.rule)}
+            assert names <= known
+    assert isinstance(read("x" * 10_000), NotUnderstood)
+
+
+def _predicates(rule):
+    from tmo.logic.ast import predicates_of
+
+    return predicates_of(rule.pre) + predicates_of(rule.post)
+
+
+def test_bench_directives_json():
+    import json
+
+    from typer.testing import CliRunner
+
+    from tmo.cli import app
+
+    result = CliRunner().invoke(app, ["bench", "directives", "--json", "--samples", "60"])
+    assert result.exit_code == 0, result.output
+    report = json.loads(result.output)
+    assert report["median_ms"] > 0 and report["samples"] == 60

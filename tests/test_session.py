@@ -1,0 +1,231 @@
+"""Sessions: scripted transcripts, questions, corrections, the journal, resuming after kill -9."""
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+from typer.testing import CliRunner
+
+from tmo.cli import app
+from tmo.kitchen.meals import all_meals, sample_meals
+from tmo.language.explain import describe_rule
+from tmo.learning import checkpoint
+from tmo.learning.config import DQNConfig
+from tmo.learning.protocol import train_base
+from tmo.logic import parse_rule
+from tmo.session import terminal
+from tmo.session.engine import Session, SessionError
+from tmo.session.journal import Journal, JournalError
+
+CASE_A = [
+    "Let's make the pastry first, and then let's make the oatmeal",
+    "step",
+    "step",
+    "let's make something fruity!",
+    "run 6",
+    "don't use anything with dairy.",
+    "run 4",
+    "You make the rest of the oatmeal",
+    "run",
+]
+MEAL = next(m for m in all_meals() if m.main == "fruity" and not m.main_first and m.liquid == "water")
+
+
+@pytest.fixture(scope="module")
+def model_dir(tmp_path_factory):
+    training, _ = sample_meals(0, 6)
+    model, _ = train_base(training, 40, DQNConfig(goal_conditioned=True, seed=0))
+    return checkpoint.save(
+        model, tmp_path_factory.mktemp("model") / "m", {"training_meals": [m.index for m in training]}
+    )
+
+
+def new_session(model_dir, **options):
+    model, _ = checkpoint.load(model_dir)
+    return Session(model, MEAL, seed=0, **options)
+
+
+def test_a_scripted_case_study_records_every_input_and_action(model_dir):
+    transcript = terminal.run_script(new_session(model_dir), CASE_A)
+    events = transcript["events"]
+    assert [e["input"] for e in events] == CASE_A
+    first = events[0]
+    assert first["understood"]["kind"] == "overlay" and first["understood"]["goal"] == ["pastry", "oatmeal"]
+    assert first["overlays"][0]["says"] == "first the pastry, then the oatmeal"
+    assert len(events[5]["overlays"]) == 3  # after the dairy rule
+    steps = [a for e in events for a in e.get("actions", [])]
+    assert steps and all(a["judgement"] in ("correct", "wrong", "wrong_support") for a in steps)
+    assert all(a["action"] and a["robot_says"] for a in steps)
+    assert transcript["steps"] == len(steps)
+    assert sum(transcript["errors"].values()) == sum(a["judgement"] != "correct" for a in steps)
+
+
+def test_the_transcript_of_a_scripted_case_study_is_stable(model_dir, tmp_path):
+    script = tmp_path / "case_a.txt"
+    script.write_text("\n".join(CASE_A) + "\n")
+    runner = CliRunner()
+    outputs = []
+    for n in range(2):
+        out = tmp_path / f"t{n}.json"
+        result = runner.invoke(
+            app,
+            [
+                "session",
+                "--model",
+                str(model_dir),
+                "--meal",
+                str(MEAL.index),
+                "--script",
+                str(script),
+                "--out",
+                str(out),
+            ],
+        )
+        assert result.exit_code == 0, result.output
+        outputs.append(out.read_text())
+    assert outputs[0] == outputs[1]
+
+
+def test_removal_restores_the_rules_and_the_goal(model_dir):
+    session = new_session(model_dir)
+    session.handle("first let's make oatmeal, then a pastry")
+    session.handle("don't use anything with dairy")
+    before = [e.overlay.rule for e in session.stack]
+    session.handle("let's make something fruity")
+    event = session.handle("forget the last rule")
+    assert event["understood"]["rules_removed"] == ["permit: making_fruity(a)"]
+    assert [e.overlay.rule for e in session.stack] == before
+    session.handle("forget rule 1")
+    assert session.goal == () and session.env.goal.sum() == 0
+    session.handle("let's make the pastry first then let's make the cereal")
+    assert session.goal == ("pastry", "cereal")
+
+
+def test_questions_are_answered_from_the_rules_and_the_trace(model_dir):
+    session = new_session(model_dir)
+    assert "no rules" in session.handle("what are the rules?")["reply"]
+    session.handle("don't use anything with dairy")
+    session.handle("step")
+    assert session.handle("why did you do that?")["reply"].startswith(("I chose", "My policy preferred"))
+    assert "rule 1" in session.handle("why not the milk?")["reply"]
+    assert "Rule 1: I do not use anything with dairy" in session.handle("what are the rules?")["reply"]
+    assert "Next I would" in session.handle("what are you doing?")["reply"]
+    assert "did not understand" in session.handle("sing me a song")["reply"]
+
+
+def test_a_typed_correction_is_performed_next(model_dir):
+    session = new_session(model_dir)
+    event = session.handle("gather the bowl")
+    assert event["reply"].startswith("OK: next")
+    step = session.handle("step")["actions"][0]
+    assert step["action"] == "gather(bowl)" and step["forced"]
+    assert "cannot" in session.handle("you serve the oatmeal")["reply"]
+
+
+def test_overlays_can_be_switched_off_for_the_base_robot(model_dir):
+    session = new_session(model_dir, use_overlays=False)
+    event = session.handle("don't use anything with dairy")
+    assert "not applied" in event["reply"] and len(session.stack) == 0 and session.rules()
+
+
+def test_journal_records_inputs_and_refuses_to_overwrite(tmp_path):
+    path = tmp_path / "j.jsonl"
+    journal = Journal(path, {"meal": 1})
+    journal.record("step")
+    journal.record("don't use anything with dairy")
+    journal.close()
+    from tmo.session.journal import read
+
+    header, inputs = read(path)
+    assert header["meal"] == 1 and inputs == ["step", "don't use anything with dairy"]
+    with pytest.raises(JournalError, match="exists"):
+        Journal(path, {})
+    path.write_text(path.read_text() + '{"type": "input", "te')  # cut off mid-write
+    assert read(path)[1] == inputs
+    lines = path.read_text().splitlines()
+    path.write_text("\n".join([lines[0], "not json", lines[1]]) + "\n")
+    with pytest.raises(JournalError, match="line 2"):
+        read(path)
+    with pytest.raises(JournalError, match="no session journal"):
+        read(tmp_path / "missing.jsonl")
+
+
+def test_resume_after_kill_9_restores_the_overlays_exactly(model_dir, tmp_path):
+    journal = tmp_path / "live.jsonl"
+    env = {**os.environ, "PYTHONUNBUFFERED": "1"}
+    process = subprocess.Popen(
+        [
+            sys.executable,
+            "-m",
+            "tmo.cli",
+            "session",
+            "--model",
+            str(model_dir),
+            "--meal",
+            str(MEAL.index),
+            "--journal",
+            str(journal),
+        ],
+        stdin=subprocess.PIPE,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+        text=True,
+        env=env,
+    )
+    given = CASE_A[:6]
+    for line in given:
+        process.stdin.write(line + "\n")
+    process.stdin.flush()
+    deadline = time.time() + 60
+    while time.time() < deadline:
+        if journal.exists() and len(journal.read_text().splitlines()) >= 1 + len(given):
+            break
+        time.sleep(0.05)
+    process.send_signal(signal.SIGKILL)
+    process.wait()
+    assert len(journal.read_text().splitlines()) == 1 + len(given)
+
+    resumed = terminal.resume(journal)
+    straight = terminal.run_script(new_session(model_dir), given)
+    assert [str(e.overlay) for e in resumed.stack] == [
+        r for e in straight["events"][-1:] for o in e["overlays"] for r in o["rules"]
+    ]
+    assert resumed.transcript() == straight
+    resumed.handle("run 3")  # and it goes on, journaling
+    assert len(journal.read_text().splitlines()) == 2 + len(given)
+
+
+def test_resume_refuses_a_changed_model(model_dir, tmp_path):
+    journal = tmp_path / "j.jsonl"
+    session = terminal.start(Path(model_dir), MEAL, 0, journal)
+    session.handle("step")
+    session.journal.close()
+    header = json.loads(journal.read_text().splitlines()[0])
+    header["model_sha256"] = "0" * 64
+    journal.write_text("\n".join([json.dumps(header), *journal.read_text().splitlines()[1:]]) + "\n")
+    with pytest.raises(SessionError, match="has changed"):
+        terminal.resume(journal)
+
+
+def test_session_command_errors_are_clear(model_dir, tmp_path):
+    runner = CliRunner()
+    result = runner.invoke(app, ["session", "--model", str(model_dir), "--meal", "9999", "--script", "x"])
+    assert result.exit_code == 2 and "no meal 9999" in result.output
+    result = runner.invoke(app, ["session", "--resume", str(tmp_path / "nothing.jsonl")])
+    assert result.exit_code == 2 and "no session journal" in result.output
+
+
+def test_rules_in_english():
+    text = describe_rule(
+        "prohibit", parse_rule("one_completed_dish(s) -> dairy(a) | uses_milk(a)"), ("oatmeal", "pastry")
+    )
+    assert text == "while one dish is done, I never do either anything dairy or steps with the milk"
+    transfer = describe_rule(
+        "transfer", parse_rule("alternative(a1, a2) & making_oatmeal(a1) & say(a1)"), ("oatmeal",)
+    )
+    assert transfer == "I take the alternative of each step that is steps of the oatmeal and telling you how"
