@@ -120,9 +120,13 @@ def why_not(
     possible = [c for c in candidates if feasible is None or feasible[c]]
     best = max(possible, key=lambda c: shaped.probs[c])
     if shaped.probs[best] == 0 and shaped.trace is not None:
-        blocker = _first_step_lowering(shaped.trace, max(possible, key=lambda c: shaped.base_probs[c]))
-        if blocker is not None:
-            return f"Because rule {numbered(blocker.overlay_id)} — {describe(blocker.overlay_id)} — rules out the {subject}."
+        target = max(possible, key=lambda c: shaped.base_probs[c])
+        blockers = [s for s in shaped.trace.active_steps if target in s.changed() and s.after[target] == 0]
+        if blockers:
+            rules = " and ".join(
+                f"rule {numbered(s.overlay_id)} — {describe(s.overlay_id)} —" for s in blockers
+            )
+            return f"Because {rules} {'rules' if len(blockers) == 1 else 'each rule'} out the {subject}."
     if best == chosen:
         return f"I am about to: {names[best]}."
     return (

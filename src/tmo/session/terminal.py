@@ -14,7 +14,7 @@ from rich.table import Table
 
 from tmo.kitchen.meals import Meal, all_meals
 from tmo.learning.checkpoint import WEIGHTS, load
-from tmo.session.engine import Session, SessionError
+from tmo.session.engine import NAMES, Session, SessionError
 from tmo.session.journal import Journal, JournalError
 
 HELP = (
@@ -118,7 +118,10 @@ def report(event: dict[str, Any], console: Console) -> None:
 def show(session: Session, console: Console) -> None:
     if session.finished:
         return
-    table = Table(title="next decision", title_justify="left")
+    title = "next decision"
+    if session.env.pending is not None:
+        title = f"next decision — first the correction: {NAMES[session.env.pending]}"
+    table = Table(title=title, title_justify="left")
     table.add_column("action")
     table.add_column("my policy", justify="right")
     table.add_column("with the rules", justify="right")
