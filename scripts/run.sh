@@ -33,7 +33,7 @@ install_python() {
 case "$what" in
     main)
         install_python ""
-        "$venv/bin/tmo" demo
+        "$venv/bin/tmo" reproduce --quick --out runs/quick
         ;;
     test)
         [ ${#apt_packages[@]} -eq 0 ] || install_apt

@@ -40,6 +40,32 @@ def rule(text: Annotated[str, typer.Argument(help="a rule, e.g. 'p(s) -> q(a)'")
 
 
 @app.command()
+def reproduce(
+    out: Annotated[
+        str, typer.Option(help="directory for the results, figures and report")
+    ] = "runs/reproduction",
+    quick: Annotated[bool, typer.Option("--quick", help="a reduced protocol, end to end in minutes")] = False,
+    workers: Annotated[int | None, typer.Option(help="parallel workers (default: one per core)")] = None,
+) -> None:
+    """Fig. 3, Fig. 4, Tables 3–5, the case studies and the imperfect-predicate study (§5)."""
+    from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
+
+    from tmo.experiments.reproduce import reproduce as run_reproduction
+    from tmo.experiments.settings import Protocol
+
+    protocol = Protocol.quick_protocol() if quick else Protocol.full()
+    columns = (
+        TextColumn("{task.description}"),
+        BarColumn(),
+        TextColumn("{task.percentage:>3.0f}%"),
+        TimeElapsedColumn(),
+    )
+    with Progress(*columns, console=console) as progress:
+        manifest = run_reproduction(Path(out), protocol, workers, progress)
+    console.print(f"done in {manifest['seconds']:.0f} s: {out}/report.md")
+
+
+@app.command()
 def train(
     meals: Annotated[int, typer.Option(help="number of training meals")] = 50,
     episodes: Annotated[int, typer.Option(help="training episodes in all (an epoch is one per meal)")] = 500,

@@ -4,14 +4,15 @@ Readings (docs/reproduction.md): an *epoch* is one pass over the training meals,
 meal, in a fresh shuffled order; "N epochs" on M meals is N·M episodes, and "500 episodes" is
 500 episodes in all (10 epochs of 50 meals). Testing runs one greedy episode per new meal, capped
 at 50 steps, and counts the person's corrections. Retraining (Fig. 4) starts from a copy of the
-base model for each new meal and plays that meal for 10 episodes, learning (batch 32, lr 0.002)
-with the meal's overlays or shields active, and counts the corrections in each episode.
+base model's weights for each new meal (a fresh optimizer and an empty replay buffer) and plays
+that meal for 10 episodes, learning (batch 32, lr 0.002) with the meal's overlays or shields
+active, and counts the corrections in each episode.
 """
 
 from __future__ import annotations
 
-import copy
 from collections.abc import Callable, Sequence
+from dataclasses import replace
 
 import numpy as np
 
@@ -81,14 +82,22 @@ def evaluate(model: DQN, meals: Sequence[Meal], agent: str, seed: int = 0) -> li
 def retrain(
     model: DQN, meals: Sequence[Meal], agent: str, episodes: int = 10, seed: int = 0
 ) -> list[list[EpisodeRecord]]:
-    """For each meal, a fresh copy of `model` retrained on it for `episodes` episodes."""
+    """For each meal, the base network retrained on it alone for `episodes` episodes: a copy of
+    its weights, a fresh optimizer at the retraining rate, and an empty replay buffer, so that
+    what is learned comes from the new meal (the base model's own buffer would drown it)."""
     config = model.config
     env = KitchenEnv(goal_conditioned=config.goal_conditioned, max_steps=config.test_step_cap)
     rng = np.random.default_rng(seed)
+    retraining = replace(
+        config,
+        learning_rate=config.retrain_learning_rate,
+        batch_size=config.retrain_batch_size,
+        learning_starts=config.retrain_batch_size,
+    )
     results = []
     for meal in meals:
-        learner = copy.deepcopy(model)
-        learner.set_learning(config.retrain_learning_rate)
+        learner = DQN(model.n_inputs, model.n_actions, retraining)
+        learner.q_network.load_state_dict(model.q_network.state_dict())
         results.append(
             run_episodes(
                 learner,

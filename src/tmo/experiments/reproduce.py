@@ -1,0 +1,125 @@
+"""`tmo reproduce`: every experiment of §5, spread over the machine's cores, written to one folder.
+
+DIR/fig3.csv, fig4.csv, imperfect.csv   raw results, one row per seed × configuration × agent × meal (× episode)
+DIR/case_studies.json                   each case: directives, steps, errors, full transcripts
+DIR/fig3.png, fig4.png, case_*.png, imperfect.png
+DIR/report.md                           the tables beside the paper's numbers, and the four questions
+DIR/manifest.json                       the protocol, the time taken, the versions
+DIR/models/                             the Fig. 4 base models (the case studies use the goal one)
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import multiprocessing
+import os
+import platform
+import time
+from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from tmo.experiments import plots
+from tmo.experiments.case_studies import CASE_STUDIES, run_case_study
+from tmo.experiments.imperfect import imperfect_rows
+from tmo.experiments.jobs import family_name, fig3_job, fig3_weight, fig4_job, fig4_weight, meal_split
+from tmo.experiments.report import write_report
+from tmo.experiments.settings import Protocol
+from tmo.learning import checkpoint
+from tmo.learning.protocol import evaluate
+
+
+def reproduce(out: Path, protocol: Protocol, workers: int | None = None, progress=None) -> dict[str, Any]:
+    start = time.perf_counter()
+    out.mkdir(parents=True, exist_ok=True)
+    models = out / "models"
+    models.mkdir(exist_ok=True)
+    workers = workers or max(1, os.cpu_count() or 1)
+    jobs: list[tuple[Any, tuple, int]] = []
+    for seed in protocol.seeds:
+        for goal in protocol.families:
+            jobs.append((fig4_job, (goal, seed, protocol, str(models)), fig4_weight(protocol)))
+            for size in protocol.training_sizes:
+                jobs.append((fig3_job, (goal, size, seed, protocol), fig3_weight(size, protocol)))
+    jobs.sort(key=lambda job: -job[2])  # longest first, so the cores finish together
+    total = sum(weight for *_, weight in jobs)
+    task = progress.add_task("training and testing", total=total) if progress else None
+    results: dict[int, list[dict[str, Any]]] = {}
+    context = multiprocessing.get_context("spawn")
+    with ProcessPoolExecutor(max_workers=workers, mp_context=context, initializer=_die_with_parent) as pool:
+        futures = {pool.submit(fn, *args): (i, weight) for i, (fn, args, weight) in enumerate(jobs)}
+        for future, (i, weight) in futures.items():
+            results[i] = future.result()
+            if progress:
+                progress.advance(task, weight)
+    rows = [row for i in sorted(results, key=lambda i: _job_order(jobs[i])) for row in results[i]]
+    fig3 = [r for r in rows if r["experiment"] == "fig3"]
+    fig4 = [r for r in rows if r["experiment"] == "fig4"]
+
+    seed = protocol.seeds[0]
+    model, _ = checkpoint.load(models / f"fig4-{family_name(True)}-seed{seed}")
+    steps = (
+        progress.add_task("case studies and imperfect predicates", total=len(CASE_STUDIES) + 1)
+        if progress
+        else None
+    )
+    cases = []
+    for case in CASE_STUDIES:
+        cases.append(run_case_study(case, model, seed))
+        if progress:
+            progress.advance(steps)
+    _, test = meal_split(seed, protocol)
+    noise_meals = test[: protocol.noise_meals]
+    imperfect = imperfect_rows(model, noise_meals, protocol.noise_levels, protocol.thresholds, seed)
+    base_reference = float(np.mean([r.errors for r in evaluate(model, noise_meals, "base", seed)]))
+    if progress:
+        progress.advance(steps)
+
+    _write_csv(out / "fig3.csv", fig3)
+    _write_csv(out / "fig4.csv", fig4)
+    _write_csv(out / "imperfect.csv", imperfect)
+    (out / "case_studies.json").write_text(json.dumps(cases, indent=1, ensure_ascii=False))
+    plots.fig3(fig3, out / "fig3.png")
+    plots.fig4(fig4, out / "fig4.png")
+    for case in cases:
+        plots.timeline(case, out / f"case_{case['case']}.png")
+    plots.imperfect(imperfect, base_reference, out / "imperfect.png")
+    manifest = {
+        "protocol": protocol.to_dict(),
+        "seconds": round(time.perf_counter() - start, 1),
+        "workers": workers,
+        "cores": os.cpu_count(),
+        "python": platform.python_version(),
+        "numpy": np.__version__,
+    }
+    (out / "report.md").write_text(write_report(fig3, fig4, cases, imperfect, base_reference, manifest))
+    (out / "manifest.json").write_text(json.dumps(manifest, indent=1))
+    return manifest
+
+
+def _die_with_parent() -> None:
+    """A worker ends when the reproduction does, even if that is killed (Linux); elsewhere a no-op."""
+    try:
+        import ctypes
+        import signal
+
+        ctypes.CDLL("libc.so.6", use_errno=True).prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG
+    except (OSError, AttributeError):
+        pass
+
+
+def _job_order(job) -> tuple:
+    fn, args, _ = job
+    return (fn.__name__, *[a for a in args if isinstance(a, bool | int)])
+
+
+def _write_csv(path: Path, rows: list[dict[str, Any]]) -> None:
+    with open(path, "w", newline="") as handle:
+        if not rows:
+            return
+        writer = csv.DictWriter(handle, fieldnames=list(rows[0]))
+        writer.writeheader()
+        writer.writerows(rows)

@@ -1,0 +1,45 @@
+"""The reproduction's protocol, full (§5.1) and quick (the same steps, smaller)."""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass
+
+
+@dataclass(frozen=True)
+class Protocol:
+    seeds: tuple[int, ...] = (0, 1000, 888888)  # the known implementation's seeds
+    families: tuple[bool, ...] = (True, False)  # goal in the observation, or not
+    training_sizes: tuple[int, ...] = (10, 25, 50)  # Fig. 3
+    epochs: int = 50  # Fig. 3: passes over the training meals
+    test_meals: int = 50  # new meals, never trained on
+    fig4_meals: int = 50
+    fig4_episodes: int = 500
+    retrain_episodes: int = 10
+    retrain_meals: int = 50
+    noise_levels: tuple[float, ...] = (1.0, 0.95, 0.9, 0.8, 0.7)  # beyond the paper: predicate accuracy p
+    thresholds: tuple[float, ...] = (0.0, 0.5)  # τ
+    noise_meals: int = 50
+    quick: bool = False
+
+    @classmethod
+    def full(cls) -> Protocol:
+        return cls()
+
+    @classmethod
+    def quick_protocol(cls) -> Protocol:
+        return cls(
+            seeds=(0,),
+            training_sizes=(10,),
+            epochs=10,
+            test_meals=10,
+            fig4_meals=10,
+            fig4_episodes=100,
+            retrain_episodes=3,
+            retrain_meals=5,
+            noise_levels=(1.0, 0.8),
+            noise_meals=5,
+            quick=True,
+        )
+
+    def to_dict(self) -> dict:
+        return asdict(self)
