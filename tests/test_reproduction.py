@@ -113,7 +113,10 @@ def test_noisy_predicates_are_exact_at_p_1_and_misread_below():
     assert noisy.shape == (79,)
     state = np.zeros(83)
     readings = {
-        noisy_kitchen(0.7, np.random.default_rng(s)).compile("no_completed_dish(s) -> do(a)").pre(state)
+        round(
+            noisy_kitchen(0.7, np.random.default_rng(s)).compile("no_completed_dish(s) -> do(a)").pre(state),
+            9,
+        )
         for s in range(30)
     }
     assert readings == {0.7, 0.3}
