@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 what="${1:-main}"
 venv=.venv
 
-apt_packages=()  # Debian packages the tests need (none yet)
+apt_packages=(swi-prolog-nox)  # SWI-Prolog, for the Prolog backend's tests
 
 install_apt() {
     local missing=()

@@ -16,11 +16,15 @@ console = Console()
 
 
 @app.command()
-def demo(seed: Annotated[int, typer.Option(help="seed of the demo's Q-table")] = 0) -> None:
+def demo(
+    seed: Annotated[int, typer.Option(help="seed of the demo's Q-table")] = 0,
+    backend: Annotated[str, typer.Option(help="evaluate overlays with: compiled or prolog")] = "compiled",
+) -> None:
     """Overlays on a small warehouse policy: add, stack, explain, revoke."""
     from tmo.demo import run_demo
 
-    run_demo(console, seed=seed)
+    _check_backend(backend)
+    run_demo(console, seed=seed, backend=backend)
 
 
 @app.command()
@@ -46,14 +50,18 @@ def reproduce(
     ] = "runs/reproduction",
     quick: Annotated[bool, typer.Option("--quick", help="a reduced protocol, end to end in minutes")] = False,
     workers: Annotated[int | None, typer.Option(help="parallel workers (default: one per core)")] = None,
+    backend: Annotated[str, typer.Option(help="evaluate overlays with: compiled or prolog")] = "compiled",
 ) -> None:
     """Fig. 3, Fig. 4, Tables 3–5, the case studies and the imperfect-predicate study (§5)."""
+    import dataclasses
+
     from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 
     from tmo.experiments.reproduce import reproduce as run_reproduction
     from tmo.experiments.settings import Protocol
 
-    protocol = Protocol.quick_protocol() if quick else Protocol.full()
+    _check_backend(backend)
+    protocol = dataclasses.replace(Protocol.quick_protocol() if quick else Protocol.full(), backend=backend)
     columns = (
         TextColumn("{task.description}"),
         BarColumn(),
@@ -101,6 +109,7 @@ def evaluate(
     meals: Annotated[int, typer.Option(help="number of new test meals")] = 50,
     seed: Annotated[int, typer.Option(help="seed of the test meal sample")] = 0,
     as_json: Annotated[bool, typer.Option("--json", help="print one JSON object")] = False,
+    backend: Annotated[str, typer.Option(help="evaluate overlays with: compiled or prolog")] = "compiled",
 ) -> None:
     """Test a model on new meals (none it was trained on): corrections per meal, completion rate."""
     import numpy as np
@@ -122,7 +131,8 @@ def evaluate(
     unseen = [m for m in all_meals() if m.index not in seen]
     order = np.random.default_rng(seed).permutation(len(unseen))[:meals]
     test = [unseen[i] for i in order]
-    records = run_evaluation(dqn, test, agent, seed)
+    _check_backend(backend)
+    records = run_evaluation(dqn, test, agent, seed, backend)
     stats = summarize([r.errors for r in records])
     result = {
         "agent": agent,
@@ -139,6 +149,12 @@ def evaluate(
         f"{agent}: {stats['mean']:.2f} corrections per meal (95% interval {stats['low']:.2f}–{stats['high']:.2f}) "
         f"over {len(test)} new meals; {result['completion_rate']:.0%} completed"
     )
+
+
+def _check_backend(backend: str) -> None:
+    if backend not in ("compiled", "prolog"):
+        console.print(f"[red]unknown backend {backend!r}; use compiled or prolog[/]")
+        raise typer.Exit(2)
 
 
 def _default_model() -> Path:
@@ -181,6 +197,7 @@ def session(
     overlays: Annotated[
         bool, typer.Option("--overlays/--no-overlays", help="apply the directives' overlays")
     ] = True,
+    backend: Annotated[str, typer.Option(help="evaluate overlays with: compiled or prolog")] = "compiled",
 ) -> None:
     """The robot works through a meal; steer it with directives, corrections and questions."""
     import datetime
@@ -200,7 +217,10 @@ def session(
                 Path(journal).parent.mkdir(parents=True, exist_ok=True)
             model_dir = Path(model) if model else _default_model()
             catalogue = all_meals_or_exit(meal)
-            active = terminal.start(model_dir, catalogue, seed, Path(journal) if journal else None, overlays)
+            _check_backend(backend)
+            active = terminal.start(
+                model_dir, catalogue, seed, Path(journal) if journal else None, overlays, backend
+            )
             if journal:
                 console.print(f"journal: {journal} (resume with: tmo session --resume {journal})")
         if script:
@@ -308,9 +328,9 @@ def bench_overlays(
     """One decision with four active overlays on ~100 actions, against a bare masked softmax."""
     from tmo.bench.overlays import run
 
-    if backend != "compiled":
-        console.print(f"[red]unknown backend {backend!r}; available: compiled[/]")
-        raise typer.Exit(2)
+    _check_backend(backend)
+    if backend == "prolog":  # a query per precondition: fewer samples give the same medians
+        decisions, batch = min(decisions, 2000), min(batch, 1000)
     result = run(decisions=decisions, batch=batch, backend=backend)
     if as_json:
         typer.echo(json.dumps(result))

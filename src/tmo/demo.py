@@ -17,11 +17,11 @@ DIRECTIVES = (
 )
 
 
-def run_demo(console: Console, seed: int = 0, top: int = 5) -> dict[str, object]:
+def run_demo(console: Console, seed: int = 0, top: int = 5, backend: str = "compiled") -> dict[str, object]:
     """Print the demonstration; return what it showed, for tests."""
     domain = warehouse_domain()
     table = WarehouseQTable(domain, seed)
-    stack = OverlayStack(domain)
+    stack = OverlayStack(domain, backend=backend)
     policy = OverlayPolicy(stack, "q_values")
     state = warehouse_state(battery_low=False, human_nearby=True)
     q = table.q_values(state)

@@ -44,7 +44,7 @@ def run(
     domain = warehouse_domain()
     table = WarehouseQTable(domain, seed)
     rng = np.random.default_rng(seed)
-    stack = OverlayStack(domain)
+    stack = OverlayStack(domain, backend=backend)
     for kind, rule in BENCH_OVERLAYS:
         stack.add(kind, rule)
     policy = OverlayPolicy(stack, "q_values")

@@ -81,12 +81,12 @@ CASE_STUDIES = (
 )
 
 
-def run_case_study(case: CaseStudy, model: DQN, seed: int = 0) -> dict[str, Any]:
+def run_case_study(case: CaseStudy, model: DQN, seed: int = 0, backend: str = "compiled") -> dict[str, Any]:
     result: dict[str, Any] = {"case": case.name, "meal": str(case.meal), "meal_id": case.meal.index}
     result["directives"] = [{"step": s, "text": t} for s, t in case.directives]
     result["paper"] = case.paper
     for robot, overlays_on in (("base", False), ("overlay", True)):
-        session = Session(model, case.meal, seed=seed, use_overlays=overlays_on)
+        session = Session(model, case.meal, seed=seed, use_overlays=overlays_on, backend=backend)
         for line in case.script(model.config.test_step_cap):
             if session.finished:
                 break

@@ -55,7 +55,12 @@ def _noisy_state(read_exactly, p: float, rng: np.random.Generator):
 
 
 def imperfect_rows(
-    model: DQN, meals: Sequence[Meal], levels: Sequence[float], thresholds: Sequence[float], seed: int
+    model: DQN,
+    meals: Sequence[Meal],
+    levels: Sequence[float],
+    thresholds: Sequence[float],
+    seed: int,
+    backend: str = "compiled",
 ) -> list[dict[str, Any]]:
     env = KitchenEnv(goal_conditioned=model.config.goal_conditioned, max_steps=model.config.test_step_cap)
     rows = []
@@ -63,7 +68,7 @@ def imperfect_rows(
         for tau in thresholds:
             rng = np.random.default_rng([seed, int(p * 1000), int(tau * 1000)])
             for meal in meals:
-                stack = OverlayStack(noisy_kitchen(p, rng), tau=tau)
+                stack = OverlayStack(noisy_kitchen(p, rng), tau=tau, backend=backend)
                 for kind, rule in meal_overlays(meal):
                     stack.add(kind, rule)
                 record = run_episodes(model, OverlayAgent(model, stack), env, [meal], 1, rng, learn=False)[0]

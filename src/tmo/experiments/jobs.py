@@ -34,7 +34,7 @@ def fig3_job(goal: bool, size: int, seed: int, protocol: Protocol) -> list[dict[
     model, _ = train_base(training, size * protocol.epochs, DQNConfig(goal_conditioned=goal, seed=seed))
     rows = []
     for agent in AGENTS:
-        for record in evaluate(model, test[: protocol.test_meals], agent, seed):
+        for record in evaluate(model, test[: protocol.test_meals], agent, seed, protocol.backend):
             rows.append(
                 {
                     "experiment": "fig3",

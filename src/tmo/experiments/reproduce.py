@@ -68,12 +68,14 @@ def reproduce(out: Path, protocol: Protocol, workers: int | None = None, progres
     )
     cases = []
     for case in CASE_STUDIES:
-        cases.append(run_case_study(case, model, seed))
+        cases.append(run_case_study(case, model, seed, protocol.backend))
         if progress:
             progress.advance(steps)
     _, test = meal_split(seed, protocol)
     noise_meals = test[: protocol.noise_meals]
-    imperfect = imperfect_rows(model, noise_meals, protocol.noise_levels, protocol.thresholds, seed)
+    imperfect = imperfect_rows(
+        model, noise_meals, protocol.noise_levels, protocol.thresholds, seed, protocol.backend
+    )
     base_reference = float(np.mean([r.errors for r in evaluate(model, noise_meals, "base", seed)]))
     if progress:
         progress.advance(steps)

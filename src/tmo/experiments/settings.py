@@ -20,6 +20,7 @@ class Protocol:
     thresholds: tuple[float, ...] = (0.0, 0.5)  # τ
     noise_meals: int = 50
     quick: bool = False
+    backend: str = "compiled"  # how overlays are evaluated: "compiled" or "prolog"
 
     @classmethod
     def full(cls) -> Protocol:

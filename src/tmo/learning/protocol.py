@@ -35,14 +35,14 @@ def new_model(config: DQNConfig) -> DQN:
     return DQN(n_inputs, len(ACTIONS), config)
 
 
-def make_agent(kind: str, model: DQN, meal: Meal | None = None):
+def make_agent(kind: str, model: DQN, meal: Meal | None = None, backend: str = "compiled"):
     """An agent for one meal: overlays and shields are generated for the meal it will serve."""
     if kind == "base":
         return BaseAgent(model)
     if meal is None:
         raise ValueError(f"a {kind} agent is made for a meal")
     if kind == "overlay":
-        stack = OverlayStack(kitchen_domain())
+        stack = OverlayStack(kitchen_domain(), backend=backend)
         for overlay_kind, rule in meal_overlays(meal):
             stack.add(overlay_kind, rule)
         return OverlayAgent(model, stack)
@@ -69,18 +69,27 @@ def train_base(
     return model, records
 
 
-def evaluate(model: DQN, meals: Sequence[Meal], agent: str, seed: int = 0) -> list[EpisodeRecord]:
+def evaluate(
+    model: DQN, meals: Sequence[Meal], agent: str, seed: int = 0, backend: str = "compiled"
+) -> list[EpisodeRecord]:
     """One greedy test episode per meal, with the agent's overlays or shields for that meal."""
     env = KitchenEnv(goal_conditioned=model.config.goal_conditioned, max_steps=model.config.test_step_cap)
     rng = np.random.default_rng(seed)
     records = []
     for meal in meals:
-        records += run_episodes(model, make_agent(agent, model, meal), env, [meal], 1, rng, learn=False)
+        records += run_episodes(
+            model, make_agent(agent, model, meal, backend), env, [meal], 1, rng, learn=False
+        )
     return records
 
 
 def retrain(
-    model: DQN, meals: Sequence[Meal], agent: str, episodes: int = 10, seed: int = 0
+    model: DQN,
+    meals: Sequence[Meal],
+    agent: str,
+    episodes: int = 10,
+    seed: int = 0,
+    backend: str = "compiled",
 ) -> list[list[EpisodeRecord]]:
     """For each meal, the base network retrained on it alone for `episodes` episodes: a copy of
     its weights, a fresh optimizer at the retraining rate, and an empty replay buffer, so that
@@ -101,7 +110,7 @@ def retrain(
         results.append(
             run_episodes(
                 learner,
-                make_agent(agent, learner, meal),
+                make_agent(agent, learner, meal, backend),
                 env,
                 [meal],
                 episodes,

@@ -11,6 +11,7 @@ import numpy as np
 
 from tmo.errors import ConflictError, OverlayError, PolicyInputError
 from tmo.logic.ast import Rule
+from tmo.logic.parser import parse_overlay_spec, parse_rule
 from tmo.overlays.algorithm1 import compose, normalize, shape
 from tmo.overlays.kinds import ConflictPolicy, OverlayKind, TransferMode
 from tmo.overlays.overlay import Overlay
@@ -78,7 +79,11 @@ class OverlayStack:
         tau: float = 0.0,
         transfer_mode: TransferMode | str = TransferMode.MOVE,
         conflicts: ConflictPolicy | str = ConflictPolicy.DROP_NEWEST,
+        backend: str | Any = "compiled",
     ):
+        """`backend`: "compiled" (numpy, the default), "prolog" (SWI-Prolog, a knowledge base of
+        this stack's own), or an object with a compile(rule) method, such as a
+        tmo.logic.prolog.backend.KnowledgeBase shared on purpose."""
         if not 0.0 <= float(tau) < 1.0:
             raise OverlayError(f"the threshold τ must be in [0, 1), got {tau!r}")
         self.domain = domain
@@ -89,6 +94,8 @@ class OverlayStack:
         self._sorted: list[tuple[int, Overlay]] = []  # line 5: transfers first, else in order added
         self._next_id = 1
         self._shape = (domain.n_actions,)
+        self.backend = backend if isinstance(backend, str) else type(backend).__name__
+        self._compile = _compiler(domain, backend)
         self._resort()
 
     # -- the list O of Algorithm 1 ------------------------------------------------------
@@ -102,7 +109,8 @@ class OverlayStack:
         else:
             if rule is None:
                 raise OverlayError(f"add({kind!r}) needs a rule")
-            overlay = Overlay.build(self.domain, kind, rule, self.transfer_mode)
+            parsed = parse_rule(rule) if isinstance(rule, str) else rule
+            overlay = Overlay(kind, self._compile(parsed), self.transfer_mode)
         if overlay.compiled.n_actions != self.domain.n_actions:
             raise OverlayError(
                 f"overlay {overlay} was compiled for {overlay.compiled.n_actions} actions, "
@@ -116,7 +124,12 @@ class OverlayStack:
 
     def add_spec(self, spec: str) -> int:
         """Add from text with a kind prefix: `prohibit: dairy(a)`."""
-        return self.add(Overlay.from_spec(self.domain, spec, self.transfer_mode))
+        kind, rule = parse_overlay_spec(spec)
+        if kind is None:
+            raise OverlayError(
+                f"say which kind of overlay: 'permit: …', 'prohibit: …' or 'transfer: …' ({spec!r})"
+            )
+        return self.add(kind, rule)
 
     def remove(self, overlay_id: int) -> Entry:
         for i, entry in enumerate(self._entries):
@@ -327,6 +340,19 @@ class OverlayStack:
 
 
 _PLAN_CACHE = 1024  # composed effects kept per stack (sets of active overlays × masks)
+
+
+def _compiler(domain: Any, backend: str | Any):
+    if not isinstance(backend, str):
+        return backend.compile
+    if backend == "compiled":
+        return domain.compile
+    if backend == "prolog":
+        from tmo.logic.prolog.backend import KnowledgeBase  # needs SWI-Prolog: only on demand
+
+        return KnowledgeBase(domain).compile
+    raise OverlayError(f"unknown backend {backend!r}; use 'compiled' or 'prolog'")
+
 
 # Below this total the weights have lost precision to underflow; the exact log path takes over.
 _UNDERFLOW = 1e-250

@@ -62,6 +62,7 @@ class Session:
         journal: Journal | None = None,
         temperature: float = 1.0,
         use_overlays: bool = True,
+        backend: str = "compiled",
     ):
         self.model = model
         self.meal = meal
@@ -70,7 +71,7 @@ class Session:
         self.use_overlays = use_overlays
         self.domain = kitchen_domain()
         self.interpreter = Interpreter(kitchen_lexicon())
-        self.stack = OverlayStack(self.domain)
+        self.stack = OverlayStack(self.domain, backend=backend)
         self.policy = OverlayPolicy(self.stack, "q_values", temperature)
         self.groups: list[RuleGroup] = []
         self.goal: tuple[str, ...] = ()

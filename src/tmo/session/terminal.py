@@ -28,7 +28,12 @@ def model_digest(directory: Path) -> str:
 
 
 def start(
-    model_dir: Path, meal: Meal, seed: int, journal_path: Path | None, use_overlays: bool = True
+    model_dir: Path,
+    meal: Meal,
+    seed: int,
+    journal_path: Path | None,
+    use_overlays: bool = True,
+    backend: str = "compiled",
 ) -> Session:
     model, _ = load(model_dir)
     journal = None
@@ -39,9 +44,10 @@ def start(
             "meal": meal.index,
             "seed": seed,
             "overlays_on": use_overlays,
+            "backend": backend,
         }
         journal = Journal(journal_path, header)
-    return Session(model, meal, seed=seed, journal=journal, use_overlays=use_overlays)
+    return Session(model, meal, seed=seed, journal=journal, use_overlays=use_overlays, backend=backend)
 
 
 def resume(journal_path: Path) -> Session:

@@ -1,0 +1,1 @@
+"""The SWI-Prolog backend (imported on demand: it needs SWI-Prolog and pyswip)."""

@@ -1,0 +1,333 @@
+"""Overlay rules evaluated by SWI-Prolog, as the paper did (§3.2, §4.3.2).
+
+Why pyswip: it runs SWI-Prolog in this process through its C interface, so a rule reaches Prolog
+as a term built cell by cell from the parsed rule — atoms are put as atoms, numbers as numbers,
+and no text is ever parsed by Prolog. (SWI's machine query interface takes query text only, and
+janus needs a newer SWI-Prolog than Debian's 9.0.)
+
+Each knowledge base is a Prolog module of its own, so two stacks (two agents, two sessions) never
+see each other's facts. SWI-Prolog runs in one engine for the process and pyswip is not safe to
+call from several threads at once: every call into Prolog is serialized by one lock.
+"""
+
+from __future__ import annotations
+
+import atexit
+import itertools
+import threading
+from collections.abc import Sequence
+from functools import cache
+from importlib.resources import files
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from tmo.errors import TmoError
+from tmo.logic.ast import And, Const, Formula, Implies, Not, Or, Pred, Rule, predicates_of
+from tmo.logic.compiled import CompiledRule
+from tmo.logic.grounding import Grounding, PredicateKind
+
+_LOCK = threading.RLock()
+
+
+class PrologError(TmoError, RuntimeError):
+    """SWI-Prolog is missing, or a query failed where it cannot."""
+
+
+class _Engine:
+    """The process's SWI-Prolog, with the overlay program loaded."""
+
+    def __init__(self) -> None:
+        try:
+            import ctypes
+
+            import pyswip
+            import pyswip.core as core
+            import pyswip.easy as easy
+        except Exception as error:  # ImportError, or pyswip failing to find libswipl
+            raise PrologError(f"SWI-Prolog is not available through pyswip: {error}") from None
+        put_float = core._lib.PL_put_float  # SWI's own C function; pyswip does not wrap it
+        put_float.argtypes = [core.term_t, ctypes.c_double]
+        put_float.restype = ctypes.c_int
+        original = easy.putTerm
+
+        def put_term(term, value):  # pyswip puts ints, atoms and lists; degrees are floats
+            if isinstance(value, float):
+                put_float(term, value)
+            else:
+                original(term, value)
+
+        easy.putTerm = put_term
+        # pyswip's atoms unregister themselves when collected, which fails noisily once the
+        # interpreter is shutting down and SWI-Prolog is gone: stop that at exit.
+        atexit.register(setattr, easy.Atom, "__del__", lambda _self: None)
+        self.easy, self._core = easy, core
+        self.prolog = pyswip.Prolog()
+        self._functors = cache(lambda name, arity: easy.Functor(name, arity))
+        program = files("tmo.logic.prolog").joinpath("overlays.pl")
+        if not self.call(self.functor("consult", 1)(str(program))):
+            raise PrologError(f"SWI-Prolog could not load {program}")
+        self._modules = itertools.count()
+
+    def new_module(self) -> str:
+        return f"tmo_kb_{next(self._modules)}"
+
+    def functor(self, name: str, arity: int):
+        """A Prolog functor (global in SWI-Prolog); the calling thread gets an engine first."""
+        with _LOCK:
+            self.attach()
+            return self._functors(name, arity)
+
+    def attach(self) -> None:
+        """SWI-Prolog answers only threads that have an engine of their own: attach one."""
+        if self._core.PL_thread_self() == -1 and self._core.PL_thread_attach_engine(None) == -1:
+            raise PrologError("SWI-Prolog could not attach an engine to this thread")
+
+    def release_thread(self) -> None:
+        """Give back this thread's engine (call it before a worker thread ends)."""
+        with _LOCK:
+            if (
+                self._core.PL_thread_self() != -1
+                and threading.current_thread() is not threading.main_thread()
+            ):
+                self._core._lib.PL_thread_destroy_engine()
+
+    def call(self, goal) -> bool:
+        with _LOCK:
+            self.attach()
+            query = self.easy.Query(goal)
+            try:
+                return bool(query.nextSolution())
+            finally:
+                query.closeQuery()
+
+    def solve(self, goal, variable) -> Any:
+        with _LOCK:
+            self.attach()
+            query = self.easy.Query(goal)
+            try:
+                if not query.nextSolution():
+                    raise PrologError("a query that always succeeds failed")
+                return variable.value
+            finally:
+                query.closeQuery()
+
+
+@cache
+def _started() -> _Engine:
+    return _Engine()
+
+
+def engine() -> _Engine:
+    """The process's SWI-Prolog, started on first use — which must be in the main thread."""
+    if _started.cache_info().currsize == 0 and threading.current_thread() is not threading.main_thread():
+        raise PrologError(
+            "SWI-Prolog must be started from the main thread: call tmo.logic.prolog.backend.engine() "
+            "there before using the Prolog backend in other threads"
+        )
+    return _started()
+
+
+class KnowledgeBase:
+    """The facts of one domain in one Prolog module: its actions' predicates, asserted once, and
+    the current state's, asserted again whenever the state changes."""
+
+    def __init__(
+        self,
+        domain: Grounding,
+        clauses: str | Path | None = None,
+        declare: dict[str, PredicateKind] | None = None,
+    ):
+        self.engine = engine()
+        self.domain = domain
+        self.module = self.engine.new_module()
+        self.declared: dict[str, PredicateKind] = dict(declare or {})
+        self._state_key: tuple | None = None
+        self._remember = self.engine.functor("remember", 4)
+        with _LOCK:
+            self.engine.attach()
+            self.engine.call(self.engine.functor("open_kb", 1)(self.module))
+        for name in domain.predicate_names():
+            predicate = domain.predicate(name)
+            if predicate is None or predicate.name != name:  # an alias: the same facts
+                continue
+            if predicate.kind is PredicateKind.ACTION:
+                for i in np.flatnonzero(predicate.values):
+                    self._fact(name, [int(i)], float(predicate.values[i]))
+            elif predicate.kind is PredicateKind.RELATION:
+                for i, j in np.argwhere(predicate.values > 0):
+                    self._fact(name, [int(i), int(j)], float(predicate.values[i, j]))
+        if clauses is not None:
+            self.consult(clauses)
+
+    def consult(self, path: str | Path) -> None:
+        """Load a user's Prolog file of holds/3 clauses into this knowledge base (a trusted file,
+        like any program; directives from people never come here)."""
+        path = Path(path)
+        if not path.is_file():
+            raise PrologError(f"no Prolog file at {path}")
+        f = self.engine.functor
+        with _LOCK:
+            self.engine.attach()
+            if not self.engine.call(f("add_clauses", 2)(self.module, str(path.resolve()))):
+                raise PrologError(f"SWI-Prolog could not load {path}")
+
+    def state_degrees(self, state: Any) -> tuple:
+        out = []
+        for name in self.domain.predicate_names():
+            predicate = self.domain.predicate(name)
+            if predicate is None or predicate.name != name:
+                continue
+            if predicate.kind is PredicateKind.STATE:
+                out.append((name, float(predicate.at(state))))
+            elif predicate.kind is PredicateKind.STATE_ACTION:
+                out.append((name, tuple(float(v) for v in predicate.at(state))))
+        return tuple(out)
+
+    def sync(self, state: Any) -> tuple:
+        """Make the knowledge base hold this state's facts; returns them (a key for caching)."""
+        degrees = self.state_degrees(state)
+        if degrees == self._state_key:
+            return degrees
+        with _LOCK:
+            self.engine.attach()
+            self.engine.call(self.engine.functor("forget_state", 1)(self.module))
+            for name, value in degrees:
+                if isinstance(value, tuple):
+                    for i, v in enumerate(value):
+                        if v > 0:
+                            self._fact(name, ["s", i], v)
+                elif value > 0:
+                    self._fact(name, ["s"], value)
+            self._state_key = degrees
+        return degrees
+
+    def _fact(self, name: str, args: list, degree: float) -> None:
+        with _LOCK:
+            self.engine.attach()
+            if not self.engine.call(self._remember(self.module, name, args, float(degree))):
+                raise PrologError(f"could not record {name}{tuple(args)} = {degree}")
+
+    def compile(self, rule: Rule) -> PrologRule:
+        return PrologRule(rule, self)
+
+
+class PrologRule:
+    """The same interface as CompiledRule, every degree computed by a Prolog query."""
+
+    def __init__(self, rule: Rule, kb: KnowledgeBase):
+        CompiledRule(rule, _Checking(kb.domain, kb.declared))  # the same checks, the same messages
+        self.rule, self.kb = rule, kb
+        self.n_actions = int(kb.domain.n_actions)
+        self.rank = 2 if rule.relational else 1
+        # Terms are built afresh for each query, under the lock, in the calling thread: a term
+        # reference belongs to the engine (thread) that made it.
+        self._pre = rule.pre
+        self._post = rule.post
+        self.pre_const: float | None = 1.0 if rule.pre is None else None
+        self._post_states = any(_reads_state(p, kb) for p in predicates_of(rule.post))
+        self.post_const: np.ndarray | None = None
+        if not self._post_states:
+            self.post_const = self._query_post()
+            self.post_const.setflags(write=False)
+
+    @property
+    def post_depends_on_state(self) -> bool:
+        return self.post_const is None
+
+    def pre(self, state: Any) -> float:
+        if self._pre is None:
+            return 1.0
+        engine, f = self.kb.engine, self.kb.engine.functor
+        with _LOCK:
+            engine.attach()
+            self.kb.sync(state)
+            degree = engine.easy.Variable()
+            goal = f("degree", 4)(
+                self.kb.module, _term(self._pre, engine), f("env", 2)("none", "none"), degree
+            )
+            return float(engine.solve(goal, degree))
+
+    def pre_many(self, states: Sequence[Any]) -> np.ndarray:
+        return np.array([self.pre(s) for s in states], dtype=float)
+
+    def post(self, state: Any) -> np.ndarray:
+        if self.post_const is not None:
+            return self.post_const
+        with _LOCK:
+            self.kb.engine.attach()
+            self.kb.sync(state)
+            return self._query_post()
+
+    def post_many(self, states: Sequence[Any]) -> np.ndarray:
+        return (
+            np.stack([self.post(s) for s in states])
+            if len(states)
+            else np.zeros((0,) + (self.n_actions,) * self.rank)
+        )
+
+    def post_key(self, state: Any) -> tuple | None:
+        return () if self.post_const is not None else self.kb.state_degrees(state)
+
+    def _query_post(self) -> np.ndarray:
+        engine, f = self.kb.engine, self.kb.engine.functor
+        with _LOCK:
+            engine.attach()
+            out = engine.easy.Variable()
+            name = "post_vector" if self.rank == 1 else "post_matrix"
+            goal = f(name, 4)(self.kb.module, _term(self._post, engine), self.n_actions, out)
+            return np.array(engine.solve(goal, out), dtype=float)
+
+
+def _term(formula: Formula, engine: _Engine):
+    """The Prolog term of a formula, built from the parsed rule (names become atoms, never text)."""
+    f = engine.functor
+    if isinstance(formula, Const):
+        return "true" if formula.value else "false"
+    if isinstance(formula, Pred):
+        return f("pred", 2)(formula.name, list(formula.args))
+    if isinstance(formula, Not):
+        return f("not", 1)(_term(formula.child, engine))
+    if isinstance(formula, Implies):
+        return f("implies", 2)(_term(formula.antecedent, engine), _term(formula.consequent, engine))
+    name = "and" if isinstance(formula, And) else "or"
+    assert isinstance(formula, And | Or)
+    terms = [_term(child, engine) for child in formula.children]
+    combined = terms[-1]
+    for term in reversed(terms[:-1]):
+        combined = f(name, 2)(term, combined)
+    return combined
+
+
+def _reads_state(pred: Pred, kb: KnowledgeBase) -> bool:
+    if pred.name in kb.declared:
+        return kb.declared[pred.name] in (PredicateKind.STATE, PredicateKind.STATE_ACTION)
+    grounded = kb.domain.predicate(pred.name)
+    return grounded is not None and grounded.kind in (PredicateKind.STATE, PredicateKind.STATE_ACTION)
+
+
+class _Declared:
+    """A predicate the user defines in Prolog, as the compile-time checks see it."""
+
+    def __init__(self, name: str, kind: PredicateKind, n_actions: int):
+        self.name, self.kind = name, kind
+        self.values = np.zeros((n_actions,) * (2 if kind is PredicateKind.RELATION else 1))
+        self.at = lambda _state: 0.0 if kind is PredicateKind.STATE else np.zeros(n_actions)
+        self.over = lambda states: np.zeros(len(states))
+
+
+class _Checking:
+    """The domain plus the user's Prolog predicates, for CompiledRule's checks."""
+
+    def __init__(self, domain: Grounding, declared: dict[str, PredicateKind]):
+        self.domain, self.declared = domain, declared
+        self.n_actions = domain.n_actions
+
+    def predicate(self, name: str):
+        if name in self.declared:
+            return _Declared(name, self.declared[name], self.domain.n_actions)
+        return self.domain.predicate(name)
+
+    def predicate_names(self) -> list[str]:
+        return sorted({*self.domain.predicate_names(), *self.declared})

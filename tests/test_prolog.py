@@ -1,0 +1,338 @@
+"""The SWI-Prolog backend: the same degrees and distributions as the compiled engine, no injection,
+isolation between knowledge bases, threads, and predicates defined in Prolog."""
+
+import json
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from typer.testing import CliRunner
+
+from tmo import Domain, OverlayStack, RuleSyntaxError, UnknownPredicateError, log_weights_from_q_values
+from tmo.cli import app
+from tmo.kitchen.predicates import kitchen_domain
+from tmo.logic import parse_rule
+from tmo.logic.ast import Const, Implies, Not, Pred, Rule, conj, disj
+from tmo.logic.grounding import PredicateKind
+from tmo.logic.prolog.backend import KnowledgeBase, engine
+
+from garden import STATE_FLAGS, garden_domain
+
+GARDEN = garden_domain()
+KITCHEN = kitchen_domain()
+KB = {"garden": KnowledgeBase(GARDEN), "kitchen": KnowledgeBase(KITCHEN)}
+
+
+def test_swi_prolog_is_here():
+    assert engine().call(engine().functor("atom", 1)("ok"))
+
+
+def names(domain, kind):
+    return sorted(
+        n
+        for n in domain.predicate_names()
+        if domain.predicate(n).kind is kind and domain.predicate(n).name == n
+    )
+
+
+def formulas(domain, relational):
+    state = [Pred(n, ("s",)) for n in names(domain, PredicateKind.STATE)]
+    action = [
+        Pred(n, (v,))
+        for n in names(domain, PredicateKind.ACTION)
+        for v in (("a1", "a2") if relational else ("a1",))
+    ]
+    pairs = [
+        Pred(n, args)
+        for n in names(domain, PredicateKind.RELATION)
+        for args in (("a1", "a2"), ("a2", "a1"), ("a1", "a1"))
+    ]
+    mixed = [Pred(n, ("s", "a1")) for n in names(domain, PredicateKind.STATE_ACTION)]
+    leaves = st.sampled_from(
+        state + action + mixed + (pairs if relational else [p for p in pairs if p.args == ("a1", "a1")])
+    )
+
+    def grow(children):
+        return st.one_of(
+            st.builds(Not, children),
+            st.lists(children, min_size=2, max_size=3).map(lambda xs: conj(*xs)),
+            st.lists(children, min_size=2, max_size=3).map(lambda xs: disj(*xs)),
+            st.builds(Implies, children, children),
+        )
+
+    post = st.recursive(st.one_of(leaves, st.builds(Const, st.booleans())), grow, max_leaves=5)
+    if relational:
+        post = st.tuples(st.sampled_from([p for p in pairs if "a2" in p.args]), post).map(
+            lambda t: conj(t[0], t[1])
+        )
+    pre = st.none() | st.recursive(st.sampled_from(state), grow, max_leaves=3)
+    return st.builds(Rule, post=post, pre=pre)
+
+
+degree = st.one_of(st.sampled_from([0.0, 1.0]), st.floats(0, 1))
+garden_states = st.fixed_dictionaries(
+    {f: degree for f in STATE_FLAGS}, optional={"done": st.sets(st.integers(0, 13), max_size=3)}
+)
+
+
+def kitchen_states():
+    from tmo.kitchen import KitchenEnv
+
+    env = KitchenEnv(goal_conditioned=True)
+    obs, _ = env.reset(seed=0, options={"meal": 7})
+    states = [obs]
+    for step in range(30):
+        obs, *_ = env.step(env.person.valid_next(env.done)[0] if step % 3 else 5)
+        states.append(obs)
+    return st.sampled_from(states)
+
+
+def assert_same(domain, kb, rule, state):
+    compiled, prolog = domain.compile(rule), kb.compile(rule)
+    assert prolog.pre(state) == pytest.approx(compiled.pre(state), abs=1e-12)
+    np.testing.assert_allclose(prolog.post(state), compiled.post(state), atol=1e-12)
+
+
+@settings(max_examples=60)
+@given(st.booleans().flatmap(lambda r: formulas(GARDEN, r)), garden_states)
+def test_both_backends_agree_on_the_garden(rule, state):
+    assert_same(GARDEN, KB["garden"], rule, state)
+
+
+@settings(max_examples=25)
+@given(st.booleans().flatmap(lambda r: formulas(KITCHEN, r)), kitchen_states())
+def test_both_backends_agree_on_the_kitchen(rule, state):
+    assert_same(KITCHEN, KB["kitchen"], rule, state)
+
+
+stack_specs = st.lists(
+    st.sampled_from(
+        [
+            ("permit", "raining(s) -> watering(a) | waiting(a)"),
+            ("permit", "thirsty(a) | charging(a)"),
+            ("prohibit", "evening(s) -> pruning(a) & by_robot(a)"),
+            ("prohibit", "done(s, a)"),
+            ("transfer", "same_task(a1, a2) & by_person(a1) & raining(s)"),
+            ("transfer", "evening(s) -> same_task(a1, a2) & thirsty(a1)"),
+        ]
+    ),
+    max_size=4,
+)
+
+
+@settings(max_examples=40)
+@given(
+    stack_specs,
+    garden_states,
+    st.lists(st.floats(-5, 5), min_size=14, max_size=14),
+    st.sampled_from(["move", "copy"]),
+)
+def test_both_backends_shape_the_same_distribution(specs, state, q, mode):
+    compiled, prolog = (
+        OverlayStack(GARDEN, transfer_mode=mode),
+        OverlayStack(GARDEN, transfer_mode=mode, backend=KB["garden"]),
+    )
+    for kind, rule in specs:
+        compiled.add(kind, rule)
+        prolog.add(kind, rule)
+    weights = log_weights_from_q_values(np.array(q))
+    a, b = compiled.apply(state, weights), prolog.apply(state, weights)
+    np.testing.assert_allclose(b.probs, a.probs, atol=1e-12)
+    assert a.active == b.active and a.dropped == b.dropped
+
+
+HOSTILE = [
+    "halt",
+    "halt.",
+    "p(s) :- halt",
+    "shell('rm -rf /tmp/x')",
+    "watering(a) ) ; halt ; (",
+    "watering(a) & 'quoted'(a)",
+    'watering(a) & "string"',
+    "(((watering(a)",
+    "watering(a). halt.",
+    "X = 1, halt",
+]
+
+
+@pytest.mark.parametrize("text", HOSTILE)
+def test_hostile_rule_text_is_rejected_and_prolog_still_answers(text):
+    with pytest.raises((RuleSyntaxError, UnknownPredicateError)):
+        KB["garden"].compile(parse_rule(text))
+    assert KB["garden"].compile(parse_rule("raining(s) -> watering(a)")).pre({"raining": 1.0}) == 1.0
+
+
+def test_predicates_named_like_prolog_builtins_are_only_data():
+    domain = Domain("sly", ["go", "stay"])
+    domain.add_action_predicate("halt", ["go"])
+    domain.add_action_predicate("shell", ["stay"])
+    domain.add_state_predicate("abort", lambda s: s)
+    kb = KnowledgeBase(domain)
+    rule = kb.compile(parse_rule("abort(s) -> halt(a) | ~shell(a)"))
+    assert rule.pre(1.0) == 1.0 and rule.post(1.0).tolist() == [1.0, 0.0]
+    assert engine().call(engine().functor("atom", 1)("still_here"))
+
+
+def test_hostile_directives_never_reach_prolog_as_text():
+    from tmo.kitchen.lexicon import kitchen_lexicon
+    from tmo.language.directives import Interpreter, NewOverlays
+
+    interpreter = Interpreter(kitchen_lexicon())
+    stack = OverlayStack(KITCHEN, backend=KB["kitchen"])
+    for text in [
+        "don't use anything with dairy') :- halt.",
+        "let's make something fruity'), shell('ls",
+        "forget rule 1; halt.",
+    ]:
+        meaning = interpreter.interpret(text)
+        for kind, rule in getattr(meaning, "overlays", ()) if isinstance(meaning, NewOverlays) else ():
+            stack.add(kind, rule)
+    assert stack.apply(np.zeros(83), np.zeros(79)).probs.sum() == pytest.approx(1.0)
+
+
+def test_knowledge_bases_never_see_each_others_facts(tmp_path):
+    first, second = KnowledgeBase(GARDEN), KnowledgeBase(GARDEN)
+    rule = parse_rule("raining(s) -> watering(a)")
+    one, two = first.compile(rule), second.compile(rule)
+    one.kb.sync({"raining": 1.0})
+    two.kb.sync({"raining": 0.0})
+    assert one.pre({"raining": 1.0}) == 1.0 and two.pre({"raining": 0.0}) == 0.0
+    clauses = tmp_path / "wet.pl"
+    clauses.write_text("holds(wet, [s], 1.0) :- holds(raining, [s], D), D > 0.5.\n")
+    first.consult(clauses)
+    first.declared["wet"] = PredicateKind.STATE
+    assert first.compile(parse_rule("wet(s) -> watering(a)")).pre({"raining": 1.0}) == 1.0
+    with pytest.raises(UnknownPredicateError):
+        second.compile(parse_rule("wet(s) -> watering(a)"))
+
+
+def test_predicates_defined_in_prolog_by_the_user(tmp_path):
+    clauses = tmp_path / "rules.pl"
+    clauses.write_text(
+        "holds(gloomy, [s], D) :- holds(raining, [s], R), holds(evening, [s], E), D is R * E.\n"
+        "holds(delicate, [A], 1.0) :- holds(flower, [A], _).\n"
+    )
+    kb = KnowledgeBase(
+        GARDEN, clauses, declare={"gloomy": PredicateKind.STATE, "delicate": PredicateKind.ACTION}
+    )
+    rule = kb.compile(parse_rule("gloomy(s) -> delicate(a) & watering(a)"))
+    assert rule.pre({"raining": 0.5, "evening": 0.5}) == pytest.approx(0.25)
+    assert [GARDEN.actions[i] for i in np.flatnonzero(rule.post(None))] == [
+        GARDEN.actions[GARDEN.index("water(rose, robot)")],
+        GARDEN.actions[GARDEN.index("water(rose, person)")],
+    ]
+
+
+THREADS = """
+import sys, threading
+sys.path.insert(0, {tests!r})
+from garden import garden_domain
+from tmo.logic import parse_rule
+from tmo.logic.prolog.backend import KnowledgeBase, engine
+
+errors = []
+engine()  # SWI-Prolog starts in the main thread
+
+def work(value):
+    try:
+        rule = KnowledgeBase(garden_domain()).compile(parse_rule("raining(s) & evening(s) -> watering(a)"))
+        for _ in range(50):
+            got = rule.pre({{"raining": value, "evening": 1.0}})
+            assert abs(got - value) < 1e-12, (got, value)
+    except Exception as error:
+        errors.append(repr(error))
+
+threads = [threading.Thread(target=work, args=(v,)) for v in (0.1, 0.4, 0.7, 1.0)]
+for t in threads:
+    t.start()
+for t in threads:
+    t.join()
+print("errors:", errors)
+"""
+
+LATE = """
+import threading
+from tmo.logic.prolog.backend import PrologError, engine
+out = []
+def work():
+    try:
+        engine()
+    except PrologError as error:
+        out.append(str(error))
+t = threading.Thread(target=work); t.start(); t.join()
+print(out)
+"""
+
+
+def test_concurrent_use_from_threads_is_serialized_and_correct():
+    # In a process of its own: SWI-Prolog keeps the threads' engines to the end, and complains
+    # about them when the process exits.
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    code = THREADS.format(tests=str(Path(__file__).parent))
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert result.returncode == 0, result.stderr
+    assert "errors: []" in result.stdout
+    late = subprocess.run([sys.executable, "-c", LATE], capture_output=True, text=True, timeout=120)
+    assert "must be started from the main thread" in late.stdout
+
+
+def test_backend_option_on_the_commands(tmp_path):
+    runner = CliRunner()
+    result = runner.invoke(
+        app, ["bench", "overlays", "--backend", "prolog", "--json", "--decisions", "100", "--batch", "20"]
+    )
+    assert result.exit_code == 0, result.output
+    report = json.loads(result.output)
+    assert report["backend"] == "prolog" and report["median_us_per_decision"] > 0
+    assert runner.invoke(app, ["demo", "--backend", "prolog"]).exit_code == 0
+    assert runner.invoke(app, ["demo", "--backend", "lisp"]).exit_code == 2
+    model = tmp_path / "m"
+    assert (
+        runner.invoke(app, ["train", "--meals", "2", "--episodes", "4", "--out", str(model)]).exit_code == 0
+    )
+    compiled = runner.invoke(
+        app, ["evaluate", "--model", str(model), "--agent", "overlay", "--meals", "3", "--json"]
+    )
+    prolog = runner.invoke(
+        app,
+        [
+            "evaluate",
+            "--model",
+            str(model),
+            "--agent",
+            "overlay",
+            "--meals",
+            "3",
+            "--json",
+            "--backend",
+            "prolog",
+        ],
+    )
+    assert prolog.exit_code == 0, prolog.output
+    assert json.loads(prolog.output) == json.loads(compiled.output)
+    script = tmp_path / "s.txt"
+    script.write_text("don't use anything with dairy\nrun 5\n")
+    out = {}
+    for backend in ("compiled", "prolog"):
+        path = tmp_path / f"{backend}.json"
+        result = runner.invoke(
+            app,
+            [
+                "session",
+                "--model",
+                str(model),
+                "--script",
+                str(script),
+                "--out",
+                str(path),
+                "--backend",
+                backend,
+            ],
+        )
+        assert result.exit_code == 0, result.output
+        out[backend] = json.loads(path.read_text())
+    assert out["compiled"] == out["prolog"]
