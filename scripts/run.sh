@@ -13,7 +13,7 @@ apt_packages=(swi-prolog-nox)  # SWI-Prolog, for the Prolog backend's tests
 install_apt() {
     local missing=()
     for pkg in "${apt_packages[@]}"; do
-        dpkg -s "$pkg" >/dev/null 2>&1 || missing+=("$pkg")
+        dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed" || missing+=("$pkg")
     done
     if [ ${#missing[@]} -gt 0 ]; then
         apt-get update -qq
