@@ -336,3 +336,26 @@ def test_backend_option_on_the_commands(tmp_path):
         assert result.exit_code == 0, result.output
         out[backend] = json.loads(path.read_text())
     assert out["compiled"] == out["prolog"]
+
+
+def test_both_backends_shape_the_same_kitchen_distributions_along_a_meal():
+    from tmo.kitchen import KitchenEnv, all_meals
+    from tmo.learning.generation import meal_overlays
+
+    rng = np.random.default_rng(4)
+    for meal in (all_meals()[0], all_meals()[333], all_meals()[-1]):
+        compiled, prolog = OverlayStack(KITCHEN), OverlayStack(KITCHEN, backend=KB["kitchen"])
+        for kind, rule in meal_overlays(meal):
+            compiled.add(kind, rule)
+            prolog.add(kind, rule)
+        env = KitchenEnv(goal_conditioned=True)
+        obs, info = env.reset(seed=0, options={"meal": meal})
+        for _ in range(12):
+            mask = info["action_mask"].astype(bool)
+            weights = log_weights_from_q_values(rng.normal(size=79), 1.0, mask)
+            np.testing.assert_allclose(
+                prolog.apply(obs, weights, mask).probs, compiled.apply(obs, weights, mask).probs, atol=1e-12
+            )
+            obs, _, terminated, _, info = env.step(env.person.valid_next(env.done)[0])
+            if terminated:
+                break
