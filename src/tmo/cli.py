@@ -236,6 +236,32 @@ def session(
         console.print(f"transcript: {out}")
 
 
+@app.command("console")
+def console_command(
+    host: Annotated[str, typer.Option(help="address to listen on (loopback by default)")] = "127.0.0.1",
+    port: Annotated[int, typer.Option(help="port")] = 8765,
+    model: Annotated[
+        str | None, typer.Option(help="a trained model (default: one trained once and cached)")
+    ] = None,
+    meal: Annotated[int, typer.Option(help="the person's meal preference (an id from `tmo meals`)")] = 137,
+    seed: Annotated[int, typer.Option(help="seed of the simulated person's choices")] = 0,
+    backend: Annotated[str, typer.Option(help="evaluate overlays with: compiled or prolog")] = "compiled",
+) -> None:
+    """A web console over a session: the policy and its overlays, live; steer it by typing."""
+    import uvicorn
+
+    from tmo.console.app import create_app
+    from tmo.learning.checkpoint import load
+    from tmo.session.engine import Session
+
+    _check_backend(backend)
+    chosen = all_meals_or_exit(meal)
+    dqn, _ = load(Path(model) if model else _default_model())
+    app_ = create_app(lambda: Session(dqn, chosen, seed=seed, backend=backend))
+    console.print(f"tmo console on http://{host}:{port}/")
+    uvicorn.run(app_, host=host, port=port, log_level="warning")
+
+
 def all_meals_or_exit(meal: int):
     from tmo.kitchen.meals import all_meals
 

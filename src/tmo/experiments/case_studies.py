@@ -21,7 +21,7 @@ from typing import Any
 
 from tmo.kitchen.meals import Meal, all_meals
 from tmo.learning.dqn import DQN
-from tmo.session.engine import Session
+from tmo.session.engine import Session, rule_timeline
 
 
 def _meal(main: str, side: str, main_first: bool, liquid: str | None) -> Meal:
@@ -107,24 +107,7 @@ def run_case_study(case: CaseStudy, model: DQN, seed: int = 0, backend: str = "c
                 }
                 for a in steps
             ],
-            "rules": _rule_log(transcript),
+            "rules": rule_timeline(transcript["events"]),
             "transcript": transcript,
         }
     return result
-
-
-def _rule_log(transcript: dict[str, Any]) -> list[dict[str, Any]]:
-    """Each rule the person gave, with the steps at which it was in force and those it acted."""
-    rules: dict[str, dict[str, Any]] = {}
-    step = 0
-    for event in transcript["events"]:
-        for rule in event["overlays"]:
-            entry = rules.setdefault(rule["says"], {"says": rule["says"], "in_force": [], "active": []})
-            entry["in_force"].append(step + 1)
-        for action in event.get("actions", []):
-            step = action["step"]
-            for number in action["active_rules"]:
-                says = event["overlays"][number - 1]["says"] if number <= len(event["overlays"]) else None
-                if says in rules:
-                    rules[says]["active"].append(step)
-    return list(rules.values())

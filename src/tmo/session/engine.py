@@ -238,6 +238,25 @@ class Session:
     def rules(self) -> list[dict[str, Any]]:
         return [{"number": n, "says": g.description, "rules": g.rules} for n, g in enumerate(self.groups, 1)]
 
+    def decision_view(self) -> list[dict[str, Any]]:
+        """Every action's probability under the base policy, after each active overlay in turn, and
+        shaped (Fig. 1), ordered by the base policy's preference."""
+        shaped, action, _ = self.decide()
+        steps = shaped.trace.active_steps if shaped.trace else ()
+        feasible = self.env.action_masks()
+        order = np.argsort(-shaped.base_probs, kind="stable")
+        return [
+            {
+                "action": NAMES[i],
+                "feasible": bool(feasible[i]),
+                "base": float(shaped.base_probs[i]),
+                "layers": [{"rule": self._number(s.overlay_id), "p": float(s.after[i])} for s in steps],
+                "shaped": float(shaped.probs[i]),
+                "next": int(i) == action,
+            }
+            for i in order
+        ]
+
     def candidates(self, k: int = 5) -> list[dict[str, Any]]:
         shaped, _, _ = self.decide()
         order = np.argsort(-shaped.probs, kind="stable")[:k]
@@ -324,6 +343,23 @@ class Session:
             "steps": self.env.steps,
             "completed": bool(self.finished and self.env.person.meal_complete(self.env.done)),
         }
+
+
+def rule_timeline(events: list[dict[str, Any]]) -> list[dict[str, Any]]:
+    """Each rule the person gave, with the steps at which it was in force and those it acted."""
+    rules: dict[str, dict[str, Any]] = {}
+    step = 0
+    for event in events:
+        for rule in event["overlays"]:
+            entry = rules.setdefault(rule["says"], {"says": rule["says"], "in_force": [], "active": []})
+            entry["in_force"].append(step + 1)
+        for action in event.get("actions", []):
+            step = action["step"]
+            for number in action["active_rules"]:
+                says = event["overlays"][number - 1]["says"] if number <= len(event["overlays"]) else None
+                if says in rules:
+                    rules[says]["active"].append(step)
+    return list(rules.values())
 
 
 class SessionError(TmoError, ValueError):

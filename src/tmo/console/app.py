@@ -1,0 +1,116 @@
+"""`tmo console`: a local web app over the same Session as `tmo session`.
+
+One session is shared by every tab (so two tabs see the same kitchen), and every request that
+reads or changes it holds one lock. Bodies are validated; a directive is at most 500 characters.
+"""
+
+from __future__ import annotations
+
+import threading
+from collections.abc import Callable
+from importlib.resources import files
+from typing import Any
+
+from fastapi import FastAPI, HTTPException
+from fastapi.responses import HTMLResponse
+from pydantic import BaseModel, Field
+
+from tmo.kitchen.items import DISHES
+from tmo.kitchen.state import FEATURES, GOAL_FEATURES
+from tmo.language.normalize import MAX_DIRECTIVE_LENGTH
+from tmo.session.engine import NAMES, Session, rule_timeline
+
+
+class Directive(BaseModel):
+    text: str = Field(min_length=1, max_length=MAX_DIRECTIVE_LENGTH)
+
+
+class Run(BaseModel):
+    steps: int = Field(default=60, ge=1, le=200)
+
+
+def create_app(new_session: Callable[[], Session]) -> FastAPI:
+    app = FastAPI(title="tmo console", docs_url="/api/docs", openapi_url="/api/openapi.json")
+    lock = threading.Lock()
+    holder = {"session": new_session(), "replies": []}
+
+    def view() -> dict[str, Any]:
+        session: Session = holder["session"]
+        state, goal = session.env.state, session.env.goal
+        kitchen = [f for f, on in zip(FEATURES, state, strict=True) if on and not f.startswith("in_storage")]
+        actions = [a for e in session.events for a in e.get("actions", [])]
+        return {
+            "meal": str(session.meal),
+            "goal": [g for g, on in zip(GOAL_FEATURES, goal, strict=True) if on],
+            "kitchen": kitchen,
+            "dishes_done": [d for d in DISHES if state[FEATURES.index(f"done({d})")]],
+            "errors": dict(session.env.errors),
+            "finished": session.finished,
+            "pending_correction": None if session.env.pending is None else NAMES[session.env.pending],
+            "rules": session.rules(),
+            "decision": [] if session.finished else session.decision_view(),
+            "history": [
+                {
+                    "step": a["step"],
+                    "action": a["action"],
+                    "judgement": a["judgement"],
+                    "says": a["robot_says"],
+                }
+                for a in actions
+            ],
+            "timeline": rule_timeline(session.events),
+            "replies": holder["replies"][-8:],
+        }
+
+    def act(line: str) -> dict[str, Any]:
+        event = holder["session"].handle(line)
+        reply = event.get("reply") or ""
+        if reply:
+            holder["replies"].append({"input": line, "reply": reply})
+        return {"event": event, "state": view()}
+
+    @app.get("/", response_class=HTMLResponse)
+    def page() -> str:
+        return files("tmo.console").joinpath("static/index.html").read_text(encoding="utf-8")
+
+    @app.get("/api/state")
+    def state() -> dict[str, Any]:
+        with lock:
+            return view()
+
+    @app.post("/api/directive")
+    def directive(body: Directive) -> dict[str, Any]:
+        if not body.text.strip():
+            raise HTTPException(422, "the directive is empty")
+        with lock:
+            return act(body.text)
+
+    @app.post("/api/step")
+    def step() -> dict[str, Any]:
+        with lock:
+            return act("step")
+
+    @app.post("/api/run")
+    def run(body: Run | None = None) -> dict[str, Any]:
+        with lock:
+            return act(f"run {(body or Run()).steps}")
+
+    @app.post("/api/reset")
+    def reset() -> dict[str, Any]:
+        with lock:
+            holder["session"] = new_session()
+            holder["replies"] = []
+            return view()
+
+    @app.delete("/api/rules/{number}")
+    def revoke(number: int) -> dict[str, Any]:
+        with lock:
+            if not 1 <= number <= len(holder["session"].groups):
+                raise HTTPException(404, f"there is no rule {number}")
+            return act(f"forget rule {number}")
+
+    @app.get("/api/health")
+    def health() -> dict[str, str]:
+        return {"status": "ok"}
+
+    return app

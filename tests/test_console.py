@@ -1,0 +1,164 @@
+"""The web console: its API through FastAPI's test client, and the page in a real Chromium."""
+
+import socket
+import threading
+import time
+
+import pytest
+import uvicorn
+from fastapi.testclient import TestClient
+
+from tmo.console.app import create_app
+from tmo.kitchen.meals import all_meals, sample_meals
+from tmo.learning.config import DQNConfig
+from tmo.learning.protocol import train_base
+from tmo.session.engine import Session
+
+MEAL = all_meals()[137]
+DAIRY = ("milk", "chocolatechips")
+BROWSER_ARGS = [
+    "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+    "--disable-background-networking", "--disable-component-update", "--disable-sync",
+]  # fmt: skip
+
+
+@pytest.fixture(scope="module")
+def model():
+    training, _ = sample_meals(0, 6)
+    trained, _ = train_base(training, 30, DQNConfig(goal_conditioned=True, seed=0))
+    return trained
+
+
+@pytest.fixture
+def client(model):
+    return TestClient(create_app(lambda: Session(model, MEAL, seed=0)))
+
+
+def dairy_rows(state):
+    return [d for d in state["decision"] if any(x in d["action"] for x in DAIRY)]
+
+
+def test_state_directive_revoke_step_and_reset(client):
+    state = client.get("/api/state").json()
+    assert {"meal", "goal", "kitchen", "decision", "rules", "history", "timeline"} <= set(state)
+    assert any(d["shaped"] > 0 for d in dairy_rows(state))
+    answer = client.post("/api/directive", json={"text": "don't use anything with dairy"}).json()
+    assert answer["state"]["rules"][0]["says"] == "I do not use anything with dairy"
+    assert all(d["shaped"] == 0 for d in dairy_rows(answer["state"]))
+    assert all(len(d["layers"]) == 1 for d in answer["state"]["decision"])  # one overlay active: one layer
+    back = client.delete("/api/rules/1").json()["state"]
+    assert back["rules"] == [] and any(d["shaped"] > 0 for d in dairy_rows(back))
+    stepped = client.post("/api/step").json()["state"]
+    assert len(stepped["history"]) == 1
+    assert client.post("/api/reset").json()["history"] == []
+
+
+def test_malformed_requests_get_a_4xx_with_a_message(client):
+    bad_json = client.post(
+        "/api/directive", content=b"not json", headers={"content-type": "application/json"}
+    )
+    assert bad_json.status_code == 422 and "JSON" in bad_json.text
+    assert client.post("/api/directive", json={}).status_code == 422
+    assert client.post("/api/directive", json={"text": ""}).status_code == 422
+    assert client.post("/api/directive", json={"text": "   "}).status_code == 422
+    too_long = client.post("/api/directive", json={"text": "x" * 501})
+    assert too_long.status_code == 422 and "500" in too_long.text
+    assert client.post("/api/directive", json={"text": 5}).status_code == 422
+    missing = client.delete("/api/rules/3")
+    assert missing.status_code == 404 and "no rule 3" in missing.json()["detail"]
+    assert client.post("/api/run", json={"steps": 0}).status_code == 422
+    assert client.get("/api/health").json() == {"status": "ok"}
+
+
+def test_not_understood_directives_get_a_reply_and_no_rule(client):
+    answer = client.post("/api/directive", json={"text": "sing me a song"}).json()
+    assert "did not understand" in answer["event"]["reply"] and answer["state"]["rules"] == []
+
+
+@pytest.fixture(scope="module")
+def server(model):
+    with socket.socket() as probe:
+        probe.bind(("127.0.0.1", 0))
+        port = probe.getsockname()[1]
+    config = uvicorn.Config(
+        create_app(lambda: Session(model, MEAL, seed=0)), host="127.0.0.1", port=port, log_level="warning"
+    )
+    running = uvicorn.Server(config)
+    thread = threading.Thread(target=running.run, daemon=True)
+    thread.start()
+    deadline = time.time() + 30
+    while not running.started and time.time() < deadline:
+        time.sleep(0.05)
+    yield f"http://127.0.0.1:{port}"
+    running.should_exit = True
+    thread.join(timeout=10)
+
+
+@pytest.fixture(scope="module")
+def browser():
+    from playwright.sync_api import sync_playwright
+
+    with sync_playwright() as playwright:
+        chromium = playwright.chromium.launch(
+            executable_path="/usr/bin/chromium", headless=True, args=BROWSER_ARGS
+        )
+        yield chromium
+        chromium.close()
+
+
+def shaped(page, action):
+    return float(page.get_attribute(f'#decision tr[data-action="{action}"]', "data-shaped"))
+
+
+def test_the_page_in_a_real_browser(server, browser, tmp_path):
+    page = browser.new_page(viewport={"width": 1400, "height": 900})
+    page.goto(server)
+    page.wait_for_selector('#decision tr[data-action="gather(milk)"]')
+    page.click("#reset")
+    page.wait_for_timeout(300)
+    assert shaped(page, "gather(milk)") > 0
+    page.fill("#directive", "don't use anything with dairy")
+    page.click("#say button")
+    page.wait_for_selector("#rules .rule", timeout=5000)
+    assert "dairy" in page.inner_text("#rules")
+    assert shaped(page, "gather(milk)") == 0 and shaped(page, "gather(chocolatechips)") == 0
+    page.click('button[data-revoke="1"]')
+    page.wait_for_function("document.querySelectorAll('#rules .rule').length === 0", timeout=5000)
+    assert shaped(page, "gather(milk)") > 0
+
+    other = browser.new_page()  # a second tab sees the same session
+    other.goto(server)
+    page.fill("#directive", "let's make the pastry first, and then the oatmeal")
+    page.click("#say button")
+    other.wait_for_function(
+        "document.querySelector('#rules').innerText.includes('first the pastry')", timeout=5000
+    )
+    other.close()
+
+    for _ in range(5):
+        if "the meal is done" in page.inner_text("#status"):
+            break
+        page.click("#run")
+        page.wait_for_timeout(1500)
+    assert "the meal is done" in page.inner_text("#status")
+    assert page.locator("#history li").count() > 5
+    page.screenshot(path=str(tmp_path / "console.png"))
+    assert (tmp_path / "console.png").stat().st_size > 10_000
+    page.close()
+
+
+def test_a_browser_closing_mid_run_leaves_the_server_healthy(server, browser):
+    import httpx
+
+    page = browser.new_page()
+    page.goto(server)
+    page.click("#reset")
+    page.evaluate(
+        "() => { fetch('/api/run', {method: 'POST', headers: {'content-type': 'application/json'}, body: JSON.stringify({steps: 200})}); }"
+    )
+    page.close()
+    time.sleep(0.5)
+    assert httpx.get(f"{server}/api/health").json() == {"status": "ok"}
+    state = httpx.get(f"{server}/api/state", timeout=30).json()
+    assert "decision" in state
+    assert httpx.post(f"{server}/api/reset", timeout=30).status_code == 200
