@@ -14,6 +14,7 @@ from tmo.experiments.settings import Protocol
 from tmo.kitchen.meals import Meal, sample_meals
 from tmo.learning import checkpoint
 from tmo.learning.config import DQNConfig
+from tmo.learning.dqn import EpisodeRecord
 from tmo.learning.protocol import AGENTS, evaluate, retrain, train_base
 
 
@@ -32,25 +33,11 @@ def fig3_job(goal: bool, size: int, seed: int, protocol: Protocol) -> list[dict[
     pool, test = meal_split(seed, protocol)
     training = pool[:size]
     model, _ = train_base(training, size * protocol.epochs, DQNConfig(goal_conditioned=goal, seed=seed))
-    rows = []
-    for agent in AGENTS:
-        for record in evaluate(model, test[: protocol.test_meals], agent, seed, protocol.backend):
-            rows.append(
-                {
-                    "experiment": "fig3",
-                    "seed": seed,
-                    "family": family_name(goal),
-                    "training_meals": size,
-                    "agent": agent,
-                    "meal": record.meal,
-                    "errors": record.errors,
-                    "wrong": record.wrong,
-                    "wrong_support": record.wrong_support,
-                    "completed": int(record.completed),
-                    "steps": record.steps,
-                }
-            )
-    return rows
+    return [
+        _row(record, "fig3", seed, goal, agent, training_meals=size)
+        for agent in AGENTS
+        for record in evaluate(model, test[: protocol.test_meals], agent, seed, protocol.backend)
+    ]
 
 
 def fig4_job(goal: bool, seed: int, protocol: Protocol, models_dir: str) -> list[dict[str, Any]]:
@@ -63,28 +50,33 @@ def fig4_job(goal: bool, seed: int, protocol: Protocol, models_dir: str) -> list
         Path(models_dir) / f"fig4-{family_name(goal)}-seed{seed}",
         {"training_meals": [m.index for m in training], "episodes": protocol.fig4_episodes, "seed": seed},
     )
-    rows = []
-    for agent in AGENTS:
-        for per_meal in retrain(
-            model, test[: protocol.retrain_meals], agent, protocol.retrain_episodes, seed
-        ):
-            for episode, record in enumerate(per_meal, 1):
-                rows.append(
-                    {
-                        "experiment": "fig4",
-                        "seed": seed,
-                        "family": family_name(goal),
-                        "agent": agent,
-                        "meal": record.meal,
-                        "episode": episode,
-                        "errors": record.errors,
-                        "wrong": record.wrong,
-                        "wrong_support": record.wrong_support,
-                        "completed": int(record.completed),
-                        "steps": record.steps,
-                    }
-                )
-    return rows
+    meals = test[: protocol.retrain_meals]
+    return [
+        _row(record, "fig4", seed, goal, agent, episode=episode)
+        for agent in AGENTS
+        for per_meal in retrain(model, meals, agent, protocol.retrain_episodes, seed, protocol.backend)
+        for episode, record in enumerate(per_meal, 1)
+    ]
+
+
+def _row(
+    record: EpisodeRecord, experiment: str, seed: int, goal: bool, agent: str, **where: int
+) -> dict[str, Any]:
+    """One raw result: which run it was, and the person's corrections in that episode."""
+    return {
+        "experiment": experiment,
+        "seed": seed,
+        "family": family_name(goal),
+        **({"training_meals": where["training_meals"]} if "training_meals" in where else {}),
+        "agent": agent,
+        "meal": record.meal,
+        **({"episode": where["episode"]} if "episode" in where else {}),
+        "errors": record.errors,
+        "wrong": record.wrong,
+        "wrong_support": record.wrong_support,
+        "completed": int(record.completed),
+        "steps": record.steps,
+    }
 
 
 def fig3_weight(size: int, protocol: Protocol) -> int:

@@ -14,14 +14,7 @@ class OverlayKind(Enum):
 
     @classmethod
     def parse(cls, value: OverlayKind | str) -> OverlayKind:
-        if isinstance(value, OverlayKind):
-            return value
-        try:
-            return cls(str(value).strip().lower())
-        except ValueError:
-            raise OverlayError(
-                f"unknown overlay kind {value!r}; the kinds are permit, prohibit and transfer"
-            ) from None
+        return _parse(cls, value, "overlay kind")
 
     @property
     def order(self) -> int:
@@ -43,12 +36,7 @@ class TransferMode(Enum):
 
     @classmethod
     def parse(cls, value: TransferMode | str) -> TransferMode:
-        if isinstance(value, TransferMode):
-            return value
-        try:
-            return cls(str(value).strip().lower())
-        except ValueError:
-            raise OverlayError(f"unknown transfer mode {value!r}; use 'move' or 'copy'") from None
+        return _parse(cls, value, "transfer mode")
 
 
 class ConflictPolicy(Enum):
@@ -65,11 +53,15 @@ class ConflictPolicy(Enum):
 
     @classmethod
     def parse(cls, value: ConflictPolicy | str) -> ConflictPolicy:
-        if isinstance(value, ConflictPolicy):
-            return value
-        try:
-            return cls(str(value).strip().lower().replace("_", "-"))
-        except ValueError:
-            raise OverlayError(
-                f"unknown conflict policy {value!r}; use drop-newest, drop-oldest or raise"
-            ) from None
+        return _parse(cls, value, "conflict policy")
+
+
+def _parse(kind: type[Enum], value: Enum | str, what: str):
+    """An enum member from itself or its value, in any case, with - or _; else an error listing them."""
+    if isinstance(value, kind):
+        return value
+    try:
+        return kind(str(value).strip().lower().replace("_", "-"))
+    except ValueError:
+        choices = ", ".join(member.value for member in kind)
+        raise OverlayError(f"unknown {what} {value!r}; use one of: {choices}") from None
