@@ -118,10 +118,6 @@ class CompiledRule:
         return tuple(leaf.at(state) for leaf in self._post_leaves)
 
 
-def compile_rule(rule: Rule, grounding: Grounding) -> CompiledRule:
-    return CompiledRule(rule, grounding)
-
-
 def _check_variables(rule: Rule) -> None:
     for pred in predicates_of(rule.pre) + predicates_of(rule.post):
         for arg in pred.args:

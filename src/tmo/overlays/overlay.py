@@ -10,7 +10,6 @@ import numpy as np
 from tmo.errors import OverlayError
 from tmo.logic.ast import Rule
 from tmo.logic.compiled import CompiledRule
-from tmo.logic.parser import parse_overlay_spec, parse_rule
 from tmo.logic.printer import format_rule
 from tmo.overlays.effects import (
     ScaleEffect,
@@ -51,24 +50,6 @@ class Overlay:
         self._constant: Effect | None = (
             None if compiled.post_const is None else self._effect_of(compiled.post_const)
         )
-
-    @classmethod
-    def build(
-        cls, domain: Any, kind: OverlayKind | str, rule: Rule | str, mode: TransferMode | str = "move"
-    ) -> Overlay:
-        """Parse (if text) and compile `rule` against `domain`."""
-        parsed = parse_rule(rule) if isinstance(rule, str) else rule
-        return cls(kind, domain.compile(parsed), mode)
-
-    @classmethod
-    def from_spec(cls, domain: Any, spec: str, mode: TransferMode | str = "move") -> Overlay:
-        """From text with a kind prefix: `permit: no_completed_dish(s) -> making_cereal(a)`."""
-        kind, rule = parse_overlay_spec(spec)
-        if kind is None:
-            raise OverlayError(
-                f"say which kind of overlay: 'permit: …', 'prohibit: …' or 'transfer: …' ({spec!r})"
-            )
-        return cls(kind, domain.compile(rule), mode)
 
     @property
     def rule(self) -> Rule:
