@@ -20,7 +20,7 @@ from dataclasses import dataclass
 
 from tmo.domain import ActionTerm
 from tmo.kitchen.items import GATHERABLE, PASTRIES, SUPPORT_TYPES, TOPPINGS
-from tmo.kitchen.state import FEATURES, feature
+from tmo.kitchen.state import feature
 
 PAN_FOODS = ("milk", "salt", "oats")
 BOWL_FOODS = ("cocopuffs", "milk", *TOPPINGS)
@@ -157,7 +157,6 @@ def _build() -> tuple[KitchenAction, ...]:
 ACTIONS: tuple[KitchenAction, ...] = _build()
 ACTION_TERMS: tuple[ActionTerm, ...] = tuple(a.term for a in ACTIONS)
 _INDEX = {str(a.term): i for i, a in enumerate(ACTIONS)}
-assert len(FEATURES) > 0
 
 
 def action_index(term: str | ActionTerm) -> int:

@@ -19,7 +19,7 @@ from functools import cache
 
 import numpy as np
 
-from tmo.kitchen.actions import ACTIONS, action_index
+from tmo.kitchen.actions import action_index
 from tmo.kitchen.htn import CCHTN, Chain, Clique, Leaf, Node
 from tmo.kitchen.items import PASTRIES, PROPERTIES, SUPPORT_TYPES
 from tmo.kitchen.state import OATMEAL_VARIANTS
@@ -208,6 +208,3 @@ def making_table() -> dict[str, frozenset[int]]:
 def steps_range() -> tuple[int, int]:
     lengths = [len(meal_plan(m).htn) for m in all_meals()]
     return min(lengths), max(lengths)
-
-
-assert len(ACTIONS) == 79

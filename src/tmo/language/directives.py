@@ -378,13 +378,13 @@ class Interpreter:
         for segment in segments:
             seg = " ".join(segment)
             who = None
-            if seg.startswith(
-                ("you ", "you will ", "you should ", "can you ", "could you ")
-            ) or seg.startswith("you"):
+            if segment[0] == "you" or tuple(segment[:2]) in (("can", "you"), ("could", "you")):
                 who = "do"
             if (
-                seg.startswith(("i will ", "i ", "let me ", "tell me how", "show me how"))
+                segment[0] == "i"
+                or tuple(segment[:2]) == ("let", "me")
                 or "tell me how" in seg
+                or "show me how" in seg
             ):
                 who = "say"
             if who is None or not (_MAKE & set(segment) or "tell" in segment or "show" in segment):

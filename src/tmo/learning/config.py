@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass
 
 
 @dataclass(frozen=True)
@@ -36,7 +36,6 @@ class DQNConfig:
     test_step_cap: int = 50
     goal_conditioned: bool = False
     seed: int = 0
-    extra: dict = field(default_factory=dict, compare=False)  # free-form notes carried in checkpoints
 
     def to_dict(self) -> dict:
         data = asdict(self)

@@ -169,7 +169,7 @@ class OverlayStack:
     def _resort(self) -> None:
         self._sorted = _in_order(self._entries)
         self._has_transfer = any(e.kind is OverlayKind.TRANSFER for e in self._entries)
-        self._plans: dict[tuple, list] = {}
+        self._plans: dict[tuple, list | None] = {}
 
     # -- one decision -------------------------------------------------------------------
 
@@ -184,14 +184,19 @@ class OverlayStack:
             _check_base(log_weights)
         weights = np.exp(log_weights - top)  # π(·|s) up to a constant factor
         steps: list[Step] | None = [] if trace else None
-        plan = None if trace else self._plan(state, feasible)
-        if plan is None:
+        if trace:
             shaped, active = shape(state, weights, self._sorted, self.tau, feasible, steps)
         else:
-            active, effects = plan
-            shaped = weights
-            for effect in effects:
-                shaped = effect.apply(shaped)
+            active, effects = self._plan(state, feasible)
+            if effects is None:  # a postcondition that depends on the state: Algorithm 1 step by step,
+                # over the overlays found active (τ = −∞: a second reading of a precondition,
+                # from a noisy classifier say, cannot disagree with the first)
+                chosen = [(oid, overlay) for oid, overlay in self._sorted if oid in active]
+                shaped, _ = shape(state, weights, chosen, -math.inf, feasible)
+            else:
+                shaped = weights
+                for effect in effects:
+                    shaped = effect.apply(shaped)
         total = shaped.sum()
         dropped: tuple[int, ...] = ()
         if total > _UNDERFLOW:
@@ -206,19 +211,21 @@ class OverlayStack:
             record = Trace(normalize(log_weights), tuple(steps), dropped, probs)
         return Shaped(probs, log_weights, active if type(active) is tuple else tuple(active), dropped, record)
 
-    def _plan(self, state: Any, feasible: np.ndarray | None) -> tuple[tuple[int, ...], list] | None:
+    def _plan(self, state: Any, feasible: np.ndarray | None) -> tuple[tuple[int, ...], list | None]:
         """The active overlays and their composed effects (see algorithm1.compose), cached per
-        set of active overlays (and mask, when a transfer is among them); None when some active
-        overlay's postcondition depends on the state, for which shape() evaluates it afresh."""
+        set of active overlays (and mask, when a transfer is among them). The effects are None
+        when an active overlay's postcondition depends on the state: no plan holds for it, and
+        that too is remembered."""
         tau = self.tau
         active = tuple([oid for oid, overlay in self._sorted if overlay.pre(state) > tau])
         key = (active, feasible.tobytes() if self._has_transfer and feasible is not None else None)
-        effects = self._plans.get(key)
-        if effects is None:
+        effects = self._plans.get(key, _UNSEEN)
+        if effects is _UNSEEN:
             chosen = [overlay for oid, overlay in self._sorted if oid in active]
             if any(overlay.compiled.post_depends_on_state for overlay in chosen):
-                return None
-            effects = compose([overlay.effect(state, feasible) for overlay in chosen])
+                effects = None
+            else:
+                effects = compose([overlay.effect(state, feasible) for overlay in chosen])
             self._plans[key] = effects
             if len(self._plans) > _PLAN_CACHE:
                 self._plans.pop(next(iter(self._plans)))
@@ -339,6 +346,7 @@ class OverlayStack:
         return f"OverlayStack({len(self)} overlays, τ={self.tau}, transfers {self.transfer_mode.value})"
 
 
+_UNSEEN = object()  # a plan-cache miss (None is a remembered "no plan")
 _PLAN_CACHE = 1024  # composed effects kept per stack (sets of active overlays × masks)
 
 
