@@ -200,3 +200,36 @@ def test_render_ansi_describes_the_kitchen():
     env.step(action_index("gather(bowl)"))
     text = env.render()
     assert "plain oatmeal" in text and "wrong" in text and "the person corrects" in text
+
+
+def test_a_step_of_the_meal_taken_before_it_is_due_counts_as_the_wrong_moment():
+    env = KitchenEnv()
+    env.reset(seed=0, options={"meal": 0})  # plain oatmeal with water, the robot does it, then a pastry
+    assert env.timing(action_index("gather(measuringcup)")) == "due"
+    assert env.timing(action_index("turn_on(stove, do)")) == "early"  # a later step of this meal
+    assert env.timing(action_index("turn_on(stove, say)")) == "early"  # its twin too
+    assert env.timing(action_index("gather(cocopuffs)")) == "other"  # not in this meal at all
+    _, _, _, _, info = env.step(action_index("turn_on(stove, do)"))
+    assert info["wrong_moment"] and env.wrong_moment == 1
+    env.step(env.pending)  # the person's correction: gather(measuringcup)
+    _, _, _, _, info = env.step(action_index("collect_water(measuringcup, say)"))  # wrong support only
+    assert info["judgement"] == "wrong_support" and not info["wrong_moment"]
+    env.step(env.pending)
+    _, _, _, _, info = env.step(action_index("gather(cocopuffs)"))  # wrong, but never a step of this meal
+    assert info["judgement"] == "wrong" and not info["wrong_moment"]
+    assert env.wrong_moment == 1 and env.errors == {"wrong": 2, "wrong_support": 1}
+
+
+def test_the_support_memory_observes_the_last_support_type_accepted():
+    meal = next(m for m in all_meals() if m.liquid == "water" and m.main_first and m.main_support == "say")
+    env = KitchenEnv(support_memory=True, goal_conditioned=True)
+    assert env.observation_space.shape == (len(FEATURES) + len(GOAL_FEATURES) + 2,)
+    obs, _ = env.reset(seed=0, options={"meal": meal})
+    assert obs[-2:].tolist() == [0, 0]
+    obs, *_ = env.step(action_index("gather(measuringcup)"))  # no support type: nothing remembered
+    assert obs[-2:].tolist() == [0, 0]
+    obs, *_ = env.step(action_index("collect_water(measuringcup, do)"))  # declined: not accepted
+    assert obs[-2:].tolist() == [0, 0]
+    obs, *_ = env.step(env.pending)  # the person's correction, the say form, is accepted
+    assert obs[-2:].tolist() == [0, 1]
+    assert env.reset(seed=0, options={"meal": meal})[0][-2:].tolist() == [0, 0]

@@ -17,7 +17,17 @@ from tmo.learning.agents import BaseAgent, OverlayAgent, ShieldAgent
 from tmo.learning.config import DQNConfig
 from tmo.learning.dqn import run_episodes
 from tmo.learning.generation import meal_overlays, meal_shields
-from tmo.learning.protocol import evaluate, make_agent, new_model, retrain, summarize, train_base
+from tmo.learning.protocol import (
+    DivergenceWarning,
+    evaluate,
+    make_agent,
+    new_model,
+    retrain,
+    retraining_copy,
+    summarize,
+    train_base,
+    training_curve,
+)
 from tmo.overlays import OverlayStack
 
 MEAL = all_meals()[137]
@@ -85,13 +95,14 @@ def test_a_shield_agent_substitutes_and_forbids():
     assert refine.refine(wanted, mask) == other and "refine:" in refine.describe()[0]
 
 
-def test_generated_overlays_and_shields_never_block_the_meal():
+@pytest.mark.parametrize("support", ["mask", "transfer"])
+def test_generated_overlays_and_shields_never_block_the_meal(support):
     domain = kitchen_domain()
     env = KitchenEnv(goal_conditioned=True)
     for meal in all_meals()[::7]:
         stack = OverlayStack(domain)
-        rules = meal_overlays(meal)
-        assert [k for k, _ in rules] == ["permit", "permit", "transfer"]
+        rules = meal_overlays(meal, support)
+        assert [k for k, _ in rules] == ["permit", "permit", "prohibit" if support == "mask" else "transfer"]
         for kind, rule in rules:
             stack.add(kind, rule)
         shields = meal_shields(meal)
@@ -109,6 +120,24 @@ def test_generated_overlays_and_shields_never_block_the_meal():
                 break
 
 
+def test_the_support_mask_removes_exactly_the_undesired_twins():
+    meal = next(
+        m for m in all_meals() if m.main == "fruity" and m.main_support == "do" and m.side_support == "say"
+    )
+    stack = OverlayStack(kitchen_domain())
+    kind, rule = meal_overlays(meal)[2]
+    stack.add(kind, rule)
+    obs = KitchenEnv().reset(seed=0, options={"meal": meal})[0]
+    probs = stack.apply(obs, np.zeros(len(ACTIONS))).probs
+    removed = {str(ACTIONS[i]) for i in np.flatnonzero(probs == 0)}
+    assert {"pour(salt, pan, say)", "turn_on(stove, say)", "put_in_microwave(muffin, do)"} <= removed
+    assert "turn_on(microwave, do)" in removed and "turn_on(stove, do)" not in removed
+    kept = {"gather(oats)", "boil_wait(say)", "microwave_wait(muffin, say)", "put_in_microwave(muffin, say)"}
+    assert not kept & removed  # no twin: gathering and waiting stay whatever their support type
+    with pytest.raises(ValueError, match="unknown support form"):
+        meal_overlays(meal, "swap")
+
+
 def test_overlays_need_fewer_rules_than_shields_and_both_print():
     meal = all_meals()[0]
     assert len(meal_overlays(meal)) == 3
@@ -117,6 +146,61 @@ def test_overlays_need_fewer_rules_than_shields_and_both_print():
     assert len(shields) == len(lines) > 3
     assert lines[0].startswith("forbid while no_completed_dish(s): gather(pie)")
     assert "alternative: gather(muffin) → gather(pie)" in lines
+
+
+def test_a_retraining_copy_starts_its_target_from_the_base_weights():
+    model, _ = train_base([MEAL], 8, DQNConfig(seed=4))  # trained: its weights are no longer the seed's
+    learner = retraining_copy(model)
+    base = model.q_network.state_dict()
+    for network in (learner.q_network, learner.target):
+        assert all(torch.equal(base[k], v) for k, v in network.state_dict().items())
+    assert (
+        len(learner.buffer) == 0
+        and learner.optimizer.param_groups[0]["lr"] == model.config.retrain_learning_rate
+    )
+    assert learner.config.batch_size == model.config.retrain_batch_size
+    obs = KitchenEnv().reset(seed=0, options={"meal": MEAL})[0]
+    assert np.array_equal(learner.q_values(obs), model.q_values(obs))
+
+
+def test_the_known_implementation_diverges_and_the_guard_says_so():
+    meals = list(all_meals()[100:105])
+    with pytest.warns(DivergenceWarning, match=r"max \|Q\| reached .* above 100"):
+        _, records = train_base(meals, 40, DQNConfig.known_implementation(seed=0))
+    assert max(r.max_abs_q for r in records) > 100
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", DivergenceWarning)
+        _, records = train_base(meals, 40, DQNConfig(seed=0))  # a target network: it stays bounded
+    assert max(r.max_abs_q for r in records) <= DQNConfig().q_bound
+    curve = training_curve(records, len(meals))
+    assert len(curve) == 8 and curve[-1]["epoch"] == 8
+    assert curve[-1]["corrections_per_meal"] < curve[0]["corrections_per_meal"]
+    assert all(np.isfinite(c["td_loss"]) and c["max_abs_q"] > 0 for c in curve[1:])
+
+
+def test_the_known_implementation_settings_are_named():
+    known = DQNConfig.known_implementation(seed=5)
+    assert not known.target_network and known.epsilon_start == known.epsilon_end == 0.0
+    assert known.retrain_lr_decay == 0.9 and known.seed == 5 and DQNConfig().target_network
+
+
+def test_retraining_decays_its_learning_rate_when_configured(monkeypatch):
+    import tmo.learning.protocol as protocol
+
+    seen = []
+    real = protocol.retraining_copy
+
+    def spy(model):
+        learner = real(model)
+        seen.append(learner)
+        return learner
+
+    monkeypatch.setattr(protocol, "retraining_copy", spy)
+    model = new_model(DQNConfig.known_implementation(seed=0))
+    retrain(model, [MEAL], "base", episodes=3)
+    assert seen[0].optimizer.param_groups[0]["lr"] == pytest.approx(0.002 * 0.9**3)
 
 
 def test_retraining_copies_the_model_per_meal():
@@ -184,14 +268,31 @@ def test_train_and_evaluate_commands(tmp_path):
     )
     assert result.exit_code == 0, result.output
     assert json.loads((out / "model.json").read_text())["training_meals"]
-    for agent in ("base", "overlay", "shield"):
+    result = runner.invoke(
+        app, ["train", "--meals", "3", "--episodes", "6", "--seed", "1", "--out", str(out), "--json"]
+    )
+    trained = json.loads(result.output)
+    assert (
+        0 < trained["max_abs_q"] <= trained["q_bound"] == 100 and trained["train_corrections_per_meal"] >= 0
+    )
+    assert len(trained["curve"]) == 2 and trained["config"] == "ours"
+    for agent in ("base", "overlay", "overlay-transfer", "shield"):
         result = runner.invoke(
             app, ["evaluate", "--model", str(out), "--agent", agent, "--meals", "3", "--json"]
         )
         assert result.exit_code == 0, result.output
         report = json.loads(result.output)
         assert report["meals"] == 3 and 0 <= report["completion_rate"] <= 1
-        assert report["corrections_per_meal"]["mean"] >= 0
+        assert report["corrections_per_meal"]["mean"] >= 0 and "retrain_first" not in report
+    result = runner.invoke(
+        app,
+        ["evaluate", "--model", str(out), "--agent", "overlay", "--meals", "2", "--retrain", "3", "--json"],
+    )
+    report = json.loads(result.output)
+    assert len(report["retrain_curve"]) == 3 and report["retrain_first"] == report["retrain_curve"][0]
+    assert report["retrain_last"] == report["retrain_curve"][-1]
+    assert runner.invoke(app, ["evaluate", "--model", str(out), "--retrain", "-1"]).exit_code == 2
+    assert runner.invoke(app, ["train", "--config", "paperish", "--out", str(out)]).exit_code == 2
     assert runner.invoke(app, ["evaluate", "--model", str(tmp_path / "none")]).exit_code == 2
     assert runner.invoke(app, ["evaluate", "--model", str(out), "--agent", "nope"]).exit_code == 2
 

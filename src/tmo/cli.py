@@ -8,6 +8,7 @@ from typing import Annotated
 
 import typer
 from rich.console import Console
+from rich.markup import escape
 
 app = typer.Typer(help="Transparent Matrix Overlays: if-then rules that reshape a policy at run time.")
 bench_app = typer.Typer(help="Benchmarks: measured here, recorded in docs/benchmarks.md.")
@@ -80,34 +81,70 @@ def train(
     goal: Annotated[bool, typer.Option("--goal/--no-goal", help="the goal in the observation")] = True,
     seed: Annotated[int, typer.Option(help="seed of the meal sample, the network and the person")] = 0,
     out: Annotated[str, typer.Option(help="directory for the model")] = "runs/model",
+    config_name: Annotated[
+        str, typer.Option("--config", help="ours (a target network) or known (the known implementation's)")
+    ] = "ours",
+    support_memory: Annotated[
+        bool,
+        typer.Option("--support-memory", help="observe the last support type accepted (beyond the paper)"),
+    ] = False,
+    as_json: Annotated[bool, typer.Option("--json", help="print one JSON object")] = False,
 ) -> None:
     """Train a base DQN with the simulated person on sampled meals; save it to --out."""
+    import warnings
+
     from rich.progress import Progress
 
     from tmo.kitchen.meals import sample_meals
     from tmo.learning.checkpoint import save
     from tmo.learning.config import DQNConfig
-    from tmo.learning.protocol import train_base
+    from tmo.learning.protocol import DivergenceWarning, evaluate, train_base, training_curve
 
+    if config_name not in ("ours", "known"):
+        console.print(f"[red]unknown configuration {escape(config_name)!r}; use ours or known[/]")
+        raise typer.Exit(2)
     training, _ = sample_meals(seed, meals)
-    config = DQNConfig(goal_conditioned=goal, seed=seed)
-    with Progress(console=console, transient=True) as progress:
+    make = DQNConfig.known_implementation if config_name == "known" else DQNConfig
+    config = make(goal_conditioned=goal, seed=seed, support_memory=support_memory)
+    with (
+        warnings.catch_warnings(record=True) as caught,
+        Progress(console=console, transient=True) as progress,
+    ):
+        warnings.simplefilter("always", DivergenceWarning)
         task = progress.add_task("training", total=episodes)
         model, records = train_base(training, episodes, config, on_episode=lambda _r: progress.advance(task))
-    tail = records[-min(len(records), len(training)) :]
     save(model, out, {"training_meals": [m.index for m in training], "episodes": episodes, "seed": seed})
-    errors = sum(r.errors for r in tail) / len(tail)
-    console.print(
-        f"saved {out}: {episodes} episodes on {meals} meals; last epoch {errors:.2f} corrections per meal"
-    )
+    fit = evaluate(model, training, "base", seed)  # a final greedy pass over the training meals
+    result = {
+        "model": out,
+        "config": config_name,
+        "episodes": episodes,
+        "training_meals": len(training),
+        "max_abs_q": max(r.max_abs_q for r in fit),
+        "q_bound": round(config.q_bound, 6),
+        "train_corrections_per_meal": sum(r.errors for r in fit) / len(fit),
+        "curve": training_curve(records, len(training)),
+    }
+    if as_json:
+        typer.echo(json.dumps(result))
+    else:
+        console.print(
+            f"saved {escape(out)}: {episodes} episodes on {meals} meals; on its own training meals "
+            f"{result['train_corrections_per_meal']:.2f} corrections per meal, max |Q| {result['max_abs_q']:.3g}"
+        )
+    for warning in caught:
+        console.print(f"[yellow]warning: {escape(str(warning.message))}[/]")
 
 
 @app.command()
 def evaluate(
     model: Annotated[str, typer.Option(help="directory of a trained model")],
-    agent: Annotated[str, typer.Option(help="base, overlay or shield")] = "base",
+    agent: Annotated[str, typer.Option(help="base, overlay, overlay-transfer or shield")] = "base",
     meals: Annotated[int, typer.Option(help="number of new test meals")] = 50,
     seed: Annotated[int, typer.Option(help="seed of the test meal sample")] = 0,
+    retrain_episodes: Annotated[
+        int, typer.Option("--retrain", help="retrain a copy per meal for K episodes (the Fig. 4 protocol)")
+    ] = 0,
     as_json: Annotated[bool, typer.Option("--json", help="print one JSON object")] = False,
     backend: Annotated[str, typer.Option(help="evaluate overlays with: compiled or prolog")] = "compiled",
 ) -> None:
@@ -116,16 +153,19 @@ def evaluate(
 
     from tmo.kitchen.meals import all_meals
     from tmo.learning.checkpoint import CheckpointError, load
-    from tmo.learning.protocol import AGENTS, summarize
+    from tmo.learning.protocol import AGENTS, retrain, summarize
     from tmo.learning.protocol import evaluate as run_evaluation
 
     if agent not in AGENTS:
-        console.print(f"[red]unknown agent {agent!r}; the agents are {', '.join(AGENTS)}[/]")
+        console.print(f"[red]unknown agent {escape(agent)!r}; the agents are {', '.join(AGENTS)}[/]")
+        raise typer.Exit(2)
+    if retrain_episodes < 0:
+        console.print(f"[red]--retrain must be 0 or more episodes, got {retrain_episodes}[/]")
         raise typer.Exit(2)
     try:
         dqn, meta = load(model)
     except CheckpointError as error:
-        console.print(f"[red]{error}[/]")
+        console.print(f"[red]{escape(str(error))}[/]")
         raise typer.Exit(2) from None
     seen = set(meta.get("training_meals", []))
     unseen = [m for m in all_meals() if m.index not in seen]
@@ -141,7 +181,18 @@ def evaluate(
         "completion_rate": sum(r.completed for r in records) / len(records),
         "wrong": sum(r.wrong for r in records),
         "wrong_support": sum(r.wrong_support for r in records),
+        "wrong_moment": sum(r.wrong_moment for r in records),
     }
+    if retrain_episodes:
+        runs = retrain(dqn, test, agent, retrain_episodes, seed, backend)
+        result["retrain_episodes"] = retrain_episodes
+        result["retrain_curve"] = [
+            float(np.mean([run[k].errors for run in runs])) for k in range(retrain_episodes)
+        ]
+        result["retrain_first"], result["retrain_last"] = (
+            result["retrain_curve"][0],
+            result["retrain_curve"][-1],
+        )
     if as_json:
         typer.echo(json.dumps(result))
         return
@@ -149,6 +200,11 @@ def evaluate(
         f"{agent}: {stats['mean']:.2f} corrections per meal (95% interval {stats['low']:.2f}–{stats['high']:.2f}) "
         f"over {len(test)} new meals; {result['completion_rate']:.0%} completed"
     )
+    if retrain_episodes:
+        console.print(
+            f"retrained {retrain_episodes} episodes per meal: {result['retrain_first']:.2f} → "
+            f"{result['retrain_last']:.2f} corrections per meal (first → last episode)"
+        )
 
 
 def _check_backend(backend: str) -> None:

@@ -18,12 +18,12 @@ from typing import Any
 import numpy as np
 
 from tmo.domain import Domain
-from tmo.kitchen import KitchenEnv
 from tmo.kitchen.meals import Meal
 from tmo.kitchen.predicates import kitchen_domain
 from tmo.learning.agents import OverlayAgent
 from tmo.learning.dqn import DQN, run_episodes
 from tmo.learning.generation import meal_overlays
+from tmo.learning.protocol import kitchen_env
 from tmo.logic.grounding import PredicateKind
 from tmo.overlays import OverlayStack
 
@@ -62,7 +62,7 @@ def imperfect_rows(
     seed: int,
     backend: str = "compiled",
 ) -> list[dict[str, Any]]:
-    env = KitchenEnv(goal_conditioned=model.config.goal_conditioned, max_steps=model.config.test_step_cap)
+    env = kitchen_env(model.config, testing=True)
     rows = []
     for p in levels:
         for tau in thresholds:

@@ -21,7 +21,7 @@ import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
-from tmo.kitchen.actions import ACTIONS
+from tmo.kitchen.actions import ACTIONS, alternative_of
 from tmo.kitchen.meals import Meal, all_meals
 from tmo.kitchen.person import (
     REWARD_DISH,
@@ -29,10 +29,11 @@ from tmo.kitchen.person import (
     REWARD_UNRECOVERABLE,
     REWARD_WRONG,
     REWARD_WRONG_SUPPORT,
+    WRONG,
     WRONG_SUPPORT,
     SimulatedPerson,
 )
-from tmo.kitchen.state import FEATURES, GOAL_FEATURES, feature, initial_state_features
+from tmo.kitchen.state import FEATURES, GOAL_FEATURES, MEMORY_FEATURES, feature, initial_state_features
 
 TRAIN_STEP_CAP = 45
 TEST_STEP_CAP = 50
@@ -71,6 +72,7 @@ class KitchenEnv(gym.Env):
         high_level_goal: bool = False,
         max_steps: int = TEST_STEP_CAP,
         render_mode: str | None = None,
+        support_memory: bool = False,
     ):
         if render_mode not in (None, "ansi"):
             raise ValueError(f"render_mode must be None or 'ansi', got {render_mode!r}")
@@ -87,7 +89,10 @@ class KitchenEnv(gym.Env):
         self.high_level_goal = high_level_goal
         self.max_steps = max_steps
         self.render_mode = render_mode
-        self.observation_space = spaces.MultiBinary(N_FEATURES + (N_GOAL if goal_conditioned else 0))
+        self.support_memory = support_memory
+        self.observation_space = spaces.MultiBinary(
+            N_FEATURES + (N_GOAL if goal_conditioned else 0) + (len(MEMORY_FEATURES) if support_memory else 0)
+        )
         self.action_space = spaces.Discrete(N_ACTIONS)
         self._state = _INITIAL.copy()
         self._goal = np.zeros(N_GOAL, dtype=np.int8)
@@ -96,6 +101,8 @@ class KitchenEnv(gym.Env):
         self.pending: int | None = None
         self.steps = 0
         self.errors = {"wrong": 0, "wrong_support": 0}
+        self.wrong_moment = 0  # of the wrong actions: a step of the meal taken before it was due
+        self._memory = np.zeros(len(MEMORY_FEATURES), dtype=np.int8)
         self.history: list[dict[str, Any]] = []
 
     # -- Gymnasium API ------------------------------------------------------------------
@@ -114,11 +121,13 @@ class KitchenEnv(gym.Env):
         self.pending = None
         self.steps = 0
         self.errors = {"wrong": 0, "wrong_support": 0}
+        self.wrong_moment = 0
+        self._memory[:] = 0
         self.history = []
         high_level = options.get("high_level_goal", self.high_level_goal)
         self.set_goal(dishes=meal.dishes) if high_level else self._set_meal_goal(meal)
         mask = self.action_masks()
-        return self._observation(), {
+        return self.observation(), {
             "action_mask": mask.astype(np.int8),
             "meal": meal.index,
             "meal_name": str(meal),
@@ -138,12 +147,15 @@ class KitchenEnv(gym.Env):
         feasible = bool(self._feasible()[performed])
         judgement = person.judge(performed if feasible else None, self.done, self.np_random)
         before = self.done
+        wrong_moment = judgement.kind == WRONG and self._is_early(performed)
         if judgement.correct:
             self.done = before | {performed}
             self._apply(performed)
+            self._remember_support(performed)
             reward = 0.0
         else:
             self.errors[judgement.kind] += 1
+            self.wrong_moment += wrong_moment
             reward = REWARD_WRONG_SUPPORT if judgement.kind == WRONG_SUPPORT else REWARD_WRONG
             if feasible and judgement.kind != WRONG_SUPPORT and ACTIONS[performed].stays_when_wrong:
                 self._apply(performed)
@@ -168,6 +180,7 @@ class KitchenEnv(gym.Env):
             "performed": performed,
             "forced": forced,
             "judgement": judgement.kind,
+            "wrong_moment": wrong_moment,
             "correction": self.pending,
             "reward": reward,
             "dish_completed": dish,
@@ -178,7 +191,7 @@ class KitchenEnv(gym.Env):
         info["errors"] = dict(self.errors)
         info["action_mask"] = self.action_masks().astype(np.int8)
         info["meal"] = person.meal.index
-        return self._observation(), reward, terminated, truncated, info
+        return self.observation(), reward, terminated, truncated, info
 
     def action_masks(self) -> np.ndarray:
         """Feasible actions (sb3-contrib's convention): only the correction while one is pending."""
@@ -224,10 +237,35 @@ class KitchenEnv(gym.Env):
     def goal(self) -> np.ndarray:
         return self._goal.copy()
 
-    def _observation(self) -> np.ndarray:
+    def observation(self) -> np.ndarray:
+        """What the agent sees: the state, then the goal and the support memory if configured."""
+        parts = [self._state]
         if self.goal_conditioned:
-            return np.concatenate((self._state, self._goal))
-        return self._state.copy()
+            parts.append(self._goal)
+        if self.support_memory:
+            parts.append(self._memory)
+        return np.concatenate(parts) if len(parts) > 1 else self._state.copy()
+
+    def timing(self, action: int) -> str:
+        """"due" if the action (in either support type) may come next, "early" if it is a later
+        step of the meal, else "other". Read before the action is stepped."""
+        if self.pending is not None:
+            return "due" if action == self.pending else "other"
+        valid = self.person.valid_next(self.done)
+        if action in valid or alternative_of(action) in valid:
+            return "due"
+        return "early" if self._is_early(action) else "other"
+
+    def _is_early(self, action: int) -> bool:
+        """A step of the meal not yet done (in either support type): taken when it was not due."""
+        steps = self.person.plan.htn.tasks
+        return any(
+            a is not None and a in steps and a not in self.done for a in (action, alternative_of(action))
+        )
+
+    def _remember_support(self, action: int) -> None:
+        if alternative_of(action) is not None:
+            self._memory[:] = (ACTIONS[action].support == "do", ACTIONS[action].support == "say")
 
     def _feasible(self) -> np.ndarray:
         return feasible_actions(self._state)

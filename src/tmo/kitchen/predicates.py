@@ -10,6 +10,7 @@ observations work as they are); a batch of states is a 2-D array.
 | making_<property>(a) | actions that are a step of some dish with that property, in some meal (gather(salt) is making_fruity: fruity oatmeal needs salt) |
 | do(a), say(a) | the support type; gathering is do, waiting is say |
 | alternative(a1, a2) | a1 and a2 are the same action but for the support type |
+| has_alternative(a) | the action has such a twin (not gathering, not waiting) |
 | uses_<item>(a), pastry_item(a), from_<shelf>_shelf(a) | actions that handle that item, any pastry, or an item kept on that shelf |
 | no_completed_dish(s), one_completed_dish(s), two_completed_dish(s) (also two_completed_meals) | how many of the meal's dishes are done |
 | oatmeal_done(s), cereal_done(s), pastry_done(s) | that dish is done |
@@ -22,7 +23,7 @@ from functools import cache
 import numpy as np
 
 from tmo.domain import ActionTerm, Domain
-from tmo.kitchen.actions import ACTION_TERMS, ACTIONS
+from tmo.kitchen.actions import ACTION_TERMS, ACTIONS, action_index, alternative_of
 from tmo.kitchen.items import DIET_PROPERTIES, DISHES, GATHERABLE, PASTRIES, PROPERTIES, SHELVES
 from tmo.kitchen.meals import making_table
 from tmo.kitchen.state import feature
@@ -85,6 +86,11 @@ def kitchen_domain() -> Domain:
         "alternative",
         lambda a: (a.functor, a.args[:-1]) if _support(a, explicit=True) else ("alone", str(a)),
         doc="the same action but for its support type",
+    )
+    domain.add_action_predicate(
+        "has_alternative",
+        lambda a: alternative_of(action_index(a)) is not None,
+        doc="the action can also be done with the other support type",
     )
     for item in (*GATHERABLE, "water"):
         domain.add_action_predicate(f"uses_{item}", lambda a, x=item: x in handled_items(a))

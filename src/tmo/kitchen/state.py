@@ -12,7 +12,8 @@
 | done(oatmeal), done(cereal), done(pastry) — as the person judges them | 3 |
 | error(milk_and_water) — both liquids in the pan, an unrecoverable state | 1 |
 
-69 features. The goal-conditioned observation appends 14 goal features (see GOAL_FEATURES).
+69 features. The goal-conditioned observation appends 14 goal features (see GOAL_FEATURES), and
+the support-memory observation (beyond the paper) 2 more (MEMORY_FEATURES).
 """
 
 from __future__ import annotations
@@ -52,6 +53,10 @@ GOAL_FEATURES: tuple[str, ...] = (
     *(f"goal_pastry({p})" for p in PASTRIES),
     *(f"goal_dish({d})" for d in ("cereal", "oatmeal", "pastry")),
 )
+
+# The support type of the last step the person accepted that had one (both 0 before any): the
+# meal's support preference is otherwise in no feature, goal or not.
+MEMORY_FEATURES: tuple[str, ...] = ("accepted_support(do)", "accepted_support(say)")
 
 
 def feature(name: str) -> int:

@@ -12,7 +12,7 @@ import torch
 
 from tmo.errors import TmoError
 from tmo.kitchen.actions import ACTION_TERMS
-from tmo.kitchen.state import FEATURES, GOAL_FEATURES
+from tmo.kitchen.state import FEATURES, GOAL_FEATURES, MEMORY_FEATURES
 from tmo.learning.config import DQNConfig
 from tmo.learning.dqn import DQN
 
@@ -24,8 +24,12 @@ class CheckpointError(TmoError, ValueError):
     """A checkpoint that cannot be used here: unreadable, corrupt, or for another layout."""
 
 
-def layout_fingerprint(goal_conditioned: bool) -> dict[str, Any]:
-    features = [*FEATURES, *(GOAL_FEATURES if goal_conditioned else ())]
+def layout_fingerprint(config: DQNConfig) -> dict[str, Any]:
+    features = [
+        *FEATURES,
+        *(GOAL_FEATURES if config.goal_conditioned else ()),
+        *(MEMORY_FEATURES if config.support_memory else ()),
+    ]
     actions = [str(a) for a in ACTION_TERMS]
     return {
         "actions": len(actions),
@@ -38,7 +42,7 @@ def layout_fingerprint(goal_conditioned: bool) -> dict[str, Any]:
 def save(model: DQN, directory: str | Path, extra: dict[str, Any] | None = None) -> Path:
     directory = Path(directory)
     directory.mkdir(parents=True, exist_ok=True)
-    fingerprint = layout_fingerprint(model.config.goal_conditioned)
+    fingerprint = layout_fingerprint(model.config)
     torch.save(
         {"format": FORMAT, "state_dict": model.q_network.state_dict(), "fingerprint": fingerprint},
         directory / WEIGHTS,
@@ -66,7 +70,7 @@ def load(directory: str | Path) -> tuple[DQN, dict[str, Any]]:
         raise CheckpointError(f"{weights} cannot be read as a tmo checkpoint: {error}") from None
     if not isinstance(payload, dict) or payload.get("format") != FORMAT:
         raise CheckpointError(f"{weights} is not a {FORMAT} checkpoint")
-    expected = layout_fingerprint(config.goal_conditioned)
+    expected = layout_fingerprint(config)
     stored = payload.get("fingerprint", {})
     if stored != expected:
         raise CheckpointError(

@@ -11,14 +11,18 @@ class DQNConfig:
     # implementation: two hidden layers of 32 with ReLU. We follow the implementation, whose
     # numbers the reproduction compares against; (32,) gives the paper's architecture.
     hidden_layers: tuple[int, ...] = (32, 32)
-    # Optimisation, all from the known implementation: Huber loss, Adam, lr 0.002, γ 0.99,
-    # batch 64, replay of 50,000 transitions, no target network.
+    # Optimisation, from the known implementation: Huber loss, Adam, lr 0.002, γ 0.99, batch 64,
+    # replay of 50,000 transitions.
     learning_rate: float = 0.002
     gamma: float = 0.99
     batch_size: int = 64
     buffer_size: int = 50_000
-    target_network: bool = False
-    target_update_interval: int = 500  # steps between target syncs, if target_network (CleanRL: 500)
+    # A target network, synced every 500 updates (CleanRL's interval). The known implementation
+    # has none, and without one Q-learning here diverges: max |Q| passes 10⁶ within 50 episodes
+    # although |Q| ≤ 1/(1 − γ) = 100 for any policy (docs/learning.md). `known_implementation()`
+    # turns it off again.
+    target_network: bool = True
+    target_update_interval: int = 500
     learning_starts: int = 64  # first update once a batch can be drawn (ours)
     train_frequency: int = 1  # gradient steps after every environment step (CleanRL: 1 for simple tasks)
     # ε-greedy exploration over the feasible actions, decayed linearly (CleanRL's schedule; the
@@ -31,11 +35,30 @@ class DQNConfig:
     retrain_batch_size: int = 32
     retrain_learning_rate: float = 0.002
     retrain_epsilon: float = 0.0
+    # The known implementation multiplies the retraining learning rate by 0.9 after every
+    # episode; we keep it constant (1.0), a choice measured in docs/learning.md.
+    retrain_lr_decay: float = 1.0
     # Episode caps, from the known implementation: 45 steps in training, 50 in testing.
     train_step_cap: int = 45
     test_step_cap: int = 50
     goal_conditioned: bool = False
+    # Beyond the paper: two observation features remembering the support type (do, say) of the
+    # last step the person accepted that had one — what the observation otherwise never records.
+    support_memory: bool = False
     seed: int = 0
+
+    @classmethod
+    def known_implementation(cls, **changes) -> DQNConfig:
+        """The known implementation's settings where they differ from ours: no target network, no
+        ε-greedy exploration (the person's corrections explore), retraining lr × 0.9 per episode.
+        Its Q-learning diverges; this keeps that reproducible."""
+        values = {"target_network": False, "epsilon_start": 0.0, "epsilon_end": 0.0, "retrain_lr_decay": 0.9}
+        return cls(**{**values, **changes})
+
+    @property
+    def q_bound(self) -> float:
+        """No return can exceed this in size: every reward lies in [−1, 1], so |Q| ≤ 1/(1 − γ)."""
+        return 1.0 / (1.0 - self.gamma)
 
     def to_dict(self) -> dict:
         data = asdict(self)

@@ -2,7 +2,9 @@
 
 The environment performs the person's corrective action at the step after a wrong one, whatever
 the agent chose; the transition stored and reinforced is always the action performed
-(`info["performed"]`). Q-learning targets take the max over the next state's feasible actions.
+(`info["performed"]`). Q-learning targets take the max over the next state's feasible actions,
+from a target network synced every `target_update_interval` updates. Every episode records what
+shows the learner's health: its largest |Q|, its mean TD loss, the corrections it needed.
 """
 
 from __future__ import annotations
@@ -29,8 +31,7 @@ class DQN:
         torch.manual_seed(config.seed)
         self.q_network = QNetwork(n_inputs, n_actions, config.hidden_layers)
         self.target = QNetwork(n_inputs, n_actions, config.hidden_layers) if config.target_network else None
-        if self.target is not None:
-            self.target.load_state_dict(self.q_network.state_dict())
+        self.sync_target()
         self.optimizer = torch.optim.Adam(self.q_network.parameters(), lr=config.learning_rate)
         self.buffer = ReplayBuffer(config.buffer_size, n_inputs, n_actions)
         self.updates = 0
@@ -57,6 +58,16 @@ class DQN:
             .astype(np.float64)
         )
 
+    def sync_target(self) -> None:
+        if self.target is not None:
+            self.target.load_state_dict(self.q_network.state_dict())
+
+    def load_weights(self, state_dict: dict) -> None:
+        """Start from these weights, the target network included (a fresh target would bootstrap
+        from a random network)."""
+        self.q_network.load_state_dict(state_dict)
+        self.sync_target()
+
     def set_learning(self, learning_rate: float) -> None:
         for group in self.optimizer.param_groups:
             group["lr"] = learning_rate
@@ -78,8 +89,8 @@ class DQN:
         loss.backward()
         self.optimizer.step()
         self.updates += 1
-        if self.target is not None and self.updates % self.config.target_update_interval == 0:
-            self.target.load_state_dict(self.q_network.state_dict())
+        if self.updates % self.config.target_update_interval == 0:
+            self.sync_target()
         return loss.item()
 
 
@@ -97,11 +108,23 @@ class EpisodeRecord:
     wrong_support: int
     completed: bool
     actions: list[int] = field(default_factory=list)  # performed, in order
+    wrong_moment: int = 0  # of the wrong: a step of the meal, taken before it was due
+    max_abs_q: float = 0.0  # the largest |Q(s, a)| over the feasible actions of the states visited
+    td_loss: float = float("nan")  # mean Huber TD loss of the episode's updates (nan: none)
+    # Where the agent's choice differs from the base policy's in the same state: a step taken
+    # early where the base's choice was due (worse timed), or the other way round (better timed).
+    worse_timed: int = 0
+    better_timed: int = 0
 
     @property
     def errors(self) -> int:
         """Corrections the person had to give."""
         return self.wrong + self.wrong_support
+
+    @property
+    def weighted_errors(self) -> float:
+        """The known implementation's count: a wrong support type is half an error."""
+        return self.wrong + 0.5 * self.wrong_support
 
 
 def run_episodes(
@@ -132,8 +155,15 @@ def run_episodes(
         meal = meals[order.pop(0)]
         obs, info = env.reset(seed=int(rng.integers(2**31)), options={"meal": meal})
         record = EpisodeRecord(info["meal"], 0, 0.0, 0, 0, False)
+        losses: list[float] = []
         while True:
-            decision = agent.decide(obs, info["action_mask"].astype(bool), rng, schedule(step))
+            feasible = info["action_mask"].astype(bool)
+            decision = agent.decide(obs, feasible, rng, schedule(step))
+            record.max_abs_q = max(record.max_abs_q, float(np.abs(decision.q_values[feasible]).max()))
+            if decision.action != decision.base_action and not decision.explored:
+                ours, base = env.timing(decision.action), env.timing(decision.base_action)
+                record.worse_timed += ours == "early" and base == "due"
+                record.better_timed += base == "early" and ours == "due"
             next_obs, reward, terminated, truncated, info = env.step(decision.action)
             performed = info["performed"]  # the person's correction, when one was pending
             if learn:
@@ -144,15 +174,18 @@ def run_episodes(
                     len(model.buffer) >= max(config.learning_starts, batch_size)
                     and step % config.train_frequency == 0
                 ):
-                    model.update(batch_size, rng)
+                    losses.append(model.update(batch_size, rng))
             record.actions.append(performed)
             record.reward += reward
             obs, step = next_obs, step + 1
             if terminated or truncated:
                 record.steps = info["step"]
                 record.wrong, record.wrong_support = info["errors"]["wrong"], info["errors"]["wrong_support"]
+                record.wrong_moment = env.wrong_moment
                 record.completed = bool(terminated and not info["unrecoverable"])
                 break
+        if losses:
+            record.td_loss = float(np.mean(losses))
         records.append(record)
         if on_episode is not None:
             on_episode(record)

@@ -4,7 +4,13 @@ Overlays, three per meal:
 - the main dish and its order: a permit of the main dish's steps, with its variant's toppings
   and its liquid, while no dish is done (main first) or once one is (main second);
 - the side dish and its order: a permit of the pastry's steps, described by its properties;
-- the support type: a transfer to the desired support type for each dish, until both are done.
+- the support type, until both dishes are done, in one of two forms (SUPPORT_FORMS):
+  "mask" (the default) prohibits each step of a dish done with the undesired support type where
+  the desired twin exists — the form the authors' simulation code used; "transfer" is the
+  paper's printed rule, a transfer from each undesired twin to the desired one. With a nearly
+  flat base distribution the transfer gathers each do/say pair's mass on one twin, so a due step
+  that has a twin outweighs one that has none and the robot takes steps before they are due
+  (docs/learning.md has the counts); the mask leaves the other steps' odds as they were.
 
 Variants and pastries are described by the properties the known implementation uses (egg:
 protein ∧ healthy; muffin: gluten ∧ healthy; roll: gluten; pie: fruity; jelly pastry: sweet;
@@ -50,8 +56,13 @@ def _order(meal: Meal, dish: str) -> str:
     return "no_completed_dish(s)" if dish == first else "one_completed_dish(s)"
 
 
-def meal_overlays(meal: Meal) -> list[tuple[str, str]]:
-    """(kind, rule) for the meal's three overlays."""
+SUPPORT_FORMS = ("mask", "transfer")
+
+
+def meal_overlays(meal: Meal, support: str = "mask") -> list[tuple[str, str]]:
+    """(kind, rule) for the meal's three overlays, the support-type one in the form `support`."""
+    if support not in SUPPORT_FORMS:
+        raise ValueError(f"unknown support form {support!r}; the forms are {', '.join(SUPPORT_FORMS)}")
     main = meal.main_dish
     if main == "cereal":
         main_post = "making_cereal(a)"
@@ -59,14 +70,22 @@ def meal_overlays(meal: Meal) -> list[tuple[str, str]]:
         liquid = "¬uses_milk(a)" if meal.liquid == "water" else "¬uses_water(a) ∧ ¬uses_measuringcup(a)"
         main_post = f"making_oatmeal(a) ∧ (¬topping(a) ∨ {TOPPING_DESCRIPTIONS[meal.main]}) ∧ {liquid}"
     side_post = f"making_pastry(a) ∧ (¬pastry_item(a) ∨ {SIDE_DESCRIPTIONS[meal.side]})"
-    support = (
-        f"¬two_completed_dish(s) → alternative(a1, a2) ∧ ((making_{main}(a1) ∧ {meal.main_support}(a1)) ∨ "
-        f"(making_pastry(a1) ∧ {meal.side_support}(a1)))"
-    )
+    if support == "transfer":
+        support_rule = (
+            "transfer",
+            f"¬two_completed_dish(s) → alternative(a1, a2) ∧ ((making_{main}(a1) ∧ {meal.main_support}(a1)) ∨ "
+            f"(making_pastry(a1) ∧ {meal.side_support}(a1)))",
+        )
+    else:
+        support_rule = (
+            "prohibit",
+            f"¬two_completed_dish(s) → has_alternative(a) ∧ ((making_{main}(a) ∧ ¬{meal.main_support}(a)) ∨ "
+            f"(making_pastry(a) ∧ ¬{meal.side_support}(a)))",
+        )
     return [
         ("permit", f"{_order(meal, main)} → {main_post}"),
         ("permit", f"{_order(meal, 'pastry')} → {side_post}"),
-        ("transfer", support),
+        support_rule,
     ]
 
 

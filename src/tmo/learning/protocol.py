@@ -6,11 +6,13 @@ meal, in a fresh shuffled order; "N epochs" on M meals is N·M episodes, and "50
 at 50 steps, and counts the person's corrections. Retraining (Fig. 4) starts from a copy of the
 base model's weights for each new meal (a fresh optimizer and an empty replay buffer) and plays
 that meal for 10 episodes, learning (batch 32, lr 0.002) with the meal's overlays or shields
-active, and counts the corrections in each episode.
+active, and counts the corrections in each episode. The retrained copy's target network starts
+from the base weights too.
 """
 
 from __future__ import annotations
 
+import warnings
 from collections.abc import Callable, Sequence
 from dataclasses import replace
 
@@ -20,19 +22,38 @@ from tmo.kitchen import KitchenEnv
 from tmo.kitchen.actions import ACTIONS
 from tmo.kitchen.meals import Meal
 from tmo.kitchen.predicates import kitchen_domain
-from tmo.kitchen.state import FEATURES, GOAL_FEATURES
+from tmo.kitchen.state import FEATURES, GOAL_FEATURES, MEMORY_FEATURES
 from tmo.learning.agents import BaseAgent, OverlayAgent, ShieldAgent
 from tmo.learning.config import DQNConfig
 from tmo.learning.dqn import DQN, EpisodeRecord, exploration, run_episodes
 from tmo.learning.generation import meal_overlays, meal_shields
 from tmo.overlays import OverlayStack
 
-AGENTS = ("base", "overlay", "shield")
+# "overlay" uses the generated support overlay in its mask form; "overlay-transfer" in the
+# paper's printed transfer form (tmo.learning.generation).
+AGENTS = ("base", "overlay", "overlay-transfer", "shield")
+
+
+class DivergenceWarning(UserWarning):
+    """Q-values larger than any return the rewards allow: the learner has diverged."""
 
 
 def new_model(config: DQNConfig) -> DQN:
-    n_inputs = len(FEATURES) + (len(GOAL_FEATURES) if config.goal_conditioned else 0)
+    n_inputs = (
+        len(FEATURES)
+        + (len(GOAL_FEATURES) if config.goal_conditioned else 0)
+        + (len(MEMORY_FEATURES) if config.support_memory else 0)
+    )
     return DQN(n_inputs, len(ACTIONS), config)
+
+
+def kitchen_env(config: DQNConfig, testing: bool) -> KitchenEnv:
+    """The kitchen as a model with this configuration observes it, with its episode cap."""
+    return KitchenEnv(
+        goal_conditioned=config.goal_conditioned,
+        support_memory=config.support_memory,
+        max_steps=config.test_step_cap if testing else config.train_step_cap,
+    )
 
 
 def make_agent(kind: str, model: DQN, meal: Meal | None = None, backend: str = "compiled"):
@@ -41,11 +62,13 @@ def make_agent(kind: str, model: DQN, meal: Meal | None = None, backend: str = "
         return BaseAgent(model)
     if meal is None:
         raise ValueError(f"a {kind} agent is made for a meal")
-    if kind == "overlay":
+    if kind in ("overlay", "overlay-transfer"):
         stack = OverlayStack(kitchen_domain(), backend=backend)
-        for overlay_kind, rule in meal_overlays(meal):
+        for overlay_kind, rule in meal_overlays(meal, "transfer" if kind == "overlay-transfer" else "mask"):
             stack.add(overlay_kind, rule)
-        return OverlayAgent(model, stack)
+        agent = OverlayAgent(model, stack)
+        agent.name = kind
+        return agent
     if kind == "shield":
         return ShieldAgent(model, meal_shields(meal))
     raise ValueError(f"unknown agent {kind!r}; the agents are {', '.join(AGENTS)}")
@@ -57,23 +80,49 @@ def train_base(
     config: DQNConfig,
     on_episode: Callable[[EpisodeRecord], None] | None = None,
 ) -> tuple[DQN, list[EpisodeRecord]]:
-    """Train a base policy on `meals` with the simulated person, no overlays or shields."""
+    """Train a base policy on `meals` with the simulated person, no overlays or shields. Warns
+    (DivergenceWarning) if its Q-values outgrew the bound the rewards allow."""
     model = new_model(config)
-    env = KitchenEnv(goal_conditioned=config.goal_conditioned, max_steps=config.train_step_cap)
+    env = kitchen_env(config, testing=False)
     rng = np.random.default_rng(config.seed)
     expected_steps = episodes * 30  # a meal takes 11–29 steps, a little more with corrections
     records = run_episodes(
         model, BaseAgent(model), env, meals, episodes, rng,
         learn=True, epsilon=exploration(config, expected_steps), on_episode=on_episode,
     )  # fmt: skip
+    largest = max((r.max_abs_q for r in records), default=0.0)
+    if largest > config.q_bound:
+        warnings.warn(
+            f"max |Q| reached {largest:.3g} during training, above {config.q_bound:.3g}, the largest return "
+            f"the rewards allow (1/(1 − γ)): Q-learning has diverged",
+            DivergenceWarning,
+            stacklevel=2,
+        )
     return model, records
+
+
+def training_curve(records: Sequence[EpisodeRecord], meals_per_epoch: int) -> list[dict[str, float]]:
+    """Per epoch of training: corrections per meal, mean TD loss and the largest |Q| seen."""
+    curve = []
+    for start in range(0, len(records), max(meals_per_epoch, 1)):
+        epoch = records[start : start + meals_per_epoch]
+        losses = [r.td_loss for r in epoch if np.isfinite(r.td_loss)]
+        curve.append(
+            {
+                "epoch": len(curve) + 1,
+                "corrections_per_meal": float(np.mean([r.errors for r in epoch])),
+                "td_loss": float(np.mean(losses)) if losses else float("nan"),
+                "max_abs_q": float(max(r.max_abs_q for r in epoch)),
+            }
+        )
+    return curve
 
 
 def evaluate(
     model: DQN, meals: Sequence[Meal], agent: str, seed: int = 0, backend: str = "compiled"
 ) -> list[EpisodeRecord]:
     """One greedy test episode per meal, with the agent's overlays or shields for that meal."""
-    env = KitchenEnv(goal_conditioned=model.config.goal_conditioned, max_steps=model.config.test_step_cap)
+    env = kitchen_env(model.config, testing=True)
     rng = np.random.default_rng(seed)
     records = []
     for meal in meals:
@@ -81,6 +130,23 @@ def evaluate(
             model, make_agent(agent, model, meal, backend), env, [meal], 1, rng, learn=False
         )
     return records
+
+
+def retraining_copy(model: DQN) -> DQN:
+    """A learner for one new meal: the base weights, in the target network too (a fresh target
+    would bootstrap from a random network), a fresh optimizer at the retraining rate, and an
+    empty replay buffer, so that what is learned comes from the new meal (the base model's own
+    buffer would drown it)."""
+    config = model.config
+    retraining = replace(
+        config,
+        learning_rate=config.retrain_learning_rate,
+        batch_size=config.retrain_batch_size,
+        learning_starts=config.retrain_batch_size,
+    )
+    learner = DQN(model.n_inputs, model.n_actions, retraining)
+    learner.load_weights(model.q_network.state_dict())
+    return learner
 
 
 def retrain(
@@ -91,22 +157,18 @@ def retrain(
     seed: int = 0,
     backend: str = "compiled",
 ) -> list[list[EpisodeRecord]]:
-    """For each meal, the base network retrained on it alone for `episodes` episodes: a copy of
-    its weights, a fresh optimizer at the retraining rate, and an empty replay buffer, so that
-    what is learned comes from the new meal (the base model's own buffer would drown it)."""
+    """For each meal, a `retraining_copy` of the base network trained on that meal alone for
+    `episodes` episodes, its learning rate × retrain_lr_decay after each episode."""
     config = model.config
-    env = KitchenEnv(goal_conditioned=config.goal_conditioned, max_steps=config.test_step_cap)
+    env = kitchen_env(config, testing=True)
     rng = np.random.default_rng(seed)
-    retraining = replace(
-        config,
-        learning_rate=config.retrain_learning_rate,
-        batch_size=config.retrain_batch_size,
-        learning_starts=config.retrain_batch_size,
-    )
     results = []
     for meal in meals:
-        learner = DQN(model.n_inputs, model.n_actions, retraining)
-        learner.q_network.load_state_dict(model.q_network.state_dict())
+        learner = retraining_copy(model)
+
+        def decay(_record: EpisodeRecord, learner: DQN = learner) -> None:
+            learner.set_learning(learner.optimizer.param_groups[0]["lr"] * config.retrain_lr_decay)
+
         results.append(
             run_episodes(
                 learner,
@@ -118,6 +180,7 @@ def retrain(
                 learn=True,
                 epsilon=config.retrain_epsilon,
                 batch_size=config.retrain_batch_size,
+                on_episode=decay,
             )
         )
     return results

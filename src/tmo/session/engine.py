@@ -76,7 +76,9 @@ class Session:
         self.groups: list[RuleGroup] = []
         self.goal: tuple[str, ...] = ()
         self.env = KitchenEnv(
-            goal_conditioned=model.config.goal_conditioned, max_steps=model.config.test_step_cap
+            goal_conditioned=model.config.goal_conditioned,
+            support_memory=model.config.support_memory,
+            max_steps=model.config.test_step_cap,
         )
         self.obs, self.info = self.env.reset(seed=seed, options={"meal": meal, "high_level_goal": True})
         self.env.set_goal(dishes=())  # no goal until the person gives one
@@ -186,9 +188,7 @@ class Session:
         self.obs = self._observe()
 
     def _observe(self) -> np.ndarray:
-        return (
-            np.concatenate((self.env.state, self.env.goal)) if self.env.goal_conditioned else self.env.state
-        )
+        return self.env.observation()
 
     # -- acting ---------------------------------------------------------------------------
 
