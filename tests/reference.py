@@ -1,8 +1,10 @@
 """Algorithm 1 written out plainly, action by action in probability space, as a test oracle.
 
 It follows the project's two readings (docs/overlays.md): overlays are applied one after another
-to all actions (lines 7–8 overlay-major), and a transfer either moves (the text) or copies
-(line 13 as printed). No logs, no caches, no vectorization.
+to all actions (lines 7–8 overlay-major), and a transfer either moves (the text), copies
+(line 13 as printed) or replaces (beyond the paper: the target takes the larger of its own
+probability and l* times its source's; each source keeps 1 − the largest degree any of its
+targets claims). No logs, no caches, no vectorization.
 """
 
 import numpy as np
@@ -35,6 +37,13 @@ def reference_shape(state, probs, overlays, tau=0.0, feasible=None):
             if mode == "copy":
                 for i in range(n):
                     new[i] = (1.0 - best[i]) * pi[i] + best[i] * pi[source[i]]  # line 13
+            elif mode == "replace":
+                demand = [0.0] * n
+                for i in range(n):
+                    if best[i] > 0:
+                        demand[source[i]] = max(demand[source[i]], best[i])
+                for i in range(n):
+                    new[i] = max((1.0 - demand[i]) * pi[i], best[i] * pi[source[i]])
             else:
                 claimed = [0.0] * n
                 for i in range(n):

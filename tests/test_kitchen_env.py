@@ -205,10 +205,13 @@ def test_render_ansi_describes_the_kitchen():
 def test_a_step_of_the_meal_taken_before_it_is_due_counts_as_the_wrong_moment():
     env = KitchenEnv()
     env.reset(seed=0, options={"meal": 0})  # plain oatmeal with water, the robot does it, then a pastry
-    assert env.timing(action_index("gather(measuringcup)")) == "due"
-    assert env.timing(action_index("turn_on(stove, do)")) == "early"  # a later step of this meal
-    assert env.timing(action_index("turn_on(stove, say)")) == "early"  # its twin too
-    assert env.timing(action_index("gather(cocopuffs)")) == "other"  # not in this meal at all
+    assert env.preview(action_index("gather(measuringcup)")) == "correct"
+    assert env.preview(action_index("turn_on(stove, do)")) == "early"  # a later step of this meal
+    assert env.preview(action_index("turn_on(stove, say)")) == "early"  # its twin too
+    assert env.preview(action_index("gather(cocopuffs)")) == "wrong"  # not in this meal at all
+    env.step(action_index("gather(measuringcup)"))
+    assert env.preview(action_index("collect_water(measuringcup, say)")) == "wrong_support"
+    env.reset(seed=0, options={"meal": 0})
     _, _, _, _, info = env.step(action_index("turn_on(stove, do)"))
     assert info["wrong_moment"] and env.wrong_moment == 1
     env.step(env.pending)  # the person's correction: gather(measuringcup)

@@ -10,13 +10,14 @@ from typer.testing import CliRunner
 
 from tmo.cli import app
 from tmo.kitchen import KitchenEnv, all_meals
-from tmo.kitchen.actions import ACTIONS, action_index
+from tmo.kitchen.actions import ACTIONS, action_index, alternative_of
+from tmo.kitchen.meals import making_table
 from tmo.kitchen.predicates import kitchen_domain
 from tmo.learning import checkpoint
 from tmo.learning.agents import BaseAgent, OverlayAgent, ShieldAgent
 from tmo.learning.config import DQNConfig
 from tmo.learning.dqn import run_episodes
-from tmo.learning.generation import meal_overlays, meal_shields
+from tmo.learning.generation import meal_overlays, meal_shields, meal_stack
 from tmo.learning.protocol import (
     DivergenceWarning,
     evaluate,
@@ -95,16 +96,13 @@ def test_a_shield_agent_substitutes_and_forbids():
     assert refine.refine(wanted, mask) == other and "refine:" in refine.describe()[0]
 
 
-@pytest.mark.parametrize("support", ["mask", "transfer"])
+@pytest.mark.parametrize("support", ["replace", "mask", "transfer"])
 def test_generated_overlays_and_shields_never_block_the_meal(support):
-    domain = kitchen_domain()
     env = KitchenEnv(goal_conditioned=True)
     for meal in all_meals()[::7]:
-        stack = OverlayStack(domain)
         rules = meal_overlays(meal, support)
         assert [k for k, _ in rules] == ["permit", "permit", "prohibit" if support == "mask" else "transfer"]
-        for kind, rule in rules:
-            stack.add(kind, rule)
+        stack = meal_stack(meal, support)
         shields = meal_shields(meal)
         obs, info = env.reset(seed=0, options={"meal": meal})
         while True:
@@ -118,6 +116,27 @@ def test_generated_overlays_and_shields_never_block_the_meal(support):
             obs, _, terminated, _, info = env.step(due[0])
             if terminated:
                 break
+
+
+def test_the_support_replacement_keeps_the_base_choice_in_the_desired_form():
+    meal = next(
+        m for m in all_meals() if m.main == "fruity" and m.main_support == "do" and m.side_support == "say"
+    )
+    env = KitchenEnv()
+    obs, info = env.reset(seed=0, options={"meal": meal})
+    mask = info["action_mask"].astype(bool)
+    stack = OverlayStack(kitchen_domain())
+    kind, rule = meal_overlays(meal)[2]
+    stack.add(kind, rule, transfer_mode="replace")
+    rng = np.random.default_rng(0)
+    for _ in range(50):  # whatever the base prefers, the overlay robot takes it, in the wanted form
+        q = rng.normal(size=len(ACTIONS))
+        base = int(np.argmax(np.where(mask, q, -np.inf)))
+        chosen = stack.apply(obs, np.where(mask, q, -np.inf), mask).greedy()
+        twin = alternative_of(base)
+        desired = meal.side_support if base in making_table()["pastry"] else meal.main_support
+        expected = base if twin is None or ACTIONS[base].support == desired else twin
+        assert chosen == expected, (str(ACTIONS[base]), str(ACTIONS[chosen]))
 
 
 def test_the_support_mask_removes_exactly_the_undesired_twins():

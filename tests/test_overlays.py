@@ -56,7 +56,7 @@ states = st.fixed_dictionaries(
 q_values = st.lists(st.floats(-30, 30), min_size=A, max_size=A).map(np.array)
 masks = st.lists(st.booleans(), min_size=A, max_size=A).map(np.array).filter(lambda m: m.any())
 stacks = st.lists(st.sampled_from(ALL), max_size=5)
-modes = st.sampled_from(["move", "copy"])
+modes = st.sampled_from(["move", "copy", "replace"])
 
 
 def build(specs, mode="move", **options):
@@ -414,6 +414,8 @@ def test_batch_errors_name_the_row():
         ("copy", 1.0, [0.4, 0.4, 0.2]),
         ("move", 0.5, [0.3, 0.4, 0.3]),
         ("copy", 0.5, [0.48, 0.28, 0.24]),
+        ("replace", 1.0, [0.0, 2 / 3, 1 / 3]),
+        ("replace", 0.5, [1 / 3, 1 / 3, 1 / 3]),
     ],
 )
 def test_the_worked_example_of_docs_overlays(mode, degree, expected):
@@ -424,3 +426,19 @@ def test_the_worked_example_of_docs_overlays(mode, degree, expected):
     stack.add("transfer", "alternative(a1, a2) & say(a1)")
     probs = stack.apply(None, np.log(np.array([0.6, 0.1, 0.3]))).probs
     np.testing.assert_allclose(probs, expected)
+
+
+def test_a_replace_transfer_never_outweighs_an_action_the_policy_preferred():
+    domain = Domain("doc", ["stir(do)", "stir(say)", "wait"])
+    domain.add_relation_by_key("alternative", lambda a: a.functor)
+    domain.add_action_predicate("say", lambda a: a.args == ("say",))
+    base = np.log(np.array([0.35, 0.2, 0.45]))  # wait is preferred to either form of stirring
+    chosen = {}
+    for mode in ("move", "replace"):
+        stack = OverlayStack(domain, transfer_mode=mode)
+        stack.add("transfer", "alternative(a1, a2) & say(a1)")
+        chosen[mode] = stack.apply(None, base).greedy()
+    assert chosen == {"move": 1, "replace": 2}  # the sum 0.55 beats wait; the larger 0.35 does not
+    stack = OverlayStack(domain)  # per overlay: a move stack can hold a replace transfer
+    stack.add("transfer", "alternative(a1, a2) & say(a1)", transfer_mode="replace")
+    assert stack.apply(None, base).greedy() == 2 and "mode=replace" in repr(stack.entries[0].overlay)

@@ -10,6 +10,7 @@ from tmo.experiments.imperfect import noisy_kitchen
 from tmo.experiments.reproduce import reproduce
 from tmo.experiments.settings import Protocol
 from tmo.kitchen.meals import all_meals
+from tmo.learning.protocol import AGENTS
 
 TINY = Protocol(
     seeds=(0,),
@@ -22,6 +23,10 @@ TINY = Protocol(
     retrain_meals=2,
     noise_levels=(1.0, 0.8),
     noise_meals=2,
+    ablations=("ours", "last bits perturbed"),
+    ablation_retrain_meals=1,
+    budget_sizes=(3,),
+    budget_episodes=4,
     quick=True,
 )
 
@@ -33,13 +38,28 @@ def test_the_same_seed_reproduces_the_same_numbers(tmp_path):
         outputs.append(
             {
                 name: (tmp_path / run / name).read_text()
-                for name in ("fig3.csv", "fig4.csv", "imperfect.csv", "case_studies.json")
+                for name in (
+                    "fig3.csv",
+                    "fig4.csv",
+                    "imperfect.csv",
+                    "case_studies.json",
+                    "training.csv",
+                    "fit.csv",
+                    "ablations.csv",
+                    "budget.csv",
+                    "floor.json",
+                )
             }
         )
     assert outputs[0] == outputs[1]
     fig3 = outputs[0]["fig3.csv"].splitlines()
     assert fig3[0].startswith("experiment,seed,family,training_meals,agent,meal,errors")
-    assert len(fig3) == 1 + 2 * 3 * 2  # families × agents × test meals
+    assert len(fig3) == 1 + 2 * len(AGENTS) * 2  # families × agents × test meals
+    fit = outputs[0]["fit.csv"].splitlines()
+    assert len(fit) == 1 + 2 * 3 * 2 + 2 * 3  # Fig. 3 and Fig. 4 (× families), budget × training meals
+    floor = json.loads(outputs[0]["floor.json"])
+    assert set(floor) == {"goal", "no_goal", "goal+memory", "no_goal+memory"}
+    assert floor["goal+memory"]["errors"] < floor["goal"]["errors"] < floor["no_goal"]["errors"]
 
 
 def test_the_quick_protocol_runs_end_to_end(tmp_path):
@@ -49,6 +69,7 @@ def test_the_quick_protocol_runs_end_to_end(tmp_path):
     for name in (
         "fig3.png",
         "fig4.png",
+        "training.png",
         "case_a.png",
         "case_b.png",
         "case_c.png",
@@ -64,6 +85,11 @@ def test_the_quick_protocol_runs_end_to_end(tmp_path):
         "**Table 5**",
         "## The case studies",
         "imperfect predicates",
+        "## The learners' health",
+        "**The aliasing floor**",
+        "**Right step, wrong moment**",
+        "**What each mechanism changed**",
+        "## Our settings against the known implementation's",
         "**(1)",
         "**(4)",
     ):
@@ -71,11 +97,13 @@ def test_the_quick_protocol_runs_end_to_end(tmp_path):
     assert "quick protocol" in report
     manifest = json.loads((out / "manifest.json").read_text())
     assert manifest["protocol"]["quick"] and manifest["seconds"] < 180
+    assert manifest["torch"].startswith("2.") and manifest["torch_threads"] == 1 and manifest["cpu"]
     cases = json.loads((out / "case_studies.json").read_text())
     assert [c["case"] for c in cases] == ["a", "b", "c"]
     for case in cases:
         assert case["paper"]["overlay"] <= case["paper"]["base"]
-        assert {"errors", "wrong", "wrong_support", "steps", "rules"} <= set(case["overlay"])
+        assert {"errors", "wrong", "wrong_support", "wrong_moment", "steps", "rules"} <= set(case["overlay"])
+        assert case["overlay"]["wrong_moment"] <= case["overlay"]["wrong"]
         assert case["overlay"]["transcript"]["events"][0]["input"] == case["directives"][0]["text"]
 
 
@@ -121,3 +149,53 @@ def test_noisy_predicates_are_exact_at_p_1_and_misread_below():
     }
     assert readings == {0.7, 0.3}
     assert len(all_meals()) == 520
+
+
+def test_the_aliasing_floor_is_the_best_map_from_observation_to_action():
+    from tmo.experiments.floor import aliasing_floor
+    from tmo.kitchen.actions import alternative_of
+    from tmo.kitchen.meals import meal_plan
+
+    one = next(m for m in all_meals() if m.main == "cereal" and not m.main_first)
+    assert aliasing_floor(True, meals=[one])["errors"] == 0  # one meal: always a right action
+    # Two cereal meals that differ only in the main dish's support type look the same in every
+    # state: at each step of the cereal that has a twin (the two pours), one of them is wrong.
+    twin = next(
+        m
+        for m in all_meals()
+        if m.main == one.main
+        and m.side == one.side
+        and m.main_first == one.main_first
+        and m.liquid == one.liquid
+        and m.side_support == one.side_support
+        and m.main_support != one.main_support
+    )
+    steps = sum(alternative_of(t) is not None for t in meal_plan(one).dish_tasks[one.main_dish])
+    floor = aliasing_floor(True, meals=[one, twin])
+    assert floor["errors"] == steps / 2 and floor["weighted"] == steps / 4
+    # Remembering the support type accepted leaves only the first such step to guess.
+    assert aliasing_floor(True, support_memory=True, meals=[one, twin])["errors"] == 0.5
+
+
+def test_last_bit_perturbation_moves_each_weight_by_at_most_one_unit():
+    import numpy as np
+    import torch
+
+    from tmo.experiments.ablations import perturb_last_bits, variant_config
+    from tmo.learning.protocol import new_model
+
+    model = new_model(variant_config("ours", True, 0))
+    before = [p.detach().clone() for p in model.q_network.parameters()]
+    perturb_last_bits(model, 0)
+    after = list(model.q_network.parameters())
+    moved = 0
+    for a, b in zip(before, after, strict=True):
+        units = (b.detach().view(torch.int32).long() - a.view(torch.int32).long()).abs()
+        assert int(units.max()) <= 1
+        assert torch.allclose(a, b, rtol=1e-6, atol=0)
+        moved += int((units == 1).sum())
+    assert moved > 0.5 * sum(p.numel() for p in after)
+    for t, q in zip(model.target.parameters(), after, strict=True):
+        assert torch.equal(t, q)  # the target starts from the perturbed weights too
+    assert variant_config("known implementation", True, 0).target_network is False
+    assert variant_config("support memory", False, 3).support_memory and np.isfinite(model.config.q_bound)

@@ -97,6 +97,7 @@ def run_case_study(case: CaseStudy, model: DQN, seed: int = 0, backend: str = "c
             "errors": sum(transcript["errors"].values()),
             "wrong": transcript["errors"]["wrong"],
             "wrong_support": transcript["errors"]["wrong_support"],
+            "wrong_moment": session.env.wrong_moment,  # of the wrong: a step of the meal before it was due
             "completed": transcript["completed"],
             "steps": [
                 {

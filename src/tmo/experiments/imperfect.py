@@ -22,10 +22,9 @@ from tmo.kitchen.meals import Meal
 from tmo.kitchen.predicates import kitchen_domain
 from tmo.learning.agents import OverlayAgent
 from tmo.learning.dqn import DQN, run_episodes
-from tmo.learning.generation import meal_overlays
+from tmo.learning.generation import meal_stack
 from tmo.learning.protocol import kitchen_env
 from tmo.logic.grounding import PredicateKind
-from tmo.overlays import OverlayStack
 
 
 def noisy_kitchen(p: float, rng: np.random.Generator) -> Domain:
@@ -68,9 +67,7 @@ def imperfect_rows(
         for tau in thresholds:
             rng = np.random.default_rng([seed, int(p * 1000), int(tau * 1000)])
             for meal in meals:
-                stack = OverlayStack(noisy_kitchen(p, rng), tau=tau, backend=backend)
-                for kind, rule in meal_overlays(meal):
-                    stack.add(kind, rule)
+                stack = meal_stack(meal, backend=backend, domain=noisy_kitchen(p, rng), tau=tau)
                 record = run_episodes(model, OverlayAgent(model, stack), env, [meal], 1, rng, learn=False)[0]
                 rows.append(
                     {

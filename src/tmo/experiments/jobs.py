@@ -15,7 +15,7 @@ from tmo.kitchen.meals import Meal, sample_meals
 from tmo.learning import checkpoint
 from tmo.learning.config import DQNConfig
 from tmo.learning.dqn import EpisodeRecord
-from tmo.learning.protocol import AGENTS, evaluate, retrain, train_base
+from tmo.learning.protocol import AGENTS, evaluate, retrain, train_base, training_curve
 
 
 def meal_split(seed: int, protocol: Protocol) -> tuple[list[Meal], list[Meal]]:
@@ -28,34 +28,81 @@ def family_name(goal: bool) -> str:
     return "goal" if goal else "no_goal"
 
 
-def fig3_job(goal: bool, size: int, seed: int, protocol: Protocol) -> list[dict[str, Any]]:
-    """Train on `size` meals for the protocol's epochs; test base, overlays and shields on new meals."""
+def fig3_job(
+    goal: bool, size: int, seed: int, protocol: Protocol, episodes: int | None = None
+) -> list[dict[str, Any]]:
+    """Train on `size` meals for the protocol's epochs (or `episodes` in all: experiment
+    "fig3_budget"); test base, overlays and shields on new meals; and the learner's health: its
+    curve and its fit on its own training meals."""
     pool, test = meal_split(seed, protocol)
     training = pool[:size]
-    model, _ = train_base(training, size * protocol.epochs, DQNConfig(goal_conditioned=goal, seed=seed))
-    return [
-        _row(record, "fig3", seed, goal, agent, training_meals=size)
-        for agent in AGENTS
-        for record in evaluate(model, test[: protocol.test_meals], agent, seed, protocol.backend)
-    ]
+    config = DQNConfig(goal_conditioned=goal, seed=seed)
+    model, records = train_base(training, episodes or size * protocol.epochs, config)
+    experiment = "fig3" if episodes is None else "fig3_budget"
+    where = {"training_meals": size}
+    rows = health_rows(model, records, training, experiment, seed, goal, **where)
+    for agent in AGENTS:
+        tested = evaluate(model, test[: protocol.test_meals], agent, seed, protocol.backend)
+        rows += [_row(record, experiment, seed, goal, agent, **where) for record in tested]
+        rows += change_rows(tested, experiment, seed, goal, agent, **where)
+    return rows
 
 
 def fig4_job(goal: bool, seed: int, protocol: Protocol, models_dir: str) -> list[dict[str, Any]]:
     """Train on 50 meals for 500 episodes; retrain a copy per new meal for 10 episodes, per agent."""
     pool, test = meal_split(seed, protocol)
     training = pool[: protocol.fig4_meals]
-    model, _ = train_base(training, protocol.fig4_episodes, DQNConfig(goal_conditioned=goal, seed=seed))
+    model, records = train_base(training, protocol.fig4_episodes, DQNConfig(goal_conditioned=goal, seed=seed))
     checkpoint.save(
         model,
         Path(models_dir) / f"fig4-{family_name(goal)}-seed{seed}",
         {"training_meals": [m.index for m in training], "episodes": protocol.fig4_episodes, "seed": seed},
     )
+    where = {"training_meals": protocol.fig4_meals}
+    rows = health_rows(model, records, training, "fig4", seed, goal, **where)
     meals = test[: protocol.retrain_meals]
+    for agent in AGENTS:
+        for per_meal in retrain(model, meals, agent, protocol.retrain_episodes, seed, protocol.backend):
+            rows += [
+                _row(record, "fig4", seed, goal, agent, episode=k) for k, record in enumerate(per_meal, 1)
+            ]
+    return rows
+
+
+def health_rows(model, records, training, experiment, seed, goal, **where) -> list[dict[str, Any]]:
+    """The training curve (one "curve" row per epoch) and the fit on the training meals (one
+    "fit" row per meal: a final greedy pass, with the largest |Q| it saw)."""
+    rows = [
+        {"experiment": "curve", "of": experiment, "seed": seed, "family": family_name(goal), **where, **point}
+        for point in training_curve(records, len(training))
+    ]
+    for record in evaluate(model, training, "base", seed):
+        row = _row(record, "fit", seed, goal, "base", **where)
+        rows.append({**row, "of": experiment, "max_abs_q": record.max_abs_q})
+    return rows
+
+
+def change_rows(records, experiment, seed, goal, agent, **where) -> list[dict[str, Any]]:
+    """Where the agent chose otherwise than the base would have in the same state: what changed it,
+    and how the person would have judged each choice (summed over the meals)."""
+    total: dict[tuple[str, str, str], int] = {}
+    for record in records:
+        for key, n in record.changes.items():
+            total[key] = total.get(key, 0) + n
     return [
-        _row(record, "fig4", seed, goal, agent, episode=episode)
-        for agent in AGENTS
-        for per_meal in retrain(model, meals, agent, protocol.retrain_episodes, seed, protocol.backend)
-        for episode, record in enumerate(per_meal, 1)
+        {
+            "experiment": "changes",
+            "of": experiment,
+            "seed": seed,
+            "family": family_name(goal),
+            **where,
+            "agent": agent,
+            "via": via,
+            "base": base,
+            "chosen": chosen,
+            "count": n,
+        }
+        for (via, base, chosen), n in sorted(total.items())
     ]
 
 
@@ -74,6 +121,9 @@ def _row(
         "errors": record.errors,
         "wrong": record.wrong,
         "wrong_support": record.wrong_support,
+        "wrong_moment": record.wrong_moment,
+        "worse_timed": record.worse_timed,
+        "better_timed": record.better_timed,
         "completed": int(record.completed),
         "steps": record.steps,
     }
@@ -81,8 +131,8 @@ def _row(
 
 def fig3_weight(size: int, protocol: Protocol) -> int:
     """Roughly how long a job takes, in episodes trained, for the progress bar."""
-    return size * protocol.epochs + 3 * protocol.test_meals
+    return size * protocol.epochs + len(AGENTS) * protocol.test_meals
 
 
 def fig4_weight(protocol: Protocol) -> int:
-    return protocol.fig4_episodes + 3 * protocol.retrain_meals * protocol.retrain_episodes
+    return protocol.fig4_episodes + len(AGENTS) * protocol.retrain_meals * protocol.retrain_episodes

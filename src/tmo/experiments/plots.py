@@ -1,5 +1,6 @@
-"""The figures: Fig. 3 as grouped bars with 95% intervals, Fig. 4 as learning curves, a Fig. 5-style
-timeline per case study, and the imperfect-predicate study."""
+"""The figures: Fig. 3 as grouped bars with 95% intervals, Fig. 4 as learning curves, the base
+policies' training curves, a Fig. 5-style timeline per case study, and the imperfect-predicate
+study."""
 
 from __future__ import annotations
 
@@ -16,7 +17,13 @@ import numpy as np
 
 from tmo.learning.protocol import AGENTS, summarize
 
-COLOURS = {"base": "#7f7f7f", "overlay": "#2ca02c", "shield": "#d62728"}
+COLOURS = {
+    "base": "#7f7f7f",
+    "overlay": "#2ca02c",
+    "overlay-transfer": "#98df8a",
+    "overlay-mask": "#17becf",
+    "shield": "#d62728",
+}
 JUDGEMENT_COLOURS = {"correct": "#2ca02c", "wrong": "#d62728", "wrong_support": "#ff7f0e"}
 FAMILIES = (("goal", "goal in the state"), ("no_goal", "no goal in the state"))
 
@@ -40,7 +47,7 @@ def fig3(rows: Sequence[dict[str, Any]], path: Path) -> None:
             means = np.array([s["mean"] for s in stats])
             errors = np.array([[s["mean"] - s["low"] for s in stats], [s["high"] - s["mean"] for s in stats]])
             ax.bar(
-                np.arange(len(sizes)) + (k - 1) * width,
+                np.arange(len(sizes)) + (k - (len(AGENTS) - 1) / 2) * width,
                 means,
                 width,
                 yerr=errors,
@@ -54,6 +61,33 @@ def fig3(rows: Sequence[dict[str, Any]], path: Path) -> None:
     axes[0].set_ylabel("corrections per new meal (mean, 95% interval)")
     axes[0].legend()
     fig.suptitle("Fig. 3: adaptation to new meal preferences without training")
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
+def training(rows: Sequence[dict[str, Any]], path: Path) -> None:
+    """Each Fig. 4 base policy's training: corrections per meal and the largest |Q| per epoch."""
+    curves = [r for r in rows if r["of"] == "fig4"]
+    fig, axes = plt.subplots(2, 2, figsize=(10, 6), sharex=True, sharey="row")
+    for column, (family, title) in enumerate(FAMILIES):
+        seeds = sorted({r["seed"] for r in curves if r["family"] == family})
+        for seed in seeds:
+            points = [r for r in curves if r["family"] == family and r["seed"] == seed]
+            epochs = [r["epoch"] for r in points]
+            axes[0, column].plot(
+                epochs, [r["corrections_per_meal"] for r in points], marker="o", label=f"seed {seed}"
+            )
+            axes[1, column].plot(epochs, [r["max_abs_q"] for r in points], marker="o", label=f"seed {seed}")
+        axes[0, column].set_title(title)
+        axes[1, column].axhline(100, color="#d62728", linestyle="--", linewidth=1, label="bound 1/(1 − γ)")
+        axes[1, column].set_yscale("log")
+        axes[1, column].set_xlabel("epoch (one episode per training meal)")
+    axes[0, 0].set_ylabel("corrections per training meal")
+    axes[1, 0].set_ylabel("largest |Q| seen")
+    axes[0, 0].legend()
+    axes[1, 0].legend()
+    fig.suptitle("The Fig. 4 base policies' training")
     fig.tight_layout()
     fig.savefig(path, dpi=120)
     plt.close(fig)

@@ -11,6 +11,7 @@ from scipy import stats as scipy_stats
 from tmo.learning.protocol import AGENTS, summarize
 
 FAMILY_TITLES = {"goal": "goal in the state", "no_goal": "no goal in the state"}
+TRAINING_TITLES = {"fig3": "Fig. 3", "fig3_budget": "Fig. 3 with 500 episodes", "fig4": "Fig. 4"}
 
 
 def _errors(rows, **where) -> list[float]:
@@ -54,6 +55,13 @@ def write_report(
     imperfect: Sequence[dict[str, Any]],
     base_reference: float,
     manifest: dict[str, Any],
+    *,
+    floor: dict[str, dict[str, float]] | None = None,
+    curve: Sequence[dict[str, Any]] = (),
+    fit: Sequence[dict[str, Any]] = (),
+    changes: Sequence[dict[str, Any]] = (),
+    fig3_budget: Sequence[dict[str, Any]] = (),
+    ablation: Sequence[dict[str, Any]] = (),
 ) -> str:
     protocol = manifest["protocol"]
     out = ["# Reproduction report", ""]
@@ -65,7 +73,12 @@ def write_report(
         f"episodes on each of {protocol['retrain_meals']} new meals. Wall time {manifest['seconds']:.0f} s with "
         f"{manifest['workers']} workers on {manifest['cores']} cores. Errors are the person's corrections: completely "
         "wrong actions plus wrong support types. Intervals are 95% t-intervals over meals (and seeds); p-values are "
-        "paired t-tests over the same meals unless said otherwise.",
+        'paired t-tests over the same meals unless said otherwise. "overlays" is the generated set with the support '
+        'overlay as a mask of the undesired twins; "overlays (transfer)" with the paper\'s printed transfer.',
+        "",
+        f"Computed with torch {manifest.get('torch', '?')} ({manifest.get('torch_blas', '?')}, "
+        f"{manifest.get('torch_cpu_capability', '?')}, {manifest.get('torch_threads', '?')} thread), numpy "
+        f"{manifest.get('numpy', '?')} ({manifest.get('numpy_blas', '?')}) on {manifest.get('cpu', '?')}.",
         "",
     ]
     if protocol["quick"]:
@@ -74,19 +87,23 @@ def write_report(
             "",
         ]
 
+    out += _health(curve, fit)
+
     # -- Fig. 3 ------------------------------------------------------------------------------
     out += ["## Fig. 3: new meal preferences, no training", ""]
     out += [
-        "| family | training meals | base | overlays | shields | overlays − base (p) |",
-        "|---|---|---|---|---|---|",
+        "| family | training meals | fit: base on its training meals | base | overlays | overlays (transfer) "
+        "| overlays (mask) | shields | overlays − base (p) |",
+        "|---|---|---|---|---|---|---|---|---|",
     ]
     sizes = sorted({r["training_meals"] for r in fig3})
     for family in FAMILY_TITLES:
         for size in sizes:
             cells = [_cell(_errors(fig3, family=family, training_meals=size, agent=a)) for a in AGENTS]
+            own = _cell(_errors(fit, of="fig3", family=family, training_meals=size))
             diff, p, _ = _paired(fig3, "overlay", "base", family=family, training_meals=size)
             out.append(
-                f"| {FAMILY_TITLES[family]} | {size} | {' | '.join(cells)} | {diff:+.2f} (p={p:.2g}) |"
+                f"| {FAMILY_TITLES[family]} | {size} | {own} | {' | '.join(cells)} | {diff:+.2f} (p={p:.2g}) |"
             )
     out += [
         "",
@@ -94,6 +111,11 @@ def write_report(
         "model and the shields, that shields do worst, and that goal conditioning makes no significant difference.",
         "",
     ]
+    out += _floor(floor)
+    out += _counted_both_ways(fig3)
+    out += _timing(fig3, changes, cases)
+    out += _what_changed(changes)
+    out += _budget(fig3, fig3_budget)
 
     # -- Fig. 4 and Tables 3–5 ------------------------------------------------------------------
     episodes = sorted({r["episode"] for r in fig4})
@@ -154,7 +176,12 @@ def write_report(
         )
     out += [
         "",
-        "Each case's directives and the step at which each was given are in case_studies.json; timelines in case_*.png.",
+        "Each case's directives and the step at which each was given are in case_studies.json; timelines in case_*.png. "
+        "Of the overlay robot's errors, a step of the meal taken before it was due: "
+        + ", ".join(f"({c['case']}) {c['overlay'].get('wrong_moment', '–')}" for c in cases)
+        + "; of the base robot's: "
+        + ", ".join(f"({c['case']}) {c['base'].get('wrong_moment', '–')}" for c in cases)
+        + ".",
         "",
     ]
 
@@ -174,10 +201,201 @@ def write_report(
         )
     out += [""]
 
+    out += _ablations(ablation)
+
     # -- the four questions ------------------------------------------------------------------------
     out += ["## The paper's questions (§4), answered by these data", ""]
     out += [_rq1(fig3, cases), "", _rq2(improvement, final), "", _rq3(fig3, fig4), "", _rq4(fig3, final), ""]
     return "\n".join(out) + "\n"
+
+
+def _mean(values: Sequence[float]) -> str:
+    return f"{np.mean(values):.2f}" if len(values) else "–"
+
+
+def _health(curve, fit) -> list[str]:
+    if not curve:
+        return []
+    out = ["## The learners' health", ""]
+    out += [
+        "Every reward lies in [−1, 1], so no return exceeds 1/(1 − γ) = 100 in size: a larger |Q| means the learner "
+        "has diverged. The curves of the Fig. 4 trainings are in training.png.",
+        "",
+        "| training | family | largest |Q| in training | largest |Q|, final greedy pass | corrections per meal, "
+        "first → last epoch | fit: corrections on its training meals |",
+        "|---|---|---|---|---|---|",
+    ]
+    for of, size in sorted({(r["of"], r["training_meals"]) for r in curve}):
+        for family in FAMILY_TITLES:
+            points = [
+                r for r in curve if r["of"] == of and r["training_meals"] == size and r["family"] == family
+            ]
+            if not points:
+                continue
+            own = [r for r in fit if r["of"] == of and r["training_meals"] == size and r["family"] == family]
+            last = max(r["epoch"] for r in points)
+            first_c = [r["corrections_per_meal"] for r in points if r["epoch"] == 1]
+            last_c = [r["corrections_per_meal"] for r in points if r["epoch"] == last]
+            out.append(
+                f"| {TRAINING_TITLES[of]}, {size} meals | {FAMILY_TITLES[family]} | "
+                f"{max(r['max_abs_q'] for r in points):.3g} | {max((r['max_abs_q'] for r in own), default=float('nan')):.3g} | "
+                f"{np.mean(first_c):.2f} → {np.mean(last_c):.2f} | {_cell([r['errors'] for r in own])} |"
+            )
+    return [*out, ""]
+
+
+def _floor(floor) -> list[str]:
+    if not floor:
+        return []
+
+    def get(key, what="errors"):
+        return floor.get(key, {}).get(what, float("nan"))
+
+    return [
+        f"**The aliasing floor** (tmo.experiments.floor): along every perfect path of all 520 meals, the best map from "
+        f"observation to action still needs {get('goal'):.2f} corrections per meal with the goal in the state and "
+        f"{get('no_goal'):.2f} without ({get('goal', 'weighted'):.2f} and {get('no_goal', 'weighted'):.2f} counting a "
+        f"wrong support type as half). No base policy can do better on average over all meals; the observation never "
+        f"records the support type the person wants. With two features remembering the last support type the person "
+        f"accepted (beyond the paper) the floor falls to {get('goal+memory'):.2f} and {get('no_goal+memory'):.2f}.",
+        "",
+    ]
+
+
+def _counted_both_ways(fig3) -> list[str]:
+    out = [
+        "**Counted both ways** (Fig. 3, all configurations): corrections per new meal as we count them, and as the "
+        "known implementation does (a wrong support type is half an error).",
+        "",
+        "| count | " + " | ".join(AGENTS) + " |",
+        "|---|" + "---|" * len(AGENTS),
+    ]
+    ours = [_mean([r["errors"] for r in fig3 if r["agent"] == a]) for a in AGENTS]
+    half = [_mean([r["wrong"] + 0.5 * r["wrong_support"] for r in fig3 if r["agent"] == a]) for a in AGENTS]
+    out += [f"| ours | {' | '.join(ours)} |", f"| wrong support = 0.5 | {' | '.join(half)} |", ""]
+    return out
+
+
+def _timing(fig3, changes, cases) -> list[str]:
+    if "wrong_moment" not in (fig3[0] if fig3 else {}):
+        return []
+    per_agent = {a: [r["wrong_moment"] for r in fig3 if r["agent"] == a] for a in AGENTS}
+    worse = {
+        a: sum(
+            r["count"]
+            for r in changes
+            if r["agent"] == a
+            and r["chosen"] == "early"
+            and r["base"] in ("correct", "wrong_support")
+            and r["of"] == "fig3"
+        )
+        for a in AGENTS
+    }
+    better = {
+        a: sum(
+            r["count"]
+            for r in changes
+            if r["agent"] == a
+            and r["base"] == "early"
+            and r["chosen"] in ("correct", "wrong_support")
+            and r["of"] == "fig3"
+        )
+        for a in AGENTS
+    }
+    out = [
+        "**Right step, wrong moment** (Fig. 3, all configurations): a completely wrong action that is a step of the "
+        "meal not yet due. Along each robot's own path, per meal; and, in the same states, how often an agent took "
+        "a step early where the base's own choice was due (worse timed) or the other way round (better timed), in all.",
+        "",
+        "| | " + " | ".join(AGENTS) + " |",
+        "|---|" + "---|" * len(AGENTS),
+        "| wrong moment per meal | " + " | ".join(_mean(per_agent[a]) for a in AGENTS) + " |",
+        "| worse timed than the base, same state | "
+        + " | ".join(str(worse[a]) if a != "base" else "–" for a in AGENTS)
+        + " |",
+        "| better timed than the base, same state | "
+        + " | ".join(str(better[a]) if a != "base" else "–" for a in AGENTS)
+        + " |",
+        "",
+    ]
+    return out
+
+
+def _what_changed(changes) -> list[str]:
+    rows = [r for r in changes if r["of"] == "fig3" and r["agent"] != "base"]
+    if not rows:
+        return []
+    out = [
+        "**What each mechanism changed** (Fig. 3, all configurations, in the same states): where an agent chose "
+        "otherwise than the base would have, what made it (for shields, which shield), and how the person would "
+        "have judged the base's choice and the agent's. *Removed*: the base's choice was an error and the agent's "
+        "is right; *added*: the other way round.",
+        "",
+        "| agent | via | changed | removed | added | both wrong |",
+        "|---|---|---|---|---|---|",
+    ]
+    for agent, via in sorted({(r["agent"], r["via"]) for r in rows}):
+        mine = [r for r in rows if r["agent"] == agent and r["via"] == via]
+        total = sum(r["count"] for r in mine)
+        removed = sum(r["count"] for r in mine if r["base"] != "correct" and r["chosen"] == "correct")
+        added = sum(r["count"] for r in mine if r["base"] == "correct" and r["chosen"] != "correct")
+        out.append(f"| {agent} | {via} | {total} | {removed} | {added} | {total - removed - added} |")
+    return [*out, ""]
+
+
+def _budget(fig3, budget) -> list[str]:
+    if not budget:
+        return []
+    out = [
+        "**The known implementation's budget**: Fig. 3 trained 500 episodes at every size instead of 50 epochs.",
+        "",
+        "| family | training meals | base: 50 epochs | base: 500 episodes | overlays: 50 epochs | overlays: 500 episodes |",
+        "|---|---|---|---|---|---|",
+    ]
+    for family in FAMILY_TITLES:
+        for size in sorted({r["training_meals"] for r in budget}):
+            cells = [
+                _cell(_errors(rows, family=family, training_meals=size, agent=agent))
+                for agent in ("base", "overlay")
+                for rows in (fig3, budget)
+            ]
+            out.append(f"| {FAMILY_TITLES[family]} | {size} | {' | '.join(cells)} |")
+    return [*out, ""]
+
+
+def _ablations(rows) -> list[str]:
+    if not rows:
+        return []
+    from tmo.experiments.ablations import VARIANTS
+
+    out = [
+        "## Our settings against the known implementation's, one at a time",
+        "",
+        "The Fig. 4 setting (goal in the state, 50 meals × 500 episodes), every seed; tested on the new meals, and "
+        "retrained 10 episodes on the first of them (first → last episode).",
+        "",
+        "| variant | largest |Q| in training | fit: base on its training meals | base, new meals | overlays, new meals "
+        "| base retrained | overlays retrained |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for variant in [v for v in VARIANTS if any(r["variant"] == v for r in rows)]:
+        mine = [r for r in rows if r["variant"] == variant]
+
+        def errors(phase, agent="base", mine=mine):
+            return [r["errors"] for r in mine if r["phase"] == phase and r["agent"] == agent]
+
+        q = max(r["max_abs_q"] for r in mine if r["phase"] == "training")
+        out.append(
+            f"| {variant} | {q:.3g} | {_cell(errors('fit'))} | {_cell(errors('test'))} | "
+            f"{_cell(errors('test', 'overlay'))} | {_mean(errors('retrain_first'))} → {_mean(errors('retrain_last'))} | "
+            f"{_mean(errors('retrain_first', 'overlay'))} → {_mean(errors('retrain_last', 'overlay'))} |"
+        )
+    out += [
+        "",
+        *(f"- {name}: {text}" for name, text in VARIANTS.items() if any(r["variant"] == name for r in rows)),
+        "",
+    ]
+    return out
 
 
 def _rq1(fig3, cases) -> str:

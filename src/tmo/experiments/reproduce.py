@@ -1,6 +1,9 @@
 """`tmo reproduce`: every experiment of §5, spread over the machine's cores, written to one folder.
 
 DIR/fig3.csv, fig4.csv, imperfect.csv   raw results, one row per seed × configuration × agent × meal (× episode)
+DIR/training.csv, fit.csv               the learners' health: each training's curve, and its fit on its own meals
+DIR/changes.csv                         where an agent chose otherwise than the base would have, and how it was judged
+DIR/budget.csv, ablations.csv, floor.json  the known implementation's settings measured; the aliasing floor
 DIR/case_studies.json                   each case: directives, steps, errors, full transcripts
 DIR/fig3.png, fig4.png, case_*.png, imperfect.png
 DIR/report.md                           the tables beside the paper's numbers, and the four questions
@@ -15,6 +18,7 @@ import json
 import multiprocessing
 import os
 import platform
+import re
 import time
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
@@ -23,7 +27,9 @@ from typing import Any
 import numpy as np
 
 from tmo.experiments import plots
+from tmo.experiments.ablations import ablation_job, ablation_weight
 from tmo.experiments.case_studies import CASE_STUDIES, run_case_study
+from tmo.experiments.floor import aliasing_floor
 from tmo.experiments.imperfect import imperfect_rows
 from tmo.experiments.jobs import family_name, fig3_job, fig3_weight, fig4_job, fig4_weight, meal_split
 from tmo.experiments.report import write_report
@@ -44,6 +50,14 @@ def reproduce(out: Path, protocol: Protocol, workers: int | None = None, progres
             jobs.append((fig4_job, (goal, seed, protocol, str(models)), fig4_weight(protocol)))
             for size in protocol.training_sizes:
                 jobs.append((fig3_job, (goal, size, seed, protocol), fig3_weight(size, protocol)))
+            for size in protocol.budget_sizes:
+                budget = (goal, size, seed, protocol, protocol.budget_episodes)
+                jobs.append((fig3_job, budget, protocol.budget_episodes + 4 * protocol.test_meals))
+        for variant in protocol.ablations:
+            jobs.append((ablation_job, (variant, seed, protocol), ablation_weight(protocol)))
+    for goal in protocol.families:
+        for memory in (False, True):
+            jobs.append((floor_job, (goal, memory), 2000))
     jobs.sort(key=lambda job: -job[2])  # longest first, so the cores finish together
     total = sum(weight for *_, weight in jobs)
     task = progress.add_task("training and testing", total=total) if progress else None
@@ -56,8 +70,14 @@ def reproduce(out: Path, protocol: Protocol, workers: int | None = None, progres
             if progress:
                 progress.advance(task, weight)
     rows = [row for i in sorted(results, key=lambda i: _job_order(jobs[i])) for row in results[i]]
-    fig3 = [r for r in rows if r["experiment"] == "fig3"]
-    fig4 = [r for r in rows if r["experiment"] == "fig4"]
+    by_experiment: dict[str, list[dict[str, Any]]] = {}
+    for row in rows:
+        by_experiment.setdefault(row["experiment"], []).append(row)
+    fig3, fig4 = by_experiment.get("fig3", []), by_experiment.get("fig4", [])
+    floor = {
+        f"{family_name(r['goal'])}{'+memory' if r['memory'] else ''}": r["floor"]
+        for r in by_experiment.get("floor", [])
+    }
 
     seed = protocol.seeds[0]
     model, _ = checkpoint.load(models / f"fig4-{family_name(True)}-seed{seed}")
@@ -83,9 +103,19 @@ def reproduce(out: Path, protocol: Protocol, workers: int | None = None, progres
     _write_csv(out / "fig3.csv", fig3)
     _write_csv(out / "fig4.csv", fig4)
     _write_csv(out / "imperfect.csv", imperfect)
+    for name, experiment in (
+        ("training", "curve"),
+        ("fit", "fit"),
+        ("changes", "changes"),
+        ("budget", "fig3_budget"),
+        ("ablations", "ablation"),
+    ):
+        _write_csv(out / f"{name}.csv", by_experiment.get(experiment, []))
+    (out / "floor.json").write_text(json.dumps(floor, indent=1))
     (out / "case_studies.json").write_text(json.dumps(cases, indent=1, ensure_ascii=False))
     plots.fig3(fig3, out / "fig3.png")
     plots.fig4(fig4, out / "fig4.png")
+    plots.training(by_experiment.get("curve", []), out / "training.png")
     for case in cases:
         plots.timeline(case, out / f"case_{case['case']}.png")
     plots.imperfect(imperfect, base_reference, out / "imperfect.png")
@@ -94,12 +124,54 @@ def reproduce(out: Path, protocol: Protocol, workers: int | None = None, progres
         "seconds": round(time.perf_counter() - start, 1),
         "workers": workers,
         "cores": os.cpu_count(),
-        "python": platform.python_version(),
-        "numpy": np.__version__,
+        **machine_details(),
     }
-    (out / "report.md").write_text(write_report(fig3, fig4, cases, imperfect, base_reference, manifest))
+    extra = {
+        name: by_experiment.get(name, []) for name in ("curve", "fit", "changes", "fig3_budget", "ablation")
+    }
+    report = write_report(fig3, fig4, cases, imperfect, base_reference, manifest, floor=floor, **extra)
+    (out / "report.md").write_text(report)
     (out / "manifest.json").write_text(json.dumps(manifest, indent=1))
     return manifest
+
+
+def floor_job(goal: bool, memory: bool) -> list[dict[str, Any]]:
+    return [{"experiment": "floor", "goal": goal, "memory": memory, "floor": aliasing_floor(goal, memory)}]
+
+
+def machine_details() -> dict[str, Any]:
+    """What the numbers were computed on: floating-point results differ in the last bits between
+    CPUs and kernels, and a learner's figures must not depend on them (ablation "last bits perturbed")."""
+    import torch
+
+    cpu = platform.processor() or platform.machine()
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                cpu = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    blas = re.search(r"BLAS_INFO=(\w+)", torch.__config__.show())
+    return {
+        "python": platform.python_version(),
+        "numpy": np.__version__,
+        "torch": torch.__version__,
+        "torch_threads": torch.get_num_threads(),
+        "cpu": cpu,
+        "torch_blas": blas.group(1) if blas else "",
+        "torch_cpu_capability": torch.backends.cpu.get_cpu_capability(),
+        "mkldnn": bool(torch.backends.mkldnn.is_available()),
+        "numpy_blas": _numpy_blas(),
+    }
+
+
+def _numpy_blas() -> str:
+    try:
+        blas = np.show_config(mode="dicts")["Build Dependencies"]["blas"]
+    except (TypeError, KeyError):  # an older numpy
+        return ""
+    return f"{blas.get('name', '')} {blas.get('version', '')}".strip()
 
 
 def _die_with_parent() -> None:
@@ -115,7 +187,7 @@ def _die_with_parent() -> None:
 
 def _job_order(job) -> tuple:
     fn, args, _ = job
-    return (fn.__name__, *[a for a in args if isinstance(a, bool | int)])
+    return (fn.__name__, *[a for a in args if isinstance(a, bool | int | str)])
 
 
 def _write_csv(path: Path, rows: list[dict[str, Any]]) -> None:

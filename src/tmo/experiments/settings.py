@@ -19,6 +19,22 @@ class Protocol:
     noise_levels: tuple[float, ...] = (1.0, 0.95, 0.9, 0.8, 0.7)  # beyond the paper: predicate accuracy p
     thresholds: tuple[float, ...] = (0.0, 0.5)  # τ
     noise_meals: int = 50
+    # Each difference from the known implementation measured alone (tmo.experiments.ablations),
+    # in the Fig. 4 setting, the goal family; retrained on the first 20 new meals.
+    ablations: tuple[str, ...] = (
+        "ours",
+        "no target network",
+        "ε = 0",
+        "retraining lr × 0.9",
+        "corrections from one ordering",
+        "known implementation",
+        "support memory",
+        "last bits perturbed",
+    )
+    ablation_retrain_meals: int = 20
+    # Fig. 3 again with the known implementation's budget: 500 episodes at every size.
+    budget_sizes: tuple[int, ...] = (25, 50)
+    budget_episodes: int = 500
     quick: bool = False
     backend: str = "compiled"  # how overlays are evaluated: "compiled" or "prolog"
 
@@ -39,6 +55,10 @@ class Protocol:
             retrain_meals=5,
             noise_levels=(1.0, 0.8),
             noise_meals=5,
+            ablations=("ours", "known implementation"),
+            ablation_retrain_meals=3,
+            budget_sizes=(10,),
+            budget_episodes=50,
             quick=True,
         )
 

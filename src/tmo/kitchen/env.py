@@ -73,6 +73,7 @@ class KitchenEnv(gym.Env):
         max_steps: int = TEST_STEP_CAP,
         render_mode: str | None = None,
         support_memory: bool = False,
+        corrections: str = "any",
     ):
         if render_mode not in (None, "ansi"):
             raise ValueError(f"render_mode must be None or 'ansi', got {render_mode!r}")
@@ -90,6 +91,8 @@ class KitchenEnv(gym.Env):
         self.max_steps = max_steps
         self.render_mode = render_mode
         self.support_memory = support_memory
+        self.corrections = corrections
+        SimulatedPerson(self.meals[0], corrections)  # refuses an unknown kind of corrections now
         self.observation_space = spaces.MultiBinary(
             N_FEATURES + (N_GOAL if goal_conditioned else 0) + (len(MEMORY_FEATURES) if support_memory else 0)
         )
@@ -115,7 +118,7 @@ class KitchenEnv(gym.Env):
             meal = self.meals[int(self.np_random.integers(len(self.meals)))]
         elif isinstance(meal, int | np.integer):
             meal = all_meals()[int(meal)]
-        self.person = SimulatedPerson(meal)
+        self.person = SimulatedPerson(meal, self.corrections, self.np_random)
         self._state = _INITIAL.copy()
         self.done = frozenset()
         self.pending = None
@@ -246,15 +249,17 @@ class KitchenEnv(gym.Env):
             parts.append(self._memory)
         return np.concatenate(parts) if len(parts) > 1 else self._state.copy()
 
-    def timing(self, action: int) -> str:
-        """"due" if the action (in either support type) may come next, "early" if it is a later
-        step of the meal, else "other". Read before the action is stepped."""
+    def preview(self, action: int) -> str:
+        """How the person would judge `action` now, without stepping: "correct", "wrong_support"
+        (the right step, the other support type), "early" (a later step of the meal) or "wrong"."""
         if self.pending is not None:
-            return "due" if action == self.pending else "other"
+            return "correct" if action == self.pending else "wrong"
         valid = self.person.valid_next(self.done)
-        if action in valid or alternative_of(action) in valid:
-            return "due"
-        return "early" if self._is_early(action) else "other"
+        if action in valid:
+            return "correct"
+        if alternative_of(action) in valid:
+            return "wrong_support"
+        return "early" if self._is_early(action) else "wrong"
 
     def _is_early(self, action: int) -> bool:
         """A step of the meal not yet done (in either support type): taken when it was not due."""

@@ -3,7 +3,10 @@
 Any action that is a valid next step of some valid ordering, given what has been done, is
 correct. After a wrong action the person gives a corrective action, performed at the next time
 step: the same action with the other support type when only that was wrong, else one of the
-valid next steps, drawn with the environment's seeded generator.
+valid next steps — with corrections="any" (ours) drawn with the environment's seeded generator;
+with corrections="ordering" (the known implementation's) the next step of one valid ordering the
+person holds, drawn at the start of the meal (the earliest of the valid next steps in it, so it
+follows the robot where the robot took another valid way).
 
 What a wrong action leaves behind: an action with the wrong support type has no effect (the
 person declines to do it, or stops the robot doing it, and it is redone the right way). A
@@ -42,12 +45,32 @@ class Judgement:
         return self.kind == CORRECT
 
 
+CORRECTIONS = ("any", "ordering")
+
+
 class SimulatedPerson:
     """A person who wants `meal` and knows every valid way to make it."""
 
-    def __init__(self, meal: Meal):
+    def __init__(self, meal: Meal, corrections: str = "any", rng: np.random.Generator | None = None):
+        if corrections not in CORRECTIONS:
+            raise ValueError(f"unknown corrections {corrections!r}; use one of {', '.join(CORRECTIONS)}")
         self.meal = meal
         self.plan: MealPlan = meal_plan(meal)
+        self.rank: dict[int, int] | None = None
+        if corrections == "ordering":
+            self.rank = {
+                task: k for k, task in enumerate(self._random_ordering(rng or np.random.default_rng()))
+            }
+
+    def _random_ordering(self, rng: np.random.Generator) -> list[int]:
+        done: frozenset[int] = frozenset()
+        order = []
+        while len(done) < len(self.plan.htn.tasks):
+            options = self.valid_next(done)
+            task = options[int(rng.integers(len(options)))]
+            order.append(task)
+            done = done | {task}
+        return order
 
     def valid_next(self, done: frozenset[int]) -> tuple[int, ...]:
         return self.plan.htn.valid_next(done)
@@ -60,6 +83,8 @@ class SimulatedPerson:
         alternative = None if action is None else alternative_of(action)
         if alternative is not None and alternative in valid:
             return Judgement(WRONG_SUPPORT, alternative)
+        if self.rank is not None:
+            return Judgement(WRONG, min(valid, key=self.rank.__getitem__))
         correction = valid[int(rng.integers(len(valid)))] if len(valid) > 1 else valid[0]
         return Judgement(WRONG, correction)
 

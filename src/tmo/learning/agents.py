@@ -25,6 +25,7 @@ class Decision:
     explored: bool = False
     shaped: Shaped | None = None  # overlays: the shaped distribution
     shielded: bool = False  # shields: a shield changed the action
+    via: str = ""  # what made the action differ from the base's: overlays, forbid or alternative:<what>
 
     @property
     def changed(self) -> bool:
@@ -75,7 +76,7 @@ class OverlayAgent(BaseAgent):
         base = _greedy(q, feasible)
         if epsilon > 0.0 and rng.random() < epsilon:
             return Decision(_explore(shaped.probs > 0, rng), base, q, explored=True, shaped=shaped)
-        return Decision(shaped.greedy(), base, q, shaped=shaped)
+        return Decision(shaped.greedy(), base, q, shaped=shaped, via="overlays")
 
 
 class ShieldAgent(BaseAgent):
@@ -96,5 +97,11 @@ class ShieldAgent(BaseAgent):
         allowed = self.shields.allowed(obs, feasible)
         explored = epsilon > 0.0 and rng.random() < epsilon
         chosen = _explore(allowed, rng) if explored else _greedy(q, allowed)
-        action = self.shields.refine(self.shields.substitute(chosen, feasible), feasible)
-        return Decision(action, base, q, explored=explored, shielded=action != chosen or chosen != base)
+        substituted = self.shields.substitute(chosen, feasible)
+        action = self.shields.refine(substituted, feasible)
+        via = "refinement" if action != substituted else ""
+        if substituted != chosen:
+            via = f"alternative:{self.shields.category(chosen, substituted)}"
+        elif chosen != base:
+            via = "forbid"
+        return Decision(action, base, q, explored=explored, shielded=action != base, via=via)

@@ -45,14 +45,25 @@ class DQNConfig:
     # Beyond the paper: two observation features remembering the support type (do, say) of the
     # last step the person accepted that had one — what the observation otherwise never records.
     support_memory: bool = False
+    # How the simulated person picks a correction after a completely wrong step: any valid next
+    # step at random ("any", ours) or the next step of one ordering it holds ("ordering", the
+    # known implementation's).
+    corrections: str = "any"
     seed: int = 0
 
     @classmethod
     def known_implementation(cls, **changes) -> DQNConfig:
         """The known implementation's settings where they differ from ours: no target network, no
-        ε-greedy exploration (the person's corrections explore), retraining lr × 0.9 per episode.
+        ε-greedy exploration (the person's corrections explore), retraining lr × 0.9 per episode,
+        corrections from one ordering the person holds.
         Its Q-learning diverges; this keeps that reproducible."""
-        values = {"target_network": False, "epsilon_start": 0.0, "epsilon_end": 0.0, "retrain_lr_decay": 0.9}
+        values = {
+            "target_network": False,
+            "epsilon_start": 0.0,
+            "epsilon_end": 0.0,
+            "retrain_lr_decay": 0.9,
+            "corrections": "ordering",
+        }
         return cls(**{**values, **changes})
 
     @property

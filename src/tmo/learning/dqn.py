@@ -9,6 +9,7 @@ shows the learner's health: its largest |Q|, its mean TD loss, the corrections i
 
 from __future__ import annotations
 
+from collections import Counter
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
@@ -21,6 +22,8 @@ from tmo.learning.network import QNetwork
 from tmo.learning.replay import ReplayBuffer
 
 torch.set_num_threads(1)  # small networks on 2 cores: one thread is ~10× faster than several
+
+DUE = ("correct", "wrong_support")  # the step may come next, in one support type or the other
 
 
 class DQN:
@@ -111,10 +114,18 @@ class EpisodeRecord:
     wrong_moment: int = 0  # of the wrong: a step of the meal, taken before it was due
     max_abs_q: float = 0.0  # the largest |Q(s, a)| over the feasible actions of the states visited
     td_loss: float = float("nan")  # mean Huber TD loss of the episode's updates (nan: none)
-    # Where the agent's choice differs from the base policy's in the same state: a step taken
-    # early where the base's choice was due (worse timed), or the other way round (better timed).
-    worse_timed: int = 0
-    better_timed: int = 0
+    # Where the agent's choice differs from the base policy's in the same state, how the person
+    # would judge each (KitchenEnv.preview): (what changed it, base's judgement, agent's) → count.
+    changes: Counter = field(default_factory=Counter)
+
+    @property
+    def worse_timed(self) -> int:
+        """Steps taken early where the base's choice was due (in either support type)."""
+        return sum(n for (_, b, a), n in self.changes.items() if a == "early" and b in DUE)
+
+    @property
+    def better_timed(self) -> int:
+        return sum(n for (_, b, a), n in self.changes.items() if b == "early" and a in DUE)
 
     @property
     def errors(self) -> int:
@@ -160,10 +171,9 @@ def run_episodes(
             feasible = info["action_mask"].astype(bool)
             decision = agent.decide(obs, feasible, rng, schedule(step))
             record.max_abs_q = max(record.max_abs_q, float(np.abs(decision.q_values[feasible]).max()))
-            if decision.action != decision.base_action and not decision.explored:
-                ours, base = env.timing(decision.action), env.timing(decision.base_action)
-                record.worse_timed += ours == "early" and base == "due"
-                record.better_timed += base == "early" and ours == "due"
+            if decision.action != decision.base_action and not decision.explored and env.pending is None:
+                judged = (decision.via, env.preview(decision.base_action), env.preview(decision.action))
+                record.changes[judged] += 1
             next_obs, reward, terminated, truncated, info = env.step(decision.action)
             performed = info["performed"]  # the person's correction, when one was pending
             if learn:

@@ -4,13 +4,16 @@ Overlays, three per meal:
 - the main dish and its order: a permit of the main dish's steps, with its variant's toppings
   and its liquid, while no dish is done (main first) or once one is (main second);
 - the side dish and its order: a permit of the pastry's steps, described by its properties;
-- the support type, until both dishes are done, in one of two forms (SUPPORT_FORMS):
-  "mask" (the default) prohibits each step of a dish done with the undesired support type where
-  the desired twin exists — the form the authors' simulation code used; "transfer" is the
-  paper's printed rule, a transfer from each undesired twin to the desired one. With a nearly
-  flat base distribution the transfer gathers each do/say pair's mass on one twin, so a due step
-  that has a twin outweighs one that has none and the robot takes steps before they are due
-  (docs/learning.md has the counts); the mask leaves the other steps' odds as they were.
+- the support type, until both dishes are done, in one of three forms (SUPPORT_FORMS):
+  "replace" (the default): the paper's printed transfer from each undesired twin to the desired
+  one, applied in TransferMode.REPLACE — the desired twin takes the larger of the pair's two
+  probabilities, so the robot still chooses the step the base policy preferred, in the desired
+  form; "transfer": the same rule in the stack's MOVE mode, as the paper's text reads it — with a
+  nearly flat base distribution it gathers each do/say pair's mass on one twin, so a step that has
+  a twin outweighs a due step that has none and the robot takes steps before they are due;
+  "mask": a prohibit of the undesired twins, the form the authors' simulation code used — where
+  the base preferred the undesired twin of a due step, it falls back on whatever is next, which
+  may be early. docs/learning.md has the counts.
 
 Variants and pastries are described by the properties the known implementation uses (egg:
 protein ∧ healthy; muffin: gluten ∧ healthy; roll: gluten; pie: fruity; jelly pastry: sweet;
@@ -33,6 +36,7 @@ from tmo.kitchen.items import PASTRIES
 from tmo.kitchen.meals import Meal, making_table, meal_plan
 from tmo.kitchen.predicates import handled_items, kitchen_domain
 from tmo.learning.shields import AlternativeShield, ForbidShield, ShieldSet
+from tmo.overlays import OverlayStack
 
 SIDE_DESCRIPTIONS = {
     "egg": "protein(a) ∧ healthy(a)",
@@ -56,10 +60,20 @@ def _order(meal: Meal, dish: str) -> str:
     return "no_completed_dish(s)" if dish == first else "one_completed_dish(s)"
 
 
-SUPPORT_FORMS = ("mask", "transfer")
+SUPPORT_FORMS = ("replace", "mask", "transfer")
 
 
-def meal_overlays(meal: Meal, support: str = "mask") -> list[tuple[str, str]]:
+def meal_stack(
+    meal: Meal, support: str = "replace", backend: str = "compiled", domain=None, tau: float = 0.0
+) -> OverlayStack:
+    """The meal's three overlays on a stack of the kitchen domain (or `domain`, e.g. a noisy one)."""
+    stack = OverlayStack(domain or kitchen_domain(), backend=backend, tau=tau)
+    for kind, rule in meal_overlays(meal, support):
+        stack.add(kind, rule, transfer_mode="replace" if support == "replace" else None)
+    return stack
+
+
+def meal_overlays(meal: Meal, support: str = "replace") -> list[tuple[str, str]]:
     """(kind, rule) for the meal's three overlays, the support-type one in the form `support`."""
     if support not in SUPPORT_FORMS:
         raise ValueError(f"unknown support form {support!r}; the forms are {', '.join(SUPPORT_FORMS)}")
@@ -70,7 +84,7 @@ def meal_overlays(meal: Meal, support: str = "mask") -> list[tuple[str, str]]:
         liquid = "¬uses_milk(a)" if meal.liquid == "water" else "¬uses_water(a) ∧ ¬uses_measuringcup(a)"
         main_post = f"making_oatmeal(a) ∧ (¬topping(a) ∨ {TOPPING_DESCRIPTIONS[meal.main]}) ∧ {liquid}"
     side_post = f"making_pastry(a) ∧ (¬pastry_item(a) ∨ {SIDE_DESCRIPTIONS[meal.side]})"
-    if support == "transfer":
+    if support in ("transfer", "replace"):
         support_rule = (
             "transfer",
             f"¬two_completed_dish(s) → alternative(a1, a2) ∧ ((making_{main}(a1) ∧ {meal.main_support}(a1)) ∨ "
@@ -102,7 +116,7 @@ def meal_shields(meal: Meal) -> ShieldSet:
     forbid = [ForbidShield("no_completed_dish(s)", second_gathers, f"no {second} before the {first}")]
     desired = action_index(f"gather({meal.side})")
     alternatives = [
-        AlternativeShield(action_index(f"gather({p})"), desired) for p in PASTRIES if p != meal.side
+        AlternativeShield(action_index(f"gather({p})"), desired, "pastry") for p in PASTRIES if p != meal.side
     ]
     if meal.main_dish == "oatmeal":
         wanted, unwanted = (
@@ -110,11 +124,11 @@ def meal_shields(meal: Meal) -> ShieldSet:
             if meal.liquid == "water"
             else ("gather(milk)", "gather(measuringcup)")
         )
-        alternatives.append(AlternativeShield(action_index(unwanted), action_index(wanted)))
+        alternatives.append(AlternativeShield(action_index(unwanted), action_index(wanted), "liquid"))
     making = making_table()
     for dish, support in ((meal.main_dish, meal.main_support), ("pastry", meal.side_support)):
         for task in sorted(making[dish]):
             other = alternative_of(task)
             if other is not None and ACTIONS[task].support != support:
-                alternatives.append(AlternativeShield(task, other))
+                alternatives.append(AlternativeShield(task, other, "support"))
     return ShieldSet(domain, forbid, alternatives)

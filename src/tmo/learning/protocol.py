@@ -21,17 +21,17 @@ import numpy as np
 from tmo.kitchen import KitchenEnv
 from tmo.kitchen.actions import ACTIONS
 from tmo.kitchen.meals import Meal
-from tmo.kitchen.predicates import kitchen_domain
 from tmo.kitchen.state import FEATURES, GOAL_FEATURES, MEMORY_FEATURES
 from tmo.learning.agents import BaseAgent, OverlayAgent, ShieldAgent
 from tmo.learning.config import DQNConfig
 from tmo.learning.dqn import DQN, EpisodeRecord, exploration, run_episodes
-from tmo.learning.generation import meal_overlays, meal_shields
-from tmo.overlays import OverlayStack
+from tmo.learning.generation import meal_shields, meal_stack
 
-# "overlay" uses the generated support overlay in its mask form; "overlay-transfer" in the
-# paper's printed transfer form (tmo.learning.generation).
-AGENTS = ("base", "overlay", "overlay-transfer", "shield")
+# The overlay agents differ in the form of the generated support overlay (tmo.learning.generation):
+# "overlay" the printed transfer applied as a replacement, "overlay-transfer" the same rule moving
+# probability (the paper's text), "overlay-mask" a prohibit of the undesired twins (the authors' code).
+OVERLAY_AGENTS = {"overlay": "replace", "overlay-transfer": "transfer", "overlay-mask": "mask"}
+AGENTS = ("base", *OVERLAY_AGENTS, "shield")
 
 
 class DivergenceWarning(UserWarning):
@@ -52,6 +52,7 @@ def kitchen_env(config: DQNConfig, testing: bool) -> KitchenEnv:
     return KitchenEnv(
         goal_conditioned=config.goal_conditioned,
         support_memory=config.support_memory,
+        corrections=config.corrections,
         max_steps=config.test_step_cap if testing else config.train_step_cap,
     )
 
@@ -62,11 +63,8 @@ def make_agent(kind: str, model: DQN, meal: Meal | None = None, backend: str = "
         return BaseAgent(model)
     if meal is None:
         raise ValueError(f"a {kind} agent is made for a meal")
-    if kind in ("overlay", "overlay-transfer"):
-        stack = OverlayStack(kitchen_domain(), backend=backend)
-        for overlay_kind, rule in meal_overlays(meal, "transfer" if kind == "overlay-transfer" else "mask"):
-            stack.add(overlay_kind, rule)
-        agent = OverlayAgent(model, stack)
+    if kind in OVERLAY_AGENTS:
+        agent = OverlayAgent(model, meal_stack(meal, OVERLAY_AGENTS[kind], backend))
         agent.name = kind
         return agent
     if kind == "shield":
@@ -79,10 +77,12 @@ def train_base(
     episodes: int,
     config: DQNConfig,
     on_episode: Callable[[EpisodeRecord], None] | None = None,
+    model: DQN | None = None,
 ) -> tuple[DQN, list[EpisodeRecord]]:
-    """Train a base policy on `meals` with the simulated person, no overlays or shields. Warns
-    (DivergenceWarning) if its Q-values outgrew the bound the rewards allow."""
-    model = new_model(config)
+    """Train a base policy on `meals` with the simulated person, no overlays or shields (from
+    `model`'s weights if given, else a new network). Warns (DivergenceWarning) if its Q-values
+    outgrew the bound the rewards allow."""
+    model = model or new_model(config)
     env = kitchen_env(config, testing=False)
     rng = np.random.default_rng(config.seed)
     expected_steps = episodes * 30  # a meal takes 11–29 steps, a little more with corrections

@@ -32,6 +32,7 @@ class ForbidShield:
 class AlternativeShield:
     source: int
     target: int
+    category: str = "item"  # what it re-parameterizes, for reports: e.g. pastry, liquid, support
 
 
 @dataclass(frozen=True)
@@ -53,6 +54,7 @@ class ShieldSet:
             for f in self.forbid
         ]
         self._substitute = {s.source: s.target for s in self.alternatives}
+        self._category = {(s.source, s.target): s.category for s in self.alternatives}
         self._refine = {r.trigger: r.sequence for r in self.refinements}
         self._queue: list[int] = []
 
@@ -71,6 +73,9 @@ class ShieldSet:
         """Apply an alternative shield to the chosen action, if one fits and a′ is feasible."""
         target = self._substitute.get(action)
         return target if target is not None and feasible[target] else action
+
+    def category(self, source: int, target: int) -> str:
+        return self._category.get((source, target), "item")
 
     def refine(self, action: int, feasible: np.ndarray) -> int:
         """Refinement shields: a chosen trigger starts its sequence, followed step by step."""

@@ -32,7 +32,8 @@ class ScaleEffect:
 
 @dataclass(frozen=True, slots=True)
 class TransferEffect:
-    """π̂(a_i) ← keep(a_i) π̂(a_i) + gain(a_i) π̂(source(a_i)) for every target a_i at once."""
+    """π̂(a_i) ← keep(a_i) π̂(a_i) + gain(a_i) π̂(source(a_i)) for every target a_i at once (the
+    larger of the two terms instead of their sum when `larger`: TransferMode.REPLACE)."""
 
     source: np.ndarray  # (A,) int: a_j*, the source each target draws from (Alg. 1 line 12)
     best: np.ndarray  # (A,) l*_post of each target (Alg. 1 line 12)
@@ -40,15 +41,19 @@ class TransferEffect:
     gain: np.ndarray  # (A,), 0 where an action receives nothing
     targets: np.ndarray  # int indices of the actions that receive something
     unique_sources: bool  # no source feeds two targets
+    larger: bool = False
 
     def apply(self, weights: np.ndarray) -> np.ndarray:
         """One state's weights, shape (A,); batches go through transfer_in_place."""
+        if self.larger:
+            return np.maximum(weights * self.keep, weights[self.source] * self.gain)
         return weights * self.keep + weights[self.source] * self.gain
 
     def apply_log(self, log_weights: np.ndarray) -> np.ndarray:
         with np.errstate(divide="ignore"):
             keep, gain = np.log(self.keep), np.log(self.gain)
-        return np.logaddexp(log_weights + keep, log_weights[self.source] + gain)
+        combine = np.maximum if self.larger else np.logaddexp
+        return combine(log_weights + keep, log_weights[self.source] + gain)
 
 
 def permit_effect(post: np.ndarray) -> ScaleEffect:
@@ -77,6 +82,13 @@ def transfer_effect(
     unique = np.unique(source[targets]).size == targets.size
     if mode is TransferMode.COPY:
         keep, gain = 1.0 - best, best  # line 13 as printed
+    elif mode is TransferMode.REPLACE:
+        # The target takes the larger of its own and its source's; a source keeps what its
+        # most demanding target leaves it.
+        claimed = np.zeros(n)
+        np.maximum.at(claimed, source[targets], best[targets])
+        keep, gain = 1.0 - claimed, best
+        return TransferEffect(source, best, keep, gain, targets, unique, larger=True)
     else:
         # The source gives up what its targets receive. A source asked for more than all it has
         # (several targets drawing on it) gives all of it, shared in proportion to the claims.
@@ -104,6 +116,14 @@ def transfer_in_place(
     by_action = weights.T  # (A, B)
     moving = rows[None, :] if feasible is None else feasible.T[targets] & rows[None, :]  # (T, B)
     drawn = by_action[sources]  # read before anything is written
+    if mode is TransferMode.REPLACE:
+        best = moving * degrees  # (T, B)
+        claimed = np.zeros((by_action.shape[0], best.shape[1]))
+        np.maximum.at(claimed, sources, best)
+        offered = np.maximum(by_action[targets] * (1.0 - claimed[targets]), drawn * best)
+        by_action *= 1.0 - claimed  # every source keeps what its most demanding target leaves
+        by_action[targets] = offered
+        return
     if mode is TransferMode.COPY:
         gain = moving * degrees
         by_action[targets] = by_action[targets] * (1.0 - gain) + drawn * gain  # line 13 as printed

@@ -29,10 +29,15 @@ class TransferMode(Enum):
     a_j to a specified target action a_i" — the source gives up exactly what the target receives.
     COPY is Alg. 1 line 13 as printed: π̂(a_i) ← (1 − l*) π̂(a_i) + l* π̂(a_j), which copies the
     source's probability onto the target, drops the target's own, and leaves the source as it was.
+    REPLACE (beyond the paper) puts the target in the source's place: π̂(a_i) ← max(π̂(a_i),
+    l* π̂(a_j)) and the source keeps (1 − l*) of its own. The policy still chooses what it would
+    have chosen, only in the target's form ("tell me instead of doing it"): a transfer of one
+    action's twin never outweighs a third action the policy preferred, as a MOVE's sum can.
     """
 
     MOVE = "move"
     COPY = "copy"
+    REPLACE = "replace"
 
     @classmethod
     def parse(cls, value: TransferMode | str) -> TransferMode:

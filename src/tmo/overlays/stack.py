@@ -100,8 +100,14 @@ class OverlayStack:
 
     # -- the list O of Algorithm 1 ------------------------------------------------------
 
-    def add(self, kind: OverlayKind | str | Overlay, rule: Rule | str | None = None) -> int:
-        """Add an overlay (lines 3–5); returns its id. `add(overlay)` or `add("permit", "…")`."""
+    def add(
+        self,
+        kind: OverlayKind | str | Overlay,
+        rule: Rule | str | None = None,
+        transfer_mode: TransferMode | str | None = None,
+    ) -> int:
+        """Add an overlay (lines 3–5); returns its id. `add(overlay)` or `add("permit", "…")`; a
+        transfer takes the stack's transfer mode unless given its own."""
         if isinstance(kind, Overlay):
             if rule is not None:
                 raise OverlayError("add(overlay) takes no rule: the overlay has one")
@@ -110,7 +116,8 @@ class OverlayStack:
             if rule is None:
                 raise OverlayError(f"add({kind!r}) needs a rule")
             parsed = parse_rule(rule) if isinstance(rule, str) else rule
-            overlay = Overlay(kind, self._compile(parsed), self.transfer_mode)
+            mode = self.transfer_mode if transfer_mode is None else TransferMode.parse(transfer_mode)
+            overlay = Overlay(kind, self._compile(parsed), mode)
         if overlay.compiled.n_actions != self.domain.n_actions:
             raise OverlayError(
                 f"overlay {overlay} was compiled for {overlay.compiled.n_actions} actions, "
