@@ -95,6 +95,11 @@ def test_the_quick_protocol_runs_end_to_end(tmp_path):
     ):
         assert section in report
     assert "quick protocol" in report
+    (out / "report.md").unlink()
+    rebuilt = CliRunner().invoke(app, ["report", str(out)])  # from the raw results alone
+    assert rebuilt.exit_code == 0, rebuilt.output
+    assert (out / "report.md").read_text() == report
+    assert CliRunner().invoke(app, ["report", str(tmp_path)]).exit_code == 2  # not a results folder
     manifest = json.loads((out / "manifest.json").read_text())
     assert manifest["protocol"]["quick"] and manifest["seconds"] < 180
     assert manifest["torch"].startswith("2.") and manifest["torch_threads"] == 1 and manifest["cpu"]

@@ -75,6 +75,22 @@ def reproduce(
 
 
 @app.command()
+def report(
+    results: Annotated[str, typer.Argument(help="a directory written by tmo reproduce")],
+) -> None:
+    """Rebuild the figures and report.md of a reproduction from its raw results."""
+    from tmo.experiments.reproduce import render
+
+    folder = Path(results)
+    for name in ("fig3.csv", "fig4.csv", "case_studies.json", "manifest.json"):
+        if not (folder / name).is_file():
+            console.print(f"[red]{escape(str(folder))} is not a reproduction's folder: {name} is missing[/]")
+            raise typer.Exit(2)
+    render(folder)
+    console.print(f"rebuilt {escape(str(folder / 'report.md'))} and the figures")
+
+
+@app.command()
 def train(
     meals: Annotated[int, typer.Option(help="number of training meals")] = 50,
     episodes: Annotated[int, typer.Option(help="training episodes in all (an epoch is one per meal)")] = 500,
@@ -215,6 +231,7 @@ def _check_backend(backend: str) -> None:
 
 def _default_model() -> Path:
     """A goal-conditioned base model (50 meals, 500 episodes, seed 0), trained once and cached."""
+    import hashlib
     import os
 
     from tmo.kitchen.meals import sample_meals
@@ -222,7 +239,14 @@ def _default_model() -> Path:
     from tmo.learning.config import DQNConfig
     from tmo.learning.protocol import train_base
 
-    cache = Path(os.environ.get("TMO_CACHE", Path.home() / ".cache" / "tmo")) / "models" / "goal-50x500-seed0"
+    config = DQNConfig(goal_conditioned=True, seed=0)
+    # Named by its settings too, so a model cached under other defaults is never picked up.
+    settings = hashlib.sha256(json.dumps(config.to_dict(), sort_keys=True).encode()).hexdigest()[:10]
+    cache = (
+        Path(os.environ.get("TMO_CACHE", Path.home() / ".cache" / "tmo"))
+        / "models"
+        / f"goal-50x500-seed0-{settings}"
+    )
     if (cache / "model.pt").is_file():
         return cache
     from rich.progress import Progress
@@ -230,9 +254,7 @@ def _default_model() -> Path:
     training, _ = sample_meals(0, 50)
     with Progress(console=console, transient=True) as progress:
         task = progress.add_task("training a base model (once; it is cached)", total=500)
-        model, _ = train_base(
-            training, 500, DQNConfig(goal_conditioned=True, seed=0), lambda _r: progress.advance(task)
-        )
+        model, _ = train_base(training, 500, config, lambda _r: progress.advance(task))
     save(model, cache, {"training_meals": [m.index for m in training], "episodes": 500, "seed": 0})
     return cache
 

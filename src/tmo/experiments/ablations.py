@@ -29,6 +29,7 @@ VARIANTS: dict[str, str] = {
     "ε = 0": "as the known implementation: no ε-greedy exploration",
     "retraining lr × 0.9": "as the known implementation: retraining lr × 0.9 after each episode",
     "corrections from one ordering": "as the known implementation: the person corrects with its ordering",
+    "no correction replay": "the person's corrections are performed but not learned from",
     "known implementation": "all four of the known implementation's settings",
     "support memory": "beyond the paper: the last accepted support type in the observation",
     "last bits perturbed": "ours, every initial weight moved by one unit in the last place",
@@ -45,6 +46,7 @@ def variant_config(variant: str, goal: bool, seed: int) -> DQNConfig:
         "ε = 0": {"epsilon_start": 0.0, "epsilon_end": 0.0},
         "retraining lr × 0.9": {"retrain_lr_decay": 0.9},
         "corrections from one ordering": {"corrections": "ordering"},
+        "no correction replay": {"replay_corrections": False},
         "support memory": {"support_memory": True},
     }
     if variant == "known implementation":

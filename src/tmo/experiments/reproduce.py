@@ -73,7 +73,6 @@ def reproduce(out: Path, protocol: Protocol, workers: int | None = None, progres
     by_experiment: dict[str, list[dict[str, Any]]] = {}
     for row in rows:
         by_experiment.setdefault(row["experiment"], []).append(row)
-    fig3, fig4 = by_experiment.get("fig3", []), by_experiment.get("fig4", [])
     floor = {
         f"{family_name(r['goal'])}{'+memory' if r['memory'] else ''}": r["floor"]
         for r in by_experiment.get("floor", [])
@@ -100,39 +99,59 @@ def reproduce(out: Path, protocol: Protocol, workers: int | None = None, progres
     if progress:
         progress.advance(steps)
 
-    _write_csv(out / "fig3.csv", fig3)
-    _write_csv(out / "fig4.csv", fig4)
+    for experiment, name in FILES.items():
+        _write_csv(out / name, by_experiment.get(experiment, []))
     _write_csv(out / "imperfect.csv", imperfect)
-    for name, experiment in (
-        ("training", "curve"),
-        ("fit", "fit"),
-        ("changes", "changes"),
-        ("budget", "fig3_budget"),
-        ("ablations", "ablation"),
-    ):
-        _write_csv(out / f"{name}.csv", by_experiment.get(experiment, []))
     (out / "floor.json").write_text(json.dumps(floor, indent=1))
     (out / "case_studies.json").write_text(json.dumps(cases, indent=1, ensure_ascii=False))
-    plots.fig3(fig3, out / "fig3.png")
-    plots.fig4(fig4, out / "fig4.png")
-    plots.training(by_experiment.get("curve", []), out / "training.png")
-    for case in cases:
-        plots.timeline(case, out / f"case_{case['case']}.png")
-    plots.imperfect(imperfect, base_reference, out / "imperfect.png")
     manifest = {
         "protocol": protocol.to_dict(),
         "seconds": round(time.perf_counter() - start, 1),
         "workers": workers,
         "cores": os.cpu_count(),
+        "base_reference": base_reference,  # the base on the noise study's meals
         **machine_details(),
     }
-    extra = {
-        name: by_experiment.get(name, []) for name in ("curve", "fit", "changes", "fig3_budget", "ablation")
-    }
-    report = write_report(fig3, fig4, cases, imperfect, base_reference, manifest, floor=floor, **extra)
-    (out / "report.md").write_text(report)
     (out / "manifest.json").write_text(json.dumps(manifest, indent=1))
+    render(out)
     return manifest
+
+
+# The raw results, by the experiment named in each row, and the file each is written to.
+FILES = {
+    "fig3": "fig3.csv",
+    "fig4": "fig4.csv",
+    "curve": "training.csv",
+    "fit": "fit.csv",
+    "changes": "changes.csv",
+    "fig3_budget": "budget.csv",
+    "ablation": "ablations.csv",
+}
+
+
+def render(out: Path) -> str:
+    """The figures and report.md from the raw results in `out`, as `reproduce` wrote them (so a
+    report can be rebuilt, or improved, without running the experiments again)."""
+    rows = {experiment: _read_csv(out / name) for experiment, name in FILES.items()}
+    imperfect = _read_csv(out / "imperfect.csv")
+    cases = json.loads((out / "case_studies.json").read_text())
+    manifest = json.loads((out / "manifest.json").read_text())
+    floor_path = out / "floor.json"
+    floor = json.loads(floor_path.read_text()) if floor_path.is_file() else {}
+    base_reference = manifest.get("base_reference", float("nan"))
+    plots.fig3(rows["fig3"], out / "fig3.png")
+    plots.fig4(rows["fig4"], out / "fig4.png")
+    if rows["curve"]:
+        plots.training(rows["curve"], out / "training.png")
+    for case in cases:
+        plots.timeline(case, out / f"case_{case['case']}.png")
+    plots.imperfect(imperfect, base_reference, out / "imperfect.png")
+    extra = {name: rows[name] for name in ("curve", "fit", "changes", "fig3_budget", "ablation")}
+    report = write_report(
+        rows["fig3"], rows["fig4"], cases, imperfect, base_reference, manifest, floor=floor, **extra
+    )
+    (out / "report.md").write_text(report)
+    return report
 
 
 def floor_job(goal: bool, memory: bool) -> list[dict[str, Any]]:
@@ -188,6 +207,23 @@ def _die_with_parent() -> None:
 def _job_order(job) -> tuple:
     fn, args, _ = job
     return (fn.__name__, *[a for a in args if isinstance(a, bool | int | str)])
+
+
+def _read_csv(path: Path) -> list[dict[str, Any]]:
+    """Rows as _write_csv wrote them, numbers back as numbers; no file is no rows."""
+    if not path.is_file():
+        return []
+    with open(path, newline="") as handle:
+        return [{key: _number(value) for key, value in row.items()} for row in csv.DictReader(handle)]
+
+
+def _number(text: str) -> Any:
+    for kind in (int, float):
+        try:
+            return kind(text)
+        except ValueError:
+            pass
+    return text
 
 
 def _write_csv(path: Path, rows: list[dict[str, Any]]) -> None:

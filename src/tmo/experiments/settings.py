@@ -27,6 +27,7 @@ class Protocol:
         "ε = 0",
         "retraining lr × 0.9",
         "corrections from one ordering",
+        "no correction replay",
         "known implementation",
         "support memory",
         "last bits perturbed",

@@ -49,6 +49,10 @@ class DQNConfig:
     # step at random ("any", ours) or the next step of one ordering it holds ("ordering", the
     # known implementation's).
     corrections: str = "any"
+    # Store the person's corrective action, performed at the step after a wrong one, as a
+    # transition to learn from (ours and, we read, the known implementation's). False learns
+    # only from the robot's own choices and their rewards: an ablation.
+    replay_corrections: bool = True
     seed: int = 0
 
     @classmethod

@@ -176,7 +176,7 @@ def run_episodes(
                 record.changes[judged] += 1
             next_obs, reward, terminated, truncated, info = env.step(decision.action)
             performed = info["performed"]  # the person's correction, when one was pending
-            if learn:
+            if learn and (config.replay_corrections or not info["forced"]):
                 model.buffer.add(
                     obs, performed, reward, next_obs, terminated, info["action_mask"].astype(bool)
                 )
