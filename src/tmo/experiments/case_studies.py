@@ -98,6 +98,20 @@ def run_case_study(case: CaseStudy, model: DQN, seed: int = 0, backend: str = "c
             "wrong": transcript["errors"]["wrong"],
             "wrong_support": transcript["errors"]["wrong_support"],
             "wrong_moment": session.env.wrong_moment,  # of the wrong: a step of the meal before it was due
+            # steps the rules made early where the base's own choice was due, and the rules then in force
+            "worse_timed": [
+                {
+                    "step": a["step"],
+                    "action": a["action"],
+                    "base_action": a["base_action"],
+                    "rules": [
+                        e["overlays"][n - 1]["says"] for n in a["active_rules"] if n <= len(e["overlays"])
+                    ],
+                }
+                for e in transcript["events"]
+                for a in e.get("actions", [])
+                if a["wrong_moment"] and a["base_would_be"] in ("correct", "wrong_support")
+            ],
             "completed": transcript["completed"],
             "steps": [
                 {

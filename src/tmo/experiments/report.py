@@ -181,7 +181,8 @@ def write_report(
         + ", ".join(f"({c['case']}) {c['overlay'].get('wrong_moment', '–')}" for c in cases)
         + "; of the base robot's: "
         + ", ".join(f"({c['case']}) {c['base'].get('wrong_moment', '–')}" for c in cases)
-        + ".",
+        + ". "
+        + _worse_timed_cases(cases),
         "",
     ]
 
@@ -205,7 +206,16 @@ def write_report(
 
     # -- the four questions ------------------------------------------------------------------------
     out += ["## The paper's questions (§4), answered by these data", ""]
-    out += [_rq1(fig3, cases), "", _rq2(improvement, final), "", _rq3(fig3, fig4), "", _rq4(fig3, final), ""]
+    out += [
+        _rq1(fig3, cases),
+        "",
+        _rq2(improvement, final),
+        "",
+        _rq3(fig3, fig4),
+        "",
+        _rq4(fig3, final, changes),
+        "",
+    ]
     return "\n".join(out) + "\n"
 
 
@@ -398,6 +408,25 @@ def _ablations(rows) -> list[str]:
     return out
 
 
+def _worse_timed_cases(cases) -> str:
+    """The steps where the case studies' rules made the robot early while the base had it right."""
+    parts = []
+    for case in cases:
+        worse = case["overlay"].get("worse_timed", [])
+        if not worse:
+            continue
+        said = "; ".join(f'"{text}"' for text in sorted({t for w in worse for t in w["rules"]}))
+        parts.append(f"({case['case']}) {len(worse)} (rules in force: {said})")
+    if not parts:
+        return (
+            "In no case did the rules make the robot take a step early where the base's own choice was due."
+        )
+    return (
+        "Steps the rules made early where the base's own choice was due (the sentences' transfers move "
+        "probability, as the session reads them): " + ", ".join(parts) + "."
+    )
+
+
 def _rq1(fig3, cases) -> str:
     diff, p, n = _paired(fig3, "overlay", "base")
     base, overlay = np.mean(_errors(fig3, agent="base")), np.mean(_errors(fig3, agent="overlay"))
@@ -452,11 +481,11 @@ def _rq3(fig3, fig4) -> str:
     )
 
 
-def _rq4(fig3, final) -> str:
+def _rq4(fig3, final, changes=()) -> str:
     shield, base = np.mean(_errors(fig3, agent="shield")), np.mean(_errors(fig3, agent="base"))
     diff, p, _ = _paired(fig3, "overlay", "shield")
     worse = shield > base
-    return (
+    text = (
         "**(4) How do overlays compare with shields?** "
         f"Overlays needed {diff:+.2f} corrections per new meal relative to shields (p = {p:.2g}). The paper found "
         f"shields under-performing even the base policy; here shields {'did' if worse else 'did not'} "
@@ -464,3 +493,24 @@ def _rq4(fig3, final) -> str:
         f"{final['no_goal', 'shield']:.2f} against the overlays' {final['goal', 'overlay']:.2f} and "
         f"{final['no_goal', 'overlay']:.2f})."
     )
+    mine = [r for r in changes if r["of"] == "fig3" and r["agent"] == "shield"]
+    if not worse and mine:
+        meals = len(
+            {(r["seed"], r["family"], r["training_meals"], r["meal"]) for r in fig3 if r["agent"] == "shield"}
+        )
+        removed = {}
+        for r in mine:
+            if r["base"] != "correct" and r["chosen"] == "correct":
+                removed[r["via"]] = removed.get(r["via"], 0) + r["count"]
+        added = sum(r["count"] for r in mine if r["base"] == "correct" and r["chosen"] != "correct")
+        listed = ", ".join(
+            f"{via} {n / meals:.2f}" for via, n in sorted(removed.items(), key=lambda kv: -kv[1])
+        )
+        text += (
+            f" Why: in the states it met, the shield set turned {sum(removed.values()) / meals:.2f} of the base's "
+            f"errors per meal into right actions ({listed}) and {added / meals:.2f} right actions into errors: our "
+            "shields hand over the whole support-type preference, which no observation records (the aliasing floor), "
+            "and the pastry and the liquid; van Waveren's shielded training, which the paper blames, matters only "
+            "once the policy is retrained (Table 5)."
+        )
+    return text

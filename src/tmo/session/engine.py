@@ -207,6 +207,8 @@ class Session:
                 break
             shaped, action, base = self.decide()
             self.last = (shaped, action)
+            # how the person would have judged the base's own choice, where the rules changed it
+            base_would_be = self.env.preview(base) if base != action and self.env.pending is None else None
             _, reward, terminated, truncated, info = self.env.step(action)
             self.obs = self._observe()
             performed = info["performed"]
@@ -218,6 +220,8 @@ class Session:
                     "changed_by_overlays": base != action,
                     "forced": info["forced"],
                     "judgement": info["judgement"],
+                    "wrong_moment": info["wrong_moment"],
+                    "base_would_be": base_would_be,
                     "correction": None if info["correction"] is None else NAMES[info["correction"]],
                     "robot_says": spoken(NAMES[performed]),
                     "reward": reward,
