@@ -312,6 +312,11 @@ def test_train_and_evaluate_commands(tmp_path):
     assert report["retrain_last"] == report["retrain_curve"][-1]
     assert runner.invoke(app, ["evaluate", "--model", str(out), "--retrain", "-1"]).exit_code == 2
     assert runner.invoke(app, ["train", "--config", "paperish", "--out", str(out)]).exit_code == 2
+    known = runner.invoke(
+        app,
+        ["train", "--config", "known", "--meals", "5", "--episodes", "40", "--out", str(tmp_path / "known")],
+    )
+    assert known.exit_code == 0 and "warning: max |Q| reached" in " ".join(known.output.split())
     assert runner.invoke(app, ["evaluate", "--model", str(tmp_path / "none")]).exit_code == 2
     assert runner.invoke(app, ["evaluate", "--model", str(out), "--agent", "nope"]).exit_code == 2
 

@@ -109,6 +109,8 @@ def test_the_quick_protocol_runs_end_to_end(tmp_path):
         assert case["paper"]["overlay"] <= case["paper"]["base"]
         assert {"errors", "wrong", "wrong_support", "wrong_moment", "steps", "rules"} <= set(case["overlay"])
         assert case["overlay"]["wrong_moment"] <= case["overlay"]["wrong"]
+        assert case["overlay"]["transcript"]["transfer_mode"] == "replace"
+        assert case["overlay_move"]["transcript"]["transfer_mode"] == "move"
         assert case["overlay"]["transcript"]["events"][0]["input"] == case["directives"][0]["text"]
 
 

@@ -12,6 +12,7 @@ import pytest
 from typer.testing import CliRunner
 
 from tmo.cli import app
+from tmo.kitchen.actions import alternative_of
 from tmo.kitchen.meals import all_meals, sample_meals
 from tmo.language.explain import describe_rule
 from tmo.learning import checkpoint
@@ -125,6 +126,17 @@ def test_a_typed_correction_is_performed_next(model_dir):
     step = session.handle("step")["actions"][0]
     assert step["action"] == "gather(bowl)" and step["forced"]
     assert "cannot" in session.handle("you serve the oatmeal")["reply"]
+
+
+def test_a_persons_transfer_replaces_the_form_of_the_step_the_robot_preferred(model_dir):
+    for mode in ("replace", "move"):
+        session = new_session(model_dir, transfer_mode=mode)
+        session.handle("you make the oatmeal and I'll make the pastry")
+        assert session.transcript()["transfer_mode"] == mode
+        _, action, base = session.decide()
+        if mode == "replace":  # the step the base preferred, only in the form asked for
+            assert action in (base, alternative_of(base))
+    assert new_session(model_dir).stack.transfer_mode.value == "replace"
 
 
 def test_overlays_can_be_switched_off_for_the_base_robot(model_dir):

@@ -85,8 +85,16 @@ def run_case_study(case: CaseStudy, model: DQN, seed: int = 0, backend: str = "c
     result: dict[str, Any] = {"case": case.name, "meal": str(case.meal), "meal_id": case.meal.index}
     result["directives"] = [{"step": s, "text": t} for s, t in case.directives]
     result["paper"] = case.paper
-    for robot, overlays_on in (("base", False), ("overlay", True)):
-        session = Session(model, case.meal, seed=seed, use_overlays=overlays_on, backend=backend)
+    # The overlay robot reads the person's transfers as replacements (the session's default); the
+    # second one as moves, the paper's text, to show what that reading costs.
+    for robot, overlays_on, mode in (
+        ("base", False, "replace"),
+        ("overlay", True, "replace"),
+        ("overlay_move", True, "move"),
+    ):
+        session = Session(
+            model, case.meal, seed=seed, use_overlays=overlays_on, backend=backend, transfer_mode=mode
+        )
         for line in case.script(model.config.test_step_cap):
             if session.finished:
                 break

@@ -59,9 +59,10 @@ def fig3(rows: Sequence[dict[str, Any]], path: Path) -> None:
         ax.set_title(title)
         ax.set_xlabel("training meals")
     axes[0].set_ylabel("corrections per new meal (mean, 95% interval)")
-    axes[0].legend()
+    handles, labels = axes[0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower center", ncol=len(AGENTS), frameon=False)
     fig.suptitle("Fig. 3: adaptation to new meal preferences without training")
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0.07, 1, 1))
     fig.savefig(path, dpi=120)
     plt.close(fig)
 

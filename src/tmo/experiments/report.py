@@ -73,8 +73,10 @@ def write_report(
         f"episodes on each of {protocol['retrain_meals']} new meals. Wall time {manifest['seconds']:.0f} s with "
         f"{manifest['workers']} workers on {manifest['cores']} cores. Errors are the person's corrections: completely "
         "wrong actions plus wrong support types. Intervals are 95% t-intervals over meals (and seeds); p-values are "
-        'paired t-tests over the same meals unless said otherwise. "overlays" is the generated set with the support '
-        'overlay as a mask of the undesired twins; "overlays (transfer)" with the paper\'s printed transfer.',
+        "paired t-tests over the same meals unless said otherwise. The overlay agents differ only in the generated "
+        'support overlay: "overlay" applies the paper\'s printed transfer as a replacement (the desired twin takes the '
+        "larger of the pair's probabilities), \"overlay-transfer\" moves the probability as the paper's text reads, "
+        '"overlay-mask" prohibits the undesired twins as the authors\' code did.',
         "",
         f"Computed with torch {manifest.get('torch', '?')} ({manifest.get('torch_blas', '?')}, "
         f"{manifest.get('torch_cpu_capability', '?')}, {manifest.get('torch_threads', '?')} thread), numpy "
@@ -161,8 +163,9 @@ def write_report(
     # -- case studies -----------------------------------------------------------------------
     out += ["## The case studies (§5.2, Fig. 5)", ""]
     out += [
-        "| case | meal (our reading) | base: ours (wrong + support) | base: paper | overlays: ours | overlays: paper |",
-        "|---|---|---|---|---|---|",
+        "| case | meal (our reading) | base: ours (wrong + support) | base: paper | overlays: ours | overlays: ours, "
+        "transfers moving | overlays: paper |",
+        "|---|---|---|---|---|---|---|",
     ]
     for case in cases:
         paper = case["paper"]
@@ -172,7 +175,8 @@ def write_report(
         base = case["base"]
         out.append(
             f"| ({case['case']}) | {case['meal']} | {base['errors']} ({base['wrong']} + {base['wrong_support']}) | "
-            f"{paper_base} | {case['overlay']['errors']} | {paper['overlay']} |"
+            f"{paper_base} | {case['overlay']['errors']} | {case.get('overlay_move', {}).get('errors', '–')} | "
+            f"{paper['overlay']} |"
         )
     out += [
         "",
@@ -182,7 +186,9 @@ def write_report(
         + "; of the base robot's: "
         + ", ".join(f"({c['case']}) {c['base'].get('wrong_moment', '–')}" for c in cases)
         + ". "
-        + _worse_timed_cases(cases),
+        + _worse_timed_cases(cases, "overlay")
+        + " With the sentences' transfers moving probability instead: "
+        + _worse_timed_cases(cases, "overlay_move"),
         "",
     ]
 
@@ -229,7 +235,9 @@ def _health(curve, fit) -> list[str]:
     out = ["## The learners' health", ""]
     out += [
         "Every reward lies in [−1, 1], so no return exceeds 1/(1 − γ) = 100 in size: a larger |Q| means the learner "
-        "has diverged. The curves of the Fig. 4 trainings are in training.png.",
+        "has diverged. (The rewards bound it more tightly still: a step costs at most 0.5 and a meal earns at most "
+        "0.5 + 1.0, so Q lies in [−50, 1.5] — truncated episodes bootstrap.) The curves of the Fig. 4 trainings are in "
+        "training.png.",
         "",
         "| training | family | largest |Q| in training | largest |Q|, final greedy pass | corrections per meal, "
         "first → last epoch | fit: corrections on its training meals |",
@@ -405,14 +413,65 @@ def _ablations(rows) -> list[str]:
         *(f"- {name}: {text}" for name, text in VARIANTS.items() if any(r["variant"] == name for r in rows)),
         "",
     ]
-    return out
+    return out + _robustness(rows)
 
 
-def _worse_timed_cases(cases) -> str:
+def _robustness(rows) -> list[str]:
+    """Ours against ours with the initial weights moved in the last bits: each headline figure's
+    change beside the half-width of its 95% interval over meals and seeds, and beside that of the
+    interval over the seeds' means alone (the variation between trainings)."""
+    if not {"ours", "last bits perturbed"} <= {r["variant"] for r in rows}:
+        return []
+    parts, within_meals, within_seeds = [], True, True
+    for label, phase, agent in (
+        ("base on new meals", "test", "base"),
+        ("overlays on new meals", "test", "overlay"),
+        ("base, last retraining episode", "retrain_last", "base"),
+        ("overlays, last retraining episode", "retrain_last", "overlay"),
+    ):
+
+        def errors(variant, phase=phase, agent=agent):
+            return [
+                r for r in rows if r["variant"] == variant and r["phase"] == phase and r["agent"] == agent
+            ]
+
+        ours, moved = errors("ours"), errors("last bits perturbed")
+        over_meals = summarize([r["errors"] for r in ours])
+        seeds = sorted({r["seed"] for r in ours})
+        over_seeds = summarize([np.mean([r["errors"] for r in ours if r["seed"] == s]) for s in seeds])
+        change = float(np.mean([r["errors"] for r in moved]) - over_meals["mean"])
+        half_meals = (over_meals["high"] - over_meals["low"]) / 2
+        half_seeds = (over_seeds["high"] - over_seeds["low"]) / 2
+        within_meals &= abs(change) < half_meals
+        within_seeds &= abs(change) < half_seeds
+        parts.append(
+            f"{label} {over_meals['mean']:.2f} → {over_meals['mean'] + change:.2f} ({change:+.2f}; half-widths "
+            f"{half_meals:.2f} over meals and seeds, {half_seeds:.2f} over the seeds' means)"
+        )
+    verdict = (
+        "every figure moved by less than the half-width of its interval over meals and seeds"
+        if within_meals
+        else "some figure moved by more than the half-width of its interval over meals and seeds"
+        + (
+            ", though by less than that over the seeds' means: a last-bit change is a new training, and the "
+            "intervals over meals understate how much trainings differ"
+            if within_seeds
+            else ""
+        )
+    )
+    return [
+        "**Floating-point noise.** The same trainings with every initial weight moved by one unit in the last place: "
+        + "; ".join(parts)
+        + f". So {verdict}.",
+        "",
+    ]
+
+
+def _worse_timed_cases(cases, robot: str) -> str:
     """The steps where the case studies' rules made the robot early while the base had it right."""
     parts = []
     for case in cases:
-        worse = case["overlay"].get("worse_timed", [])
+        worse = case.get(robot, {}).get("worse_timed", [])
         if not worse:
             continue
         said = "; ".join(f'"{text}"' for text in sorted({t for w in worse for t in w["rules"]}))
@@ -421,10 +480,7 @@ def _worse_timed_cases(cases) -> str:
         return (
             "In no case did the rules make the robot take a step early where the base's own choice was due."
         )
-    return (
-        "Steps the rules made early where the base's own choice was due (the sentences' transfers move "
-        "probability, as the session reads them): " + ", ".join(parts) + "."
-    )
+    return "Steps the rules made early where the base's own choice was due: " + ", ".join(parts) + "."
 
 
 def _rq1(fig3, cases) -> str:

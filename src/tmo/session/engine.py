@@ -63,7 +63,11 @@ class Session:
         temperature: float = 1.0,
         use_overlays: bool = True,
         backend: str = "compiled",
+        transfer_mode: str = "replace",
     ):
+        """`transfer_mode`: how the person's transfers ("you make the oatmeal") act — "replace"
+        (the default: the robot takes the step it preferred, in the form asked for, as the
+        generated support overlay does; docs/learning.md) or "move" (the paper's text)."""
         self.model = model
         self.meal = meal
         self.seed = seed
@@ -71,7 +75,7 @@ class Session:
         self.use_overlays = use_overlays
         self.domain = kitchen_domain()
         self.interpreter = Interpreter(kitchen_lexicon())
-        self.stack = OverlayStack(self.domain, backend=backend)
+        self.stack = OverlayStack(self.domain, backend=backend, transfer_mode=transfer_mode)
         self.policy = OverlayPolicy(self.stack, "q_values", temperature)
         self.groups: list[RuleGroup] = []
         self.goal: tuple[str, ...] = ()
@@ -342,6 +346,7 @@ class Session:
             "meal_id": self.meal.index,
             "seed": self.seed,
             "overlays_on": self.use_overlays,
+            "transfer_mode": self.stack.transfer_mode.value,
             "events": self.events,
             "errors": dict(self.env.errors),
             "steps": self.env.steps,
