@@ -12,6 +12,7 @@ from tmo.language.directives import (
     NewOverlays,
     NotUnderstood,
     OverlayNote,
+    Proposal,
     Question,
     Removal,
 )
@@ -70,7 +71,7 @@ def test_every_form_and_case_study_sentence(text, kind, rule, goal):
     meaning = overlays_of(text)
     assert meaning.overlays == ((kind, rule),)
     assert meaning.goal == goal
-    assert meaning.reply.startswith("OK: ")
+    assert meaning.reply.startswith("OK. From now on ")
 
 
 PARAPHRASES = [
@@ -101,9 +102,24 @@ PARAPHRASES = [
 ]
 
 
+UNSURE_TYPOS = {
+    "dont use anythign with diary",
+    "let's make somethng frutiy",
+    "don't use anything from the toop shelf",
+}
+
+
 @pytest.mark.parametrize(("paraphrase", "original"), PARAPHRASES)
 def test_paraphrases_typos_case_and_filler_mean_the_same(paraphrase, original):
-    assert overlays_of(paraphrase).overlays == overlays_of(original).overlays
+    meaning = read(paraphrase)
+    if paraphrase in UNSURE_TYPOS:  # a content word two edits away, or short: asked back first
+        assert (
+            isinstance(meaning, Proposal)
+            and "I read “" in meaning.reply
+            and meaning.reply.endswith("(yes/no)")
+        )
+        meaning = meaning.reading
+    assert meaning.overlays == overlays_of(original).overlays
 
 
 def test_vegan_is_the_negation_of_a_property():
@@ -232,3 +248,69 @@ def test_bench_directives_json():
     assert result.exit_code == 0, result.output
     report = json.loads(result.output)
     assert report["median_ms"] > 0 and report["samples"] == 60
+
+
+NEGATED = [
+    ("keep it sugar-free", "prohibit", "sweet(a)"),
+    ("I can't have milk", "prohibit", "uses_milk(a)"),
+    ("I can't eat gluten", "prohibit", "gluten(a)"),
+    ("I dislike bananas", "prohibit", "uses_banana(a)"),
+    ("I hate anything fruity", "prohibit", "fruity(a)"),
+    ("don't cook anything with gluten", "prohibit", "gluten(a)"),
+    ("don't give me anything sweet", "prohibit", "sweet(a)"),
+    ("I'm not in the mood for oatmeal", "prohibit", "making_oatmeal(a)"),
+    ("we won't be having any dairy", "prohibit", "dairy(a)"),
+    ("no more chocolate", "prohibit", "uses_chocolatechips(a)"),
+    ("I'm vegan", "prohibit", "non_vegan(a)"),
+    ("nothing from animals", "prohibit", "non_vegan(a)"),
+    ("I'm allergic to peanuts", "prohibit", "uses_peanutbutter(a)"),
+    ("I'm lactose intolerant", "prohibit", "dairy(a)"),
+    ("leave out the milk", "prohibit", "uses_milk(a)"),
+    ("skip the top-shelf stuff", "prohibit", "from_top_shelf(a)"),
+    ("nothing off the bottom shelf", "prohibit", "from_bottom_shelf(a)"),
+]
+
+
+@pytest.mark.parametrize(("text", "kind", "rule"), NEGATED)
+def test_negations_become_prohibits(text, kind, rule):
+    meaning = read(text)
+    assert isinstance(meaning, NewOverlays), (text, meaning)
+    assert meaning.overlays == ((kind, rule),)
+    assert "will not" in meaning.reply
+
+
+def test_each_clause_is_its_own_rule():
+    meaning = read("something sweet but no milk")
+    assert meaning.overlays == (("permit", "making_sweet(a)"), ("prohibit", "uses_milk(a)"))
+    meaning = read("let's make oatmeal first, and don't use anything with dairy")
+    assert meaning.overlays == (
+        ("permit", "no_completed_dish(s) → making_oatmeal(a)"),
+        ("prohibit", "dairy(a)"),
+    )
+
+
+@pytest.mark.parametrize("text", ["not too sweet please", "don't make it too sugary", "go easy on the sugar"])
+def test_a_softened_negation_is_asked_back_never_a_permit(text):
+    meaning = read(text)
+    assert isinstance(meaning, Proposal | Ambiguous), (text, meaning)
+    if isinstance(meaning, Proposal):
+        assert all(kind != "permit" for kind, _ in meaning.reading.overlays)
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "don't avoid dairy",
+        "I never said no dairy",
+        "let's make something fruity, no wait, nothing fruity",
+        "I don't want anything sweet, let's make something sweet",
+    ],
+)
+def test_a_negated_concept_is_never_permitted(text):
+    meaning = read(text)
+    negated = {"dairy", "fruity", "sweet"} & set(text.replace(",", "").split())
+    assert negated
+    if isinstance(meaning, Proposal):
+        meaning = meaning.reading  # even what is only proposed
+    if isinstance(meaning, NewOverlays):
+        assert not meaning.permits & negated, (text, meaning)

@@ -241,3 +241,19 @@ def test_rules_in_english():
         "transfer", parse_rule("alternative(a1, a2) & making_oatmeal(a1) & say(a1)"), ("oatmeal",)
     )
     assert transfer == "I take the alternative of each step that is steps of the oatmeal and telling you how"
+
+
+def test_an_unsure_reading_is_asked_back_and_applied_only_after_yes(model_dir):
+    session = new_session(model_dir)
+    event = session.handle("dont use anythign with diary")
+    assert event["understood"]["kind"] == "proposal" and event["reply"].endswith("(yes/no)")
+    assert "I read “diary” as “dairy”" in event["reply"] and len(session.stack) == 0
+    event = session.handle("yes")
+    assert event["understood"]["rules_added"] == ["prohibit: dairy(a)"] and len(session.stack) == 1
+    assert event["reply"] == "OK. From now on I will not use anything with dairy."
+    session.handle("not too sweet please")
+    assert session.handle("no")["reply"] == "OK, I leave that rule out." and len(session.stack) == 1
+    session.handle("not too sweet please")
+    edited = session.handle("don't use anything fruity")  # an edit instead of yes/no: read anew
+    assert edited["understood"]["rules_added"] == ["prohibit: fruity(a)"] and session.pending is None
+    assert session.handle("yes")["understood"]["kind"] != "overlay"  # nothing was pending any more

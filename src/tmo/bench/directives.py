@@ -16,7 +16,7 @@ from tmo.bench.timing import median, per_call_us, percentile
 from tmo.kitchen import KitchenEnv
 from tmo.kitchen.lexicon import kitchen_lexicon
 from tmo.kitchen.predicates import kitchen_domain
-from tmo.language.directives import Interpreter, NewOverlays
+from tmo.language.directives import Interpreter, NewOverlays, Proposal
 from tmo.overlays import OverlayStack
 from tmo.policies import OverlayPolicy
 
@@ -44,6 +44,8 @@ def run(samples: int = 2000, seed: int = 0) -> dict[str, Any]:
     def one() -> int:
         text = SENTENCES[next(counter) % len(SENTENCES)]
         meaning = interpreter.interpret(text)
+        if isinstance(meaning, Proposal):  # asked back (the typo): timed up to the rules it proposes
+            meaning = meaning.reading
         assert isinstance(meaning, NewOverlays)
         stack = OverlayStack(domain)
         for kind, rule in meaning.overlays:

@@ -13,7 +13,7 @@ from tmo.language.lexicon import Lexicon
 
 # Natural names of the items, beyond the item's own name and its plural.
 ITEM_NAMES = {
-    "peanutbutter": ("peanut butter", "pb"),
+    "peanutbutter": ("peanut butter", "pb", "peanut", "peanuts", "nuts"),
     "chocolatechips": ("chocolate chips", "chocolate chip", "choc chips", "chocolate"),
     "cocopuffs": ("coco puffs", "cocoa puffs", "chocolate puffs", "puffs"),
     "jellypastry": ("jelly pastry", "jelly pastries", "jelly"),
@@ -36,11 +36,11 @@ DISH_NAMES = {
 }
 MAIN_NAMES = ("main", "main dish", "main course")
 PROPERTY_NAMES = {
-    "sweet": ("sweet", "sugary", "sweets"),
+    "sweet": ("sweet", "sugary", "sweets", "sugar"),
     "fruity": ("fruity", "fruit", "fruits"),
     "dairy": ("dairy", "lactose"),
     "gluten": ("gluten", "wheat"),
-    "non_vegan": ("non vegan", "animal products", "animal product"),
+    "non_vegan": ("non vegan", "animal products", "animal product", "animals", "animal", "meat"),
     "protein": ("protein", "proteins", "high protein"),
     "healthy": ("healthy", "healthier", "nutritious"),
     "bread": ("bread", "bready"),

@@ -12,6 +12,7 @@ from dataclasses import dataclass, field
 
 from rapidfuzz import fuzz, process
 
+from tmo.language import negation
 from tmo.language.lexicon import Lexicon
 from tmo.language.normalize import MAX_DIRECTIVE_LENGTH, NUMBER_WORDS, Tokens, normalize
 
@@ -51,9 +52,29 @@ GRAMMAR_WORDS = {
     "into", "in", "to", "turn", "switch", "on", "mix", "stir", "reduce", "lower", "heat", "serve", "take",
     "out", "complete", "done", "ready", "finished", "why", "what", "which", "list", "are", "is", "doing",
     "plan", "strategy", "explain", "the", "a", "an", "any", "of", "it", "only", "keep", "instead", "for", "just", "mine", "dish",
+    # everyday function words: they carry no rule of their own
+    "we", "our", "my", "your", "they", "them", "he", "she", "am", "be", "been", "being", "was", "were", "would",
+    "could", "should", "can", "shall", "may", "might", "must", "need", "has", "had", "having", "going",
+    "gonna", "wanna", "like", "love", "rather", "prefer", "really", "very", "too", "so", "much", "bit",
+    "little", "today", "morning", "breakfast", "meal", "food", "stuff", "things", "thing", "some", "more", "less",
+    "at", "as", "or", "if", "by", "up", "off", "again", "also", "either", "there", "here", "these", "those",
+    "eat", "eating", "cooking", "making", "made", "give", "giving", "touch", "include", "including",
+    "mood", "fancy", "craving", "feel", "feeling", "sure", "think", "know", "okay", "ok", "yes", "yeah", "thanks",
+    "|", "same", "time", "way", "kind", "sort", "type", "whatever", "anymore", "now", "go",
+    # negation and contrast cues (tmo.language.negation)
+    *negation.BEFORE, *negation.AFTER, *negation.SOFTENERS, *negation.CONTRAST, *(w for p in negation.BEFORE_PHRASES for w in p),
 }  # fmt: skip
 _REMOVE = {"forget", "remove", "delete", "cancel", "undo", "drop", "revoke", "scratch"}
 _MAKE = {"make", "cook", "prepare", "have", "do", "start", "finish", "handle", "eat"}
+_WANT = {
+    "like",
+    "want",
+    "fancy",
+    "love",
+    "crave",
+    "craving",
+    "prefer",
+}  # a dish wanted, not a dish handed over
 _GATHER = {"gather", "get", "grab", "fetch", "bring"}
 _POUR = {"add", "pour", "put"}
 _DONE = {"complete", "done", "ready", "finished"}
@@ -70,9 +91,40 @@ class NewOverlays:
     keywords: frozenset[str] = frozenset()  # what the overlay is about, for "forget the dairy rule"
     kind: str = field(default="overlay", init=False)
 
+    permits: frozenset[str] = (
+        frozenset()
+    )  # what its permits favour (a property, a dish), for the polarity check
+
     @property
     def reply(self) -> str:
-        return f"OK: {self.description}."
+        return f"OK. From now on {future(self.description)}."
+
+
+@dataclass(frozen=True)
+class Proposal:
+    """A reading the interpreter is not sure of: asked back, applied only after a yes."""
+
+    reading: NewOverlays
+    doubt: str  # what made it unsure, for the question
+    kind: str = field(default="proposal", init=False)
+
+    @property
+    def reply(self) -> str:
+        return f"{self.doubt}Do you mean: from now on {future(self.reading.description)}? (yes/no)"
+
+
+def future(description: str) -> str:
+    """A rule's description as a promise: "I do not use …" → "I will not use …"."""
+    for now, then in (
+        ("I do not ", "I will not "),
+        ("I only ", "I will only "),
+        ("I start ", "I will start "),
+        ("I make ", "I will make "),
+        ("I tell ", "I will tell "),
+        ("I do ", "I will do "),
+    ):
+        description = description.replace(now, then)
+    return description
 
 
 @dataclass(frozen=True)
@@ -140,7 +192,7 @@ class NotUnderstood:
         return f"Sorry, I did not understand “{self.text}”{why}. You can say, for instance: {forms}."
 
 
-Interpretation = NewOverlays | Removal | Correction | Question | Ambiguous | NotUnderstood
+Interpretation = NewOverlays | Proposal | Removal | Correction | Question | Ambiguous | NotUnderstood
 
 
 @dataclass(frozen=True)
@@ -174,7 +226,8 @@ class _Mention:
 class Interpreter:
     def __init__(self, lexicon: Lexicon):
         self.lexicon = lexicon
-        self.known_words = GRAMMAR_WORDS | lexicon.words()
+        self.names = frozenset(lexicon.words())
+        self.known_words = GRAMMAR_WORDS | self.names
         self._longest = max(len(p.split()) for p in lexicon.phrases)
 
     def interpret(self, text: str, context: Context | None = None) -> Interpretation:
@@ -185,24 +238,67 @@ class Interpreter:
             return NotUnderstood(
                 text[:60] + "…", EXAMPLES[:3], f"longer than {MAX_DIRECTIVE_LENGTH} characters"
             )
-        tokens = normalize(text, self.known_words)
+        tokens = normalize(text, self.known_words, preferred=self.names)
         if not tokens.words:
             return NotUnderstood(text, EXAMPLES[:3], "it is empty")
         mentions = self._mentions(tokens.words)
-        for reader in (
-            self._question,
-            self._removal,
-            self._dish_complete,
-            self._correction,
-            self._support,
-            self._prohibit,
-            self._permit_property,
-            self._dishes,
-        ):
+        for reader in (self._question, self._removal, self._dish_complete, self._correction):
             result = reader(tokens, mentions, context)
             if result is not None:
                 return result
-        return self.not_understood(text)
+        return self._wishes(text, tokens, mentions, context)
+
+    def _wishes(
+        self, text: str, tokens: Tokens, mentions: list[_Mention], context: Context
+    ) -> Interpretation:
+        """Rules, clause by clause; then the checks that decide whether to apply or to ask."""
+        words = tokens.words
+        starts = frozenset(m.start for m in mentions)
+        readings, negated, doubtful, unaccounted = [], set(), set(), []
+        for start, end in negation.clauses(words, starts):
+            clause = Tokens(words[start:end], tokens.question, " ".join(words[start:end]))
+            found = [m for m in mentions if start <= m.start < end]
+            local = [_Mention(m.start - start, m.end - start, m.meanings) for m in found]
+            scope = negation.scope(clause.words, [(m.start, m.end) for m in local])
+            negated |= {_concept(local[k]) for k in scope.negated}
+            doubtful |= {_concept(local[k]) for k in scope.doubtful}
+            reading = None
+            for reader in (self._support, self._preferences, self._dishes):
+                reading = reader(clause, local, context)
+                if reading is not None:
+                    break
+            if reading is None:
+                if any(w not in GRAMMAR_WORDS for w in clause.words) or local:
+                    unaccounted.append(clause.text)
+                continue
+            if not isinstance(reading, NewOverlays):
+                return reading
+            readings.append(reading)
+        if not readings:
+            return self.not_understood(text)
+        reading = _merge(readings)
+        # The safety rule: a negated concept is never what a permit favours.
+        if reading.permits & negated or reading.permits & doubtful:
+            both = ", ".join(sorted(reading.permits & (negated | doubtful)))
+            return Ambiguous(
+                f"I am not sure whether you want {both} or not. Say, for instance, "
+                f"“let's make something {both}” or “don't use anything {both}”."
+            )
+        doubts = []
+        if doubtful:
+            doubts.append(f"I am not sure how strongly you mean it about {', '.join(sorted(doubtful))}. ")
+        unknown = [w for w in words if w not in self.known_words]
+        if unknown or unaccounted:
+            left = " ".join(dict.fromkeys(unknown)) if unknown else "; ".join(unaccounted)
+            doubts.append(f"I did not understand all of it (“{left}”). ")
+        unsure = [
+            (typed, read)
+            for typed, read, certain in tokens.corrections
+            if not certain and read not in GRAMMAR_WORDS
+        ]
+        if unsure:
+            doubts.append(" ".join(f"I read “{typed}” as “{read}”." for typed, read in unsure) + " ")
+        return Proposal(reading, "".join(doubts)) if doubts else reading
 
     def not_understood(self, text: str, reason: str = "") -> NotUnderstood:
         closest = process.extract(text.lower(), EXAMPLES, scorer=fuzz.token_set_ratio, limit=3)
@@ -422,82 +518,78 @@ class Interpreter:
         ]
         return NewOverlays((("transfer", rule),), "; ".join(said), keywords=frozenset(d for d, _ in clauses))
 
-    def _prohibit(self, tokens: Tokens, mentions: list[_Mention], context: Context) -> Interpretation | None:
-        words = tokens.words
-        text = " ".join(words)
-        cues = (
-            "do not use",
-            "do not want",
-            "without",
-            "avoid",
-            "nothing",
-            "never use",
-            "stop using",
-            "leave out",
-            "no more",
-            "skip",
-        )
-        negative = any(cue in text for cue in cues) or (words[0] == "no" if words else False)
-        if text.startswith("let us not make") or text.startswith("do not make"):
-            dishes = self._all(mentions, "dish")
-            if len(dishes) == 1 and "first" in words:
-                return NewOverlays(
-                    (("permit", f"no_completed_dish(s) → ¬making_{dishes[0]}(a)"),),
-                    f"I do not start with the {dishes[0]}",
-                    keywords=frozenset(dishes),
-                )
-            if len(dishes) == 1:
-                return NewOverlays(
-                    (("prohibit", f"making_{dishes[0]}(a)"),),
-                    f"I do not make the {dishes[0]}",
-                    keywords=frozenset(dishes),
-                )
-        if not negative:
-            return None
-        predicates, said, keywords = [], [], set()
-        if "shelf" in words:
-            for shelf in self._all(mentions, "shelf"):
-                predicates.append(f"from_{shelf}_shelf(a)")
-                said.append(f"anything from the {shelf.replace('_', ' ')} shelf")
-                keywords |= {shelf, "shelf"}
-        for prop in self._all(mentions, "property"):
-            predicates.append(f"{prop}(a)")
-            said.append(f"anything {self.lexicon.property_phrase(prop)}")
-            keywords.add(prop)
-        if not predicates:
-            for item in self._all(mentions, "item"):
-                predicates.append(f"uses_{item}(a)")
-                said.append(f"the {self.lexicon.item_name(item)}")
-                keywords.add(item)
-        if not predicates:
-            return self.not_understood(tokens.text, "I do not know what not to use")
-        post = predicates[0] if len(predicates) == 1 else " ∨ ".join(predicates)
-        return NewOverlays(
-            (("prohibit", post),), "I do not use " + " or ".join(said), keywords=frozenset(keywords)
-        )
-
-    def _permit_property(
+    def _preferences(
         self, tokens: Tokens, mentions: list[_Mention], context: Context
     ) -> Interpretation | None:
-        words = set(tokens.words)
-        properties = self._all(mentions, "property")
-        negated = self._all(mentions, "negated_property")
-        if not (properties or negated) or (self._all(mentions, "dish") and "something" not in words):
-            return None
-        overlays, said = [], []
-        if properties:
-            overlays.append(("permit", " ∧ ".join(f"making_{p}(a)" for p in properties)))
-            said.append(
-                "I only make something " + " and ".join(self.lexicon.property_phrase(p) for p in properties)
+        """What to use and what not: a clause's properties, items, shelves and (negated) dishes."""
+        words = tokens.words
+        scope = negation.scope(words, [(m.start, m.end) for m in mentions])
+        negated = [m for k, m in enumerate(mentions) if k in scope.negated]
+        positive = [m for k, m in enumerate(mentions) if k not in scope.negated and k not in scope.doubtful]
+        dishes = [m.canonical("dish") for m in negated if _concept_kind(m) == "dish"]
+        if len(dishes) == 1 and "first" in words:  # "let's not make the pastry first"
+            return NewOverlays(
+                (("permit", f"no_completed_dish(s) → ¬making_{dishes[0]}(a)"),),
+                f"I do not start with the {dishes[0]}",
+                keywords=frozenset(dishes),
             )
-        for prop in negated:
-            overlays.append(("prohibit", f"{prop}(a)"))
-            said.append(f"I do not use anything {self.lexicon.property_phrase(prop)}")
-        return NewOverlays(tuple(overlays), "; ".join(said), keywords=frozenset(properties + negated))
+        overlays, said, keywords, permits = [], [], set(), set()
+        properties = [m.canonical("property") for m in positive if _concept_kind(m) == "property"]
+        dish_words = [m for m in positive if _concept_kind(m) == "dish"]
+        if properties and (not dish_words or "something" in words):
+            overlays.append(("permit", " ∧ ".join(f"making_{p}(a)" for p in dict.fromkeys(properties))))
+            said.append(
+                "I only make something "
+                + " and ".join(self.lexicon.property_phrase(p) for p in dict.fromkeys(properties))
+            )
+            keywords |= set(properties)
+            permits |= set(properties)
+        for m in positive:
+            if _concept_kind(m) == "negated_property":  # "something vegan": not non_vegan
+                prop = m.canonical("negated_property")
+                overlays.append(("prohibit", f"{prop}(a)"))
+                said.append(f"I do not use anything {self.lexicon.property_phrase(prop)}")
+                keywords.add(prop)
+        predicates, nots = [], []
+        for m in negated:
+            kind = _concept_kind(m, words)
+            if kind == "negated_property":  # "not vegan": a double negation, left in doubt
+                return Ambiguous(
+                    "Do you want me to avoid animal products or not? Say “something vegan” or “no rule”."
+                )
+            if kind == "shelf":
+                shelf = m.canonical("shelf")
+                predicates.append(f"from_{shelf}_shelf(a)")
+                nots.append(f"anything from the {shelf.replace('_', ' ')} shelf")
+                keywords |= {shelf, "shelf"}
+            elif kind == "property":
+                prop = m.canonical("property")
+                predicates.append(f"{prop}(a)")
+                nots.append(f"anything {self.lexicon.property_phrase(prop)}")
+                keywords.add(prop)
+            elif kind == "item":
+                item = m.canonical("item")
+                predicates.append(f"uses_{item}(a)")
+                nots.append(f"the {self.lexicon.item_name(item)}")
+                keywords.add(item)
+            elif kind == "dish":
+                dish = m.canonical("dish")
+                overlays.append(("prohibit", f"making_{dish}(a)"))
+                said.append(f"I do not make the {dish}")
+                keywords.add(dish)
+        if predicates:
+            unique = list(dict.fromkeys(predicates))
+            overlays.append(("prohibit", unique[0] if len(unique) == 1 else " ∨ ".join(unique)))
+            said.append("I do not use " + " or ".join(dict.fromkeys(nots)))
+        if not overlays:
+            return None
+        return NewOverlays(
+            tuple(overlays), "; ".join(said), keywords=frozenset(keywords), permits=frozenset(permits)
+        )
 
     def _dishes(self, tokens: Tokens, mentions: list[_Mention], context: Context) -> Interpretation | None:
         words = tokens.words
-        if not _MAKE & set(words) and "first" not in words and "then" not in words:
+        if not (_MAKE | _WANT) & set(words) and "first" not in words and "then" not in words:
             return None
         dish_mentions = [(m.start, m.canonical("dish")) for m in mentions if m.canonical("dish")]
         dishes: list[str] = []
@@ -518,6 +610,7 @@ class Interpreter:
                 f"first the {first}, then the {second}",
                 goal=(first, second),
                 keywords=frozenset({first, second, "order"}),
+                permits=frozenset({first, second}),
             )
         if len(dishes) == 1:
             return NewOverlays(
@@ -525,8 +618,40 @@ class Interpreter:
                 f"I start with the {dishes[0]}",
                 goal=(dishes[0],),
                 keywords=frozenset({dishes[0]}),
+                permits=frozenset({dishes[0]}),
             )
         return None
+
+
+def _concept_kind(mention: _Mention, words: tuple[str, ...] = ()) -> str:
+    """Which of a name's meanings a preference is about: a shelf only before "shelf"; else a
+    property, a negated property, a particular item, and last a whole dish."""
+    categories = [category for category, _ in mention.meanings]
+    if "shelf" in categories and mention.end < len(words) and words[mention.end] in ("shelf", "shelves"):
+        return "shelf"
+    for category in ("property", "negated_property", "item", "dish"):
+        if category in categories:
+            return category
+    return categories[0]
+
+
+def _concept(mention: _Mention) -> str:
+    """The canonical name a mention is about, for the polarity check."""
+    return mention.meanings[0][1] if mention.meanings[0][0] != "property" else mention.canonical("property")
+
+
+def _merge(readings: list[NewOverlays]) -> NewOverlays:
+    """A directive of several clauses: each clause's rules, revoked together as one group."""
+    if len(readings) == 1:
+        return readings[0]
+    goals = [r.goal for r in readings if r.goal]
+    return NewOverlays(
+        tuple(o for r in readings for o in r.overlays),
+        "; ".join(r.description for r in readings),
+        goal=goals[0] if goals else None,
+        keywords=frozenset().union(*(r.keywords for r in readings)),
+        permits=frozenset().union(*(r.permits for r in readings)),
+    )
 
 
 def _split(words: tuple[str, ...], separators: tuple[str, ...]) -> list[list[str]]:

@@ -1,4 +1,9 @@
-"""From a person's sentence to clean tokens: case, punctuation, contractions, filler, typos."""
+"""From a person's sentence to clean tokens: case, punctuation, contractions, filler, typos.
+
+A semicolon ends a clause: it becomes the token "|" (tmo.language.negation splits there). Every
+typo correction is kept with whether it is certain (one edit away, in a word of five letters or
+more), so the interpreter can ask back about those that are not.
+"""
 
 from __future__ import annotations
 
@@ -6,6 +11,7 @@ import re
 from dataclasses import dataclass
 
 from rapidfuzz import fuzz, process
+from rapidfuzz.distance import Levenshtein
 
 CONTRACTIONS = {
     "don't": "do not", "dont": "do not", "doesn't": "does not", "didn't": "did not", "didnt": "did not",
@@ -13,6 +19,10 @@ CONTRACTIONS = {
     "what's": "what is", "whats": "what is", "isn't": "is not", "i'd": "i would", "we'll": "we will",
     "won't": "will not", "can't": "cannot", "i'm": "i am", "it's": "it is", "that's": "that is",
     "wasn't": "was not", "aren't": "are not", "shouldn't": "should not", "why'd": "why did",
+    "couldn't": "could not", "wouldn't": "would not", "mustn't": "must not", "haven't": "have not",
+    "hasn't": "has not", "weren't": "were not", "i've": "i have", "we're": "we are", "you're": "you are",
+    "they're": "they are", "we've": "we have", "cant": "cannot", "wont": "will not", "im": "i am",
+    "idk": "i do not know",
 }  # fmt: skip
 LEADING_FILLER = {
     "hey",
@@ -46,29 +56,47 @@ class Tokens:
     words: tuple[str, ...]
     question: bool  # a question mark was typed
     text: str  # the cleaned sentence
+    corrections: tuple[tuple[str, str, bool], ...] = ()  # (typed, read as, certain)
 
 
-def normalize(text: str, known_words: set[str], fuzzy_cutoff: float = 80.0) -> Tokens:
+def normalize(
+    text: str, known_words: set[str], fuzzy_cutoff: float = 80.0, preferred: frozenset[str] = frozenset()
+) -> Tokens:
     """Lowercase, expand contractions, drop punctuation and filler, correct typos of known words."""
-    cleaned = text.lower().replace("’", "'").replace("`", "'")
+    cleaned = text.lower().replace("’", "'").replace("`", "'").replace(";", " | ")
     question = "?" in cleaned
     cleaned = cleaned.replace("thank you", " ")
     words = []
-    for raw in re.findall(r"[a-z0-9']+", cleaned):
+    for raw in re.findall(r"[a-z0-9']+|\|", cleaned):
         words.extend(CONTRACTIONS.get(raw, raw.replace("'", "")).split())
-    while len(words) > 1 and words[0] in LEADING_FILLER:
+    while len(words) > 1 and words[0] in LEADING_FILLER | {"|"}:
         words.pop(0)
     words = [w for w in words if w not in ANYWHERE_FILLER]
-    while len(words) > 1 and words[-1] in TRAILING_FILLER:
+    while len(words) > 1 and words[-1] in TRAILING_FILLER | {"|"}:
         words.pop()
+    if words == ["|"]:
+        words = []
     vocabulary = sorted(known_words)
-    corrected = [_correct(w, known_words, vocabulary, fuzzy_cutoff) for w in words]
-    return Tokens(tuple(corrected), question, " ".join(corrected))
+    corrected, corrections = [], []
+    for word in words:
+        fixed = _correct(word, known_words, vocabulary, fuzzy_cutoff, preferred)
+        if fixed != word:
+            certain = len(word) >= 5 and Levenshtein.distance(word, fixed) == 1
+            corrections.append((word, fixed, certain))
+        corrected.append(fixed)
+    return Tokens(tuple(corrected), question, " ".join(corrected), tuple(corrections))
 
 
-def _correct(word: str, known: set[str], vocabulary: list[str], cutoff: float) -> str:
-    """A typo of a known word becomes that word; short words and numbers are left alone."""
-    if word in known or len(word) < 4 or word.isdigit():
+def _correct(
+    word: str, known: set[str], vocabulary: list[str], cutoff: float, preferred: frozenset[str]
+) -> str:
+    """A typo of a known word becomes that word (of the equally close ones, a `preferred` one: the
+    domain's names before grammar words); short words and numbers are left alone."""
+    if word in known or len(word) < 4 or word.isdigit() or word == "|":
         return word
-    match = process.extractOne(word, vocabulary, scorer=fuzz.ratio, score_cutoff=cutoff)
-    return match[0] if match else word
+    matches = process.extract(word, vocabulary, scorer=fuzz.ratio, score_cutoff=cutoff, limit=5)
+    if not matches:
+        return word
+    best = matches[0][1]
+    closest = [m[0] for m in matches if m[1] == best]
+    return next((m for m in closest if m in preferred), closest[0])

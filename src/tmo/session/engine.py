@@ -27,6 +27,7 @@ from tmo.language.directives import (
     NewOverlays,
     NotUnderstood,
     OverlayNote,
+    Proposal,
     Question,
     Removal,
 )
@@ -39,6 +40,22 @@ from tmo.session.journal import Journal
 
 NAMES = tuple(str(a) for a in ACTIONS)
 STEP_WORDS = {"step", "s", "next", "go"}
+YES = {
+    "yes",
+    "y",
+    "yeah",
+    "yep",
+    "yup",
+    "sure",
+    "correct",
+    "right",
+    "exactly",
+    "ok",
+    "okay",
+    "please do",
+    "yes please",
+}
+NO = {"no", "n", "nope", "nah", "wrong", "no thanks", "not that", "cancel"}
 
 
 @dataclass
@@ -90,6 +107,7 @@ class Session:
         self.finished = False
         self.events: list[dict[str, Any]] = []
         self.last: tuple[Shaped, int] | None = None
+        self.pending: Proposal | None = None  # a reading asked back, waiting for yes or no
 
     # -- inputs ---------------------------------------------------------------------------
 
@@ -111,10 +129,21 @@ class Session:
         return event
 
     def _directive(self, text: str) -> dict[str, Any]:
-        meaning = self.interpreter.interpret(text, self._context())
+        answer = " ".join(text.strip().lower().strip(".!").split())
+        pending, self.pending = self.pending, None
+        if pending is not None and answer in NO:
+            return {"input": text, "understood": {"kind": "declined"}, "reply": "OK, I leave that rule out."}
+        if pending is not None and answer in YES:
+            meaning: Any = pending.reading  # asked back and confirmed
+        else:  # anything else is a new directive (an edit of the one asked about, say)
+            meaning = self.interpreter.interpret(text, self._context())
         understood: dict[str, Any] = {"kind": meaning.kind}
         event: dict[str, Any] = {"input": text, "understood": understood}
-        if isinstance(meaning, NewOverlays):
+        if isinstance(meaning, Proposal):
+            self.pending = meaning
+            understood.update(proposed=[f"{k}: {r}" for k, r in meaning.reading.overlays])
+            event["reply"] = meaning.reply
+        elif isinstance(meaning, NewOverlays):
             group = self._add(meaning, text)
             understood.update(rules_added=group.rules, description=group.description)
             if meaning.goal:

@@ -1,0 +1,130 @@
+"""Which of a clause's mentions a negation covers, and where one clause ends and the next begins.
+
+A cue before a mention negates it up to the end of its clause ("don't use anything with dairy",
+"I can't have milk", "nothing from the top shelf"); a cue right after one negates that one
+("sugar free", "lactose intolerant", "peanut allergy"). Two cues over one mention ("don't avoid
+dairy") leave its polarity in doubt, and so does a softened cue ("not too sweet"): the reader asks
+back rather than guess. Contrast words and semicolons split a sentence into clauses, each read on
+its own ("something sweet but no milk").
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+# Single words that negate what follows them in their clause.
+BEFORE = frozenset(
+    {
+        "not", "no", "never", "without", "avoid", "avoiding", "skip", "hate", "hates", "dislike", "dislikes",
+        "cannot", "nothing", "none", "nor", "neither", "stop", "exclude", "excluding", "except", "minus",
+        "allergic", "against", "ditch", "lose", "omit", "refuse", "forbid", "forbidden", "ban", "banned",
+    }
+)  # fmt: skip
+# Phrases that do the same ("leave out the milk").
+BEFORE_PHRASES = (
+    ("leave", "out"), ("cut", "out"), ("hold", "the"), ("keep", "away"), ("steer", "clear"), ("rather", "not"),
+    ("get", "rid"), ("instead", "of"), ("do", "without"), ("go", "easy"), ("leave", "off"),
+)  # fmt: skip
+# Words that negate the mention right before them ("dairy free", "lactose intolerant").
+AFTER = frozenset({"free", "intolerant", "intolerance", "allergy", "allergies", "less"})
+# Words that soften a negation into a matter of degree ("not too sweet"), and cues that are soft
+# themselves ("go easy on the sugar"): asked back.
+SOFTENERS = frozenset({"too", "so", "very", "much", "overly"})
+SOFT_CUES = frozenset({("go", "easy")})
+# Where a clause ends: contrast words, and ";" in the original (normalize marks it "|").
+CONTRAST = frozenset({"but", "though", "although", "however", "yet", "whereas", "|"})
+# Words that lead into a negation and belong to its clause ("… and we do not …").
+LEAD_IN = frozenset(
+    {
+        "and",
+        "do",
+        "does",
+        "did",
+        "will",
+        "would",
+        "i",
+        "we",
+        "you",
+        "please",
+        "so",
+        "let",
+        "us",
+        "can",
+        "am",
+        "are",
+        "is",
+        "be",
+    }
+)
+
+
+@dataclass(frozen=True)
+class Scope:
+    negated: frozenset[int]  # indices of the mentions a negation covers
+    doubtful: frozenset[int]  # covered twice, or softened: polarity in doubt
+    cues: int  # negation cues in the clause
+
+
+def clauses(words: Sequence[str], mention_starts: frozenset[int] = frozenset()) -> list[tuple[int, int]]:
+    """(start, end) word spans of the clauses: split at contrast words, and before a negation cue
+    once the clause holds a mention ("oatmeal without milk", "something sweet, no milk"); "and"
+    right before such a cue goes with the split."""
+    spans, start = [], 0
+    for i, word in enumerate(words):
+        if word in CONTRAST:
+            if i > start:
+                spans.append((start, i))
+            start = i + 1
+            continue
+        if i > start and _cue_at(words, i) and any(start <= m < i for m in mention_starts):
+            end = i  # the cue's own lead-in ("and I do not …") goes with it
+            while (
+                end - 1 > start
+                and words[end - 1] in LEAD_IN
+                and not any(m == end - 1 for m in mention_starts)
+            ):
+                end -= 1
+            spans.append((start, end))
+            start = end
+    if start < len(words):
+        spans.append((start, len(words)))
+    return spans
+
+
+def scope(words: Sequence[str], mentions: Sequence[tuple[int, int]]) -> Scope:
+    """`mentions`: (start, end) word spans of the domain's names in this clause."""
+    covered: dict[int, int] = {}
+    softened: set[int] = set()
+    cues = 0
+    for i in range(len(words)):
+        length = _cue_at(words, i)
+        if not length:
+            continue
+        cues += 1
+        soft = tuple(words[i : i + length]) in SOFT_CUES
+        for k, (start, _end) in enumerate(mentions):
+            if start >= i + length:
+                covered[k] = covered.get(k, 0) + 1
+                if soft or any(w in SOFTENERS for w in words[i + length : start]):
+                    softened.add(k)
+    for i, word in enumerate(words):
+        if word in AFTER:
+            before = [k for k, (_s, end) in enumerate(mentions) if end == i]
+            if before:
+                cues += 1
+                covered[before[0]] = covered.get(before[0], 0) + 1
+    doubtful = {k for k, n in covered.items() if n > 1} | softened
+    return Scope(
+        frozenset(k for k, n in covered.items() if n == 1) | frozenset(softened), frozenset(doubtful), cues
+    )
+
+
+def _cue_at(words: Sequence[str], i: int) -> int:
+    """The length of the negation cue starting at word i (0: none)."""
+    if words[i] in BEFORE:
+        return 1
+    for phrase in BEFORE_PHRASES:
+        if tuple(words[i : i + len(phrase)]) == phrase:
+            return len(phrase)
+    return 0
