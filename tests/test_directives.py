@@ -248,6 +248,9 @@ def test_bench_directives_json():
     assert result.exit_code == 0, result.output
     report = json.loads(result.output)
     assert report["median_ms"] > 0 and report["samples"] == 60
+    assert (
+        report["accuracy"] >= 0.95 and report["wrong_polarity"] == 0 and report["labelled_sentences"] >= 150
+    )
 
 
 NEGATED = [
@@ -314,3 +317,23 @@ def test_a_negated_concept_is_never_permitted(text):
         meaning = meaning.reading  # even what is only proposed
     if isinstance(meaning, NewOverlays):
         assert not meaning.permits & negated, (text, meaning)
+
+
+def test_the_labelled_set_is_read_right_and_never_with_the_opposite_polarity():
+    from tmo.bench.directive_set import SET, score
+
+    result = score(INTERPRETER)
+    assert result["wrong_polarity"] == 0, result["misread"]
+    assert result["accuracy"] >= 0.95, result["misread"]
+    categories = [c for c, _, _ in SET]
+    assert len(SET) >= 150 and categories.count("removal") >= 20
+    assert categories.count("negation") + categories.count("contrast") >= 40
+
+
+def test_the_polarity_score_would_catch_an_opposite_reading():
+    from tmo.bench.directive_set import polarity
+
+    assert polarity([("prohibit", "dairy(a)")]) == {"dairy": -1}
+    assert polarity([("permit", "making_dairy(a)")]) == {"dairy": 1}
+    assert polarity([("permit", "no_completed_dish(s) → ¬making_pastry(a)")]) == {"pastry": -1}
+    assert polarity([("prohibit", "from_top_shelf(a) ∨ uses_milk(a)")]) == {"top": -1, "milk": -1}

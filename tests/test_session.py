@@ -257,3 +257,26 @@ def test_an_unsure_reading_is_asked_back_and_applied_only_after_yes(model_dir):
     edited = session.handle("don't use anything fruity")  # an edit instead of yes/no: read anew
     assert edited["understood"]["rules_added"] == ["prohibit: fruity(a)"] and session.pending is None
     assert session.handle("yes")["understood"]["kind"] != "overlay"  # nothing was pending any more
+
+
+def test_every_ask_back_of_the_labelled_set_is_settled_by_yes_or_no(model_dir):
+    from tmo.bench.directive_set import SET
+    from tmo.language.directives import Proposal
+
+    asked = 0
+    for _, text, label in SET:
+        if label[0] != "ask" or not label[1]:
+            continue
+        for answer in ("yes", "no"):
+            session = new_session(model_dir)
+            event = session.handle(text)
+            assert event["understood"]["kind"] == "proposal" and isinstance(session.pending, Proposal), text
+            settled = session.handle(answer)
+            if answer == "yes":
+                assert sorted(settled["understood"]["rules_added"]) == sorted(
+                    str(session.stack.get(e.id).overlay) for e in session.stack
+                ) and len(session.stack) == len(label[1])
+            else:
+                assert settled["understood"]["kind"] == "declined" and len(session.stack) == 0
+        asked += 1
+    assert asked >= 5

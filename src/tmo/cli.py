@@ -401,7 +401,10 @@ def bench_directives(
     if as_json:
         typer.echo(json.dumps(result))
         return
-    console.print(f"[bold]directives[/]: median {result['median_ms']} ms, p90 {result['p90_ms']} ms")
+    console.print(
+        f"[bold]directives[/]: median {result['median_ms']} ms, p90 {result['p90_ms']} ms; labelled set: accuracy "
+        f"{result['accuracy']:.1%} of {result['labelled_sentences']}, wrong polarity {result['wrong_polarity']}"
+    )
 
 
 @bench_app.command("train")

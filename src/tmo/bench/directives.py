@@ -2,7 +2,8 @@
 
 Each timed sample reads one sentence (the case studies' and the task's templates, in turn),
 compiles the overlays it asks for into a fresh stack, and shapes one decision of the kitchen
-with a fixed Q-vector and mask.
+with a fixed Q-vector and mask. Beside the latency: the accuracy over the labelled set of
+tmo.bench.directive_set and its count of readings applied with the opposite polarity.
 """
 
 from __future__ import annotations
@@ -12,6 +13,7 @@ from typing import Any
 
 import numpy as np
 
+from tmo.bench.directive_set import CONTEXT, SET, score
 from tmo.bench.timing import median, per_call_us, percentile
 from tmo.kitchen import KitchenEnv
 from tmo.kitchen.lexicon import kitchen_lexicon
@@ -59,5 +61,24 @@ def run(samples: int = 2000, seed: int = 0) -> dict[str, Any]:
         "sentences": len(SENTENCES),
         "median_ms": round(median(times_ms), 3),
         "p90_ms": round(percentile(times_ms, 0.9), 3),
+        **_accuracy(interpreter),
         "python": platform.python_version(),
+    }
+
+
+def _accuracy(interpreter: Interpreter) -> dict[str, Any]:
+    """How the labelled set (tmo.bench.directive_set) is read, and how fast one sentence is."""
+    result = score(interpreter)
+    counter = iter(range(10**9))
+
+    def read_one() -> Any:
+        return interpreter.interpret(SET[next(counter) % len(SET)][1], CONTEXT)
+
+    times_ms = [t / 1000.0 for t in per_call_us(read_one, len(SET) * 5, warmup=20)]
+    return {
+        "labelled_sentences": result["sentences"],
+        "accuracy": result["accuracy"],
+        "wrong_polarity": result["wrong_polarity"],
+        "by_category": result["by_category"],
+        "reading_median_ms": round(median(times_ms), 3),
     }

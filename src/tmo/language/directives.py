@@ -14,7 +14,7 @@ from rapidfuzz import fuzz, process
 
 from tmo.language import negation
 from tmo.language.lexicon import Lexicon
-from tmo.language.normalize import MAX_DIRECTIVE_LENGTH, NUMBER_WORDS, Tokens, normalize
+from tmo.language.normalize import MAX_DIRECTIVE_LENGTH, NUMBER_WORDS, ORDINALS, Tokens, normalize, quotable
 
 # Shapes of sentences the interpreter reads, as examples: the reply to a sentence it does not
 # understand names the closest of these.
@@ -61,10 +61,44 @@ GRAMMAR_WORDS = {
     "eat", "eating", "cooking", "making", "made", "give", "giving", "touch", "include", "including",
     "mood", "fancy", "craving", "feel", "feeling", "sure", "think", "know", "okay", "ok", "yes", "yeah", "thanks",
     "|", "same", "time", "way", "kind", "sort", "type", "whatever", "anymore", "now", "go",
+    "start", "come", "comes", "contain", "contains", "containing", "try", "wait", "great", "good",
+    "nice", "fine", "please", "thank", "order", "course", "second", "third", "number", "about", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten", "fourth", "fifth", "sixth",
     # negation and contrast cues (tmo.language.negation)
     *negation.BEFORE, *negation.AFTER, *negation.SOFTENERS, *negation.CONTRAST, *(w for p in negation.BEFORE_PHRASES for w in p),
 }  # fmt: skip
-_REMOVE = {"forget", "remove", "delete", "cancel", "undo", "drop", "revoke", "scratch"}
+_FORGET = {"forget", "undo", "revoke"}  # take a rule back, whatever follows
+_REMOVE = {
+    "remove",
+    "delete",
+    "cancel",
+    "drop",
+    "scratch",
+    "ditch",
+    "lose",
+    "lift",
+    "withdraw",
+}  # … a rule, if one is named
+_RULE_WORDS = {
+    "rule",
+    "rules",
+    "thing",
+    "one",
+    "that",
+    "it",
+    "this",
+    "instruction",
+    "request",
+    "bit",
+    "part",
+    "overlay",
+}
+_LET_GO = (
+    "not worry about",
+    "no need to worry about",
+    "do not care about",
+    "never mind about",
+    "stop worrying about",
+)
 _MAKE = {"make", "cook", "prepare", "have", "do", "start", "finish", "handle", "eat"}
 _WANT = {
     "like",
@@ -236,11 +270,11 @@ class Interpreter:
         context = context or Context()
         if len(text) > MAX_DIRECTIVE_LENGTH:
             return NotUnderstood(
-                text[:60] + "…", EXAMPLES[:3], f"longer than {MAX_DIRECTIVE_LENGTH} characters"
+                quotable(text, 60), EXAMPLES[:3], f"longer than {MAX_DIRECTIVE_LENGTH} characters"
             )
         tokens = normalize(text, self.known_words, preferred=self.names)
         if not tokens.words:
-            return NotUnderstood(text, EXAMPLES[:3], "it is empty")
+            return NotUnderstood(quotable(text), EXAMPLES[:3], "it is empty")
         mentions = self._mentions(tokens.words)
         for reader in (self._question, self._removal, self._dish_complete, self._correction):
             result = reader(tokens, mentions, context)
@@ -274,6 +308,9 @@ class Interpreter:
             if not isinstance(reading, NewOverlays):
                 return reading
             readings.append(reading)
+        if not readings and doubtful:
+            said = ", ".join(sorted(doubtful))
+            return Ambiguous(f"I am not sure whether you want {said} or not. Say, for instance, “no {said}”.")
         if not readings:
             return self.not_understood(text)
         reading = _merge(readings)
@@ -302,7 +339,7 @@ class Interpreter:
 
     def not_understood(self, text: str, reason: str = "") -> NotUnderstood:
         closest = process.extract(text.lower(), EXAMPLES, scorer=fuzz.token_set_ratio, limit=3)
-        return NotUnderstood(text, tuple(example for example, _, _ in closest), reason)
+        return NotUnderstood(quotable(text), tuple(example for example, _, _ in closest), reason)
 
     # -- finding the domain's names in the words --
 
@@ -347,28 +384,30 @@ class Interpreter:
         return None
 
     def _removal(self, tokens: Tokens, mentions: list[_Mention], context: Context) -> Interpretation | None:
+        """Taking a rule back: by what the person calls it — its words, "the last one", "the first
+        rule", "rule 2" — never by a number the person did not say."""
         words = tokens.words
-        never_mind = "never" in words and "mind" in words
-        if not (_REMOVE & set(words) or never_mind or (words[:2] == ("take", "back"))):
+        text = " ".join(words)
+        said = set(words)
+        strong = bool(_FORGET & said) or ("never" in said and "mind" in said) or text.startswith("take back")
+        strong |= any(phrase in text for phrase in _LET_GO)
+        refers = bool(_RULE_WORDS & said) or any(phrase in text for phrase in ("what i said", "what i told"))
+        weak = bool(_REMOVE & said) or "get rid of" in text or " can go" in f" {text}" or "no longer" in text
+        if not (strong or (weak and (refers or len(words) <= 2))):
             return None
-        if {"all", "everything", "every"} & set(words):
+        if {"all", "everything", "every"} & said:
             return Removal("all")
-        number = next(
-            (
-                NUMBER_WORDS.get(w, int(w) if w.isdigit() else None)
-                for w in words
-                if w.isdigit() or w in NUMBER_WORDS
-            ),
-            None,
-        )
+        number = _said_number(words)
         if number is not None:
             if context.overlays and not any(o.position == number for o in context.overlays):
                 return Ambiguous(
                     f"There is no rule {number}; the rules are numbered 1 to {len(context.overlays)}."
                 )
             return Removal("position", number)
-        about = [value for m in mentions for _, value in m.meanings[:1]]
-        if not about and (never_mind or {"last", "previous", "latest", "that", "this", "it"} & set(words)):
+        about = list(dict.fromkeys(value for m in mentions for _, value in m.meanings))
+        known_by = {k for o in context.overlays for k in o.keywords}
+        about += [w for w in words if w in known_by and w not in about]
+        if not about and ({"last", "previous", "latest", "that", "this", "it", "mind"} & said):
             return Removal("last")
         if not about:
             return (
@@ -401,6 +440,8 @@ class Interpreter:
         self, tokens: Tokens, mentions: list[_Mention], context: Context
     ) -> Interpretation | None:
         words = list(tokens.words)
+        if any(negation.cue_at(words, i) for i in range(len(words))):
+            return None  # "get rid of the milk" is no request to get it
         support = "say" if words and words[0] == "i" else "do"
         verbs = [w for w in words[:3] if w not in ("you", "i", "will", "can", "should", "could")]
         if not verbs:
@@ -470,9 +511,14 @@ class Interpreter:
                 keywords=frozenset({"help", "say"}),
             )
         clauses: list[tuple[str, str]] = []
+        dishes_named = {m.canonical("dish") for m in mentions if m.canonical("dish")}
+        if len(dishes_named) >= 2 and {"first", "then", "second", "after", "before"} & set(words):
+            return None  # the order of the dishes, not who makes them
         segments = _split(words, ("and", "but", "while"))
         for segment in segments:
             seg = " ".join(segment)
+            if any(negation.cue_at(segment, i) for i in range(len(segment))):
+                continue  # "I don't want the pastry" hands nothing over
             who = None
             if segment[0] == "you" or tuple(segment[:2]) in (("can", "you"), ("could", "you")):
                 who = "do"
@@ -621,6 +667,21 @@ class Interpreter:
                 permits=frozenset({dishes[0]}),
             )
         return None
+
+
+def _said_number(words: tuple[str, ...]) -> int | None:
+    """A rule's number, only as the person said it: "rule 2", "rule two", "number 2", "the second
+    rule", "the first one" — "one" alone ("the last one") is no number."""
+    for i, word in enumerate(words):
+        before = words[i - 1] if i else ""
+        after = words[i + 1] if i + 1 < len(words) else ""
+        if word.isdigit():
+            return int(word)
+        if word in NUMBER_WORDS and word not in ORDINALS and before in ("rule", "number", "overlay"):
+            return NUMBER_WORDS[word]
+        if word in ORDINALS and after in ("rule", "one", "overlay", "thing", "instruction"):
+            return NUMBER_WORDS[word]
+    return None
 
 
 def _concept_kind(mention: _Mention, words: tuple[str, ...] = ()) -> str:

@@ -18,7 +18,7 @@ BEFORE = frozenset(
     {
         "not", "no", "never", "without", "avoid", "avoiding", "skip", "hate", "hates", "dislike", "dislikes",
         "cannot", "nothing", "none", "nor", "neither", "stop", "exclude", "excluding", "except", "minus",
-        "allergic", "against", "ditch", "lose", "omit", "refuse", "forbid", "forbidden", "ban", "banned",
+        "allergic", "against", "ditch", "lose", "drop", "omit", "refuse", "forbid", "forbidden", "ban", "banned",
     }
 )  # fmt: skip
 # Phrases that do the same ("leave out the milk").
@@ -77,7 +77,7 @@ def clauses(words: Sequence[str], mention_starts: frozenset[int] = frozenset()) 
                 spans.append((start, i))
             start = i + 1
             continue
-        if i > start and _cue_at(words, i) and any(start <= m < i for m in mention_starts):
+        if i > start and cue_at(words, i) and any(start <= m < i for m in mention_starts):
             end = i  # the cue's own lead-in ("and I do not …") goes with it
             while (
                 end - 1 > start
@@ -97,9 +97,11 @@ def scope(words: Sequence[str], mentions: Sequence[tuple[int, int]]) -> Scope:
     covered: dict[int, int] = {}
     softened: set[int] = set()
     cues = 0
-    for i in range(len(words)):
-        length = _cue_at(words, i)
+    i = 0
+    while i < len(words):
+        length = cue_at(words, i)
         if not length:
+            i += 1
             continue
         cues += 1
         soft = tuple(words[i : i + length]) in SOFT_CUES
@@ -108,6 +110,7 @@ def scope(words: Sequence[str], mentions: Sequence[tuple[int, int]]) -> Scope:
                 covered[k] = covered.get(k, 0) + 1
                 if soft or any(w in SOFTENERS for w in words[i + length : start]):
                     softened.add(k)
+        i += length  # a phrase's own words are no second cue ("rather not")
     for i, word in enumerate(words):
         if word in AFTER:
             before = [k for k, (_s, end) in enumerate(mentions) if end == i]
@@ -120,7 +123,7 @@ def scope(words: Sequence[str], mentions: Sequence[tuple[int, int]]) -> Scope:
     )
 
 
-def _cue_at(words: Sequence[str], i: int) -> int:
+def cue_at(words: Sequence[str], i: int) -> int:
     """The length of the negation cue starting at word i (0: none)."""
     if words[i] in BEFORE:
         return 1

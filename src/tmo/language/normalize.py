@@ -8,6 +8,7 @@ more), so the interpreter can ask back about those that are not.
 from __future__ import annotations
 
 import re
+import unicodedata
 from dataclasses import dataclass
 
 from rapidfuzz import fuzz, process
@@ -48,6 +49,7 @@ NUMBER_WORDS = {
     "one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8, "nine": 9, "ten": 10,
     "first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6,
 }  # fmt: skip
+ORDINALS = frozenset({"first", "second", "third", "fourth", "fifth", "sixth"})
 MAX_DIRECTIVE_LENGTH = 500
 
 
@@ -100,3 +102,19 @@ def _correct(
     best = matches[0][1]
     closest = [m[0] for m in matches if m[1] == best]
     return next((m for m in closest if m in preferred), closest[0])
+
+
+def quotable(text: str, limit: int = 120) -> str:
+    """The person's own words, safe to quote back in a terminal or a page: control and format
+    characters (bidirectional overrides such as U+202E, zero-width marks) removed, whitespace
+    collapsed, cut at `limit` characters."""
+    kept = "".join(
+        " " if ch.isspace() else ch
+        for ch in text
+        if unicodedata.category(ch) not in _UNQUOTABLE or ch.isspace()
+    )
+    kept = " ".join(kept.split())
+    return kept if len(kept) <= limit else kept[: limit - 1] + "…"
+
+
+_UNQUOTABLE = {"Cc", "Cf", "Cs", "Co", "Cn"}

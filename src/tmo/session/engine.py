@@ -213,7 +213,8 @@ class Session:
         if not self.env.action_masks()[index] and self.env.pending != index:
             return f"I cannot {spoken(meaning.action).rstrip('.').removeprefix('I ').removeprefix('Please ').lower()} right now."
         self.env.pending = index
-        return f"OK: next, {spoken(meaning.action)[0].lower() + spoken(meaning.action)[1:]}"
+        said = spoken(meaning.action)
+        return f"OK: next, {said if said.startswith('I ') else said[0].lower() + said[1:]}"
 
     def _set_goal(self, dishes: tuple[str, ...]) -> None:
         self.goal = tuple(dishes)
