@@ -147,6 +147,26 @@ def test_the_page_in_a_real_browser(server, browser, tmp_path):
     page.close()
 
 
+def test_a_negated_directive_typed_in_the_page_is_asked_back_then_confirmed(server, browser):
+    page = browser.new_page()
+    page.goto(server)
+    page.wait_for_selector("#reset")
+    page.click("#reset")  # the meal of an earlier test may be over
+    page.wait_for_selector('#decision tr[data-action="gather(milk)"]', timeout=5000)
+    page.wait_for_function("document.querySelectorAll('#rules .rule').length === 0", timeout=5000)
+    page.fill("#directive", "not too sweet please")
+    page.click("#say button")
+    page.wait_for_function("document.querySelector('#reply').innerText.includes('(yes/no)')", timeout=5000)
+    assert "I will not use anything sweet" in page.inner_text("#reply")
+    assert page.locator("#rules .rule").count() == 0  # asked, not applied
+    page.fill("#directive", "yes")
+    page.click("#say button")
+    page.wait_for_selector("#rules .rule", timeout=5000)
+    assert "sweet" in page.inner_text("#rules") and "From now on I will not" in page.inner_text("#reply")
+    assert shaped(page, "gather(cocopuffs)") == 0
+    page.close()
+
+
 def test_a_browser_closing_mid_run_leaves_the_server_healthy(server, browser):
     import httpx
 
