@@ -198,6 +198,9 @@ def test_dish_complete_and_ambiguous_corrections():
         ("what are the rules?", "rules", None),
         ("what are you doing?", "strategy", None),
         ("explain your plan", "strategy", None),
+        ("why did you skip the salt?", "why_not", "salt"),
+        ("why did you leave out the bananas", "why_not", "banana"),
+        ("what will you do next?", "strategy", None),
     ],
 )
 def test_questions(text, asks, subject):

@@ -280,3 +280,18 @@ def test_every_ask_back_of_the_labelled_set_is_settled_by_yes_or_no(model_dir):
                 assert settled["understood"]["kind"] == "declined" and len(session.stack) == 0
         asked += 1
     assert asked >= 5
+
+
+def test_replies_name_actions_in_english_and_answer_about_what_was_asked(model_dir):
+    session = new_session(model_dir)
+    assert session.handle("gather the bowl")["reply"] == "OK: next, I get the bowl from the shelf."
+    session.handle("step")
+    session.handle("don't use anything with dairy")
+    session.handle("step")
+    why = session.handle("why did you do that?")["reply"]
+    assert why.startswith(("I chose", "My policy preferred"))
+    assert not any(f"{name}(" in why for name in ("gather", "pour", "turn_on", "put_in_microwave", "mix"))
+    skipped = session.handle("why did you skip the milk?")
+    assert skipped["understood"]["asks"] == "why_not" and skipped["understood"]["subject"] == "milk"
+    assert "rule 1" in skipped["reply"] and "milk" in skipped["reply"]
+    assert "Next I would" in session.handle("what will you do next?")["reply"]

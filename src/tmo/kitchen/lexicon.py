@@ -126,3 +126,13 @@ def spoken(term: str) -> str:
     ):
         return f"Please {phrase}."
     return f"I {phrase}."
+
+
+def action_phrase(term: str) -> str:
+    """An action as a person reads it in an explanation: "get the bowl from the shelf", "ask you to
+    pour the milk into the pan" (a say step), "wait for the water to boil"."""
+    said = spoken(term)
+    if said.startswith("I "):
+        return said[2:].rstrip(".")
+    phrase = said.removeprefix("Please ").rstrip(".")
+    return phrase if phrase.startswith("wait") or phrase.startswith("let ") else f"ask you to {phrase}"

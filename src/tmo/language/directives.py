@@ -38,6 +38,8 @@ EXAMPLES = (
     "the oatmeal is complete",
     "why did you do that?",
     "why not the milk?",
+    "why did you skip the salt?",
+    "what will you do next?",
     "what are the rules?",
     "what are you doing?",
 )
@@ -375,11 +377,23 @@ class Interpreter:
             return None
         subject = next((m.canonical("item") or m.canonical("dish") for m in mentions), None)
         if words[0] in ("why", "how"):
-            negative = "not" in words or "no" in words
+            skipped = {
+                "not",
+                "no",
+                "skip",
+                "skipped",
+                "skipping",
+                "avoid",
+                "avoided",
+                "forget",
+                "forgot",
+                "without",
+            }
+            negative = bool(skipped & set(words)) or "leave out" in tokens.text or "left out" in tokens.text
             return Question("why_not" if negative else "why", subject)
         if "rule" in words or "rules" in words or "overlays" in words:
             return Question("rules")
-        if words[0] == "explain" or {"doing", "plan", "strategy", "now"} & set(words):
+        if words[0] == "explain" or {"doing", "plan", "strategy", "now", "next"} & set(words):
             return Question("strategy")
         return None
 

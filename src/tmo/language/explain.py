@@ -119,14 +119,24 @@ def why_not(
         return f"Nothing with the {subject} can be done right now: its steps are not possible in this state."
     possible = [c for c in candidates if feasible is None or feasible[c]]
     best = max(possible, key=lambda c: shaped.probs[c])
-    if shaped.probs[best] == 0 and shaped.trace is not None:
-        target = max(possible, key=lambda c: shaped.base_probs[c])
-        blockers = [s for s in shaped.trace.active_steps if target in s.changed() and s.after[target] == 0]
-        if blockers:
+    if shaped.trace is not None and best != chosen:
+        target = best if shaped.probs[best] > 0 else max(possible, key=lambda c: shaped.base_probs[c])
+        lowering = [
+            s
+            for s in shaped.trace.active_steps
+            if target in s.changed() and s.after[target] < s.before[target]
+        ]
+        if lowering:
+            removed = shaped.probs[target] == 0
             rules = " and ".join(
-                f"rule {numbered(s.overlay_id)} — {describe(s.overlay_id)} —" for s in blockers
+                f"rule {numbered(s.overlay_id)} — {describe(s.overlay_id)} —" for s in lowering
             )
-            return f"Because {rules} {'rules' if len(blockers) == 1 else 'each rule'} out the {subject}."
+            verb = ("rules" if len(lowering) == 1 else "each rule") + (" out" if removed else " lowers")
+            return f"Because {rules} {verb} the {subject}" + (
+                "."
+                if removed
+                else f" ({names[target]}: {shaped.base_probs[target]:.0%} → {shaped.probs[target]:.0%})."
+            )
     if best == chosen:
         return f"I am about to: {names[best]}."
     return (

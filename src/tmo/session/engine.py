@@ -15,7 +15,7 @@ from tmo.errors import TmoError
 from tmo.kitchen import KitchenEnv
 from tmo.kitchen.actions import ACTIONS, action_index
 from tmo.kitchen.env import feasible_actions
-from tmo.kitchen.lexicon import kitchen_lexicon, spoken
+from tmo.kitchen.lexicon import action_phrase, kitchen_lexicon, spoken
 from tmo.kitchen.meals import Meal
 from tmo.kitchen.predicates import handled_items, kitchen_domain
 from tmo.kitchen.state import feature
@@ -39,6 +39,7 @@ from tmo.policies import OverlayPolicy
 from tmo.session.journal import Journal
 
 NAMES = tuple(str(a) for a in ACTIONS)
+SAID = tuple(action_phrase(name) for name in NAMES)  # how explanations name the actions
 STEP_WORDS = {"step", "s", "next", "go"}
 YES = {
     "yes",
@@ -318,7 +319,7 @@ class Session:
             if self.last is None:
                 return "I have not done anything yet."
             shaped, action = self.last
-            return why(shaped, action, NAMES, self._describe, self._number)
+            return why(shaped, action, SAID, self._describe, self._number)
         # Against what is physically possible now, not just the pending correction.
         possible = feasible_actions(self.env.state)
         shaped = self.policy.distribution(self.obs, self.model.q_values(self.obs), possible, trace=True)
@@ -328,9 +329,9 @@ class Session:
             for i, a in enumerate(ACTIONS)
             if subject and (subject in handled_items(a.term) or subject in str(a))
         ]
-        answer = why_not(shaped, candidates, subject or "that", NAMES, possible, self._describe, self._number)
+        answer = why_not(shaped, candidates, subject or "that", SAID, possible, self._describe, self._number)
         if self.env.pending is not None:
-            answer = f"First I do what was corrected: {NAMES[self.env.pending]}. " + answer
+            answer = f"First I do what was corrected: {SAID[self.env.pending]}. " + answer
         return answer
 
     def strategy(self) -> str:
