@@ -340,3 +340,27 @@ def test_the_polarity_score_would_catch_an_opposite_reading():
     assert polarity([("permit", "making_dairy(a)")]) == {"dairy": 1}
     assert polarity([("permit", "no_completed_dish(s) → ¬making_pastry(a)")]) == {"pastry": -1}
     assert polarity([("prohibit", "from_top_shelf(a) ∨ uses_milk(a)")]) == {"top": -1, "milk": -1}
+
+
+@pytest.mark.parametrize(
+    ("text", "concept"),
+    [
+        ("I don't mind dairy", "dairy"),
+        ("don't forget the milk", "milk"),
+        ("I wouldn't mind something sweet", "sweet"),
+        ("no problem with gluten", "gluten"),
+    ],
+)
+def test_a_negation_that_says_yes_never_prohibits(text, concept):
+    meaning = read(text)
+    assert not isinstance(meaning, NewOverlays | Removal), (text, meaning)
+    if isinstance(meaning, Proposal):
+        assert all(kind != "prohibit" for kind, _ in meaning.reading.overlays)
+
+
+def test_allowing_is_not_wanting_and_being_off_is_not_having():
+    allowed = read("dairy is ok")
+    assert isinstance(allowed, Proposal) and "only that it is fine" in allowed.reply
+    off = read("I'm off sugar these days")
+    reading = off.reading if isinstance(off, Proposal) else off
+    assert all(kind != "permit" for kind, _ in reading.overlays)

@@ -102,15 +102,15 @@ _LET_GO = (
     "stop worrying about",
 )
 _MAKE = {"make", "cook", "prepare", "have", "do", "start", "finish", "handle", "eat"}
-_WANT = {
-    "like",
-    "want",
-    "fancy",
-    "love",
-    "crave",
-    "craving",
-    "prefer",
-}  # a dish wanted, not a dish handed over
+_WANT = {"like", "want", "fancy", "love", "crave", "craving", "prefer"}  # a dish wanted, not handed over
+# Words that make a property something wanted, and words that only allow it: "dairy is ok" is
+# asked back, for a permit would make it the only thing allowed.
+_ALLOWED = {"ok", "okay", "fine", "allowed", "alright", "acceptable", "permitted"}
+_WISH = (
+    _MAKE
+    | _WANT
+    | {"something", "let", "us", "go", "how", "could", "would", "mood", "feel", "need", "keep", "try"}
+)
 _GATHER = {"gather", "get", "grab", "fetch", "bring"}
 _POUR = {"add", "pour", "put"}
 _DONE = {"complete", "done", "ready", "finished"}
@@ -125,11 +125,9 @@ class NewOverlays:
     description: str  # the robot's reading, in plain English
     goal: tuple[str, ...] | None = None  # the dish types, in order, when the directive sets a goal
     keywords: frozenset[str] = frozenset()  # what the overlay is about, for "forget the dairy rule"
+    permits: frozenset[str] = frozenset()  # what its permits favour (a property, a dish): the polarity check
+    doubt: str = ""  # why the reader would rather ask first, if it would
     kind: str = field(default="overlay", init=False)
-
-    permits: frozenset[str] = (
-        frozenset()
-    )  # what its permits favour (a property, a dish), for the polarity check
 
     @property
     def reply(self) -> str:
@@ -304,7 +302,7 @@ class Interpreter:
                 if reading is not None:
                     break
             if reading is None:
-                if any(w not in GRAMMAR_WORDS for w in clause.words) or local:
+                if any(w not in GRAMMAR_WORDS for w in clause.words) or local or scope.cues:
                     unaccounted.append(clause.text)
                 continue
             if not isinstance(reading, NewOverlays):
@@ -323,7 +321,7 @@ class Interpreter:
                 f"I am not sure whether you want {both} or not. Say, for instance, "
                 f"“let's make something {both}” or “don't use anything {both}”."
             )
-        doubts = []
+        doubts = [reading.doubt] if reading.doubt else []
         if doubtful:
             doubts.append(f"I am not sure how strongly you mean it about {', '.join(sorted(doubtful))}. ")
         unknown = [w for w in words if w not in self.known_words]
@@ -404,6 +402,8 @@ class Interpreter:
         text = " ".join(words)
         said = set(words)
         strong = bool(_FORGET & said) or ("never" in said and "mind" in said) or text.startswith("take back")
+        if any(f"{no} {verb}" in text for no in ("not", "never") for verb in _FORGET):
+            return None  # "don't forget the milk" keeps, it does not take back
         strong |= any(phrase in text for phrase in _LET_GO)
         refers = bool(_RULE_WORDS & said) or any(phrase in text for phrase in ("what i said", "what i told"))
         weak = bool(_REMOVE & said) or "get rid of" in text or " can go" in f" {text}" or "no longer" in text
@@ -531,7 +531,8 @@ class Interpreter:
         segments = _split(words, ("and", "but", "while"))
         for segment in segments:
             seg = " ".join(segment)
-            if any(negation.cue_at(segment, i) for i in range(len(segment))):
+            named = [m.start for m in self._mentions(tuple(segment))]
+            if any(negation.cue_at(segment, i) and any(n > i for n in named) for i in range(len(segment))):
                 continue  # "I don't want the pastry" hands nothing over
             who = None
             if segment[0] == "you" or tuple(segment[:2]) in (("can", "you"), ("could", "you")):
@@ -596,7 +597,10 @@ class Interpreter:
         overlays, said, keywords, permits = [], [], set(), set()
         properties = [m.canonical("property") for m in positive if _concept_kind(m) == "property"]
         dish_words = [m for m in positive if _concept_kind(m) == "dish"]
+        doubt = ""
         if properties and (not dish_words or "something" in words):
+            if _ALLOWED & set(words) and not _WISH & set(words):  # "dairy is ok": allowed, or wanted?
+                doubt = "You did not say you want it, only that it is fine. "
             overlays.append(("permit", " ∧ ".join(f"making_{p}(a)" for p in dict.fromkeys(properties))))
             said.append(
                 "I only make something "
@@ -644,7 +648,11 @@ class Interpreter:
         if not overlays:
             return None
         return NewOverlays(
-            tuple(overlays), "; ".join(said), keywords=frozenset(keywords), permits=frozenset(permits)
+            tuple(overlays),
+            "; ".join(said),
+            keywords=frozenset(keywords),
+            permits=frozenset(permits),
+            doubt=doubt,
         )
 
     def _dishes(self, tokens: Tokens, mentions: list[_Mention], context: Context) -> Interpretation | None:
@@ -726,6 +734,7 @@ def _merge(readings: list[NewOverlays]) -> NewOverlays:
         goal=goals[0] if goals else None,
         keywords=frozenset().union(*(r.keywords for r in readings)),
         permits=frozenset().union(*(r.permits for r in readings)),
+        doubt="".join(r.doubt for r in readings),
     )
 
 

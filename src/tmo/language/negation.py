@@ -24,7 +24,14 @@ BEFORE = frozenset(
 # Phrases that do the same ("leave out the milk").
 BEFORE_PHRASES = (
     ("leave", "out"), ("cut", "out"), ("hold", "the"), ("keep", "away"), ("steer", "clear"), ("rather", "not"),
-    ("get", "rid"), ("instead", "of"), ("do", "without"), ("go", "easy"), ("leave", "off"),
+    ("get", "rid"), ("instead", "of"), ("do", "without"), ("go", "easy"), ("leave", "off"), ("am", "off"),
+    ("are", "off"), ("is", "off"),
+)  # fmt: skip
+# Negations that say yes ("I don't mind dairy", "don't forget the milk"): what follows is in
+# doubt, never negated.
+CANCELLERS = (
+    ("not", "mind"), ("not", "care"), ("no", "problem"), ("not", "bother"), ("no", "objection"), ("not", "matter"),
+    ("not", "forget"), ("never", "forget"), ("no", "issue"), ("not", "against"), ("not", "without"),
 )  # fmt: skip
 # Words that negate the mention right before them ("dairy free", "lactose intolerant").
 AFTER = frozenset({"free", "intolerant", "intolerance", "allergy", "allergies", "less"})
@@ -77,7 +84,9 @@ def clauses(words: Sequence[str], mention_starts: frozenset[int] = frozenset()) 
                 spans.append((start, i))
             start = i + 1
             continue
-        if i > start and cue_at(words, i) and any(start <= m < i for m in mention_starts):
+        names_before = any(start <= m < i for m in mention_starts)
+        names_after = any(m > i for m in mention_starts)  # else the cue negates nothing nameable
+        if i > start and cue_at(words, i) and names_before and names_after:
             end = i  # the cue's own lead-in ("and I do not …") goes with it
             while (
                 end - 1 > start
@@ -96,9 +105,16 @@ def scope(words: Sequence[str], mentions: Sequence[tuple[int, int]]) -> Scope:
     """`mentions`: (start, end) word spans of the domain's names in this clause."""
     covered: dict[int, int] = {}
     softened: set[int] = set()
+    kept: set[int] = set()  # after a negation that says yes: in doubt, never negated
     cues = 0
     i = 0
     while i < len(words):
+        cancelled = next((c for c in CANCELLERS if tuple(words[i : i + len(c)]) == c), None)
+        if cancelled is not None:
+            cues += 1
+            kept |= {k for k, (start, _end) in enumerate(mentions) if start >= i + len(cancelled)}
+            i += len(cancelled)
+            continue
         length = cue_at(words, i)
         if not length:
             i += 1
@@ -117,10 +133,9 @@ def scope(words: Sequence[str], mentions: Sequence[tuple[int, int]]) -> Scope:
             if before:
                 cues += 1
                 covered[before[0]] = covered.get(before[0], 0) + 1
-    doubtful = {k for k, n in covered.items() if n > 1} | softened
-    return Scope(
-        frozenset(k for k, n in covered.items() if n == 1) | frozenset(softened), frozenset(doubtful), cues
-    )
+    doubtful = {k for k, n in covered.items() if n > 1} | softened | kept
+    negated = ({k for k, n in covered.items() if n == 1} | softened) - kept
+    return Scope(frozenset(negated), frozenset(doubtful), cues)
 
 
 def cue_at(words: Sequence[str], i: int) -> int:

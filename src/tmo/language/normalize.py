@@ -74,8 +74,12 @@ def normalize(
     while len(words) > 1 and words[0] in LEADING_FILLER | {"|"}:
         words.pop(0)
     words = [w for w in words if w not in ANYWHERE_FILLER]
-    while len(words) > 1 and words[-1] in TRAILING_FILLER | {"|"}:
-        words.pop()
+    while (
+        len(words) > 1
+        and words[-1] in TRAILING_FILLER | {"|"}
+        and words[-2] not in ("is", "are", "be", "was")
+    ):
+        words.pop()  # "…, ok?" is filler; "dairy is ok" is not
     if words == ["|"]:
         words = []
     vocabulary = sorted(known_words)
