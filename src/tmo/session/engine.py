@@ -287,6 +287,7 @@ class Session:
         return [
             {
                 "action": NAMES[i],
+                "said": SAID[i],
                 "feasible": bool(feasible[i]),
                 "base": float(shaped.base_probs[i]),
                 "layers": [{"rule": self._number(s.overlay_id), "p": float(s.after[i])} for s in steps],
@@ -302,7 +303,12 @@ class Session:
         base_order = np.argsort(-shaped.base_probs, kind="stable")[:k]
         keep = list(dict.fromkeys([*order.tolist(), *base_order.tolist()]))
         return [
-            {"action": NAMES[i], "base": float(shaped.base_probs[i]), "shaped": float(shaped.probs[i])}
+            {
+                "action": NAMES[i],
+                "said": SAID[i],
+                "base": float(shaped.base_probs[i]),
+                "shaped": float(shaped.probs[i]),
+            }
             for i in keep
         ]
 

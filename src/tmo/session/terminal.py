@@ -12,6 +12,7 @@ from typing import Any
 from rich.console import Console
 from rich.table import Table
 
+from tmo.kitchen.lexicon import action_phrase
 from tmo.kitchen.meals import Meal, all_meals
 from tmo.learning.checkpoint import WEIGHTS, load
 from tmo.session.engine import NAMES, Session, SessionError
@@ -114,9 +115,11 @@ def report(event: dict[str, Any], console: Console) -> None:
             f"  {mark} step {action['step']}: [bold]{action['robot_says']}[/]{forced}  [dim]{action['action']}[/]"
         )
         if action["changed_by_overlays"]:
-            console.print(f"      [dim]my policy wanted {action['base_action']}; the rules changed it[/]")
+            console.print(
+                f"      [dim]my policy wanted to {action_phrase(action['base_action'])}; the rules changed it[/]"
+            )
         if action["correction"]:
-            console.print(f"      [yellow]the person corrects: {action['correction']}[/]")
+            console.print(f"      [yellow]the person corrects: {action_phrase(action['correction'])}[/]")
     if event.get("reply"):
         console.print(f"[magenta]robot:[/] {event['reply']}")
 
@@ -132,7 +135,7 @@ def show(session: Session, console: Console) -> None:
     table.add_column("my policy", justify="right")
     table.add_column("with the rules", justify="right")
     for row in session.candidates():
-        table.add_row(row["action"], f"{row['base']:.2f}", f"{row['shaped']:.2f}")
+        table.add_row(row["said"], f"{row['base']:.2f}", f"{row['shaped']:.2f}")
     console.print(table)
     if session.groups:
         for rule in session.rules():
