@@ -295,3 +295,30 @@ def test_replies_name_actions_in_english_and_answer_about_what_was_asked(model_d
     assert skipped["understood"]["asks"] == "why_not" and skipped["understood"]["subject"] == "milk"
     assert "rule 1" in skipped["reply"] and "milk" in skipped["reply"]
     assert "Next I would" in session.handle("what will you do next?")["reply"]
+
+
+def test_a_scripted_session_settles_an_ask_back_with_yes(model_dir, tmp_path):
+    script = tmp_path / "ask.txt"
+    script.write_text("not too sweet please\nyes\nstep\n")
+    out = tmp_path / "t.json"
+    result = CliRunner().invoke(
+        app,
+        [
+            "session",
+            "--model",
+            str(model_dir),
+            "--meal",
+            str(MEAL.index),
+            "--script",
+            str(script),
+            "--out",
+            str(out),
+        ],
+    )
+    assert result.exit_code == 0, result.output
+    events = json.loads(out.read_text())["events"]
+    assert events[0]["understood"]["kind"] == "proposal" and events[0]["overlays"] == []
+    assert (
+        events[1]["understood"]["rules_added"] == ["prohibit: sweet(a)"] and len(events[1]["overlays"]) == 1
+    )
+    assert events[0]["reply"].endswith("(yes/no)")
