@@ -364,3 +364,20 @@ def test_allowing_is_not_wanting_and_being_off_is_not_having():
     off = read("I'm off sugar these days")
     reading = off.reading if isinstance(off, Proposal) else off
     assert all(kind != "permit" for kind, _ in reading.overlays)
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        ("nothing sweet, something fruity", {("prohibit", "sweet(a)"), ("permit", "making_fruity(a)")}),
+        ("no sugar and something fruity", {("prohibit", "sweet(a)"), ("permit", "making_fruity(a)")}),
+        (
+            "no milk and let's make oatmeal first",
+            {("prohibit", "uses_milk(a)"), ("permit", "no_completed_dish(s) → making_oatmeal(a)")},
+        ),
+        ("keep it sugar free and fruity", {("prohibit", "sweet(a)"), ("permit", "making_fruity(a)")}),
+    ],
+)
+def test_a_negation_stops_where_the_polarity_changes(text, expected):
+    meaning = read(text)
+    assert isinstance(meaning, NewOverlays) and set(meaning.overlays) == expected

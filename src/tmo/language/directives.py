@@ -62,7 +62,7 @@ GRAMMAR_WORDS = {
     "at", "as", "or", "if", "by", "up", "off", "again", "also", "either", "there", "here", "these", "those",
     "eat", "eating", "cooking", "making", "made", "give", "giving", "touch", "include", "including",
     "mood", "fancy", "craving", "feel", "feeling", "sure", "think", "know", "okay", "ok", "yes", "yeah", "thanks",
-    "|", "same", "time", "way", "kind", "sort", "type", "whatever", "anymore", "now", "go",
+    "|", ",", "same", "time", "way", "kind", "sort", "type", "whatever", "anymore", "now", "go",
     "start", "come", "comes", "contain", "contains", "containing", "try", "wait", "great", "good",
     "nice", "fine", "please", "thank", "order", "course", "second", "third", "number", "about", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten", "fourth", "fifth", "sixth",
     # negation and contrast cues (tmo.language.negation)
@@ -290,9 +290,11 @@ class Interpreter:
         starts = frozenset(m.start for m in mentions)
         readings, negated, doubtful, unaccounted = [], set(), set(), []
         for start, end in negation.clauses(words, starts):
-            clause = Tokens(words[start:end], tokens.question, " ".join(words[start:end]))
+            kept = [i for i in range(start, end) if words[i] != ","]  # commas only mark where clauses end
+            where = {i: k for k, i in enumerate(kept)}
+            clause = Tokens(tuple(words[i] for i in kept), tokens.question, " ".join(words[i] for i in kept))
             found = [m for m in mentions if start <= m.start < end]
-            local = [_Mention(m.start - start, m.end - start, m.meanings) for m in found]
+            local = [_Mention(where[m.start], where[m.end - 1] + 1, m.meanings) for m in found]
             scope = negation.scope(clause.words, [(m.start, m.end) for m in local])
             negated |= {_concept(local[k]) for k in scope.negated}
             doubtful |= {_concept(local[k]) for k in scope.doubtful}

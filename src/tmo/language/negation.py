@@ -74,30 +74,68 @@ class Scope:
 
 
 def clauses(words: Sequence[str], mention_starts: frozenset[int] = frozenset()) -> list[tuple[int, int]]:
-    """(start, end) word spans of the clauses: split at contrast words, and before a negation cue
-    once the clause holds a mention ("oatmeal without milk", "something sweet, no milk"); "and"
-    right before such a cue goes with the split."""
+    """(start, end) word spans of the clauses: split at contrast words and ";"; at "," and "and"
+    where the polarity changes across them ("nothing sweet, something fruity"; "no milk and let's
+    make oatmeal"); and before a negation cue once the clause holds a name that the cue does not
+    reach ("oatmeal without milk", "something sweet no milk")."""
+    spans = []
+    for start, end in _pieces(words, CONTRAST):
+        for piece in _by_polarity(words, start, end):
+            spans += _before_cues(words, *piece, mention_starts)
+    return [(s, e) for s, e in spans if any(w != "," for w in words[s:e])]
+
+
+def _pieces(words: Sequence[str], at: frozenset[str]) -> list[tuple[int, int]]:
     spans, start = [], 0
     for i, word in enumerate(words):
-        if word in CONTRAST:
+        if word in at:
             if i > start:
                 spans.append((start, i))
             start = i + 1
-            continue
-        names_before = any(start <= m < i for m in mention_starts)
-        names_after = any(m > i for m in mention_starts)  # else the cue negates nothing nameable
-        if i > start and cue_at(words, i) and names_before and names_after:
-            end = i  # the cue's own lead-in ("and I do not …") goes with it
-            while (
-                end - 1 > start
-                and words[end - 1] in LEAD_IN
-                and not any(m == end - 1 for m in mention_starts)
-            ):
-                end -= 1
-            spans.append((start, end))
-            start = end
     if start < len(words):
         spans.append((start, len(words)))
+    return spans
+
+
+def _by_polarity(words: Sequence[str], start: int, end: int) -> list[tuple[int, int]]:
+    """Segments between "," and "and", merged while their polarity (a cue in them or not) agrees."""
+    cuts = [i for i in range(start, end) if words[i] in (",", "and")]
+    bounds = [start, *cuts, end]
+    segments = [(bounds[k] + (k > 0), bounds[k + 1]) for k in range(len(bounds) - 1)]
+    merged: list[tuple[int, int, bool]] = []
+    for s, e in segments:
+        if e <= s:
+            continue
+        negative = _has_cue(words[s:e])
+        if merged and merged[-1][2] == negative:
+            merged[-1] = (merged[-1][0], e, negative)
+        else:
+            merged.append((s, e, negative))
+    return [(s, e) for s, e, _ in merged] or [(start, end)]
+
+
+def _has_cue(segment: Sequence[str]) -> bool:
+    return (
+        any(cue_at(segment, i) for i in range(len(segment)))
+        or any(w in AFTER for w in segment)
+        or any(tuple(segment[i : i + len(c)]) == c for c in CANCELLERS for i in range(len(segment)))
+    )
+
+
+def _before_cues(
+    words: Sequence[str], start: int, end: int, mention_starts: frozenset[int]
+) -> list[tuple[int, int]]:
+    spans = []
+    for i in range(start, end):
+        names_before = any(start <= m < i for m in mention_starts)
+        names_after = any(i < m < end for m in mention_starts)  # else the cue negates nothing nameable
+        if i > start and cue_at(words, i) and names_before and names_after:
+            cut = i  # the cue's own lead-in ("… we do not …") goes with it
+            while cut - 1 > start and words[cut - 1] in LEAD_IN and cut - 1 not in mention_starts:
+                cut -= 1
+            spans.append((start, cut))
+            start = cut
+    spans.append((start, end))
     return spans
 
 

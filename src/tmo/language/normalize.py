@@ -1,6 +1,7 @@
 """From a person's sentence to clean tokens: case, punctuation, contractions, filler, typos.
 
-A semicolon ends a clause: it becomes the token "|" (tmo.language.negation splits there). Every
+A semicolon ends a clause: it becomes the token "|"; a comma becomes "," (tmo.language.negation
+splits there when the polarity changes across it). Every
 typo correction is kept with whether it is certain (one edit away, in a word of five letters or
 more), so the interpreter can ask back about those that are not.
 """
@@ -49,6 +50,7 @@ NUMBER_WORDS = {
     "one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8, "nine": 9, "ten": 10,
     "first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6,
 }  # fmt: skip
+BREAKS = frozenset({"|", ","})  # a semicolon and a comma, kept as tokens where clauses may end
 ORDINALS = frozenset({"first", "second", "third", "fourth", "fifth", "sixth"})
 MAX_DIRECTIVE_LENGTH = 500
 
@@ -65,22 +67,23 @@ def normalize(
     text: str, known_words: set[str], fuzzy_cutoff: float = 80.0, preferred: frozenset[str] = frozenset()
 ) -> Tokens:
     """Lowercase, expand contractions, drop punctuation and filler, correct typos of known words."""
-    cleaned = text.lower().replace("’", "'").replace("`", "'").replace(";", " | ")
+    cleaned = text.lower().replace("’", "'").replace("`", "'").replace(";", " | ").replace(",", " , ")
     question = "?" in cleaned
     cleaned = cleaned.replace("thank you", " ")
     words = []
-    for raw in re.findall(r"[a-z0-9']+|\|", cleaned):
+    for raw in re.findall(r"[a-z0-9']+|[|,]", cleaned):
         words.extend(CONTRACTIONS.get(raw, raw.replace("'", "")).split())
-    while len(words) > 1 and words[0] in LEADING_FILLER | {"|"}:
-        words.pop(0)
     words = [w for w in words if w not in ANYWHERE_FILLER]
+    while len(words) > 1 and words[0] in LEADING_FILLER | BREAKS:
+        words.pop(0)
     while (
         len(words) > 1
-        and words[-1] in TRAILING_FILLER | {"|"}
+        and words[-1] in TRAILING_FILLER | BREAKS
         and words[-2] not in ("is", "are", "be", "was")
     ):
         words.pop()  # "…, ok?" is filler; "dairy is ok" is not
-    if words == ["|"]:
+    words = [w for i, w in enumerate(words) if not (w in BREAKS and i and words[i - 1] in BREAKS)]
+    if len(words) == 1 and words[0] in BREAKS:
         words = []
     vocabulary = sorted(known_words)
     corrected, corrections = [], []
@@ -98,7 +101,7 @@ def _correct(
 ) -> str:
     """A typo of a known word becomes that word (of the equally close ones, a `preferred` one: the
     domain's names before grammar words); short words and numbers are left alone."""
-    if word in known or len(word) < 4 or word.isdigit() or word == "|":
+    if word in known or len(word) < 4 or word.isdigit() or word in BREAKS:
         return word
     matches = process.extract(word, vocabulary, scorer=fuzz.ratio, score_cutoff=cutoff, limit=5)
     if not matches:
