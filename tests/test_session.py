@@ -322,3 +322,38 @@ def test_a_scripted_session_settles_an_ask_back_with_yes(model_dir, tmp_path):
         events[1]["understood"]["rules_added"] == ["prohibit: sweet(a)"] and len(events[1]["overlays"]) == 1
     )
     assert events[0]["reply"].endswith("(yes/no)")
+
+
+def test_why_after_the_rule_that_shaped_the_step_was_revoked(model_dir, tmp_path):
+    session = terminal.start(Path(model_dir), MEAL, 0, tmp_path / "j.jsonl")
+    session.handle("let's make the pastry first, and then the oatmeal")
+    session.handle("step")
+    session.handle("forget the last rule")
+    reply = session.handle("why did you do that?")["reply"]  # the trace, not the live stack, answers
+    assert reply.startswith(("I chose", "My policy preferred"))
+    session.journal.close()
+    resumed = terminal.resume(tmp_path / "j.jsonl")
+    assert [e.overlay.rule for e in resumed.stack] == [e.overlay.rule for e in session.stack]
+
+
+@pytest.mark.parametrize("text", ["run ²", "run ①", "run x", "run " + "9" * 5000])
+def test_run_takes_only_a_plain_number(model_dir, text):
+    session = new_session(model_dir)
+    event = session.handle(text)
+    if text.startswith("run 9"):
+        assert session.finished or session.env.steps == session.env.max_steps
+    else:
+        assert "takes a number" in event["reply"] and session.env.steps == 0
+
+
+@pytest.mark.parametrize("text", ["[/]", "[bold red]no dairy", "what about [link=x]this[/link]?"])
+def test_typed_text_is_printed_as_text(model_dir, text):
+    from io import StringIO
+
+    from rich.console import Console
+
+    session = new_session(model_dir)
+    out = StringIO()
+    event = session.handle(text)
+    terminal.report(event, Console(file=out, width=400, color_system=None))
+    assert out.getvalue() == f"robot: {event['reply']}\n"  # every character shown, none taken as markup

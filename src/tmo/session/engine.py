@@ -107,7 +107,9 @@ class Session:
         self.obs = self._observe()
         self.finished = False
         self.events: list[dict[str, Any]] = []
-        self.last: tuple[Shaped, int] | None = None
+        # The last decision, with each acting rule's number and reading as they were at that moment:
+        # an explanation never looks up a rule that may since have been revoked.
+        self.last: tuple[Shaped, int, dict[int, tuple[int, str]]] | None = None
         self.pending: Proposal | None = None  # a reading asked back, waiting for yes or no
 
     # -- inputs ---------------------------------------------------------------------------
@@ -121,7 +123,14 @@ class Session:
             event = self._steps("step", 1)
         elif command == "run" or command.startswith("run "):
             count = command.split()[1] if len(command.split()) > 1 else ""
-            event = self._steps("run", int(count) if count.isdigit() else self.env.max_steps)
+            if count and not (count.isascii() and count.isdigit()):
+                event = {
+                    "understood": {"kind": "not_understood"},
+                    "reply": "“run” takes a number of steps, e.g. “run 5”.",
+                }
+            else:  # "run 99999…" is the rest of the meal, never more
+                steps = min(int(count[:6]), self.env.max_steps) if count else self.env.max_steps
+                event = self._steps("run", steps)
         else:
             event = self._directive(text)
         event["input"] = text
@@ -241,7 +250,11 @@ class Session:
             if self.finished:
                 break
             shaped, action, base = self.decide()
-            self.last = (shaped, action)
+            self.last = (
+                shaped,
+                action,
+                {oid: (self._number(oid), self._describe(oid)) for oid in shaped.active},
+            )
             # how the person would have judged the base's own choice, where the rules changed it
             base_would_be = self.env.preview(base) if base != action and self.env.pending is None else None
             _, reward, terminated, truncated, info = self.env.step(action)
@@ -324,8 +337,14 @@ class Session:
         if question.asks == "why":
             if self.last is None:
                 return "I have not done anything yet."
-            shaped, action = self.last
-            return why(shaped, action, SAID, self._describe, self._number)
+            shaped, action, recorded = self.last
+            return why(
+                shaped,
+                action,
+                SAID,
+                lambda oid: recorded.get(oid, (0, "a rule"))[1],
+                lambda oid: recorded.get(oid, (0, ""))[0],
+            )
         # Against what is physically possible now, not just the pending correction.
         possible = feasible_actions(self.env.state)
         shaped = self.policy.distribution(self.obs, self.model.q_values(self.obs), possible, trace=True)

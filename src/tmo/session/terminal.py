@@ -10,6 +10,7 @@ from pathlib import Path
 from typing import Any
 
 from rich.console import Console
+from rich.markup import escape
 from rich.table import Table
 
 from tmo.kitchen.lexicon import action_phrase
@@ -121,7 +122,7 @@ def report(event: dict[str, Any], console: Console) -> None:
         if action["correction"]:
             console.print(f"      [yellow]the person corrects: {action_phrase(action['correction'])}[/]")
     if event.get("reply"):
-        console.print(f"[magenta]robot:[/] {event['reply']}")
+        console.print(f"[magenta]robot:[/] {escape(event['reply'])}")  # it may quote the person's words
 
 
 def show(session: Session, console: Console) -> None:
@@ -129,7 +130,7 @@ def show(session: Session, console: Console) -> None:
         return
     title = "next decision"
     if session.env.pending is not None:
-        title = f"next decision — first the correction: {NAMES[session.env.pending]}"
+        title = f"next decision — first the correction: {action_phrase(NAMES[session.env.pending])}"
     table = Table(title=title, title_justify="left")
     table.add_column("action")
     table.add_column("my policy", justify="right")
@@ -139,7 +140,9 @@ def show(session: Session, console: Console) -> None:
     console.print(table)
     if session.groups:
         for rule in session.rules():
-            console.print(f"  [cyan]{rule['number']}.[/] {rule['says']}  [dim]{' | '.join(rule['rules'])}[/]")
+            console.print(
+                f"  [cyan]{rule['number']}.[/] {escape(rule['says'])}  [dim]{escape(' | '.join(rule['rules']))}[/]"
+            )
     else:
         console.print("  [dim]no rules[/]")
 
