@@ -31,7 +31,7 @@ def model():
 
 @pytest.fixture
 def client(model):
-    return TestClient(create_app(lambda: Session(model, MEAL, seed=0)))
+    return TestClient(create_app(lambda: Session(model, MEAL, seed=0)), base_url="http://127.0.0.1:8765")
 
 
 def dairy_rows(state):
@@ -48,9 +48,9 @@ def test_state_directive_revoke_step_and_reset(client):
     assert all(len(d["layers"]) == 1 for d in answer["state"]["decision"])  # one overlay active: one layer
     back = client.delete("/api/rules/1").json()["state"]
     assert back["rules"] == [] and any(d["shaped"] > 0 for d in dairy_rows(back))
-    stepped = client.post("/api/step").json()["state"]
+    stepped = client.post("/api/step", json={}).json()["state"]
     assert len(stepped["history"]) == 1
-    assert client.post("/api/reset").json()["history"] == []
+    assert client.post("/api/reset", json={}).json()["history"] == []
 
 
 def test_malformed_requests_get_a_4xx_with_a_message(client):
@@ -68,6 +68,46 @@ def test_malformed_requests_get_a_4xx_with_a_message(client):
     assert missing.status_code == 404 and "no rule 3" in missing.json()["detail"]
     assert client.post("/api/run", json={"steps": 0}).status_code == 422
     assert client.get("/api/health").json() == {"status": "ok"}
+
+
+def test_no_foreign_page_or_host_can_drive_the_console(client):
+    before = client.get("/api/state").json()["history"]
+    for forged in (
+        {"content": b"", "headers": {}},  # a body-less POST, as a form or a beacon sends it
+        {"content": b"steps=5", "headers": {"content-type": "text/plain"}},
+        {"content": b"{}", "headers": {"content-type": "application/x-www-form-urlencoded"}},
+    ):
+        for path in ("/api/step", "/api/reset", "/api/run"):
+            answer = client.post(path, **forged)
+            assert answer.status_code == 415 and "JSON" in answer.json()["detail"]
+    foreign = {"origin": "http://attacker.example"}
+    answer = client.post("/api/directive", json={"text": "no dairy"}, headers=foreign)
+    assert (
+        answer.status_code == 403
+        and client.request("DELETE", "/api/rules/1", headers=foreign).status_code == 403
+    )
+    rebound = client.post(
+        "/api/directive", json={"text": "no dairy"}, headers={"host": "attacker.example:8765"}
+    )
+    assert (
+        rebound.status_code == 421
+        and client.get("/api/state", headers={"host": "attacker.example"}).status_code == 421
+    )
+    assert (
+        client.get("/api/state").json()["history"] == before
+        and client.get("/api/state").json()["rules"] == []
+    )
+    same = client.post("/api/step", json={}, headers={"origin": "http://127.0.0.1:8765"})
+    assert same.status_code == 200 and same.headers["x-frame-options"] == "DENY"
+    assert "frame-ancestors 'none'" in client.get("/").headers["content-security-policy"]
+    huge = client.post(
+        "/api/directive",
+        content=b'{"text": "' + b"x" * 100_000 + b'"}',
+        headers={"content-type": "application/json"},
+    )
+    assert huge.status_code == 413 and len(huge.text) < 200
+    echoed = client.post("/api/directive", json={"text": "y" * 600})
+    assert echoed.status_code == 422 and "yyyy" not in echoed.text  # the message, never the input
 
 
 def test_not_understood_directives_get_a_reply_and_no_rule(client):
@@ -181,4 +221,4 @@ def test_a_browser_closing_mid_run_leaves_the_server_healthy(server, browser):
     assert httpx.get(f"{server}/api/health").json() == {"status": "ok"}
     state = httpx.get(f"{server}/api/state", timeout=30).json()
     assert "decision" in state
-    assert httpx.post(f"{server}/api/reset", timeout=30).status_code == 200
+    assert httpx.post(f"{server}/api/reset", json={}, timeout=30).status_code == 200

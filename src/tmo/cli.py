@@ -335,7 +335,7 @@ def console_command(
     _check_backend(backend)
     chosen = all_meals_or_exit(meal)
     dqn, _ = load(Path(model) if model else _default_model())
-    app_ = create_app(lambda: Session(dqn, chosen, seed=seed, backend=backend))
+    app_ = create_app(lambda: Session(dqn, chosen, seed=seed, backend=backend), hosts=(host,))
     console.print(f"tmo console on http://{host}:{port}/")
     uvicorn.run(app_, host=host, port=port, log_level="warning")
 

@@ -2,6 +2,12 @@
 
 One session is shared by every tab (so two tabs see the same kitchen), and every request that
 reads or changes it holds one lock. Bodies are validated; a directive is at most 500 characters.
+
+What a foreign page or host cannot do (docs/console.md): every request must name this server in
+its Host header (loopback names, or the address it was bound to: DNS rebinding fails); a request
+that changes anything must be JSON and, if it says where it comes from (Origin), come from this
+very server (a foreign page's form or fetch fails); no page may frame the console; bodies over
+16 KiB are refused; a 4xx answer is a short message, never an echo of what was sent.
 """
 
 from __future__ import annotations
@@ -10,9 +16,11 @@ import threading
 from collections.abc import Callable
 from importlib.resources import files
 from typing import Any
+from urllib.parse import urlsplit
 
-from fastapi import FastAPI, HTTPException
-from fastapi.responses import HTMLResponse
+from fastapi import FastAPI, HTTPException, Request
+from fastapi.exceptions import RequestValidationError
+from fastapi.responses import HTMLResponse, JSONResponse
 from pydantic import BaseModel, Field
 
 from tmo.kitchen.items import DISHES
@@ -29,8 +37,36 @@ class Run(BaseModel):
     steps: int = Field(default=60, ge=1, le=200)
 
 
-def create_app(new_session: Callable[[], Session]) -> FastAPI:
+LOOPBACK = ("127.0.0.1", "localhost", "::1")
+MAX_BODY = 16 * 1024
+CHANGING = ("POST", "PUT", "PATCH", "DELETE")
+
+
+def create_app(new_session: Callable[[], Session], hosts: tuple[str, ...] = ()) -> FastAPI:
+    """`hosts`: names the server answers to beyond the loopback ones (the address it is bound to)."""
     app = FastAPI(title="tmo console", docs_url="/api/docs", openapi_url="/api/openapi.json")
+    allowed = {h.strip("[]").lower() for h in (*LOOPBACK, *hosts)}
+
+    @app.middleware("http")
+    async def guard(request: Request, call_next):
+        refusal = _refusal(request, allowed)
+        response = (
+            JSONResponse({"detail": refusal[1]}, status_code=refusal[0])
+            if refusal
+            else await call_next(request)
+        )
+        response.headers["X-Frame-Options"] = "DENY"
+        response.headers["Content-Security-Policy"] = "frame-ancestors 'none'"
+        response.headers["X-Content-Type-Options"] = "nosniff"
+        return response
+
+    @app.exception_handler(RequestValidationError)
+    async def invalid(_request: Request, error: RequestValidationError) -> JSONResponse:
+        first = error.errors()[0] if error.errors() else {}
+        where = ".".join(str(part) for part in first.get("loc", ()) if part != "body") or "the body"
+        message = str(first.get("msg", "invalid"))[:120]
+        return JSONResponse({"detail": f"{where}: {message}"}, status_code=422)  # never the input itself
+
     lock = threading.Lock()
     holder = {"session": new_session(), "replies": []}
 
@@ -114,3 +150,23 @@ def create_app(new_session: Callable[[], Session]) -> FastAPI:
         return {"status": "ok"}
 
     return app
+
+
+def _refusal(request: Request, allowed: set[str]) -> tuple[int, str] | None:
+    """Why a request is refused before it reaches the session, or None."""
+    host = request.headers.get("host", "")
+    name = urlsplit(f"//{host}").hostname or ""
+    if name.lower() not in allowed:
+        return 421, "this console answers only to its own address"
+    if request.method not in CHANGING:
+        return None
+    origin = request.headers.get("origin")
+    if origin is not None and urlsplit(origin).netloc.lower() != host.lower():
+        return 403, "requests from other sites are refused"
+    json = (request.headers.get("content-type") or "").split(";")[0].strip().lower() == "application/json"
+    if request.method != "DELETE" and not json:  # a DELETE from another site needs a preflight we never grant
+        return 415, "send JSON (content-type: application/json)"
+    length = request.headers.get("content-length")
+    if length is not None and (not length.isdigit() or int(length) > MAX_BODY):
+        return 413, f"the request body is larger than {MAX_BODY} bytes"
+    return None
