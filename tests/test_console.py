@@ -106,6 +106,15 @@ def test_no_foreign_page_or_host_can_drive_the_console(client):
         headers={"content-type": "application/json"},
     )
     assert huge.status_code == 413 and len(huge.text) < 200
+    as_json = {"content-type": "application/json"}
+    for path, body in (
+        ("/api/run", b'{"steps": NaN}'),
+        ("/api/run", b'{"steps": Infinity}'),
+        ("/api/directive", b'{"text": NaN}'),
+        ("/api/directive", b'{"text": "\\ud800 no dairy"}'),  # a lone surrogate
+    ):
+        answer = client.post(path, content=body, headers=as_json)
+        assert answer.status_code == 422 and len(answer.text) < 200, (body, answer.text)
     echoed = client.post("/api/directive", json={"text": "y" * 600})
     assert echoed.status_code == 422 and "yyyy" not in echoed.text  # the message, never the input
 
