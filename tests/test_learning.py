@@ -330,3 +330,33 @@ def test_bench_train_json():
 
 def test_action_index_of_the_paper_example():
     assert str(ACTIONS[action_index("pour(milk, pan, do)")]) == "pour(milk, pan, do)"
+
+
+@pytest.mark.parametrize(
+    ("setting", "value", "named"),
+    [("hidden_layers", [-5], "hidden_layers"), ("hidden_layers", [2**40], "hidden_layers"),
+     ("test_step_cap", -1, "test_step_cap"), ("gamma", 1.5, "gamma"), ("corrections", "psychic", "corrections")],
+)  # fmt: skip
+def test_a_checkpoint_with_an_impossible_configuration_is_refused_by_name(tmp_path, setting, value, named):
+    checkpoint.save(new_model(DQNConfig(seed=0)), tmp_path / "m")
+    meta_path = tmp_path / "m" / "model.json"
+    data = json.loads(meta_path.read_text())
+    data["config"][setting] = value
+    meta_path.write_text(json.dumps(data))
+    with pytest.raises(checkpoint.CheckpointError, match=named):
+        checkpoint.load(tmp_path / "m")
+
+
+def test_nan_weights_and_hostile_files_are_refused_in_our_words(tmp_path):
+    model = new_model(DQNConfig(seed=0))
+    with torch.no_grad():
+        next(model.q_network.parameters())[0, 0] = float("nan")
+    checkpoint.save(model, tmp_path / "nan")
+    with pytest.raises(checkpoint.CheckpointError, match="NaN or infinite"):
+        checkpoint.load(tmp_path / "nan")
+    checkpoint.save(new_model(DQNConfig(seed=0)), tmp_path / "evil")
+    with open(tmp_path / "evil" / "model.pt", "wb") as handle:
+        pickle.dump({"format": checkpoint.FORMAT, "state_dict": Exploit()}, handle)
+    with pytest.raises(checkpoint.CheckpointError) as refused:
+        checkpoint.load(tmp_path / "evil")
+    assert "weights_only=False" not in str(refused.value) and "never unpickles" in str(refused.value)

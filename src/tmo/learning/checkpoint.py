@@ -67,7 +67,10 @@ def load(directory: str | Path) -> tuple[DQN, dict[str, Any]]:
     try:
         payload = torch.load(weights, map_location="cpu", weights_only=True)
     except Exception as error:  # torch raises several kinds for a damaged or foreign file
-        raise CheckpointError(f"{weights} cannot be read as a tmo checkpoint: {error}") from None
+        raise CheckpointError(
+            f"{weights} cannot be read as a tmo checkpoint: it is damaged, or holds more than tensors "
+            f"({type(error).__name__}); tmo never unpickles objects from a checkpoint"
+        ) from None
     if not isinstance(payload, dict) or payload.get("format") != FORMAT:
         raise CheckpointError(f"{weights} is not a {FORMAT} checkpoint")
     expected = layout_fingerprint(config)
@@ -80,9 +83,16 @@ def load(directory: str | Path) -> tuple[DQN, dict[str, Any]]:
         )
     model = DQN(expected["features"], expected["actions"], config)
     try:
-        model.q_network.load_state_dict(payload["state_dict"])
-    except (RuntimeError, KeyError) as error:
+        model.load_weights(payload["state_dict"])
+    except (RuntimeError, KeyError, TypeError) as error:
         raise CheckpointError(
             f"{weights} does not fit the network its configuration describes: {error}"
         ) from None
+    broken = [
+        name for name, tensor in model.q_network.state_dict().items() if not torch.isfinite(tensor).all()
+    ]
+    if broken:
+        raise CheckpointError(
+            f"{weights} has weights that are NaN or infinite ({', '.join(broken)}): retrain the model"
+        )
     return model, meta

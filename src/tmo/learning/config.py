@@ -55,6 +55,35 @@ class DQNConfig:
     replay_corrections: bool = True
     seed: int = 0
 
+    def __post_init__(self) -> None:
+        """Refuse settings no training can run with, naming the setting (a checkpoint's too)."""
+        layers = self.hidden_layers
+        if not layers or not all(isinstance(h, int) and 1 <= h <= 4096 for h in layers) or len(layers) > 8:
+            raise ValueError(f"hidden_layers must be 1 to 8 layers of 1 to 4096 units, got {layers!r}")
+        checks = {
+            "learning_rate": 0 < self.learning_rate <= 1,
+            "retrain_learning_rate": 0 < self.retrain_learning_rate <= 1,
+            "gamma": 0 <= self.gamma < 1,
+            "batch_size": 1 <= self.batch_size <= 100_000,
+            "retrain_batch_size": 1 <= self.retrain_batch_size <= 100_000,
+            "buffer_size": 1 <= self.buffer_size <= 10_000_000,
+            "target_update_interval": self.target_update_interval >= 1,
+            "learning_starts": self.learning_starts >= 0,
+            "train_frequency": self.train_frequency >= 1,
+            "epsilon_start": 0 <= self.epsilon_start <= 1,
+            "epsilon_end": 0 <= self.epsilon_end <= 1,
+            "exploration_fraction": 0 <= self.exploration_fraction <= 1,
+            "retrain_epsilon": 0 <= self.retrain_epsilon <= 1,
+            "retrain_lr_decay": 0 < self.retrain_lr_decay <= 1,
+            "train_step_cap": 1 <= self.train_step_cap <= 10_000,
+            "test_step_cap": 1 <= self.test_step_cap <= 10_000,
+        }
+        bad = [name for name, ok in checks.items() if not ok]
+        if bad:
+            raise ValueError(", ".join(f"{name} = {getattr(self, name)!r} is out of range" for name in bad))
+        if self.corrections not in ("any", "ordering"):
+            raise ValueError(f"corrections must be 'any' or 'ordering', got {self.corrections!r}")
+
     @classmethod
     def known_implementation(cls, **changes) -> DQNConfig:
         """The known implementation's settings where they differ from ours: no target network, no
