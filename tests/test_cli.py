@@ -43,3 +43,12 @@ def test_bench_overlays_json_has_the_documented_keys():
     assert report["actions"] >= 100 and len(report["overlays"]) == 4
     unknown = runner.invoke(app, ["bench", "overlays", "--backend", "nope"])
     assert unknown.exit_code == 2
+
+
+def test_console_refuses_a_port_that_cannot_exist():
+    from typer.testing import CliRunner
+
+    from tmo.cli import app
+
+    result = CliRunner().invoke(app, ["console", "--port", "99999"])
+    assert result.exit_code == 2 and "--port" in result.output and "65535" in result.output

@@ -317,7 +317,7 @@ def session(
 @app.command("console")
 def console_command(
     host: Annotated[str, typer.Option(help="address to listen on (loopback by default)")] = "127.0.0.1",
-    port: Annotated[int, typer.Option(help="port")] = 8765,
+    port: Annotated[int, typer.Option(help="port", min=1, max=65535)] = 8765,
     model: Annotated[
         str | None, typer.Option(help="a trained model (default: one trained once and cached)")
     ] = None,
