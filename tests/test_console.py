@@ -231,3 +231,13 @@ def test_a_browser_closing_mid_run_leaves_the_server_healthy(server, browser):
     state = httpx.get(f"{server}/api/state", timeout=30).json()
     assert "decision" in state
     assert httpx.post(f"{server}/api/reset", json={}, timeout=30).status_code == 200
+
+
+def test_a_stale_tab_revokes_the_rule_it_shows_or_nothing(client):
+    client.post("/api/reset", json={})
+    client.post("/api/directive", json={"text": "don't use anything with dairy"})
+    client.post("/api/directive", json={"text": "let's make something fruity"})
+    assert client.delete("/api/rules/1").status_code == 200  # one tab revokes rule 1
+    stale = client.delete("/api/rules/2")  # the other tab still shows "2: fruity"
+    assert stale.status_code == 200 and stale.json()["state"]["rules"] == []
+    assert client.delete("/api/rules/2").status_code == 404  # gone, and nothing else removed instead

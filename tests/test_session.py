@@ -357,3 +357,18 @@ def test_typed_text_is_printed_as_text(model_dir, text):
     event = session.handle(text)
     terminal.report(event, Console(file=out, width=400, color_system=None))
     assert out.getvalue() == f"robot: {event['reply']}\n"  # every character shown, none taken as markup
+
+
+def test_rule_numbers_are_stable_for_the_life_of_a_rule(model_dir):
+    session = new_session(model_dir)
+    for text in ("don't use anything with dairy", "let's make something fruity", "don't use the milk"):
+        session.handle(text)
+    session.handle("forget rule 1")
+    assert [r["number"] for r in session.rules()] == [2, 3]  # not renumbered to 1, 2
+    session.handle("no gluten")
+    assert [r["number"] for r in session.rules()] == [2, 3, 4]  # 1 is never reused
+    assert session.handle("forget rule 2")["understood"]["rules_removed"] == ["permit: making_fruity(a)"]
+    assert "no rule 1" in session.handle("forget rule 1")["reply"]
+    ordinal = session.handle("forget the second rule")  # the second of those in force: rule 4
+    assert ordinal["understood"]["rules_removed"] == ["prohibit: gluten(a)"]
+    assert [r["number"] for r in session.rules()] == [3]

@@ -141,7 +141,7 @@ def create_app(new_session: Callable[[], Session], hosts: tuple[str, ...] = ()) 
     @app.delete("/api/rules/{number}")
     def revoke(number: int) -> dict[str, Any]:
         with lock:
-            if not 1 <= number <= len(holder["session"].groups):
+            if not any(g.number == number for g in holder["session"].groups):  # numbers are stable ids
                 raise HTTPException(404, f"there is no rule {number}")
             return act(f"forget rule {number}")
 

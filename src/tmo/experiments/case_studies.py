@@ -112,9 +112,7 @@ def run_case_study(case: CaseStudy, model: DQN, seed: int = 0, backend: str = "c
                     "step": a["step"],
                     "action": a["action"],
                     "base_action": a["base_action"],
-                    "rules": [
-                        e["overlays"][n - 1]["says"] for n in a["active_rules"] if n <= len(e["overlays"])
-                    ],
+                    "rules": [r["says"] for r in e["overlays"] if r["number"] in a["active_rules"]],
                 }
                 for e in transcript["events"]
                 for a in e.get("actions", [])

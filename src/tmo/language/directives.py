@@ -413,12 +413,18 @@ class Interpreter:
             return None
         if {"all", "everything", "every"} & said:
             return Removal("all")
-        number = _said_number(words)
-        if number is not None:
-            if context.overlays and not any(o.position == number for o in context.overlays):
-                return Ambiguous(
-                    f"There is no rule {number}; the rules are numbered 1 to {len(context.overlays)}."
+        numbered = _said_number(words)
+        if numbered is not None:
+            how, number = numbered
+            if how == "ordinal":  # "the second rule": the second of those in force, whatever its number
+                if context.overlays and number > len(context.overlays):
+                    return Ambiguous(f"There are only {len(context.overlays)} rules in force.")
+                return Removal(
+                    "position", context.overlays[number - 1].position if context.overlays else number
                 )
+            if context.overlays and not any(o.position == number for o in context.overlays):
+                numbers = ", ".join(str(o.position) for o in context.overlays)
+                return Ambiguous(f"There is no rule {number}; the rules in force are {numbers}.")
             return Removal("position", number)
         about = list(dict.fromkeys(value for m in mentions for _, value in m.meanings))
         known_by = {k for o in context.overlays for k in o.keywords}
@@ -693,18 +699,18 @@ class Interpreter:
         return None
 
 
-def _said_number(words: tuple[str, ...]) -> int | None:
-    """A rule's number, only as the person said it: "rule 2", "rule two", "number 2", "the second
-    rule", "the first one" — "one" alone ("the last one") is no number."""
+def _said_number(words: tuple[str, ...]) -> tuple[str, int] | None:
+    """A rule as the person numbered it: ("id", n) for "rule 2", "rule two", "number 2"; ("ordinal",
+    n) for "the second rule", "the first one". "one" alone ("the last one") is no number."""
     for i, word in enumerate(words):
         before = words[i - 1] if i else ""
         after = words[i + 1] if i + 1 < len(words) else ""
         if word.isdigit():
-            return int(word)
+            return "id", int(word[:6])
         if word in NUMBER_WORDS and word not in ORDINALS and before in ("rule", "number", "overlay"):
-            return NUMBER_WORDS[word]
+            return "id", NUMBER_WORDS[word]
         if word in ORDINALS and after in ("rule", "one", "overlay", "thing", "instruction"):
-            return NUMBER_WORDS[word]
+            return "ordinal", NUMBER_WORDS[word]
     return None
 
 

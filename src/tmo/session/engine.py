@@ -69,6 +69,7 @@ class RuleGroup:
     keywords: frozenset[str]
     source: str
     goal: tuple[str, ...] | None
+    number: int = 0  # the rule's number for its whole life: never reused, never shifted by a removal
 
 
 class Session:
@@ -96,6 +97,7 @@ class Session:
         self.stack = OverlayStack(self.domain, backend=backend, transfer_mode=transfer_mode)
         self.policy = OverlayPolicy(self.stack, "q_values", temperature)
         self.groups: list[RuleGroup] = []
+        self._next_number = 1
         self.goal: tuple[str, ...] = ()
         self.env = KitchenEnv(
             goal_conditioned=model.config.goal_conditioned,
@@ -189,7 +191,10 @@ class Session:
                 rules.append(str(self.stack.get(ids[-1]).overlay))
             else:
                 rules.append(f"{kind}: {rule}")
-        group = RuleGroup(ids, rules, meaning.description, meaning.keywords, text, meaning.goal)
+        group = RuleGroup(
+            ids, rules, meaning.description, meaning.keywords, text, meaning.goal, self._next_number
+        )
+        self._next_number += 1
         self.groups.append(group)
         if meaning.goal:
             self._set_goal(meaning.goal)
@@ -202,8 +207,9 @@ class Session:
             removed, self.groups = self.groups, []
         elif meaning.which == "last":
             removed = [self.groups.pop()]
-        elif meaning.position is not None and 1 <= meaning.position <= len(self.groups):
-            removed = [self.groups.pop(meaning.position - 1)]
+        elif meaning.position is not None and any(g.number == meaning.position for g in self.groups):
+            removed = [g for g in self.groups if g.number == meaning.position]
+            self.groups = [g for g in self.groups if g.number != meaning.position]
         else:
             return []
         for group in removed:
@@ -283,12 +289,12 @@ class Session:
 
     def _active_rules(self, shaped: Shaped) -> list[int]:
         active = set(shaped.active)
-        return [n for n, g in enumerate(self.groups, 1) if active & set(g.ids)]
+        return [g.number for g in self.groups if active & set(g.ids)]
 
     # -- what the person can see and ask ----------------------------------------------------
 
     def rules(self) -> list[dict[str, Any]]:
-        return [{"number": n, "says": g.description, "rules": g.rules} for n, g in enumerate(self.groups, 1)]
+        return [{"number": g.number, "says": g.description, "rules": g.rules} for g in self.groups]
 
     def decision_view(self) -> list[dict[str, Any]]:
         """Every action's probability under the base policy, after each active overlay in turn, and
@@ -384,13 +390,13 @@ class Session:
         return format_rule(self.stack.get(overlay_id).overlay.rule)
 
     def _number(self, overlay_id: int) -> int:
-        for n, group in enumerate(self.groups, 1):
+        for group in self.groups:
             if overlay_id in group.ids:
-                return n
+                return group.number
         return 0
 
     def _context(self) -> Context:
-        notes = tuple(OverlayNote(n, g.description, g.keywords) for n, g in enumerate(self.groups, 1))
+        notes = tuple(OverlayNote(g.number, g.description, g.keywords) for g in self.groups)
         return Context(notes, self.goal)
 
     # -- the record -------------------------------------------------------------------------
@@ -421,7 +427,7 @@ def rule_timeline(events: list[dict[str, Any]]) -> list[dict[str, Any]]:
         for action in event.get("actions", []):
             step = action["step"]
             for number in action["active_rules"]:
-                says = event["overlays"][number - 1]["says"] if number <= len(event["overlays"]) else None
+                says = next((r["says"] for r in event["overlays"] if r["number"] == number), None)
                 if says in rules:
                     rules[says]["active"].append(step)
     return list(rules.values())
