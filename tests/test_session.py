@@ -66,29 +66,30 @@ def test_a_scripted_case_study_records_every_input_and_action(model_dir):
     assert sum(transcript["errors"].values()) == sum(a["judgement"] != "correct" for a in steps)
 
 
+def scripted(model_dir, lines, out):
+    """`tmo session --script` over these lines; the transcript it wrote."""
+    script = out.with_suffix(".txt")
+    script.write_text("\n".join(lines) + "\n")
+    result = CliRunner().invoke(
+        app,
+        [
+            "session",
+            "--model",
+            str(model_dir),
+            "--meal",
+            str(MEAL.index),
+            "--script",
+            str(script),
+            "--out",
+            str(out),
+        ],
+    )
+    assert result.exit_code == 0, result.output
+    return out.read_text()
+
+
 def test_the_transcript_of_a_scripted_case_study_is_stable(model_dir, tmp_path):
-    script = tmp_path / "case_a.txt"
-    script.write_text("\n".join(CASE_A) + "\n")
-    runner = CliRunner()
-    outputs = []
-    for n in range(2):
-        out = tmp_path / f"t{n}.json"
-        result = runner.invoke(
-            app,
-            [
-                "session",
-                "--model",
-                str(model_dir),
-                "--meal",
-                str(MEAL.index),
-                "--script",
-                str(script),
-                "--out",
-                str(out),
-            ],
-        )
-        assert result.exit_code == 0, result.output
-        outputs.append(out.read_text())
+    outputs = [scripted(model_dir, CASE_A, tmp_path / f"t{n}.json") for n in range(2)]
     assert outputs[0] == outputs[1]
 
 
@@ -298,24 +299,8 @@ def test_replies_name_actions_in_english_and_answer_about_what_was_asked(model_d
 
 
 def test_a_scripted_session_settles_an_ask_back_with_yes(model_dir, tmp_path):
-    script = tmp_path / "ask.txt"
-    script.write_text("not too sweet please\nyes\nstep\n")
     out = tmp_path / "t.json"
-    result = CliRunner().invoke(
-        app,
-        [
-            "session",
-            "--model",
-            str(model_dir),
-            "--meal",
-            str(MEAL.index),
-            "--script",
-            str(script),
-            "--out",
-            str(out),
-        ],
-    )
-    assert result.exit_code == 0, result.output
+    scripted(model_dir, ["not too sweet please", "yes", "step"], out)
     events = json.loads(out.read_text())["events"]
     assert events[0]["understood"]["kind"] == "proposal" and events[0]["overlays"] == []
     assert (

@@ -8,6 +8,7 @@ from typing import Any
 import numpy as np
 from scipy import stats as scipy_stats
 
+from tmo.learning.dqn import DUE
 from tmo.learning.protocol import AGENTS, summarize
 
 FAMILY_TITLES = {"goal": "goal in the state", "no_goal": "no goal in the state"}
@@ -298,28 +299,17 @@ def _timing(fig3, changes, cases) -> list[str]:
     if "wrong_moment" not in (fig3[0] if fig3 else {}):
         return []
     per_agent = {a: [r["wrong_moment"] for r in fig3 if r["agent"] == a] for a in AGENTS}
-    worse = {
-        a: sum(
+
+    def timed(agent: str, early: str, due: str) -> int:
+        """Changes in which the `early` side took a step early while the `due` side's choice was due."""
+        return sum(
             r["count"]
             for r in changes
-            if r["agent"] == a
-            and r["chosen"] == "early"
-            and r["base"] in ("correct", "wrong_support")
-            and r["of"] == "fig3"
+            if r["agent"] == agent and r["of"] == "fig3" and r[early] == "early" and r[due] in DUE
         )
-        for a in AGENTS
-    }
-    better = {
-        a: sum(
-            r["count"]
-            for r in changes
-            if r["agent"] == a
-            and r["base"] == "early"
-            and r["chosen"] in ("correct", "wrong_support")
-            and r["of"] == "fig3"
-        )
-        for a in AGENTS
-    }
+
+    worse = {a: timed(a, "chosen", "base") for a in AGENTS}
+    better = {a: timed(a, "base", "chosen") for a in AGENTS}
     out = [
         "**Right step, wrong moment** (Fig. 3, all configurations): a completely wrong action that is a step of the "
         "meal not yet due. Along each robot's own path, per meal; and, in the same states, how often an agent took "
