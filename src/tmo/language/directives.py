@@ -539,7 +539,8 @@ class Interpreter:
         segments = _split(words, ("and", "but", "while"))
         for segment in segments:
             seg = " ".join(segment)
-            named = [m.start for m in self._mentions(tuple(segment))]
+            seg_mentions = self._mentions(tuple(segment))
+            named = [m.start for m in seg_mentions]
             if any(negation.cue_at(segment, i) and any(n > i for n in named) for i in range(len(segment))):
                 continue  # "I don't want the pastry" hands nothing over
             who = None
@@ -554,7 +555,6 @@ class Interpreter:
                 who = "say"
             if who is None or not (_MAKE & set(segment) or "tell" in segment or "show" in segment):
                 continue
-            seg_mentions = self._mentions(tuple(segment))
             dishes = self._all(seg_mentions, "dish")
             if not dishes and self._all(seg_mentions, "main"):
                 main = [d for d in context.goal if d != "pastry"]
