@@ -1,7 +1,9 @@
 """The SWI-Prolog backend: the same degrees and distributions as the compiled engine, no injection,
 isolation between knowledge bases, threads, and predicates defined in Prolog."""
 
+import gc
 import json
+import os
 
 import numpy as np
 import pytest
@@ -15,7 +17,7 @@ from tmo.kitchen.predicates import kitchen_domain
 from tmo.logic import parse_rule
 from tmo.logic.ast import Const, Implies, Not, Pred, Rule, conj, disj
 from tmo.logic.grounding import PredicateKind
-from tmo.logic.prolog.backend import KnowledgeBase, engine
+from tmo.logic.prolog.backend import KnowledgeBase, PrologError, engine
 
 from garden import STATE_FLAGS, garden_domain
 
@@ -229,7 +231,7 @@ import sys, threading
 sys.path.insert(0, {tests!r})
 from garden import garden_domain
 from tmo.logic import parse_rule
-from tmo.logic.prolog.backend import KnowledgeBase, engine
+from tmo.logic.prolog.backend import KnowledgeBase, PrologError, engine
 
 errors = []
 engine()  # SWI-Prolog starts in the main thread
@@ -359,3 +361,58 @@ def test_both_backends_shape_the_same_kitchen_distributions_along_a_meal():
             obs, _, terminated, _, info = env.step(env.person.valid_next(env.done)[0])
             if terminated:
                 break
+
+
+def _facts_in(module: str) -> int:
+    query = f"catch(aggregate_all(count, {module}:fact(_, _, _), N), _, N = 0)"
+    return int(next(iter(engine().prolog.query(query)))["N"])
+
+
+def test_a_closed_or_collected_knowledge_base_gives_back_its_clauses_and_is_never_read():
+    kb = KnowledgeBase(KITCHEN)
+    assert _facts_in(kb.module) > 100  # the kitchen's action facts
+    kb.close()
+    assert _facts_in(kb.module) == 0
+    garden = KnowledgeBase(GARDEN)  # takes the freed module, with nothing of the old one's in it
+    assert garden.module == kb.module and 0 < _facts_in(garden.module) < 100
+    rule = garden.compile(parse_rule("raining(s) -> watering(a)"))
+    assert rule.pre({"raining": 1.0}) == 1.0
+    garden.close()
+    reused = KnowledgeBase(GARDEN)
+    reused.sync({"raining": 0.0})
+    with pytest.raises(PrologError, match="closed"):  # never the facts of the module's next owner
+        rule.pre({"raining": 1.0})
+    module = reused.module
+    del reused  # collected: its facts go too
+    gc.collect()
+    assert _facts_in(module) == 0
+
+
+def _rss_mb() -> float:
+    with open("/proc/self/statm") as statm:
+        return int(statm.read().split()[1]) * os.sysconf("SC_PAGE_SIZE") / 1e6
+
+
+def test_console_resets_on_the_prolog_backend_keep_memory_flat():
+    from fastapi.testclient import TestClient
+
+    from tmo.console.app import create_app
+    from tmo.kitchen.meals import all_meals
+    from tmo.learning.config import DQNConfig
+    from tmo.learning.protocol import new_model
+    from tmo.session.engine import Session
+
+    model, meal = new_model(DQNConfig(goal_conditioned=True, seed=0)), all_meals()[137]
+    app = create_app(lambda: Session(model, meal, seed=0, backend="prolog"))
+    client = TestClient(app, base_url="http://127.0.0.1:8765")
+    for _ in range(20):  # warm up: allocators and caches reach their working size
+        client.post("/api/reset", json={})
+    gc.collect()
+    before = _rss_mb()
+    for _ in range(300):
+        assert client.post("/api/reset", json={}).status_code == 200
+        assert client.post("/api/directive", json={"text": "do not use the milk"}).status_code == 200
+    gc.collect()
+    # Before knowledge bases were freed (and terms built in foreign frames, and one worker
+    # thread held the one engine) the same loop grew the process by ~270 MB.
+    assert _rss_mb() - before < 25

@@ -1,7 +1,9 @@
 """`tmo console`: a local web app over the same Session as `tmo session`.
 
 One session is shared by every tab (so two tabs see the same kitchen), and every request that
-reads or changes it holds one lock. Bodies are validated; a directive is at most 500 characters.
+reads or changes it runs on one worker thread, in turn: the session never sees two requests at
+once, and the Prolog backend keeps one engine (an engine per server thread would hold ~3 MB each).
+Bodies are validated; a directive is at most 500 characters.
 
 What a foreign page or host cannot do (docs/console.md): every request must name this server in
 its Host header (loopback names, or the address it was bound to: DNS rebinding fails); a request
@@ -12,8 +14,9 @@ very server (a foreign page's form or fetch fails); no page may frame the consol
 
 from __future__ import annotations
 
-import threading
+import asyncio
 from collections.abc import Callable
+from concurrent.futures import ThreadPoolExecutor
 from importlib.resources import files
 from typing import Any
 from urllib.parse import urlsplit
@@ -67,7 +70,11 @@ def create_app(new_session: Callable[[], Session], hosts: tuple[str, ...] = ()) 
         message = str(first.get("msg", "invalid"))[:120]
         return JSONResponse({"detail": f"{where}: {message}"}, status_code=422)  # never the input itself
 
-    lock = threading.Lock()
+    worker = ThreadPoolExecutor(max_workers=1, thread_name_prefix="tmo-session")
+
+    async def serial(work: Callable[[], Any]) -> Any:
+        return await asyncio.get_running_loop().run_in_executor(worker, work)
+
     holder = {"session": new_session(), "replies": []}
 
     def view() -> dict[str, Any]:
@@ -110,40 +117,41 @@ def create_app(new_session: Callable[[], Session], hosts: tuple[str, ...] = ()) 
         return files("tmo.console").joinpath("static/index.html").read_text(encoding="utf-8")
 
     @app.get("/api/state")
-    def state() -> dict[str, Any]:
-        with lock:
-            return view()
+    async def state() -> dict[str, Any]:
+        return await serial(view)
 
     @app.post("/api/directive")
-    def directive(body: Directive) -> dict[str, Any]:
+    async def directive(body: Directive) -> dict[str, Any]:
         if not body.text.strip():
             raise HTTPException(422, "the directive is empty")
-        with lock:
-            return act(body.text)
+        return await serial(lambda: act(body.text))
 
     @app.post("/api/step")
-    def step() -> dict[str, Any]:
-        with lock:
-            return act("step")
+    async def step() -> dict[str, Any]:
+        return await serial(lambda: act("step"))
 
     @app.post("/api/run")
-    def run(body: Run | None = None) -> dict[str, Any]:
-        with lock:
-            return act(f"run {(body or Run()).steps}")
+    async def run(body: Run | None = None) -> dict[str, Any]:
+        return await serial(lambda: act(f"run {(body or Run()).steps}"))
+
+    def fresh() -> dict[str, Any]:
+        holder["session"] = None  # the old session (and its knowledge base) goes before the new one comes
+        holder["session"] = new_session()
+        holder["replies"] = []
+        return view()
 
     @app.post("/api/reset")
-    def reset() -> dict[str, Any]:
-        with lock:
-            holder["session"] = new_session()
-            holder["replies"] = []
-            return view()
+    async def reset() -> dict[str, Any]:
+        return await serial(fresh)
+
+    def revoke_rule(number: int) -> dict[str, Any]:
+        if not any(g.number == number for g in holder["session"].groups):  # numbers are stable ids
+            raise HTTPException(404, f"there is no rule {number}")
+        return act(f"forget rule {number}")
 
     @app.delete("/api/rules/{number}")
-    def revoke(number: int) -> dict[str, Any]:
-        with lock:
-            if not any(g.number == number for g in holder["session"].groups):  # numbers are stable ids
-                raise HTTPException(404, f"there is no rule {number}")
-            return act(f"forget rule {number}")
+    async def revoke(number: int) -> dict[str, Any]:
+        return await serial(lambda: revoke_rule(number))
 
     @app.get("/api/health")
     def health() -> dict[str, str]:

@@ -15,7 +15,9 @@ from __future__ import annotations
 import atexit
 import itertools
 import threading
-from collections.abc import Sequence
+import weakref
+from collections.abc import Iterator, Sequence
+from contextlib import contextmanager
 from functools import cache
 from importlib.resources import files
 from pathlib import Path
@@ -69,9 +71,30 @@ class _Engine:
         if not self.call(self.functor("consult", 1)(str(program))):
             raise PrologError(f"SWI-Prolog could not load {program}")
         self._modules = itertools.count()
+        self._free_modules: list[str] = []
 
     def new_module(self) -> str:
-        return f"tmo_kb_{next(self._modules)}"
+        """A module for a new knowledge base: a closed one's, emptied, before a fresh name (SWI-Prolog
+        never destroys a module, so fresh names alone would grow the process without bound)."""
+        with _LOCK:
+            return self._free_modules.pop() if self._free_modules else f"tmo_kb_{next(self._modules)}"
+
+    def free_module(self, module: str) -> None:
+        with self.frame():
+            self.call(self.functor("close_kb", 1)(module))
+            self._free_modules.append(module)
+
+    @contextmanager
+    def frame(self) -> Iterator[None]:
+        """Hold the lock, in a foreign frame: every term built inside is freed on leaving (terms
+        built outside one live as long as the thread, and a long session would grow without end)."""
+        with _LOCK:
+            self.attach()
+            frame = self._core.PL_open_foreign_frame()
+            try:
+                yield
+            finally:
+                self._core.PL_discard_foreign_frame(frame)
 
     def functor(self, name: str, arity: int):
         """A Prolog functor (global in SWI-Prolog); the calling thread gets an engine first."""
@@ -144,22 +167,40 @@ class KnowledgeBase:
         self.module = self.engine.new_module()
         self.declared: dict[str, PredicateKind] = dict(declare or {})
         self._state_key: tuple | None = None
-        self._remember = self.engine.functor("remember", 4)
-        with _LOCK:
-            self.engine.attach()
+        self._remember_all = self.engine.functor("remember_all", 4)
+        with self.engine.frame():
             self.engine.call(self.engine.functor("open_kb", 1)(self.module))
+        # The module's clauses are retracted when the knowledge base is closed or collected (a
+        # console reset, a finished session), so a process that makes many keeps its memory flat.
+        self._finalizer = weakref.finalize(self, self.engine.free_module, self.module)
+        self._finalizer.atexit = False  # at exit SWI-Prolog goes with the process
+        facts = []
         for name in domain.predicate_names():
             predicate = domain.predicate(name)
             if predicate is None or predicate.name != name:  # an alias: the same facts
                 continue
             if predicate.kind is PredicateKind.ACTION:
                 for i in np.flatnonzero(predicate.values):
-                    self._fact(name, [int(i)], float(predicate.values[i]))
+                    facts.append((name, [int(i)], float(predicate.values[i])))
             elif predicate.kind is PredicateKind.RELATION:
                 for i, j in np.argwhere(predicate.values > 0):
-                    self._fact(name, [int(i), int(j)], float(predicate.values[i, j]))
+                    facts.append((name, [int(i), int(j)], float(predicate.values[i, j])))
+        self._facts(facts)
         if clauses is not None:
             self.consult(clauses)
+
+    def close(self) -> None:
+        """Free the knowledge base's clauses now (it is unusable afterwards)."""
+        self._finalizer()
+
+    @property
+    def closed(self) -> bool:
+        return not self._finalizer.alive
+
+    def check_open(self) -> None:
+        """A closed knowledge base's module may already hold another's facts: never read it."""
+        if self.closed:
+            raise PrologError(f"this knowledge base ({self.module}) was closed")
 
     def consult(self, path: str | Path) -> None:
         """Load a user's Prolog file of holds/3 clauses into this knowledge base (a trusted file,
@@ -168,8 +209,7 @@ class KnowledgeBase:
         if not path.is_file():
             raise PrologError(f"no Prolog file at {path}")
         f = self.engine.functor
-        with _LOCK:
-            self.engine.attach()
+        with self.engine.frame():
             if not self.engine.call(f("add_clauses", 2)(self.module, str(path.resolve()))):
                 raise PrologError(f"SWI-Prolog could not load {path}")
 
@@ -187,27 +227,32 @@ class KnowledgeBase:
 
     def sync(self, state: Any) -> tuple:
         """Make the knowledge base hold this state's facts; returns them (a key for caching)."""
+        self.check_open()
         degrees = self.state_degrees(state)
         if degrees == self._state_key:
             return degrees
-        with _LOCK:
-            self.engine.attach()
+        with self.engine.frame():
             self.engine.call(self.engine.functor("forget_state", 1)(self.module))
+            facts = []
             for name, value in degrees:
                 if isinstance(value, tuple):
-                    for i, v in enumerate(value):
-                        if v > 0:
-                            self._fact(name, ["s", i], v)
+                    facts.extend((name, ["s", i], v) for i, v in enumerate(value) if v > 0)
                 elif value > 0:
-                    self._fact(name, ["s"], value)
+                    facts.append((name, ["s"], value))
+            self._facts(facts)
             self._state_key = degrees
         return degrees
 
-    def _fact(self, name: str, args: list, degree: float) -> None:
-        with _LOCK:
-            self.engine.attach()
-            if not self.engine.call(self._remember(self.module, name, args, float(degree))):
-                raise PrologError(f"could not record {name}{tuple(args)} = {degree}")
+    def _facts(self, facts: list[tuple[str, list, float]]) -> None:
+        """Assert many facts in one query (one query per fact costs ~50 µs each)."""
+        if not facts:
+            return
+        self.check_open()
+        names, args, degrees = zip(*facts, strict=True)
+        with self.engine.frame():
+            goal = self._remember_all(self.module, list(names), list(args), [float(d) for d in degrees])
+            if not self.engine.call(goal):
+                raise PrologError(f"could not record {len(facts)} facts in {self.module}")
 
     def compile(self, rule: Rule) -> PrologRule:
         return PrologRule(rule, self)
@@ -240,8 +285,7 @@ class PrologRule:
         if self._pre is None:
             return 1.0
         engine, f = self.kb.engine, self.kb.engine.functor
-        with _LOCK:
-            engine.attach()
+        with engine.frame():
             self.kb.sync(state)
             degree = engine.easy.Variable()
             goal = f("degree", 4)(
@@ -255,8 +299,7 @@ class PrologRule:
     def post(self, state: Any) -> np.ndarray:
         if self.post_const is not None:
             return self.post_const
-        with _LOCK:
-            self.kb.engine.attach()
+        with self.kb.engine.frame():
             self.kb.sync(state)
             return self._query_post()
 
@@ -271,9 +314,9 @@ class PrologRule:
         return () if self.post_const is not None else self.kb.state_degrees(state)
 
     def _query_post(self) -> np.ndarray:
+        self.kb.check_open()
         engine, f = self.kb.engine, self.kb.engine.functor
-        with _LOCK:
-            engine.attach()
+        with engine.frame():
             out = engine.easy.Variable()
             name = "post_vector" if self.rank == 1 else "post_matrix"
             goal = f(name, 4)(self.kb.module, _term(self._post, engine), self.n_actions, out)

@@ -11,7 +11,8 @@
 % The agent keeps these as KB:fact/3 (the state's replaced at each new state); users may add
 % clauses for holds/3 of their own predicates. What holds nowhere has degree 0.
 
-:- module(tmo_overlays, [degree/4, post_vector/4, post_matrix/4, open_kb/1, remember/4, forget_state/1, add_clauses/2]).
+:- module(tmo_overlays, [degree/4, post_vector/4, post_matrix/4, open_kb/1, remember/4,
+                         remember_all/4, forget_state/1, close_kb/1, add_clauses/2]).
 
 % The agent's facts are fact/3 in the knowledge base; holds/3 is what rules read: the facts,
 % and whatever clauses the user adds for holds/3 (which forget_state/1 never touches).
@@ -31,11 +32,19 @@ add_terms(KB, In) :-
     ;   assertz(KB:Term), add_terms(KB, In)
     ).
 
-% The knowledge base's facts, kept up to date by the agent.
+% The knowledge base's facts, kept up to date by the agent: one, or many given as three lists.
 remember(KB, Name, Args, D) :- assertz(KB:fact(Name, Args, D)).
+remember_all(KB, Names, Argss, Ds) :- maplist(remember(KB), Names, Argss, Ds).
 forget_state(KB) :-
     retractall(KB:fact(_, [s], _)),
     retractall(KB:fact(_, [s, _], _)).
+
+% A knowledge base that is no longer used: every clause it holds goes, so its memory is reclaimed.
+close_kb(KB) :-
+    retractall(KB:fact(_, _, _)),
+    retractall(KB:holds(_, _, _)),
+    abolish(KB:fact/3),
+    abolish(KB:holds/3).
 
 degree(_, true, _, 1.0).
 degree(_, false, _, 0.0).
