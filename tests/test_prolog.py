@@ -416,3 +416,43 @@ def test_console_resets_on_the_prolog_backend_keep_memory_flat():
     # Before knowledge bases were freed (and terms built in foreign frames, and one worker
     # thread held the one engine) the same loop grew the process by ~270 MB.
     assert _rss_mb() - before < 25
+
+
+@pytest.mark.parametrize(
+    ("broken", "says"),
+    [
+        ("library", "is not installed or not found"),  # no libswipl where it is looked for
+        ("home", "is installed but does not start"),  # the library, but not its resources: SIGABRT
+    ],
+)
+def test_a_missing_or_broken_swi_prolog_gives_one_message_on_every_command(tmp_path, broken, says):
+    import subprocess
+    import sys
+
+    import pyswip.core
+
+    library = "/nonexistent/libswipl.so" if broken == "library" else pyswip.core._lib._name
+    env = {**os.environ, "LIBSWIPL_PATH": library, "SWI_HOME_DIR": str(tmp_path)}
+    model = tmp_path / "model"
+    runner = CliRunner()
+    assert runner.invoke(app, ["train", "--meals", "2", "--episodes", "2", "--out", str(model)]).exit_code == 0
+    commands = [
+        ["demo"],
+        ["evaluate", "--model", str(model), "--meals", "2"],
+        ["session", "--model", str(model), "--script", os.devnull],
+        ["console", "--model", str(model), "--port", "1"],
+        ["bench", "overlays", "--decisions", "10"],
+        ["reproduce", "--quick", "--out", str(tmp_path / "r")],
+    ]
+    for command in commands if broken == "home" else commands[:2]:
+        done = subprocess.run(
+            [sys.executable, "-c", "from tmo.cli import app; app()", *command, "--backend", "prolog"],
+            env=env,
+            capture_output=True,
+            text=True,
+            timeout=300,
+        )
+        said = " ".join((done.stdout + done.stderr).split())
+        assert done.returncode == 2, (command, said)
+        assert "needs SWI-Prolog" in said and says in said and "Traceback" not in said, (command, said)
+    assert not (tmp_path / "r").exists()

@@ -224,9 +224,18 @@ def evaluate(
 
 
 def _check_backend(backend: str) -> None:
+    """An unknown backend, or a Prolog one without a working SWI-Prolog: one message, exit 2."""
     if backend not in ("compiled", "prolog"):
-        console.print(f"[red]unknown backend {backend!r}; use compiled or prolog[/]")
+        console.print(f"[red]unknown backend {escape(backend)!r}; use compiled or prolog[/]")
         raise typer.Exit(2)
+    if backend == "prolog":
+        from tmo.logic.prolog.backend import PrologError, engine
+
+        try:
+            engine()  # started here, in the main thread, before any work
+        except PrologError as error:
+            console.print(f"[red]{escape(str(error))}[/]", highlight=False)
+            raise typer.Exit(2) from None
 
 
 def _default_model() -> Path:
@@ -293,9 +302,9 @@ def session(
                 journal = f"runs/sessions/session-{stamp}.jsonl"
             if journal:
                 Path(journal).parent.mkdir(parents=True, exist_ok=True)
-            model_dir = Path(model) if model else _default_model()
-            catalogue = all_meals_or_exit(meal)
             _check_backend(backend)
+            catalogue = all_meals_or_exit(meal)
+            model_dir = Path(model) if model else _default_model()
             active = terminal.start(
                 model_dir, catalogue, seed, Path(journal) if journal else None, overlays, backend
             )

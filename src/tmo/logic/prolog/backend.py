@@ -14,6 +14,8 @@ from __future__ import annotations
 
 import atexit
 import itertools
+import subprocess
+import sys
 import threading
 import weakref
 from collections.abc import Iterator, Sequence
@@ -41,6 +43,7 @@ class _Engine:
     """The process's SWI-Prolog, with the overlay program loaded."""
 
     def __init__(self) -> None:
+        _probe()
         try:
             import ctypes
 
@@ -48,7 +51,7 @@ class _Engine:
             import pyswip.core as core
             import pyswip.easy as easy
         except Exception as error:  # ImportError, or pyswip failing to find libswipl
-            raise PrologError(f"SWI-Prolog is not available through pyswip: {error}") from None
+            raise PrologError(_unavailable(str(error))) from None
         put_float = core._lib.PL_put_float  # SWI's own C function; pyswip does not wrap it
         put_float.argtypes = [core.term_t, ctypes.c_double]
         put_float.restype = ctypes.c_int
@@ -135,6 +138,34 @@ class _Engine:
                 return variable.value
             finally:
                 query.closeQuery()
+
+
+INSTALL = "install SWI-Prolog (Debian: apt-get install swi-prolog-nox) or use --backend compiled"
+
+
+def _unavailable(reason: str) -> str:
+    return f"the Prolog backend needs SWI-Prolog, which {reason}; {INSTALL}"
+
+
+def _probe() -> None:
+    """Start SWI-Prolog once in a child process first: a broken installation aborts the process
+    that starts it (SIGABRT, "could not find system resources"), and this one must survive to
+    say so."""
+    probe = "import pyswip; pyswip.Prolog(); print('ok')"
+    try:
+        child = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, timeout=120)
+    except (OSError, subprocess.TimeoutExpired) as error:
+        raise PrologError(_unavailable(f"could not be started ({error})")) from None
+    if child.returncode == 0 and child.stdout.strip() == "ok":
+        return
+    said = [line.strip(" []\t") for line in child.stderr.splitlines() if line.strip(" []\t")]
+    if any("No module named 'pyswip'" in line for line in said):
+        reason = "is not reachable: the pyswip package is not installed"
+    elif any("cannot open shared object" in line or "SWI-Prolog not found" in line for line in said):
+        reason = f"is not installed or not found ({said[-1]})"
+    else:
+        reason = f"is installed but does not start ({said[-1] if said else f'exit {child.returncode}'})"
+    raise PrologError(_unavailable(reason))
 
 
 @cache
