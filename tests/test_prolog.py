@@ -435,7 +435,9 @@ def test_a_missing_or_broken_swi_prolog_gives_one_message_on_every_command(tmp_p
     env = {**os.environ, "LIBSWIPL_PATH": library, "SWI_HOME_DIR": str(tmp_path)}
     model = tmp_path / "model"
     runner = CliRunner()
-    assert runner.invoke(app, ["train", "--meals", "2", "--episodes", "2", "--out", str(model)]).exit_code == 0
+    assert (
+        runner.invoke(app, ["train", "--meals", "2", "--episodes", "2", "--out", str(model)]).exit_code == 0
+    )
     commands = [
         ["demo"],
         ["evaluate", "--model", str(model), "--meals", "2"],
@@ -456,3 +458,34 @@ def test_a_missing_or_broken_swi_prolog_gives_one_message_on_every_command(tmp_p
         assert done.returncode == 2, (command, said)
         assert "needs SWI-Prolog" in said and says in said and "Traceback" not in said, (command, said)
     assert not (tmp_path / "r").exists()
+
+
+@pytest.mark.parametrize("backend", ["compiled", "prolog"])
+def test_deep_or_wide_rules_are_refused_at_the_documented_limits_on_both_backends(backend):
+    from tmo.errors import RuleTooLargeError
+    from tmo.logic.ast import MAX_DEPTH, MAX_SIZE
+
+    stack = OverlayStack(GARDEN, backend=backend)
+    state = {"raining": 0.5}
+    deepest = parse_rule("~" * MAX_DEPTH + "raining(s) -> watering(a)")
+    widest = parse_rule(" & ".join(["raining(s)"] * (MAX_SIZE - 1)) + " -> watering(a)")
+    deep_id, wide_id = stack.add("prohibit", deepest), stack.add("prohibit", widest)
+    assert stack.get(deep_id).overlay.compiled.pre(state) == pytest.approx(0.5)
+    assert stack.get(wide_id).overlay.compiled.pre(state) == pytest.approx(0.5 ** (MAX_SIZE - 1))
+    too_deep_texts = [
+        "~" * (MAX_DEPTH + 1) + "raining(s) -> watering(a)",
+        "~" * 5000 + "raining(s) -> watering(a)",  # far past Python's own recursion limit
+        "(~" * 3000 + "raining(s)" + ")" * 3000 + " -> watering(a)",
+    ]
+    for text in too_deep_texts:
+        with pytest.raises(RuleTooLargeError, match=f"more than {MAX_DEPTH}"):
+            stack.add("prohibit", text)
+    stack.remove(stack.add("prohibit", "(" * 3000 + "raining(s)" + ")" * 3000))  # brackets alone: no depth
+    built = Pred("raining", ("s",))
+    for _ in range(5000):  # built in code, never parsed: the same refusal, not a RecursionError
+        built = Not(built)
+    with pytest.raises(RuleTooLargeError, match=f"more than {MAX_DEPTH}"):
+        stack.add("prohibit", Rule(pre=built, post=parse_rule("watering(a)").post))
+    with pytest.raises(RuleTooLargeError, match=f"more than the {MAX_SIZE}"):
+        stack.add("prohibit", " | ".join(["raining(s)"] * MAX_SIZE) + " -> watering(a)")
+    assert len(stack) == 2  # nothing half-added

@@ -49,6 +49,10 @@ class RuleCompileError(TmoError, ValueError):
     """A rule parses but cannot be grounded: wrong arity, unknown variable, misplaced variable."""
 
 
+class RuleTooLargeError(RuleCompileError):
+    """A rule nested deeper, or with more predicates, than tmo.logic.ast's documented limits."""
+
+
 class OverlayError(TmoError, ValueError):
     """An overlay cannot be built from this kind and rule, or cannot be found in a stack."""
 

@@ -8,6 +8,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+from tmo.errors import RuleTooLargeError
+
 STATE = "s"
 TARGET = "a1"  # the action being shaped; written `a` in rules that have no `a2`
 SOURCE = "a2"  # the second action of a relational predicate (a transfer's source a_j)
@@ -105,6 +107,46 @@ class Rule:
         from tmo.logic.printer import format_rule
 
         return format_rule(self)
+
+
+# Limits on one rule, the same on every backend (docs/rules.md): far beyond any rule a person
+# writes, and low enough that no evaluator (numpy, Prolog, the printer) runs out of stack.
+MAX_DEPTH = 64  # connectives (¬ ∧ ∨ →) on the longest path from the top of a formula to a predicate
+MAX_SIZE = 1024  # predicates and constants in a rule, pre- and postcondition together
+
+
+def check_size(rule: Rule) -> None:
+    """Refuse a rule beyond MAX_DEPTH or MAX_SIZE, with a message saying which and by how much.
+    Walks the tree with a stack of its own, so even a rule far too deep is measured, not crashed on."""
+    size, deepest = 0, 0
+    pending: list[tuple[Formula, int]] = [(f, 0) for f in (rule.pre, rule.post) if f is not None]
+    while pending:
+        formula, depth = pending.pop()
+        if isinstance(formula, Pred | Const):
+            size += 1
+            continue
+        depth += 1
+        deepest = max(deepest, depth)
+        if deepest > MAX_DEPTH:
+            raise too_deep()
+        if isinstance(formula, Not):
+            pending.append((formula.child, depth))
+        elif isinstance(formula, Implies):
+            pending.extend(((formula.antecedent, depth), (formula.consequent, depth)))
+        else:
+            pending.extend((child, depth) for child in formula.children)
+    if size > MAX_SIZE:
+        raise RuleTooLargeError(
+            f"the rule has {size} predicates and constants, more than the {MAX_SIZE} a rule may have; "
+            "split it into several rules, or name part of it as a predicate of its own"
+        )
+
+
+def too_deep() -> RuleTooLargeError:
+    return RuleTooLargeError(
+        f"the rule is nested more than {MAX_DEPTH} connectives deep (¬ ∧ ∨ →); split it into "
+        "several rules, or name part of it as a predicate of its own"
+    )
 
 
 def predicates_of(formula: Formula | None) -> list[Pred]:

@@ -32,6 +32,7 @@ from tmo.logic.ast import (
     Not,
     Pred,
     Rule,
+    check_size,
     predicates_of,
     variables_of,
 )
@@ -63,6 +64,7 @@ class CompiledRule:
     def __init__(self, rule: Rule, grounding: Grounding):
         self.rule = rule
         self.n_actions = int(grounding.n_actions)
+        check_size(rule)  # first: every check after it walks the tree by recursion
         self.rank = 2 if rule.relational else 1
         _check_variables(rule)
         pre = _compile(rule.pre, grounding, 0) if rule.pre is not None else _Expr.constant(1.0)

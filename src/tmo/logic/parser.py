@@ -10,7 +10,19 @@ from lark import Lark, Token, Transformer
 from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
 
 from tmo.errors import RuleSyntaxError
-from tmo.logic.ast import Const, Formula, Implies, Not, Pred, Rule, canonical_variable, conj, disj
+from tmo.logic.ast import (
+    Const,
+    Formula,
+    Implies,
+    Not,
+    Pred,
+    Rule,
+    canonical_variable,
+    check_size,
+    conj,
+    disj,
+    too_deep,
+)
 
 # What the person reading an error wants to see instead of Lark's terminal names.
 _TERMINAL_NAMES = {
@@ -81,9 +93,13 @@ def parse_rule(text: str) -> Rule:
         raise RuleSyntaxError(text, 1, 1, ["a rule"], "an empty rule")
     try:
         tree = _lark().parse(text)
+        rule = _ToAst().transform(tree)
     except UnexpectedInput as error:
         raise _syntax_error(text, error) from None
-    return _ToAst().transform(tree)
+    except RecursionError:  # hundreds of levels: far past the limit check_size states
+        raise too_deep() from None
+    check_size(rule)
+    return rule
 
 
 def parse_overlay_spec(text: str) -> tuple[str | None, Rule]:

@@ -365,13 +365,9 @@ def _term(formula: Formula, engine: _Engine):
         return f("not", 1)(_term(formula.child, engine))
     if isinstance(formula, Implies):
         return f("implies", 2)(_term(formula.antecedent, engine), _term(formula.consequent, engine))
-    name = "and" if isinstance(formula, And) else "or"
     assert isinstance(formula, And | Or)
-    terms = [_term(child, engine) for child in formula.children]
-    combined = terms[-1]
-    for term in reversed(terms[:-1]):
-        combined = f(name, 2)(term, combined)
-    return combined
+    # n-ary as a list: a chain of binary terms would be as deep as the formula is wide
+    return f("and" if isinstance(formula, And) else "or", 1)([_term(c, engine) for c in formula.children])
 
 
 def _reads_state(pred: Pred, kb: KnowledgeBase) -> bool:

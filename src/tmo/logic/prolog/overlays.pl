@@ -2,7 +2,7 @@
 % tmo/logic/fuzzy.py: not(X) = 1-X, and = X*Y, or = 1-(1-X)(1-Y), implies = 1-X(1-Y).
 %
 % A rule arrives as a term built from its parsed form, never as text:
-%   true, false, not(F), and(F, G), or(F, G), implies(F, G), pred(Name, Args)
+%   true, false, not(F), and([F, ...]), or([F, ...]), implies(F, G), pred(Name, Args)
 % with Args a list of the variables s, a1, a2. Rules read holds/3 in a knowledge-base module KB:
 %   KB:holds(Name, [s], D)          a state predicate in the current state
 %   KB:holds(Name, [A], D)          an action predicate of action index A
@@ -50,15 +50,19 @@ degree(_, true, _, 1.0).
 degree(_, false, _, 0.0).
 degree(KB, not(F), Env, D) :-
     degree(KB, F, Env, X), D is 1.0 - X.
-degree(KB, and(F, G), Env, D) :-
-    degree(KB, F, Env, X), degree(KB, G, Env, Y), D is X * Y.
-degree(KB, or(F, G), Env, D) :-
-    degree(KB, F, Env, X), degree(KB, G, Env, Y), D is 1.0 - (1.0 - X) * (1.0 - Y).
+degree(KB, and(Fs), Env, D) :-
+    foldl(degree_and(KB, Env), Fs, 1.0, D).
+degree(KB, or(Fs), Env, D) :-
+    foldl(degree_nor(KB, Env), Fs, 1.0, Nor), D is 1.0 - Nor.
 degree(KB, implies(F, G), Env, D) :-
     degree(KB, F, Env, X), degree(KB, G, Env, Y), D is 1.0 - X * (1.0 - Y).
 degree(KB, pred(Name, Args), env(A1, A2), D) :-
     maplist(bind(A1, A2), Args, Bound),
     (   KB:holds(Name, Bound, D0) -> D is float(D0) ; D = 0.0 ).
+
+% and = X*Y*..., or = 1 - (1-X)(1-Y)...: folded left to right, as tmo/logic/fuzzy.py does.
+degree_and(KB, Env, F, Acc, D) :- degree(KB, F, Env, X), D is Acc * X.
+degree_nor(KB, Env, F, Acc, D) :- degree(KB, F, Env, X), D is Acc * (1.0 - X).
 
 bind(_, _, s, s).
 bind(A1, _, a1, A1).
