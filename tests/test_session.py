@@ -154,12 +154,14 @@ def test_journal_records_inputs_and_refuses_to_overwrite(tmp_path):
     journal.close()
     from tmo.session.journal import read
 
-    header, inputs = read(path)
-    assert header["meal"] == 1 and inputs == ["step", "don't use anything with dairy"]
+    contents = read(path)
+    inputs = contents.inputs
+    assert contents.header["meal"] == 1 and inputs == ["step", "don't use anything with dairy"]
+    assert contents.dropped is None and not contents.unterminated
     with pytest.raises(JournalError, match="exists"):
         Journal(path, {})
     path.write_text(path.read_text() + '{"type": "input", "te')  # cut off mid-write
-    assert read(path)[1] == inputs
+    assert read(path).inputs == inputs and read(path).dropped == '{"type": "input", "te'
     lines = path.read_text().splitlines()
     path.write_text("\n".join([lines[0], "not json", lines[1]]) + "\n")
     with pytest.raises(JournalError, match="line 2"):
@@ -227,7 +229,9 @@ def test_resume_refuses_a_changed_model(model_dir, tmp_path):
 
 def test_session_command_errors_are_clear(model_dir, tmp_path):
     runner = CliRunner()
-    result = runner.invoke(app, ["session", "--model", str(model_dir), "--meal", "9999", "--script", "x"])
+    result = runner.invoke(
+        app, ["session", "--model", str(model_dir), "--meal", "9999", "--script", os.devnull]
+    )
     assert result.exit_code == 2 and "no meal 9999" in result.output
     result = runner.invoke(app, ["session", "--resume", str(tmp_path / "nothing.jsonl")])
     assert result.exit_code == 2 and "no session journal" in result.output
@@ -357,3 +361,146 @@ def test_rule_numbers_are_stable_for_the_life_of_a_rule(model_dir):
     ordinal = session.handle("forget the second rule")  # the second of those in force: rule 4
     assert ordinal["understood"]["rules_removed"] == ["prohibit: gluten(a)"]
     assert [r["number"] for r in session.rules()] == [3]
+
+
+def journaled(model_dir, path, inputs=("step", "don't use anything with dairy", "step")):
+    session = terminal.start(Path(model_dir), MEAL, 0, path)
+    for text in inputs:
+        session.handle(text)
+    session.journal.close()
+    return session
+
+
+def test_a_complete_last_entry_without_its_newline_is_kept_and_a_cut_off_one_is_reported(model_dir, tmp_path):
+    path = tmp_path / "j.jsonl"
+    straight = journaled(model_dir, path).transcript()
+    path.write_bytes(path.read_bytes()[:-1])  # the newline of the last entry never reached the disk
+    notices = []
+    resumed = terminal.resume(path, notices.append)
+    assert resumed.transcript() == straight and notices == []
+    resumed.handle("run 2")  # appended on a line of its own: the file is whole again
+    resumed.journal.close()
+    assert read_journal(path).inputs[-2:] == ["step", "run 2"] and path.read_bytes().endswith(b"\n")
+    path.write_bytes(path.read_bytes() + b'{"type": "input", "text": "forget')
+    again = terminal.resume(path, notices.append)
+    assert len(again.events) == 4 and len(notices) == 1 and "cut off" in notices[0] and "forget" in notices[0]
+    again.journal.close()
+    assert path.read_bytes().endswith(b'"run 2"}\n')  # the cut-off tail is gone from disk too
+    result = CliRunner().invoke(app, ["session", "--resume", str(path), "--script", os.devnull])
+    assert result.exit_code == 0 and "cut off" not in result.output  # reported once, then repaired
+
+
+def read_journal(path):
+    from tmo.session.journal import read
+
+    return read(path)
+
+
+@pytest.mark.parametrize("how", ["deleted", "replaced"])
+def test_a_journal_deleted_or_replaced_mid_session_stops_it_naming_the_file(model_dir, tmp_path, how):
+    path = tmp_path / "j.jsonl"
+    session = terminal.start(Path(model_dir), MEAL, 0, path)
+    session.handle("step")
+    path.unlink()
+    if how == "replaced":
+        path.write_text("someone else's file\n")
+    with pytest.raises(JournalError, match=f"{path}.* was {how}"):
+        session.handle("don't use anything with dairy")
+    assert len(session.events) == 1 and len(session.stack) == 0  # the input was not acted on
+
+
+@pytest.mark.parametrize(
+    ("change", "message"),
+    [
+        (lambda lines: [lines[0], "5"], "line 2: not a journal entry"),
+        (lambda lines: [lines[0], "[1]"], "line 2: not a journal entry"),
+        (lambda lines: [lines[0], '{"type": "input", "text": 5}'], "line 2: expected an input entry"),
+        (lambda lines: [header_with(lines, meal=99999)], "meal 99999 is not one of the meals"),
+        (lambda lines: [header_with(lines, meal=-1)], "meal -1 is not one of the meals"),
+        (lambda lines: [header_with(lines, meal="3")], "'meal' is '3'; expected a whole number"),
+        (lambda lines: [header_with(lines, seed=True)], "'seed' is True; expected a whole number"),
+        (lambda lines: [header_with(lines, model=None)], "'model' is None; expected text"),
+        (lambda lines: [header_with(lines, backend="lisp")], "backend 'lisp' is not compiled or prolog"),
+    ],
+)
+def test_a_damaged_journal_is_refused_naming_what_is_wrong(model_dir, tmp_path, change, message):
+    path = tmp_path / "j.jsonl"
+    journaled(model_dir, path, ["step"])
+    path.write_text("\n".join(change(path.read_text().splitlines())) + "\n")
+    with pytest.raises(JournalError, match=message):
+        terminal.resume(path)
+    result = CliRunner().invoke(app, ["session", "--resume", str(path)])
+    assert result.exit_code == 2 and "Traceback" not in result.output
+
+
+def header_with(lines, **fields):
+    header = json.loads(lines[0])
+    header.update(fields)
+    return json.dumps({k: v for k, v in header.items() if v is not None})
+
+
+def test_invalid_utf8_in_a_journal_or_script_names_the_file_and_line(model_dir, tmp_path):
+    path = tmp_path / "j.jsonl"
+    journaled(model_dir, path, ["step"])
+    path.write_bytes(path.read_bytes() + b'{"type": "input", "text": "caf\xe9"}\n')
+    with pytest.raises(JournalError, match="line 3: not UTF-8"):
+        terminal.resume(path)
+    script = tmp_path / "script.txt"
+    script.write_bytes(b"step\nno caf\xe9\n")
+    result = CliRunner().invoke(
+        app, ["session", "--model", str(model_dir), "--script", str(script), "--journal", str(tmp_path / "k")]
+    )
+    assert result.exit_code == 2 and "line 2: not UTF-8" in " ".join(result.output.split())
+    assert not (tmp_path / "k").exists()  # refused before anything was journaled
+
+
+def test_invalid_utf8_typed_on_stdin_is_refused_and_the_session_goes_on(model_dir, tmp_path):
+    journal = tmp_path / "j.jsonl"
+    done = subprocess.run(
+        [sys.executable, "-c", "from tmo.cli import app; app()", "session", "--model", str(model_dir),
+         "--journal", str(journal)],
+        input=b"step\n\xff\xfe bad\nstep\nquit\n", capture_output=True, timeout=120,
+    )  # fmt: skip
+    said = done.stdout.decode()
+    assert done.returncode == 0 and "not UTF-8" in said and "Traceback" not in said
+    assert read_journal(journal).inputs == ["step", "step"]
+
+
+@pytest.mark.parametrize("text", ["caf\udce9", "x" * 20_000])
+def test_a_line_the_session_cannot_take_is_answered_and_never_journaled(model_dir, tmp_path, text):
+    path = tmp_path / "j.jsonl"
+    session = journaled(model_dir, path, ["step"])
+    resumed = terminal.resume(path)
+    event = resumed.handle(text)
+    assert event["refused"] and event["reply"] and len(resumed.events) == 1
+    resumed.journal.close()
+    assert read_journal(path).inputs == ["step"]
+    assert terminal.resume(path).transcript() == session.transcript()
+
+
+def test_a_journal_that_cannot_be_written_is_named(model_dir, tmp_path):
+    path = tmp_path / "j.jsonl"
+    journaled(model_dir, path, ["step"])
+    immutable = subprocess.run(["chattr", "+i", str(path)], capture_output=True).returncode == 0
+    if not immutable:
+        path.chmod(0o444)
+        if os.access(path, os.W_OK):
+            pytest.skip("no way to make a file unwritable here (chattr failed and we are root)")
+    try:
+        with pytest.raises(JournalError, match=f"cannot write the journal {path}"):
+            terminal.resume(path)
+        result = CliRunner().invoke(app, ["session", "--resume", str(path)])
+        assert result.exit_code == 2 and "cannot write the journal" in result.output
+    finally:
+        subprocess.run(["chattr", "-i", str(path)], capture_output=True)
+        path.chmod(0o644)
+
+
+def test_resume_honours_the_journals_backend(model_dir, tmp_path):
+    path = tmp_path / "j.jsonl"
+    session = terminal.start(Path(model_dir), MEAL, 0, path, backend="prolog")
+    session.handle("don't use anything with dairy")
+    session.handle("step")
+    session.journal.close()
+    resumed = terminal.resume(path)
+    assert resumed.stack.backend == "prolog" and resumed.transcript() == session.transcript()

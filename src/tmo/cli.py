@@ -293,8 +293,11 @@ def session(
     from tmo.session import terminal
 
     try:
+        lines = terminal.read_script(Path(script)) if script else None  # before anything is journaled
         if resume:
-            active = terminal.resume(Path(resume))
+            active = terminal.resume(
+                Path(resume), lambda notice: console.print(f"[yellow]{escape(notice)}[/]")
+            )
             console.print(f"resumed {resume}: {len(active.events)} inputs replayed")
         else:
             if journal is None and script is None:
@@ -310,13 +313,13 @@ def session(
             )
             if journal:
                 console.print(f"journal: {journal} (resume with: tmo session --resume {journal})")
-        if script:
-            transcript = terminal.run_script(active, Path(script).read_text(encoding="utf-8").splitlines())
+        if lines is not None:
+            transcript = terminal.run_script(active, lines)
         else:
             terminal.interactive(active, console)
             transcript = active.transcript()
     except (TmoError, OSError) as error:
-        console.print(f"[red]{error}[/]")
+        console.print(f"[red]{escape(str(error))}[/]", highlight=False)
         raise typer.Exit(2) from None
     if out:
         terminal.save_transcript(transcript, Path(out))

@@ -32,6 +32,7 @@ from tmo.language.directives import (
     Removal,
 )
 from tmo.language.explain import why, why_not
+from tmo.language.normalize import MAX_DIRECTIVE_LENGTH
 from tmo.learning.dqn import DQN
 from tmo.logic.printer import format_rule
 from tmo.overlays import OverlayStack, Shaped
@@ -39,6 +40,9 @@ from tmo.policies import OverlayPolicy
 from tmo.session.journal import Journal
 
 NAMES = tuple(str(a) for a in ACTIONS)
+# The longest line the session journals: a paste, not a directive (the interpreter reads at most
+# MAX_DIRECTIVE_LENGTH characters and says so); the bound keeps a journal from holding megabytes.
+MAX_INPUT_LENGTH = 20 * MAX_DIRECTIVE_LENGTH
 SAID = tuple(action_phrase(name) for name in NAMES)  # how explanations name the actions
 STEP_WORDS = {"step", "s", "next", "go"}
 YES = {
@@ -117,7 +121,13 @@ class Session:
     # -- inputs ---------------------------------------------------------------------------
 
     def handle(self, text: str) -> dict[str, Any]:
-        """One line from the person. Journaled before it is acted on, so nothing is lost."""
+        """One line from the person. Journaled before it is acted on, so nothing is lost — once it
+        is known to be a line the session can take: what it refuses outright (not Unicode text,
+        too long to be a directive) is answered, never journaled, and changes nothing, so every
+        journal can be replayed."""
+        refusal = refused_input(text)
+        if refusal is not None:
+            return {"input": text if isinstance(text, str) else repr(text), "refused": True, "reply": refusal}
         if self.journal is not None:
             self.journal.record(text)
         command = text.strip().lower()
@@ -414,6 +424,19 @@ class Session:
             "steps": self.env.steps,
             "completed": bool(self.finished and self.env.person.meal_complete(self.env.done)),
         }
+
+
+def refused_input(text: Any) -> str | None:
+    """Why a line cannot be taken at all, or None."""
+    if not isinstance(text, str):
+        return f"an input is text, not {type(text).__name__}"
+    try:
+        text.encode("utf-8")
+    except UnicodeEncodeError:
+        return "That line holds something that is not text (a broken character); please type it again."
+    if len(text) > MAX_INPUT_LENGTH:
+        return f"That line is longer than {MAX_INPUT_LENGTH:,} characters; please say it in shorter parts."
+    return None
 
 
 def rule_timeline(events: list[dict[str, Any]]) -> list[dict[str, Any]]:

@@ -5,7 +5,7 @@ from __future__ import annotations
 import hashlib
 import json
 import sys
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 from pathlib import Path
 from typing import Any
 
@@ -52,28 +52,70 @@ def start(
     return Session(model, meal, seed=seed, journal=journal, use_overlays=use_overlays, backend=backend)
 
 
-def resume(journal_path: Path) -> Session:
-    """Rebuild the session from its journal's header and replay every input recorded."""
-    journal, header, inputs = Journal.reopen(journal_path)
-    model_dir = Path(header["model"])
+def resume(journal_path: Path, notify: Callable[[str], None] | None = None) -> Session:
+    """Rebuild the session from its journal's header and replay every input recorded. `notify`
+    hears what resuming had to repair (a cut-off last line dropped)."""
+    journal, contents = Journal.reopen(journal_path)
+    settings = _header_settings(journal_path, contents.header)
+    model_dir = Path(settings["model"])
     try:
         model, _ = load(model_dir)
     except Exception as error:
         raise SessionError(
             f"cannot resume {journal_path}: its model {model_dir} cannot be loaded ({error})"
         ) from None
-    if model_digest(model_dir) != header.get("model_sha256"):
+    if model_digest(model_dir) != settings["model_sha256"]:
         raise SessionError(f"cannot resume {journal_path}: the model at {model_dir} has changed since")
     session = Session(
         model,
-        all_meals()[int(header["meal"])],
-        seed=int(header["seed"]),
-        use_overlays=header.get("overlays_on", True),
+        all_meals()[settings["meal"]],
+        seed=settings["seed"],
+        use_overlays=settings["overlays_on"],
+        backend=settings["backend"],
     )
-    for text in inputs:
+    for text in contents.inputs:
         session.handle(text)
     session.journal = journal
+    if contents.dropped is not None and notify is not None:
+        notify(
+            f"the journal's last line was cut off mid-write and is dropped: {contents.dropped[:60]!r}"
+            + ("…" if len(contents.dropped) > 60 else "")
+        )
     return session
+
+
+def _header_settings(path: Path, header: dict[str, Any]) -> dict[str, Any]:
+    """The header's settings, each checked: a journal edited by hand or by another version must
+    fail here, naming the field, not somewhere in the replay."""
+
+    def field(name: str, kind: type | tuple[type, ...], default: Any = None) -> Any:
+        value = header.get(name, default)
+        if value is None or isinstance(value, bool) != (kind is bool) or not isinstance(value, kind):
+            raise JournalError(f"{path}: the header's {name!r} is {value!r}; expected {_kind_name(kind)}")
+        return value
+
+    meals = len(all_meals())
+    settings = {
+        "model": field("model", str),
+        "model_sha256": field("model_sha256", str),
+        "meal": field("meal", int),
+        "seed": field("seed", int),
+        "overlays_on": field("overlays_on", bool, True),
+        "backend": field("backend", str, "compiled"),
+    }
+    if not 0 <= settings["meal"] < meals:
+        raise JournalError(
+            f"{path}: the header's meal {settings['meal']} is not one of the meals 0 to {meals - 1}"
+        )
+    if settings["seed"] < 0:
+        raise JournalError(f"{path}: the header's seed {settings['seed']} is negative")
+    if settings["backend"] not in ("compiled", "prolog"):
+        raise JournalError(f"{path}: the header's backend {settings['backend']!r} is not compiled or prolog")
+    return settings
+
+
+def _kind_name(kind: type | tuple[type, ...]) -> str:
+    return {str: "text", int: "a whole number", bool: "true or false"}.get(kind, str(kind))
 
 
 def run_script(session: Session, lines: Iterable[str]) -> dict[str, Any]:
@@ -90,11 +132,12 @@ def interactive(session: Session, console: Console) -> None:
     show(session, console)
     while not session.finished:
         try:
-            line = console.input("[bold cyan]you>[/] ") if sys.stdin.isatty() else sys.stdin.readline()
+            line = _read_line(console)
         except (EOFError, KeyboardInterrupt):
             break
-        if not sys.stdin.isatty() and line == "":
-            break
+        if line is None:
+            console.print("[yellow]That line is not UTF-8 text; please type it again.[/]")
+            continue
         line = line.strip() or "step"
         if line.lower() in ("quit", "exit", "bye"):
             break
@@ -106,6 +149,32 @@ def interactive(session: Session, console: Console) -> None:
         show(session, console)
     t = session.transcript()
     console.print(f"[bold]Done:[/] {t['steps']} steps, errors {t['errors']}, meal complete: {t['completed']}")
+
+
+def _read_line(console: Console) -> str | None:
+    """The next line typed, None if it was not UTF-8 text; EOFError at the end of input."""
+    if sys.stdin.isatty():
+        try:
+            return console.input("[bold cyan]you>[/] ")
+        except UnicodeDecodeError:
+            return None
+    raw = sys.stdin.buffer.readline()
+    if raw == b"":
+        raise EOFError
+    try:
+        return raw.decode("utf-8")
+    except UnicodeDecodeError:
+        return None
+
+
+def read_script(path: Path) -> list[str]:
+    """A script's lines; an error naming the file and line when it is not UTF-8 text."""
+    data = path.read_bytes()
+    try:
+        return data.decode("utf-8").splitlines()
+    except UnicodeDecodeError as error:
+        line = data[: error.start].count(b"\n") + 1
+        raise SessionError(f"{path}, line {line}: not UTF-8 text") from None
 
 
 def report(event: dict[str, Any], console: Console) -> None:
@@ -152,4 +221,13 @@ def save_transcript(transcript: dict[str, Any], path: Path) -> None:
     path.write_text(json.dumps(transcript, indent=2, ensure_ascii=False))
 
 
-__all__ = ["JournalError", "SessionError", "interactive", "resume", "run_script", "save_transcript", "start"]
+__all__ = [
+    "JournalError",
+    "SessionError",
+    "interactive",
+    "read_script",
+    "resume",
+    "run_script",
+    "save_transcript",
+    "start",
+]
