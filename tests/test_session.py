@@ -20,7 +20,7 @@ from tmo.learning.config import DQNConfig
 from tmo.learning.protocol import train_base
 from tmo.logic import parse_rule
 from tmo.session import terminal
-from tmo.session.engine import Session, SessionError
+from tmo.session.engine import Session, SessionError, rules_in_force
 from tmo.session.journal import Journal, JournalError
 
 CASE_A = [
@@ -57,8 +57,10 @@ def test_a_scripted_case_study_records_every_input_and_action(model_dir):
     assert [e["input"] for e in events] == CASE_A
     first = events[0]
     assert first["understood"]["kind"] == "overlay" and first["understood"]["goal"] == ["pastry", "oatmeal"]
-    assert first["overlays"][0]["says"] == "first the pastry, then the oatmeal"
-    assert len(events[5]["overlays"]) == 3  # after the dairy rule
+    assert transcript["rules"][0]["says"] == "first the pastry, then the oatmeal"
+    assert first["rule_changes"] == {"added": [1], "removed": []}
+    assert len(rules_in_force(transcript, 5)) == 3  # after the dairy rule
+    assert [r["number"] for r in rules_in_force(transcript, 4)] == [1, 2]
     steps = [a for e in events for a in e.get("actions", [])]
     assert steps and all(a["judgement"] in ("correct", "wrong", "wrong_support") for a in steps)
     assert all(a["action"] and a["robot_says"] for a in steps)
@@ -208,7 +210,7 @@ def test_resume_after_kill_9_restores_the_overlays_exactly(model_dir, tmp_path):
     resumed = terminal.resume(journal)
     straight = terminal.run_script(new_session(model_dir), given)
     assert [str(e.overlay) for e in resumed.stack] == [
-        r for e in straight["events"][-1:] for o in e["overlays"] for r in o["rules"]
+        r for o in rules_in_force(straight, len(straight["events"]) - 1) for r in o["rules"]
     ]
     assert resumed.transcript() == straight
     resumed.handle("run 3")  # and it goes on, journaling
@@ -306,9 +308,11 @@ def test_a_scripted_session_settles_an_ask_back_with_yes(model_dir, tmp_path):
     out = tmp_path / "t.json"
     scripted(model_dir, ["not too sweet please", "yes", "step"], out)
     events = json.loads(out.read_text())["events"]
-    assert events[0]["understood"]["kind"] == "proposal" and events[0]["overlays"] == []
+    transcript = json.loads(out.read_text())
+    assert events[0]["understood"]["kind"] == "proposal" and rules_in_force(transcript, 0) == []
     assert (
-        events[1]["understood"]["rules_added"] == ["prohibit: sweet(a)"] and len(events[1]["overlays"]) == 1
+        events[1]["understood"]["rules_added"] == ["prohibit: sweet(a)"]
+        and len(rules_in_force(transcript, 1)) == 1
     )
     assert events[0]["reply"].endswith("(yes/no)")
 

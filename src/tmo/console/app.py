@@ -101,7 +101,7 @@ def create_app(new_session: Callable[[], Session], hosts: tuple[str, ...] = ()) 
                 }
                 for a in actions
             ],
-            "timeline": rule_timeline(session.events),
+            "timeline": rule_timeline(session.events, session.rule_log),
             "replies": holder["replies"][-8:],
         }
 

@@ -101,6 +101,7 @@ def run_case_study(case: CaseStudy, model: DQN, seed: int = 0, backend: str = "c
             session.handle(line)
         transcript = session.transcript()
         steps = [a for e in transcript["events"] for a in e.get("actions", [])]
+        said = {r["number"]: r["says"] for r in transcript["rules"]}
         result[robot] = {
             "errors": sum(transcript["errors"].values()),
             "wrong": transcript["errors"]["wrong"],
@@ -112,7 +113,7 @@ def run_case_study(case: CaseStudy, model: DQN, seed: int = 0, backend: str = "c
                     "step": a["step"],
                     "action": a["action"],
                     "base_action": a["base_action"],
-                    "rules": [r["says"] for r in e["overlays"] if r["number"] in a["active_rules"]],
+                    "rules": [said[number] for number in a["active_rules"]],
                 }
                 for e in transcript["events"]
                 for a in e.get("actions", [])
@@ -128,7 +129,7 @@ def run_case_study(case: CaseStudy, model: DQN, seed: int = 0, backend: str = "c
                 }
                 for a in steps
             ],
-            "rules": rule_timeline(transcript["events"]),
+            "rules": rule_timeline(transcript["events"], transcript["rules"]),
             "transcript": transcript,
         }
     return result

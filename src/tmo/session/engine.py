@@ -43,6 +43,7 @@ NAMES = tuple(str(a) for a in ACTIONS)
 # The longest line the session journals: a paste, not a directive (the interpreter reads at most
 # MAX_DIRECTIVE_LENGTH characters and says so); the bound keeps a journal from holding megabytes.
 MAX_INPUT_LENGTH = 20 * MAX_DIRECTIVE_LENGTH
+MAX_LAYERS = 12  # the rules' layers a decision view shows (the latest; the rest are counted)
 SAID = tuple(action_phrase(name) for name in NAMES)  # how explanations name the actions
 STEP_WORDS = {"step", "s", "next", "go"}
 YES = {
@@ -101,6 +102,10 @@ class Session:
         self.stack = OverlayStack(self.domain, backend=backend, transfer_mode=transfer_mode)
         self.policy = OverlayPolicy(self.stack, "q_values", temperature)
         self.groups: list[RuleGroup] = []
+        # Every rule the person gave, in force or not, with the events that added and removed it.
+        self.rule_log: list[dict[str, Any]] = []
+        self._log_index: dict[int, int] = {}  # rule number -> its place in rule_log, while in force
+        self._groups_by_overlay: dict[int, RuleGroup] | None = None
         self._next_number = 1
         self.goal: tuple[str, ...] = ()
         self.env = KitchenEnv(
@@ -146,7 +151,10 @@ class Session:
         else:
             event = self._directive(text)
         event["input"] = text
-        event["overlays"] = self.rules()
+        added = [g["number"] for g in self.rule_log if g["added_at"] == len(self.events)]
+        removed = [g["number"] for g in self.rule_log if g["removed_at"] == len(self.events)]
+        if added or removed:  # each event names only what changed: a transcript grows linearly
+            event["rule_changes"] = {"added": added, "removed": removed}
         self.events.append(event)
         return event
 
@@ -206,6 +214,18 @@ class Session:
         )
         self._next_number += 1
         self.groups.append(group)
+        self._groups_by_overlay = None
+        self.rule_log.append(
+            {
+                "number": group.number,
+                "says": group.description,
+                "rules": group.rules,
+                "source": text,
+                "added_at": len(self.events),  # the index of the event that added it
+                "removed_at": None,
+            }
+        )
+        self._log_index[group.number] = len(self.rule_log) - 1
         if meaning.goal:
             self._set_goal(meaning.goal)
         return group
@@ -225,6 +245,8 @@ class Session:
         for group in removed:
             for overlay_id in group.ids:
                 self.stack.remove(overlay_id)
+            self.rule_log[self._log_index.pop(group.number)]["removed_at"] = len(self.events)
+        self._groups_by_overlay = None
         if any(g.goal for g in removed):  # the goal goes with the rule that set it
             earlier = [g.goal for g in self.groups if g.goal]
             self._set_goal(earlier[-1] if earlier else ())
@@ -307,10 +329,17 @@ class Session:
         return [{"number": g.number, "says": g.description, "rules": g.rules} for g in self.groups]
 
     def decision_view(self) -> list[dict[str, Any]]:
-        """Every action's probability under the base policy, after each active overlay in turn, and
+        """Every action's probability under the base policy, after each acting rule in turn, and
         shaped (Fig. 1), ordered by the base policy's preference."""
         shaped, action, _ = self.decide()
-        steps = shaped.trace.active_steps if shaped.trace else ()
+        # One layer per rule (a directive's overlays act as one), the last MAX_LAYERS of them: a
+        # page polled every second need not carry 40 × 600 numbers when 600 rules act.
+        layers: dict[int, np.ndarray] = {}
+        for step in shaped.trace.active_steps if shaped.trace else ():
+            number = self._number(step.overlay_id)
+            layers.pop(number, None)
+            layers[number] = step.after
+        shown = list(layers.items())[-MAX_LAYERS:]
         feasible = self.env.action_masks()
         order = np.argsort(-shaped.base_probs, kind="stable")
         return [
@@ -319,7 +348,8 @@ class Session:
                 "said": SAID[i],
                 "feasible": bool(feasible[i]),
                 "base": float(shaped.base_probs[i]),
-                "layers": [{"rule": self._number(s.overlay_id), "p": float(s.after[i])} for s in steps],
+                "layers": [{"rule": number, "p": float(after[i])} for number, after in shown],
+                "layers_hidden": len(layers) - len(shown),
                 "shaped": float(shaped.probs[i]),
                 "next": int(i) == action,
             }
@@ -393,17 +423,18 @@ class Session:
         parts.append(f"Next I would: {spoken(NAMES[action])}")
         return " ".join(parts)
 
+    def _group_of(self, overlay_id: int) -> RuleGroup | None:
+        if self._groups_by_overlay is None:  # rebuilt after a change: a lookup per layer stays O(1)
+            self._groups_by_overlay = {oid: g for g in self.groups for oid in g.ids}
+        return self._groups_by_overlay.get(overlay_id)
+
     def _describe(self, overlay_id: int) -> str:
-        for group in self.groups:
-            if overlay_id in group.ids:
-                return group.description
-        return format_rule(self.stack.get(overlay_id).overlay.rule)
+        group = self._group_of(overlay_id)
+        return group.description if group else format_rule(self.stack.get(overlay_id).overlay.rule)
 
     def _number(self, overlay_id: int) -> int:
-        for group in self.groups:
-            if overlay_id in group.ids:
-                return group.number
-        return 0
+        group = self._group_of(overlay_id)
+        return group.number if group else 0
 
     def _context(self) -> Context:
         notes = tuple(OverlayNote(g.number, g.description, g.keywords) for g in self.groups)
@@ -420,6 +451,7 @@ class Session:
             "overlays_on": self.use_overlays,
             "transfer_mode": self.stack.transfer_mode.value,
             "events": self.events,
+            "rules": self.rule_log,
             "errors": dict(self.env.errors),
             "steps": self.env.steps,
             "completed": bool(self.finished and self.env.person.meal_complete(self.env.done)),
@@ -439,21 +471,32 @@ def refused_input(text: Any) -> str | None:
     return None
 
 
-def rule_timeline(events: list[dict[str, Any]]) -> list[dict[str, Any]]:
-    """Each rule the person gave, with the steps at which it was in force and those it acted."""
-    rules: dict[str, dict[str, Any]] = {}
-    step = 0
+def rule_timeline(events: list[dict[str, Any]], rules: list[dict[str, Any]]) -> list[dict[str, Any]]:
+    """Each rule the person gave (a transcript's "rules"), with the steps at which it was in force
+    and those at which it acted."""
+    timeline = {
+        r["number"]: {"number": r["number"], "says": r["says"], "in_force": [], "active": []} for r in rules
+    }
+    in_force: set[int] = set()
     for event in events:
-        for rule in event["overlays"]:
-            entry = rules.setdefault(rule["says"], {"says": rule["says"], "in_force": [], "active": []})
-            entry["in_force"].append(step + 1)
+        changes = event.get("rule_changes", {})
+        in_force.difference_update(changes.get("removed", ()))
+        in_force.update(changes.get("added", ()))
         for action in event.get("actions", []):
-            step = action["step"]
+            for number in in_force:
+                timeline[number]["in_force"].append(action["step"])
             for number in action["active_rules"]:
-                says = next((r["says"] for r in event["overlays"] if r["number"] == number), None)
-                if says in rules:
-                    rules[says]["active"].append(step)
-    return list(rules.values())
+                timeline[number]["active"].append(action["step"])
+    return list(timeline.values())
+
+
+def rules_in_force(transcript: dict[str, Any], event_index: int) -> list[dict[str, Any]]:
+    """The rules in force after the transcript's event `event_index`."""
+    return [
+        r
+        for r in transcript["rules"]
+        if r["added_at"] <= event_index and (r["removed_at"] is None or r["removed_at"] > event_index)
+    ]
 
 
 class SessionError(TmoError, ValueError):
