@@ -241,3 +241,28 @@ def test_a_stale_tab_revokes_the_rule_it_shows_or_nothing(client):
     stale = client.delete("/api/rules/2")  # the other tab still shows "2: fruity"
     assert stale.status_code == 200 and stale.json()["state"]["rules"] == []
     assert client.delete("/api/rules/2").status_code == 404  # gone, and nothing else removed instead
+
+
+def test_hundreds_of_rules_keep_the_state_and_the_transcript_small(model):
+    import json
+
+    from tmo.session.engine import MAX_LAYERS
+
+    session = Session(model, MEAL, seed=0)
+    client = TestClient(create_app(lambda: session), base_url="http://127.0.0.1:8765")
+    items = ["milk", "oats", "salt", "blueberries", "banana", "chocolate chips", "sugar", "water"]
+    sizes = {}
+    for n in range(1, 301):
+        session.handle(f"don't use the {items[n % len(items)]}")
+        if n % 40 == 0:
+            session.handle("step")
+        if n in (100, 300):
+            sizes[n] = len(json.dumps(session.transcript()))
+    assert len(session.groups) == 300
+    state = client.get("/api/state").json()
+    acting = {number for row in state["decision"] for number in [r["rule"] for r in row["layers"]]}
+    assert all(len(row["layers"]) == MAX_LAYERS for row in state["decision"])
+    assert state["decision"][0]["layers_hidden"] > 0 and max(acting) == 300  # the latest rules shown
+    assert len(state["timeline"]) == 300
+    # Every event once listed every rule in force: 9× the size for 3× the rules. Now linear.
+    assert sizes[300] < 3.5 * sizes[100]
