@@ -32,6 +32,10 @@ def test_rule_command_prints_canonical_forms_and_reports_errors():
     assert "p(s) → q(a) ∧ ¬r(a)" in result.output and "p(s) -> q(a) & ~r(a)" in result.output
     bad = runner.invoke(app, ["rule", "p(s) -> q(a"])
     assert bad.exit_code == 2 and "column 12" in bad.output
+    for markup in ("p(s) -> [/]q(a)", "p(s) -> [bold red]q(a)"):  # printed as typed, caret under the '['
+        bad = runner.invoke(app, ["rule", markup])
+        assert bad.exit_code == 2 and markup in bad.output, bad.output
+        assert bad.output.splitlines()[-1] == " " * (4 + markup.index("[")) + "^"
 
 
 def test_bench_overlays_json_has_the_documented_keys():

@@ -37,7 +37,7 @@ def rule(text: Annotated[str, typer.Argument(help="a rule, e.g. 'p(s) -> q(a)'")
     try:
         kind, parsed = parse_overlay_spec(text)
     except RuleSyntaxError as error:
-        console.print(f"[red]{error}[/]", highlight=False)
+        console.print(f"[red]{escape(str(error))}[/]", highlight=False)
         raise typer.Exit(2) from None
     prefix = f"{kind}: " if kind else ""
     console.print(prefix + format_rule(parsed), highlight=False)
@@ -71,7 +71,7 @@ def reproduce(
     )
     with Progress(*columns, console=console) as progress:
         manifest = run_reproduction(Path(out), protocol, workers, progress)
-    console.print(f"done in {manifest['seconds']:.0f} s: {out}/report.md")
+    console.print(f"done in {manifest['seconds']:.0f} s: {escape(out)}/report.md")
 
 
 @app.command()
@@ -298,7 +298,7 @@ def session(
             active = terminal.resume(
                 Path(resume), lambda notice: console.print(f"[yellow]{escape(notice)}[/]")
             )
-            console.print(f"resumed {resume}: {len(active.events)} inputs replayed")
+            console.print(f"resumed {escape(resume)}: {len(active.events)} inputs replayed")
         else:
             if journal is None and script is None:
                 stamp = datetime.datetime.now().strftime("%Y%m%d-%H%M%S")
@@ -312,7 +312,9 @@ def session(
                 model_dir, catalogue, seed, Path(journal) if journal else None, overlays, backend
             )
             if journal:
-                console.print(f"journal: {journal} (resume with: tmo session --resume {journal})")
+                console.print(
+                    f"journal: {escape(journal)} (resume with: tmo session --resume {escape(journal)})"
+                )
         if lines is not None:
             transcript = terminal.run_script(active, lines)
         else:
@@ -323,7 +325,7 @@ def session(
         raise typer.Exit(2) from None
     if out:
         terminal.save_transcript(transcript, Path(out))
-        console.print(f"transcript: {out}")
+        console.print(f"transcript: {escape(out)}")
 
 
 @app.command("console")
