@@ -31,8 +31,8 @@ def reference_shape(state, probs, overlays, tau=0.0, feasible=None):
             for i in range(n):  # line 12
                 if feasible is not None and not feasible[i]:
                     continue
-                for j in range(n):
-                    if j != i and post[i, j] > best[i]:
+                for j in range(n):  # feasible sources only; the lowest index on ties
+                    if j != i and (feasible is None or feasible[j]) and post[i, j] > best[i]:
                         source[i], best[i] = j, float(post[i, j])
             if mode == "copy":
                 for i in range(n):

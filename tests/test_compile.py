@@ -120,6 +120,35 @@ def test_classifiers_must_give_degrees(garden):
         garden.compile("raining(s) -> watering(a)").pre({"raining": "yes"})
 
 
+@pytest.mark.parametrize(
+    ("values", "refused"),
+    [
+        ([0.0, 0.5, 1.0], None),
+        ([-0.0, 5e-324, 1.0], None),  # −0.0 and subnormals are degrees
+        ([0.0, 1.0 + 2**-52, 0.0], "returned 1.0000000000000002"),
+        ([-5e-324, 0.0, 0.0], "returned -5e-324"),
+        ([0.0, float("nan"), 0.0], "returned nan"),
+        ([float("inf"), 0.0, 0.0], "returned inf"),
+        ([0.0, 1.0], "returned shape"),
+        ([True, False, 1], None),
+    ],
+)
+def test_state_action_degrees_are_checked_on_every_decision(values, refused):
+    from tmo import Domain, OverlayStack, log_weights_from_q_values
+
+    domain = Domain("three", ["a", "b", "c"])
+    domain.add_state_action_predicate("hot", lambda state: values)
+    stack = OverlayStack(domain)
+    stack.add("prohibit", "hot(s, a)")
+    base = log_weights_from_q_values(np.zeros(3), 1.0)
+    if refused is None:
+        keep = 1.0 - np.asarray(values, dtype=float)  # line 10 on a uniform base
+        np.testing.assert_allclose(stack.apply(None, base).probs, keep / keep.sum())
+    else:
+        with pytest.raises(PredicateValueError, match=rf"hot\(s, a\) {refused}"):
+            stack.apply(None, base)
+
+
 def test_domain_definition_errors():
     domain = garden_domain()
     with pytest.raises(DomainError, match="already defined"):

@@ -439,6 +439,31 @@ def bench_train(
     )
 
 
+@bench_app.command("exact")
+def bench_exact(
+    as_json: Annotated[bool, typer.Option("--json", help="print one JSON object")] = False,
+    cases: Annotated[
+        int, typer.Option(help="random cases (each a domain, a stack and 1–4 states)", min=1)
+    ] = 20_000,
+    first_seed: Annotated[int, typer.Option(help="the first case's seed", min=0)] = 0,
+) -> None:
+    """OverlayStack's single and batch paths against Algorithm 1 in arbitrary precision."""
+    from tmo.bench.exact import run
+
+    result = run(cases=cases, first_seed=first_seed)
+    if as_json:
+        typer.echo(json.dumps(result))
+    else:
+        console.print(
+            f"{result['cases']} cases from seed {first_seed}: {result['mismatches']} mismatches; largest "
+            f"deviation {result['max_deviation']:.2g} (tolerance {result['tolerance']:g})"
+        )
+        for example in result["examples"]:
+            console.print(f"  seed {example['seed']}: {escape('; '.join(example['problems']))}")
+    if result["mismatches"]:
+        raise typer.Exit(1)
+
+
 @bench_app.command("overlays")
 def bench_overlays(
     as_json: Annotated[bool, typer.Option("--json", help="print one JSON object")] = False,

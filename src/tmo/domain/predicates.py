@@ -16,6 +16,9 @@ import numpy as np
 from tmo.errors import PredicateValueError
 from tmo.logic.grounding import PredicateKind
 
+_ONE_BITS = np.float64(1.0).view(np.uint64)
+_UNSIGNED_MAX = np.maximum.reduce
+
 
 @dataclass(eq=False)
 class Predicate:
@@ -32,6 +35,7 @@ class Predicate:
 
     def __post_init__(self) -> None:
         self.at = self._state_degree if self.kind is PredicateKind.STATE else self._state_action_vector
+        self._vector_shape = (self.n_actions,)
 
     def over(self, states: Sequence[Any]) -> np.ndarray:
         n = len(states)
@@ -63,15 +67,24 @@ class Predicate:
         return degree
 
     def _state_action_vector(self, state: Any) -> np.ndarray:
-        return self._checked(np.asarray(self.fn(state), dtype=float), (self.n_actions,))
+        values = self.fn(state)
+        if type(values) is not np.ndarray or values.dtype != np.float64:
+            values = np.asarray(values, dtype=float)
+        # Every decision passes here, so the range check is one reduction: read as unsigned
+        # integers, the floats in [+0, 1] are exactly those whose bits are at most 1.0's (IEEE
+        # orders non-negative floats like their bits; NaN, infinities, negatives and −0.0 are
+        # all above). −0.0, a valid 0, takes the slower exact check below.
+        if values.shape == self._vector_shape and _UNSIGNED_MAX(values.view(np.uint64)) <= _ONE_BITS:
+            return values
+        return self._checked(values, (self.n_actions,))
 
     def _checked(self, values: np.ndarray, shape: tuple[int, ...]) -> np.ndarray:
         if values.shape != shape:
             raise PredicateValueError(
                 f"predicate {self.name}{self.kind.signature} returned shape {values.shape}, expected {shape}"
             )
-        bad = ~((values >= 0.0) & (values <= 1.0))
-        if bad.any():
+        if values.size and not (values.min() >= 0.0 and values.max() <= 1.0):  # NaN fails both
+            bad = ~((values >= 0.0) & (values <= 1.0))
             raise PredicateValueError(
                 f"predicate {self.name}{self.kind.signature} returned {float(values[bad][0])!r}, outside [0, 1]"
             )

@@ -77,12 +77,46 @@ def warehouse_domain() -> Domain:
         )
     for where in BINS:
         domain.add_action_predicate(f"to_{where}", lambda a, w=where: a.functor == "place" and a.args[1] == w)
+    # Two state-action predicates, each one matrix product over all actions (and a batch form):
+    # what a state makes of an action, the kind of predicate whose cost the benchmark measures.
+    unsafe, slow = _state_action_weights(domain)
+    domain.add_state_action_predicate(
+        "unsafe",
+        lambda state: np.minimum(np.asarray(state, dtype=float) @ unsafe, 1.0),
+        batch=lambda states: np.minimum(np.asarray(states, dtype=float) @ unsafe, 1.0),
+        doc="handling a fragile or hazardous item by hand with a person near, or carrying two loads",
+    )
+    domain.add_state_action_predicate(
+        "slow",
+        lambda state: np.minimum(np.asarray(state, dtype=float) @ slow, 1.0),
+        batch=lambda states: np.minimum(np.asarray(states, dtype=float) @ slow, 1.0),
+        doc="an action the rush hour or a low battery slows down",
+    )
     domain.add_relation_by_key(
         "same_but_how",
         lambda a: (a.functor, a.args[:-1]) if a.functor in ("pick", "place") else ("unique", str(a)),
         doc="the same pick or place, done the other way (carry or cart)",
     )
     return domain
+
+
+def _state_action_weights(domain: Domain) -> tuple[np.ndarray, np.ndarray]:
+    """(F, A) weights: how much each state feature makes each action unsafe, and slow."""
+    feature = {name: i for i, name in enumerate(STATE_FEATURES)}
+    unsafe = np.zeros((len(STATE_FEATURES), domain.n_actions))
+    slow = np.zeros_like(unsafe)
+    for j, action in enumerate(domain.actions):
+        by_hand = action.functor in ("pick", "place") and action.args[-1] == "carry"
+        props = ITEM_PROPERTIES.get(action.args[0], ()) if action.args else ()
+        if by_hand and {"fragile", "hazardous"} & set(props):
+            unsafe[feature["human_nearby"], j] = 1.0
+        if by_hand and action.functor == "pick":
+            unsafe[feature["carrying"], j] = 0.5
+        if by_hand or action.functor == "move":
+            slow[feature["rush_hour"], j] = 1.0
+        if action.functor in ("move", "place"):
+            slow[feature["battery_low"], j] = 0.5
+    return unsafe, slow
 
 
 class WarehouseQTable:

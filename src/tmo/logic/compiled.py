@@ -85,6 +85,10 @@ class CompiledRule:
         self._post = post
         self._post_leaves = post.state_leaves
         self._post_keyable = not post.has_state_action
+        if post.const is None and self.rank == 1 and post.has_state_action:
+            # A state-action predicate gives (A,) in every state, so the formula does too: bind its
+            # evaluator as l_post itself (this runs on every decision, for every such overlay).
+            self.post: Callable[[Any], np.ndarray] = post.one
 
     @property
     def post_depends_on_state(self) -> bool:
@@ -100,7 +104,10 @@ class CompiledRule:
         """l_post for one state: (A,), or (A, A) indexed [target a1, source a2]."""
         if self.post_const is not None:
             return self.post_const
-        return np.broadcast_to(self._post.one(state), self._full_shape)
+        value = self._post.one(state)
+        if type(value) is np.ndarray and value.shape == self._full_shape:
+            return value  # the common case; broadcast_to alone costs more than a product
+        return np.broadcast_to(value, self._full_shape)
 
     def post_many(self, states: Sequence[Any]) -> np.ndarray:
         """l_post for each of B states: (B, A) or (B, A, A)."""
@@ -179,11 +186,20 @@ def _combine(op: Callable, parts: list[_Expr], ordered: bool = False) -> _Expr:
     ones = [p.one if p.const is None else _constant_fn(p.const) for p in parts]
     manys = [p.many if p.const is None else _constant_fn(p.const) for p in parts]
 
-    def one(state: Any) -> Any:
-        value = ones[0](state)
-        for f in ones[1:]:
-            value = op(value, f(state))
-        return value
+    if len(parts) == 2 and parts[0].const is None and parts[1].const is not None:
+        # one varying operand and the folded constants, as in `slow(s, a) ∧ by_carry(a)`: one
+        # call per decision instead of a loop over evaluators
+        varying_one, folded_value = parts[0].one, parts[1].const
+
+        def one(state: Any) -> Any:
+            return op(varying_one(state), folded_value)
+    else:
+
+        def one(state: Any) -> Any:
+            value = ones[0](state)
+            for f in ones[1:]:
+                value = op(value, f(state))
+            return value
 
     def many(states: Sequence[Any]) -> np.ndarray:
         value = manys[0](states)
@@ -235,7 +251,7 @@ def _leaf(pred: Pred, grounding: Grounding, rank: int) -> _Expr:
     many_shape = tuple(grounding.n_actions if d == -1 else d for d in one_shape)
     return _Expr(
         None,
-        lambda s: grounded.at(s).reshape(one_shape),
+        grounded.at if rank == 1 else lambda s: grounded.at(s).reshape(one_shape),  # (A,) already
         lambda ss: grounded.over(ss).reshape((len(ss), *many_shape)),
         has_state_action=True,
     )

@@ -67,8 +67,7 @@ def compose(effects: Sequence[Effect]) -> list[Effect]:
         return transfers
     scale = np.prod(scales, axis=0) if len(scales) > 1 else scales[0]
     if not transfers:
-        with np.errstate(divide="ignore"):
-            return [ScaleEffect(scale, np.log(scale))]
+        return [ScaleEffect(scale)]
     last = transfers[-1]
     return [*transfers[:-1], replace(last, keep=last.keep * scale, gain=last.gain * scale)]
 

@@ -16,12 +16,22 @@ import numpy as np
 from tmo.overlays.kinds import TransferMode
 
 
-@dataclass(frozen=True, slots=True)
 class ScaleEffect:
     """Permit or prohibit: π̂(a) ← m(a) π̂(a) for every action at once."""
 
-    scale: np.ndarray  # (A,) or (B, A)
-    log_scale: np.ndarray
+    __slots__ = ("_log_scale", "scale")
+
+    def __init__(self, scale: np.ndarray):
+        self.scale = scale  # (A,) or (B, A)
+        self._log_scale: np.ndarray | None = None
+
+    @property
+    def log_scale(self) -> np.ndarray:
+        """log m, computed the first time the log-space path needs it (rarely: on underflow)."""
+        if self._log_scale is None:
+            with np.errstate(divide="ignore"):
+                self._log_scale = np.log(self.scale)
+        return self._log_scale
 
     def apply(self, weights: np.ndarray) -> np.ndarray:
         return weights * self.scale
@@ -42,6 +52,7 @@ class TransferEffect:
     targets: np.ndarray  # int indices of the actions that receive something
     unique_sources: bool  # no source feeds two targets
     larger: bool = False
+    chain: np.ndarray | None = None  # the targets that are also sources, None if there are none
 
     def apply(self, weights: np.ndarray) -> np.ndarray:
         """One state's weights, shape (A,); batches go through transfer_in_place."""
@@ -57,14 +68,11 @@ class TransferEffect:
 
 
 def permit_effect(post: np.ndarray) -> ScaleEffect:
-    with np.errstate(divide="ignore"):
-        return ScaleEffect(post, np.log(post))  # line 15: π̂ ← l_post · π̂
+    return ScaleEffect(post)  # line 15: π̂ ← l_post · π̂
 
 
 def prohibit_effect(post: np.ndarray) -> ScaleEffect:
-    keep = 1.0 - post
-    with np.errstate(divide="ignore"):
-        return ScaleEffect(keep, np.log(keep))  # line 10: π̂ ← (1 − l_post) · π̂
+    return ScaleEffect(1.0 - post)  # line 10: π̂ ← (1 − l_post) · π̂
 
 
 def transfer_effect(
@@ -75,11 +83,17 @@ def transfer_effect(
     n = degrees.shape[0]
     np.fill_diagonal(degrees, 0.0)  # line 12: a_j ranges over A \ a_i
     if feasible is not None:
-        degrees[~feasible, :] = 0.0  # no probability is moved onto an action that cannot be taken
-    source = degrees.argmax(axis=1)  # line 12: the a_j that most satisfies l_post (first on ties)
+        # No probability moves onto an action that cannot be taken, and none is drawn from one:
+        # line 12's a_j ranges over the feasible actions, so that an infeasible best source (which
+        # holds nothing) never hides a feasible one that satisfies l_post less.
+        degrees[~feasible, :] = 0.0
+        degrees[:, ~feasible] = 0.0
+    source = degrees.argmax(axis=1)  # line 12: the a_j that most satisfies l_post, lowest index on ties
     best = degrees[np.arange(n), source]  # line 12: l*_post
     targets = np.flatnonzero(best > 0.0)
     unique = np.unique(source[targets]).size == targets.size
+    chained = np.intersect1d(targets, source[targets])
+    chain = chained if chained.size else None
     if mode is TransferMode.COPY:
         keep, gain = 1.0 - best, best  # line 13 as printed
     elif mode is TransferMode.REPLACE:
@@ -88,14 +102,14 @@ def transfer_effect(
         claimed = np.zeros(n)
         np.maximum.at(claimed, source[targets], best[targets])
         keep, gain = 1.0 - claimed, best
-        return TransferEffect(source, best, keep, gain, targets, unique, larger=True)
+        return TransferEffect(source, best, keep, gain, targets, unique, larger=True, chain=chain)
     else:
         # The source gives up what its targets receive. A source asked for more than all it has
         # (several targets drawing on it) gives all of it, shared in proportion to the claims.
         claimed = np.bincount(source, weights=best, minlength=n)
         keep = 1.0 - np.minimum(claimed, 1.0)
         gain = best / np.maximum(claimed, 1.0)[source]
-    return TransferEffect(source, best, keep, gain, targets, unique)
+    return TransferEffect(source, best, keep, gain, targets, unique, chain=chain)
 
 
 def transfer_in_place(
@@ -128,19 +142,25 @@ def transfer_in_place(
         gain = moving * degrees
         by_action[targets] = by_action[targets] * (1.0 - gain) + drawn * gain  # line 13 as printed
         return
-    if effect.unique_sources:
-        drawn *= moving
-        if not (degrees == 1.0).all():
-            drawn *= degrees
-        by_action[targets] += drawn
-        by_action[sources] -= drawn
+    # Move: π̂(a_i) ← keep(a_i)·π̂(a_i) + gain(a_i)·π̂(source(a_i)), as in one state — never
+    # "add the inflow, subtract the outflow", which loses an action's small inflow to rounding
+    # when it also gives all it has away (1 + 1e-17 − 1 = 0).
+    gain = moving * degrees  # (T, B)
+    if effect.unique_sources and effect.chain is None:  # the common case: one source per target
+        inflow = drawn * gain
+        by_action[sources] *= 1.0 - gain
+        by_action[targets] += inflow
         return
-    # Sources shared by several targets: each gives at most all it has, split by the claims.
-    best = moving * degrees
+    # Sources shared by several targets give at most all they have, split by the claims.
     shared, column = np.unique(sources, return_inverse=True)
-    claims = np.zeros((shared.size, targets.size))
-    claims[column, np.arange(targets.size)] = 1.0
-    claimed = claims @ best  # (S, B): what each shared source is asked to give, as a fraction
-    inflow = drawn * (best / np.maximum(claimed, 1.0)[column])
-    by_action[targets] += inflow
-    by_action[shared] -= claims @ inflow
+    claimed = np.zeros((shared.size, gain.shape[1]))
+    np.add.at(claimed, column, gain)
+    keep = 1.0 - np.minimum(claimed, 1.0)  # (S, B)
+    inflow = drawn * (gain / np.maximum(claimed, 1.0)[column])
+    giving = np.searchsorted(shared, targets)  # a target that is also a source keeps its keep
+    giving = np.where(
+        (giving < shared.size) & (shared[np.minimum(giving, shared.size - 1)] == targets), giving, -1
+    )
+    own = by_action[targets] * np.where(giving[:, None] >= 0, keep[giving], 1.0)
+    by_action[shared] *= keep
+    by_action[targets] = own + inflow

@@ -77,7 +77,7 @@ class Overlay:
         masked_key = None if key is None else (key, feasible.tobytes())
         restricted = self._masked.get(masked_key) if masked_key is not None else None
         if restricted is None:
-            if feasible[effect.targets].all():
+            if feasible[effect.targets].all() and feasible[effect.source[effect.targets]].all():
                 restricted = effect
             else:
                 restricted = transfer_effect(self.compiled.post(state), self.mode, feasible)
@@ -93,6 +93,13 @@ class Overlay:
         if type(effect) is ScaleEffect:
             np.multiply(weights, effect.scale, out=weights, where=rows[:, None])
         elif type(effect) is TransferEffect:
+            if feasible is not None:  # rows where a target's source cannot be taken choose anew
+                sources = effect.source[effect.targets]
+                redo = rows & (feasible[:, effect.targets] & ~feasible[:, sources]).any(axis=1)
+                if redo.any():
+                    rows = rows & ~redo
+                    for b in np.flatnonzero(redo):
+                        weights[b] = self.effect(None, feasible[b]).apply(weights[b])
             transfer_in_place(effect, self.mode, weights, rows, feasible)
         elif self.kind is not OverlayKind.TRANSFER:
             scale = self._effect_of(self.compiled.post_many(states)).scale

@@ -194,16 +194,20 @@ class OverlayStack:
         if trace:
             shaped, active = shape(state, weights, self._sorted, self.tau, feasible, steps)
         else:
-            active, effects = self._plan(state, feasible)
-            if effects is None:  # a postcondition that depends on the state: Algorithm 1 step by step,
-                # over the overlays found active (τ = −∞: a second reading of a precondition,
-                # from a noisy classifier say, cannot disagree with the first)
-                chosen = [(oid, overlay) for oid, overlay in self._sorted if oid in active]
-                shaped, _ = shape(state, weights, chosen, -math.inf, feasible)
+            active, plan = self._plan(state, feasible)
+            shaped = weights
+            if plan is None:  # a transfer's postcondition depends on the state: Algorithm 1 step by
+                # step, over the overlays found active (their preconditions are not read again: a
+                # second reading, from a noisy classifier say, cannot disagree with the first)
+                for oid, overlay in self._sorted:
+                    if oid in active:
+                        shaped = overlay.effect(state, feasible).apply(shaped)
             else:
-                shaped = weights
+                effects, varying = plan
                 for effect in effects:
                     shaped = effect.apply(shaped)
+                for post, permit in varying:  # permits and prohibits read in this state: they commute
+                    shaped = shaped * post(state) if permit else shaped * (1.0 - post(state))
         total = shaped.sum()
         dropped: tuple[int, ...] = ()
         if total > _UNDERFLOW:
@@ -218,25 +222,31 @@ class OverlayStack:
             record = Trace(normalize(log_weights), tuple(steps), dropped, probs)
         return Shaped(probs, log_weights, active if type(active) is tuple else tuple(active), dropped, record)
 
-    def _plan(self, state: Any, feasible: np.ndarray | None) -> tuple[tuple[int, ...], list | None]:
-        """The active overlays and their composed effects (see algorithm1.compose), cached per
-        set of active overlays (and mask, when a transfer is among them). The effects are None
-        when an active overlay's postcondition depends on the state: no plan holds for it, and
-        that too is remembered."""
+    def _plan(self, state: Any, feasible: np.ndarray | None) -> tuple[tuple[int, ...], tuple | None]:
+        """The active overlays and their plan, cached per set of active overlays (and mask, when
+        a transfer is among them): the composed effects of those whose postconditions are
+        constant (see algorithm1.compose), and the permits and prohibits whose postconditions
+        must be read in each state, applied after them (scales commute, and come after every
+        transfer). None when an active transfer's postcondition depends on the state: no plan
+        holds for it, and that too is remembered."""
         tau = self.tau
         active = tuple([oid for oid, overlay in self._sorted if overlay.pre(state) > tau])
         key = (active, feasible.tobytes() if self._has_transfer and feasible is not None else None)
-        effects = self._plans.get(key, _UNSEEN)
-        if effects is _UNSEEN:
+        plan = self._plans.get(key, _UNSEEN)
+        if plan is _UNSEEN:
             chosen = [overlay for oid, overlay in self._sorted if oid in active]
-            if any(overlay.compiled.post_depends_on_state for overlay in chosen):
-                effects = None
+            varying = [o for o in chosen if o.compiled.post_depends_on_state]
+            if any(o.kind is OverlayKind.TRANSFER for o in varying):
+                plan = None
             else:
-                effects = compose([overlay.effect(state, feasible) for overlay in chosen])
-            self._plans[key] = effects
+                constant = [o.effect(state, feasible) for o in chosen if not o.compiled.post_depends_on_state]
+                # l_post and whether it scales π̂ by l_post (line 15) or by 1 − l_post (line 10)
+                reads = tuple((o.compiled.post, o.kind is OverlayKind.PERMIT) for o in varying)
+                plan = (compose(constant), reads)
+            self._plans[key] = plan
             if len(self._plans) > _PLAN_CACHE:
                 self._plans.pop(next(iter(self._plans)))
-        return active, effects
+        return active, plan
 
     def _exact(self, state: Any, log_weights: np.ndarray, feasible: np.ndarray | None, trace: bool):
         steps: list[Step] | None = [] if trace else None
@@ -387,8 +397,9 @@ def clipped_exp(shifted: np.ndarray, possible: np.ndarray | bool, clip: bool = T
 
 
 def _in_order(entries: Sequence[Entry]) -> list[tuple[int, Overlay]]:
-    """Line 5: transfers first, otherwise in the order the overlays were added."""
-    return [(e.id, e.overlay) for e in sorted(entries, key=lambda e: e.overlay.kind.order)]
+    """Line 5: transfers first, otherwise in the order the overlays were added — whatever order
+    `entries` come in (conflict resolution admits them newest first). Ids grow with age."""
+    return [(e.id, e.overlay) for e in sorted(entries, key=lambda e: (e.overlay.kind.order, e.id))]
 
 
 def _check_base(log_weights: np.ndarray) -> None:
