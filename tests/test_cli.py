@@ -42,8 +42,17 @@ def test_bench_overlays_json_has_the_documented_keys():
     result = runner.invoke(app, ["bench", "overlays", "--json", "--decisions", "400", "--batch", "200"])
     assert result.exit_code == 0, result.output
     report = json.loads(result.output)
-    for key in ("median_us_per_decision", "floor_median_us", "states_per_second_batched", "ratio_to_floor"):
+    for key in (
+        "median_us_per_decision",
+        "floor_median_us",
+        "states_per_second_batched",
+        "ratio_to_floor",
+        "state_action_median_us",
+        "frozen_twin_median_us",
+        "user_predicates_us",
+    ):
         assert report[key] > 0
+    assert "overhead_us_per_state_action_post" in report and len(report["state_action_overlays"]) == 4
     assert report["actions"] >= 100 and len(report["overlays"]) == 4
     unknown = runner.invoke(app, ["bench", "overlays", "--backend", "nope"])
     assert unknown.exit_code == 2
@@ -56,3 +65,15 @@ def test_console_refuses_a_port_that_cannot_exist():
 
     result = CliRunner().invoke(app, ["console", "--port", "99999"])
     assert result.exit_code == 2 and "--port" in result.output and "65535" in result.output
+
+
+def test_bench_exact_reports_no_mismatch_and_fails_on_one(monkeypatch):
+    result = runner.invoke(app, ["bench", "exact", "--cases", "40", "--json"])
+    assert result.exit_code == 0, result.output
+    report = json.loads(result.output)
+    assert report["cases"] == 40 and report["mismatches"] == 0 and 0 <= report["max_deviation"] < 1e-9
+    from tmo.bench import exact
+
+    monkeypatch.setattr(exact, "TOLERANCE", -1.0)  # every case now "deviates": the command must fail
+    failing = runner.invoke(app, ["bench", "exact", "--cases", "3"])
+    assert failing.exit_code == 1 and "3 mismatches" in failing.output
