@@ -1,6 +1,10 @@
 import os
 import sys
 
+# torch (SB3's models, the DQN) with one thread, as everywhere in the project: small networks on
+# two cores train ~10× faster so. Set before anything imports torch.
+os.environ.setdefault("OMP_NUM_THREADS", "1")
+
 from hypothesis import HealthCheck, settings
 
 sys.path.insert(0, os.path.dirname(__file__))

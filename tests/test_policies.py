@@ -50,8 +50,16 @@ def test_unusable_q_values_are_rejected_by_name(values, message):
 
 
 def test_unusable_masks_temperatures_and_probabilities():
+    for int_mask in (np.array([1, 0, 1]), np.array([1, 0, 1], dtype=np.int8)):  # Gymnasium's masks
+        assert np.isneginf(log_weights_from_q_values(np.zeros(3), 1.0, int_mask)).tolist() == [
+            False,
+            True,
+            False,
+        ]
+    with pytest.raises(PolicyInputError, match="other than 0 and 1"):
+        log_weights_from_q_values(np.zeros(3), 1.0, np.array([2, 0, 1]))
     with pytest.raises(PolicyInputError, match="must be Boolean"):
-        log_weights_from_q_values(np.zeros(3), 1.0, np.array([1, 0, 1]))
+        log_weights_from_q_values(np.zeros(3), 1.0, np.array([1.0, 0.0, 1.0]))
     with pytest.raises(PolicyInputError, match="has shape"):
         log_weights_from_q_values(np.zeros(3), 1.0, np.array([True, False]))
     with pytest.raises(PolicyInputError, match="temperature"):

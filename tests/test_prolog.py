@@ -383,9 +383,12 @@ def test_a_closed_or_collected_knowledge_base_gives_back_its_clauses_and_is_neve
     with pytest.raises(PrologError, match="closed"):  # never the facts of the module's next owner
         rule.pre({"raining": 1.0})
     module = reused.module
-    del reused  # collected: its facts go too
+    del reused  # collected: its facts go before the next query
     gc.collect()
-    assert _facts_in(module) == 0
+    assert module in engine()._retired
+    with engine().frame():
+        pass
+    assert _facts_in(module) == 0 and module in engine()._free_modules
 
 
 def _rss_mb() -> float:

@@ -42,6 +42,36 @@ class Domain:
         self._predicates: dict[str, Predicate] = {}
         self._aliases: dict[str, str] = {}
 
+    @classmethod
+    def from_space(cls, space: Any, names: Sequence[str] | None = None, name: str = "env") -> Domain:
+        """A domain over a Gymnasium `Discrete` space's actions, in the space's order (action
+        `space.start + i` is the domain's action i). `names` default to `action_<n>`; see
+        `from_env` for the env's own action meanings."""
+        if not (hasattr(space, "n") and hasattr(space, "contains") and np.ndim(space.n) == 0):
+            raise DomainError(
+                f"a domain is built from a Discrete action space; {space!r} is not one "
+                "(a MultiDiscrete or Box space has no enumerated actions)"
+            )
+        count, start = int(space.n), int(getattr(space, "start", 0))
+        if names is None:
+            names = [f"action_{start + i}" for i in range(count)]
+        names = [_action_name(n) for n in names]
+        if len(names) != count:
+            raise DomainError(f"{len(names)} action names for a space of {count} actions")
+        return cls(name, names)
+
+    @classmethod
+    def from_env(cls, env: Any, names: Sequence[str] | None = None) -> Domain:
+        """`from_space(env.action_space)`, named after the env (its spec id), with the env's own
+        action meanings as names where it has them (`get_action_meanings()`, as Atari's)."""
+        unwrapped = getattr(env, "unwrapped", env)
+        if names is None and hasattr(unwrapped, "get_action_meanings"):
+            names = list(unwrapped.get_action_meanings())
+        spec = getattr(env, "spec", None)
+        return cls.from_space(
+            env.action_space, names, name=getattr(spec, "id", None) or type(unwrapped).__name__
+        )
+
     # -- actions -------------------------------------------------------------------------
 
     @property
@@ -202,3 +232,14 @@ def _read_only(array: np.ndarray) -> np.ndarray:
     array = np.array(array, dtype=float)
     array.setflags(write=False)
     return array
+
+
+def _action_name(name: str) -> str:
+    """An action's name as a term: "UPRIGHT" -> upright, "Pick up" -> pick_up."""
+    text = str(name).strip()
+    if "(" in text:
+        return text
+    cleaned = "".join(c if c.isalnum() else "_" for c in text.lower()).strip("_")
+    if not cleaned or not (cleaned[0].isalpha() or cleaned[0] == "_"):
+        cleaned = f"action_{cleaned}"
+    return cleaned

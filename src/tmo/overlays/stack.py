@@ -14,6 +14,7 @@ from tmo.logic.ast import Rule
 from tmo.logic.parser import parse_overlay_spec, parse_rule
 from tmo.overlays.algorithm1 import compose, normalize, shape
 from tmo.overlays.kinds import ConflictPolicy, OverlayKind, TransferMode
+from tmo.overlays.masks import checked_mask
 from tmo.overlays.overlay import Overlay
 from tmo.overlays.trace import Step, Trace
 
@@ -185,7 +186,12 @@ class OverlayStack:
     ) -> Shaped:
         """π̂(·|s) from the base policy's log-weights (−inf for infeasible actions)."""
         if log_weights.shape != self._shape:
-            raise PolicyInputError(f"log-weights have shape {log_weights.shape}, expected {self._shape}")
+            raise PolicyInputError(
+                f"log-weights have shape {log_weights.shape}, but the domain {self.domain.name!r} has "
+                f"{self._shape[0]} actions"
+            )
+        if feasible is not None and (type(feasible) is not np.ndarray or feasible.dtype != bool):
+            feasible = checked_mask(feasible, self._shape)  # an int8 mask from Gymnasium, say
         top = log_weights.max()
         if not -math.inf < top < math.inf:  # NaN, +inf, or no feasible action at all
             _check_base(log_weights)
@@ -282,6 +288,8 @@ class OverlayStack:
         self, states: Sequence[Any], log_weights: np.ndarray, feasible: np.ndarray | None = None
     ) -> BatchShaped:
         """π̂ for B states at once: `log_weights` and `feasible` are (B, A)."""
+        if feasible is not None and (type(feasible) is not np.ndarray or feasible.dtype != bool):
+            feasible = checked_mask(feasible, np.shape(log_weights))
         self._check_batch(states, log_weights, feasible)
         top = log_weights.max(axis=1, keepdims=True)
         broken = ~((top > -np.inf) & (top < np.inf))[:, 0]
@@ -339,6 +347,10 @@ class OverlayStack:
         if values.shape != expected:
             raise PolicyInputError(
                 f"the batch has shape {values.shape}, expected {expected} (states × actions)"
+            )
+        if feasible is not None and feasible.dtype != bool:
+            raise PolicyInputError(
+                f"the feasible-action mask must be Boolean here (checked_mask converts 0/1 integers), got {feasible.dtype}"
             )
         if feasible is not None and feasible.shape != expected:
             raise PolicyInputError(f"feasible mask has shape {feasible.shape}, expected {expected}")

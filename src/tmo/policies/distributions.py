@@ -12,6 +12,7 @@ import math
 import numpy as np
 
 from tmo.errors import PolicyInputError
+from tmo.overlays.masks import checked_mask
 
 
 def log_weights_from_q_values(
@@ -55,16 +56,6 @@ def _masked(log_weights: np.ndarray, feasible: np.ndarray | None) -> np.ndarray:
     if feasible is None:
         return log_weights
     return np.where(checked_mask(feasible, log_weights.shape), log_weights, -np.inf)
-
-
-def checked_mask(feasible: np.ndarray, shape: tuple[int, ...]) -> np.ndarray:
-    """The feasible-action mask, checked: Boolean and of the policy output's shape."""
-    mask = feasible if type(feasible) is np.ndarray else np.asarray(feasible)
-    if mask.dtype != bool:
-        raise PolicyInputError(f"the feasible-action mask must be Boolean, got dtype {mask.dtype}")
-    if mask.shape != shape:
-        raise PolicyInputError(f"the feasible-action mask has shape {mask.shape}, expected {shape}")
-    return mask
 
 
 def _first(bad: np.ndarray) -> int | tuple[int, ...]:

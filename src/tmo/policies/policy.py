@@ -48,6 +48,8 @@ class OverlayPolicy:
     def distribution(
         self, state: Any, values: np.ndarray, feasible: np.ndarray | None = None, trace: bool = False
     ) -> Shaped:
+        if feasible is not None and (type(feasible) is not np.ndarray or feasible.dtype != bool):
+            feasible = checked_mask(feasible, (self.stack.domain.n_actions,))  # an int8 mask, say
         return self.stack.apply(state, self.log_weights(values, feasible), feasible, trace)
 
     def distributions(
@@ -55,12 +57,16 @@ class OverlayPolicy:
     ) -> BatchShaped:
         """π̂ for a batch: `values` and `feasible` are (B, A)."""
         if self.output != "q_values":
+            if feasible is not None:
+                feasible = checked_mask(feasible, np.shape(values))
             return self.stack.apply_batch(states, self.log_weights(values, feasible), feasible)
         # From Q-values the weights need no −inf log-weights first: shift each row by its
         # largest Q, exponentiate, zero the infeasible. Rows that underflow are redone exactly.
         q = values if type(values) is np.ndarray and values.dtype == np.float64 else np.asarray(values, float)
+        if feasible is not None:
+            feasible = checked_mask(feasible, q.shape)
         self.stack._check_batch(states, q, feasible)
-        possible = True if feasible is None else checked_mask(feasible, q.shape)
+        possible = True if feasible is None else feasible
         # One pass for the lowest Q: NaN and ±inf show in it or in the row maxima, and it tells
         # whether any weight can fall below e^-700, for which the exp must be clipped.
         lowest, top = q.min(), q.max(axis=1, keepdims=True)

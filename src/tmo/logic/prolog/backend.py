@@ -74,18 +74,21 @@ class _Engine:
         if not self.call(self.functor("consult", 1)(str(program))):
             raise PrologError(f"SWI-Prolog could not load {program}")
         self._modules = itertools.count()
-        self._free_modules: list[str] = []
+        self._free_modules: list[str] = []  # emptied, ready for a new knowledge base
+        self._retired: list[str] = []  # given back, to be emptied at the next safe moment
+        self._depth = 0  # frames open (in the thread holding the lock)
 
     def new_module(self) -> str:
         """A module for a new knowledge base: a closed one's, emptied, before a fresh name (SWI-Prolog
         never destroys a module, so fresh names alone would grow the process without bound)."""
-        with _LOCK:
+        with self.frame():  # empties what was retired
             return self._free_modules.pop() if self._free_modules else f"tmo_kb_{next(self._modules)}"
 
-    def free_module(self, module: str) -> None:
-        with self.frame():
-            self.call(self.functor("close_kb", 1)(module))
-            self._free_modules.append(module)
+    def retire(self, module: str) -> None:
+        """Give a module back. Only noted here: this runs from garbage collection, in any thread and
+        possibly in the middle of a query, where calling Prolog could deadlock or nest a query; the
+        next frame opened at the top level empties it."""
+        self._retired.append(module)  # list.append is atomic
 
     @contextmanager
     def frame(self) -> Iterator[None]:
@@ -94,9 +97,16 @@ class _Engine:
         with _LOCK:
             self.attach()
             frame = self._core.PL_open_foreign_frame()
+            self._depth += 1
             try:
+                if self._depth == 1:
+                    while self._retired:
+                        module = self._retired.pop()
+                        self.call(self.functor("close_kb", 1)(module))
+                        self._free_modules.append(module)
                 yield
             finally:
+                self._depth -= 1
                 self._core.PL_discard_foreign_frame(frame)
 
     def functor(self, name: str, arity: int):
@@ -203,7 +213,7 @@ class KnowledgeBase:
             self.engine.call(self.engine.functor("open_kb", 1)(self.module))
         # The module's clauses are retracted when the knowledge base is closed or collected (a
         # console reset, a finished session), so a process that makes many keeps its memory flat.
-        self._finalizer = weakref.finalize(self, self.engine.free_module, self.module)
+        self._finalizer = weakref.finalize(self, self.engine.retire, self.module)
         self._finalizer.atexit = False  # at exit SWI-Prolog goes with the process
         facts = []
         for name in domain.predicate_names():
@@ -221,8 +231,11 @@ class KnowledgeBase:
             self.consult(clauses)
 
     def close(self) -> None:
-        """Free the knowledge base's clauses now (it is unusable afterwards)."""
+        """Give the knowledge base's clauses back (it is unusable afterwards); they are retracted
+        before the next query."""
         self._finalizer()
+        with self.engine.frame():
+            pass
 
     @property
     def closed(self) -> bool:
