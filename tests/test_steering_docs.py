@@ -12,7 +12,7 @@ def test_the_stable_baselines3_example_runs_as_printed():
     code = re.search(r"```python\n(.*?)```", section, re.S).group(1)
     assert 12 <= len(code.strip().splitlines()) <= 16  # "a 15-line example"
     scope: dict = {}
-    exec(compile(code, str(DOC), "exec"), scope)  # noqa: S102 - our own documentation
+    exec(compile(code, str(DOC), "exec"), scope)  # our own documentation, run as printed
     assert scope["steered"].stack is scope["stack"] and len(scope["stack"]) == 2
     assert int(scope["action"]) != 1  # north, prohibited
     assert isinstance(scope["mean_reward"], float)
