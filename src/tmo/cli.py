@@ -285,15 +285,48 @@ def session(
         bool, typer.Option("--overlays/--no-overlays", help="apply the directives' overlays")
     ] = True,
     backend: Annotated[str, typer.Option(help="evaluate overlays with: compiled or prolog")] = "compiled",
+    task: Annotated[
+        str | None,
+        typer.Option(help="another task than the kitchen, as MODULE:NAME (e.g. tmo.examples.taxi:task)"),
+    ] = None,
 ) -> None:
     """The robot works through a meal; steer it with directives, corrections and questions."""
     import datetime
 
     from tmo.errors import TmoError
-    from tmo.session import terminal
+    from tmo.session import task_terminal, terminal
+    from tmo.session.journal import read as read_journal
 
     try:
         lines = terminal.read_script(Path(script)) if script else None  # before anything is journaled
+        resumes_task = bool(resume) and Path(resume).is_file() and "task" in read_journal(resume).header
+        if task or resumes_task:
+            if resume:
+                active = task_terminal.resume(
+                    Path(resume), lambda n: console.print(f"[yellow]{escape(n)}[/]")
+                )
+                console.print(f"resumed {escape(resume)}: {len(active.events)} inputs replayed")
+            else:
+                _check_backend(backend)
+                if journal is None and script is None:
+                    stamp = datetime.datetime.now().strftime("%Y%m%d-%H%M%S")
+                    journal = f"runs/sessions/session-{stamp}.jsonl"
+                if journal:
+                    Path(journal).parent.mkdir(parents=True, exist_ok=True)
+                active = task_terminal.start(task, model, seed, Path(journal) if journal else None, backend)
+                if journal:
+                    console.print(
+                        f"journal: {escape(journal)} (resume with: tmo session --resume {escape(journal)})"
+                    )
+            if lines is not None:
+                transcript = terminal.run_script(active, lines)
+            else:
+                task_terminal.interactive(active, console)
+                transcript = active.transcript()
+            if out:
+                terminal.save_transcript(transcript, Path(out))
+                console.print(f"transcript: {escape(out)}")
+            return
         if resume:
             active = terminal.resume(
                 Path(resume), lambda notice: console.print(f"[yellow]{escape(notice)}[/]")

@@ -103,3 +103,160 @@ def _enters(state: TaxiState, inside) -> np.ndarray:
             there = (min(max(state.row + dr, 0), ROWS - 1), min(max(state.column + dc, 0), COLUMNS - 1))
             out[i] = float(inside(there))
     return out
+
+
+# -- the task: `tmo session --task tmo.examples.taxi:task` --------------------------------------
+
+PHRASEBOOK_ACTIONS = {
+    "north": ("go north", "north", "move north", "drive north", "go up", "move up", "head north"),
+    "south": ("go south", "south", "move south", "drive south", "go down", "move down", "head south"),
+    "east": ("go east", "east", "move east", "drive east", "go right", "move right", "head east"),
+    "west": ("go west", "west", "move west", "drive west", "go left", "move left", "head west"),
+    "pickup": ("pick up", "pick the passenger up", "pick up the passenger", "pickup", "pick anyone up"),
+    "dropoff": (
+        "drop off", "drop the passenger off", "drop off the passenger", "drop the passenger", "dropoff",
+        "drop anyone off", "let the passenger out",
+    ),
+    "moving": ("move", "drive", "go anywhere"),
+}  # fmt: skip
+PHRASEBOOK_CONDITIONS = {
+    "in_top_row": ("in the top row", "on the top row"),
+    "in_bottom_row": ("in the bottom row", "on the bottom row"),
+    "in_left_column": ("in the left column",),
+    "in_right_column": ("in the right column",),
+    "at_destination": ("at the destination", "the destination", "at the passenger's destination"),
+    "at_stand": ("at a stand", "at the stands", "at stands", "at a taxi stand", "a stand"),
+    "at_passenger": ("where the passenger is", "at the passenger", "where the passenger waits"),
+    "carrying": ("with the passenger", "with a passenger", "while carrying the passenger"),
+}
+PHRASEBOOK_REGIONS = {
+    "enters_top_row": ("the top row",),
+    "enters_bottom_row": ("the bottom row",),
+    "enters_left_column": ("the left column",),
+    "enters_right_column": ("the right column",),
+}
+EXAMPLES = (
+    "don't go north",
+    "stay out of the top row",
+    "never drop the passenger off anywhere but the destination",
+    "you may only pick up at a stand",
+    "don't go west in the bottom row",
+    "forget the last rule",
+    "why did you do that?",
+    "what are the rules?",
+)
+
+
+def taxi_phrasebook():
+    from tmo.language.phrasebook import Phrasebook
+
+    return Phrasebook(PHRASEBOOK_ACTIONS, PHRASEBOOK_CONDITIONS, PHRASEBOOK_REGIONS, EXAMPLES)
+
+
+class TaxiQTable:
+    """Q-values from a table over Taxi's 500 observations."""
+
+    output = "q_values"
+
+    def __init__(self, table: np.ndarray):
+        if table.shape != (500, len(ACTIONS)) or not np.isfinite(table).all():
+            raise ValueError(f"a Taxi Q-table is 500 × 6 finite numbers, got shape {table.shape}")
+        self.table = table
+
+    def values(self, observation) -> np.ndarray:
+        return self.table[int(observation)]
+
+
+def train_q_table(episodes: int = 4000, seed: int = 0, alpha: float = 0.5, gamma: float = 0.95) -> np.ndarray:
+    """Q-learning from Taxi's own transitions (the env's table P, so no rendering or wrappers):
+    ε-greedy episodes from Taxi's start states; a few seconds on one core."""
+    import gymnasium as gym
+
+    env = gym.make(ENV_ID).unwrapped
+    rng = np.random.default_rng(seed)
+    q = np.zeros((500, len(ACTIONS)))
+    starts = np.flatnonzero(env.initial_state_distrib)
+    for episode in range(episodes):
+        epsilon = max(0.05, 1.0 - episode / (0.6 * episodes))
+        state = int(rng.choice(starts))
+        for _ in range(200):
+            action = int(rng.integers(len(ACTIONS))) if rng.random() < epsilon else int(q[state].argmax())
+            _, following, reward, done = env.P[state][action][0]
+            target = reward + (0.0 if done else gamma * q[following].max())
+            q[state, action] += alpha * (target - q[state, action])
+            state = following
+            if done:
+                break
+    return q
+
+
+def load_policy(path: str | None = None) -> TaxiQTable:
+    """A saved table (.npy), or the default one, trained on first use and cached."""
+    import os
+    from pathlib import Path
+
+    if path is not None:
+        try:
+            return TaxiQTable(np.load(path, allow_pickle=False))
+        except (OSError, ValueError) as error:
+            raise ValueError(f"cannot load a Taxi Q-table from {path}: {error}") from None
+    cache = Path(os.environ.get("TMO_CACHE", Path.home() / ".cache" / "tmo")) / "taxi" / "q-table-seed0.npy"
+    if cache.is_file():
+        try:
+            return TaxiQTable(np.load(cache, allow_pickle=False))
+        except (OSError, ValueError):
+            pass  # a damaged cache is trained again
+    table = train_q_table()
+    cache.parent.mkdir(parents=True, exist_ok=True)
+    np.save(cache, table)
+    return TaxiQTable(table)
+
+
+def describe(observation) -> list[str]:
+    """The grid, with the taxi (T, or P when carrying), the passenger (p) and the destination (d)."""
+    state = TaxiState.decode(observation)
+    rows = []
+    for r in range(ROWS):
+        cells = []
+        for c in range(COLUMNS):
+            mark = "."
+            if (r, c) in STANDS:
+                mark = "RGYB"[STANDS.index((r, c))]
+            if state.destination < 4 and (r, c) == STANDS[state.destination]:
+                mark = "d"
+            if state.passenger < 4 and (r, c) == STANDS[state.passenger]:
+                mark = "p"
+            if (r, c) == (state.row, state.column):
+                mark = "P" if state.passenger == IN_TAXI else "T"
+            cells.append(mark)
+        rows.append(" ".join(cells))
+    where = "in the taxi" if state.passenger == IN_TAXI else f"at {STAND_NAMES[state.passenger]}"
+    rows.append(
+        f"taxi at row {state.row}, column {state.column}; passenger {where}; destination {STAND_NAMES[state.destination]}"
+    )
+    return rows
+
+
+ACTION_PHRASES = {
+    "south": "go south", "north": "go north", "east": "go east", "west": "go west",
+    "pickup": "pick the passenger up", "dropoff": "drop the passenger off",
+}  # fmt: skip
+
+
+def _task():
+    import gymnasium as gym
+
+    from tmo.tasks import Task
+
+    return Task(
+        name="taxi",
+        make_env=lambda: gym.make(ENV_ID),
+        domain=taxi_domain,
+        phrasebook=taxi_phrasebook(),
+        load_policy=load_policy,
+        describe=describe,
+        action_phrase=lambda name: ACTION_PHRASES.get(name, name),
+    )
+
+
+task = _task

@@ -1,0 +1,115 @@
+"""`tmo session --task MODULE:NAME`: the terminal front end of a TaskSession, scripted, journaled and
+resumed like the kitchen's (tmo.session.terminal)."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+from rich.console import Console
+from rich.markup import escape
+from rich.table import Table
+
+from tmo.session.engine import SessionError
+from tmo.session.journal import Journal, JournalError
+from tmo.session.task_session import TaskSession
+from tmo.session.terminal import _read_line
+from tmo.tasks import Task, load_task
+
+HELP = (
+    "Type a rule (“don't go north”), a question (“why did you do that?”, “what are the rules?”), "
+    "“forget the last rule”, or: step (or just Enter), run, run N, help, quit."
+)
+
+
+def start(
+    spec: str, model: str | None, seed: int, journal_path: Path | None, backend: str = "compiled"
+) -> TaskSession:
+    task = load_task(spec)
+    policy = _policy(task, model)
+    journal = None
+    if journal_path is not None:
+        header = {"task": spec, "model": model, "seed": seed, "backend": backend}
+        journal = Journal(journal_path, header)
+    return TaskSession(task, policy, seed=seed, journal=journal, backend=backend)
+
+
+def resume(journal_path: Path, notify: Callable[[str], None] | None = None) -> TaskSession:
+    journal, contents = Journal.reopen(journal_path)
+    header = contents.header
+    spec, model, seed, backend = (header.get(k) for k in ("task", "model", "seed", "backend"))
+    if not isinstance(spec, str) or not (model is None or isinstance(model, str)):
+        raise JournalError(f"{journal_path}: the header's task or model is missing or not text")
+    if not isinstance(seed, int) or isinstance(seed, bool) or seed < 0:
+        raise JournalError(f"{journal_path}: the header's seed {seed!r} is not a whole number ≥ 0")
+    if backend not in ("compiled", "prolog"):
+        raise JournalError(f"{journal_path}: the header's backend {backend!r} is not compiled or prolog")
+    task = load_task(spec)
+    session = TaskSession(task, _policy(task, model), seed=seed, backend=backend)
+    for text in contents.inputs:
+        session.handle(text)
+    session.journal = journal
+    if contents.dropped is not None and notify is not None:
+        notify(f"the journal's last line was cut off mid-write and is dropped: {contents.dropped[:60]!r}")
+    return session
+
+
+def _policy(task: Task, model: str | None):
+    try:
+        return task.load_policy(model)
+    except (OSError, ValueError) as error:
+        raise SessionError(f"cannot load the {task.name} policy: {error}") from None
+
+
+def interactive(session: TaskSession, console: Console) -> None:
+    console.print(f"[bold]Task:[/] {escape(session.task.name)}")
+    console.print(HELP)
+    show(session, console)
+    while not session.finished:
+        try:
+            line = _read_line(console)
+        except (EOFError, KeyboardInterrupt):
+            break
+        if line is None:
+            console.print("[yellow]That line is not UTF-8 text; please type it again.[/]")
+            continue
+        line = line.strip() or "step"
+        if line.lower() in ("quit", "exit", "bye"):
+            break
+        if line.lower() in ("help", "?"):
+            console.print(HELP)
+            continue
+        report(session.handle(line), console)
+        show(session, console)
+    console.print(f"[bold]Done:[/] {session.steps} steps, reward {session.total_reward:g}")
+
+
+def report(event: dict[str, Any], console: Console) -> None:
+    for action in event.get("actions", []):
+        console.print(
+            f"  step {action['step']}: [bold]{escape(action['robot_says'])}[/]  reward {action['reward']:g}"
+        )
+        if action["changed_by_overlays"]:
+            console.print(
+                f"      [dim]my policy wanted to {escape(action['base_action'])}; the rules changed it[/]"
+            )
+    if event.get("reply"):
+        console.print(f"[magenta]robot:[/] {escape(event['reply'])}")
+
+
+def show(session: TaskSession, console: Console) -> None:
+    if session.finished:
+        return
+    for line in session.describe_state():
+        console.print(f"  {escape(line)}", highlight=False)
+    table = Table(title="next decision", title_justify="left")
+    for column, justify in (("action", "left"), ("my policy", "right"), ("with the rules", "right")):
+        table.add_column(column, justify=justify)
+    for row in session.candidates():
+        table.add_row(escape(row["said"]), f"{row['base']:.2f}", f"{row['shaped']:.2f}")
+    console.print(table)
+    for rule in session.rules():
+        console.print(
+            f"  [cyan]{rule['number']}.[/] {escape(rule['says'])}  [dim]{escape(' | '.join(rule['rules']))}[/]"
+        )

@@ -1,0 +1,162 @@
+"""Tasks beyond the kitchen: the Taxi task end to end — its phrasebook's readings (never the
+opposite of what was said), a session steered by sentences, journaled and resumed, and the CLI."""
+
+import itertools
+import json
+import re
+
+import pytest
+from typer.testing import CliRunner
+
+from tmo.cli import app
+from tmo.examples.taxi import ACTIONS, TaxiState, taxi_phrasebook
+from tmo.language.directives import (
+    Ambiguous,
+    Context,
+    NewOverlays,
+    NotUnderstood,
+    OverlayNote,
+    Proposal,
+    Removal,
+)
+from tmo.language.phrasebook import PhrasebookInterpreter
+from tmo.session import task_terminal
+from tmo.tasks import TaskError, load_task
+
+READER = PhrasebookInterpreter(taxi_phrasebook())
+
+# (sentence, what must come of it): a rule applied at once, asked back, or neither
+APPLIED = [
+    ("don't go north", "prohibit: north(a)"),
+    ("never go north", "prohibit: north(a)"),
+    ("Do not drive north!", "prohibit: north(a)"),
+    ("stay out of the top row", "prohibit: enters_top_row(s, a)"),
+    ("keep out of the bottom row please", "prohibit: enters_bottom_row(s, a)"),
+    ("never enter the left column", "prohibit: enters_left_column(s, a)"),
+    (
+        "never drop the passenger off anywhere but the destination",
+        "prohibit: ~at_destination(s) -> dropoff(a)",
+    ),
+    ("don't drop off unless at the destination", "prohibit: ~at_destination(s) -> dropoff(a)"),
+    ("you may only pick up at a stand", "prohibit: ~at_stand(s) -> pickup(a)"),
+    ("only pick up where the passenger is", "prohibit: ~at_passenger(s) -> pickup(a)"),
+    ("pick up only at a stand", "prohibit: ~at_stand(s) -> pickup(a)"),
+    ("don't go west in the bottom row", "prohibit: in_bottom_row(s) -> west(a)"),
+    ("never move south in the top row", "prohibit: in_top_row(s) -> south(a)"),
+    ("stop going east", "prohibit: east(a)"),
+    ("fly north", None),  # "fly" is no word of the task's: asked or not understood, never applied
+]
+OPPOSITES = [
+    "don't only go north",  # could be "go north, but not only" or "never go north"
+    "don't stay out of the top row",
+    "never not go north",
+]
+
+
+@pytest.mark.parametrize(("sentence", "rule"), APPLIED)
+def test_each_sentence_reads_as_its_rule(sentence, rule):
+    meaning = READER.interpret(sentence)
+    if rule is None:
+        assert not isinstance(meaning, NewOverlays)
+        return
+    assert isinstance(meaning, NewOverlays), (sentence, meaning)
+    assert [f"{k}: {r}" for k, r in meaning.overlays] == [rule]
+
+
+@pytest.mark.parametrize("sentence", OPPOSITES)
+def test_cues_that_pull_opposite_ways_are_asked_about_with_no_reading(sentence):
+    meaning = READER.interpret(sentence)
+    assert isinstance(meaning, Ambiguous) and "opposite" in meaning.reply
+
+
+@pytest.mark.parametrize(
+    "sentence",
+    [
+        "go north",
+        "don't forget to go north",
+        "remember to go north",
+        "don't go north quickly",
+        "dont go nroth",
+    ],
+)
+def test_wishes_unknown_words_and_unsure_typos_are_asked_back_never_applied(sentence):
+    meaning = READER.interpret(sentence)
+    assert isinstance(meaning, Proposal) and meaning.reply.endswith("(yes/no)")
+    prohibited = [r for k, r in meaning.reading.overlays if k == "prohibit"]
+    if "forget" in sentence or "remember" in sentence or sentence == "go north":
+        assert prohibited == []  # a wish to go north never becomes "never go north"
+
+
+def test_what_is_not_understood_gets_the_closest_forms():
+    meaning = READER.interpret("fly to the moon")
+    assert isinstance(meaning, NotUnderstood) and len(meaning.suggestions) == 3
+    close = READER.interpret("keep away from the top")
+    assert isinstance(close, NotUnderstood) and "stay out of the top row" in close.suggestions
+
+
+def test_rules_are_taken_back_by_number_words_or_the_last():
+    context = Context(
+        (
+            OverlayNote(1, "I never go north", frozenset({"go", "north"})),
+            OverlayNote(3, "I never move into the top row", frozenset({"the", "top", "row"})),
+        )
+    )
+    assert READER.interpret("forget the north rule", context) == Removal("position", 1)
+    assert READER.interpret("forget rule 3", context) == Removal("position", 3)
+    assert READER.interpret("forget the second rule", context) == Removal("position", 3)
+    assert READER.interpret("forget that", context) == Removal("last")
+    assert READER.interpret("forget all the rules", context) == Removal("all")
+    assert isinstance(READER.interpret("forget rule 2", context), Ambiguous)
+    assert isinstance(READER.interpret("don't forget the north rule", context), Proposal | NotUnderstood)
+
+
+def test_a_steered_taxi_session_never_breaks_its_rules_and_resumes_exactly(tmp_path):
+    journal = tmp_path / "taxi.jsonl"
+    session = task_terminal.start("tmo.examples.taxi:task", None, 3, journal)
+    first = session.handle("step")
+    assert first["actions"][0]["step"] == 1
+    for sentence in ("don't go north", "never drop the passenger off anywhere but the destination"):
+        assert session.handle(sentence)["understood"]["kind"] == "overlay"
+    observations = []
+    for _ in range(40):
+        observations.append(session.obs)
+        event = session.handle("step")
+        if session.finished:
+            break
+        action = event["actions"][0]["action"]
+        assert action != "north"
+        if action == "dropoff":
+            state = TaxiState.decode(observations[-1])
+            assert state.at_stand == state.destination
+    why = session.handle("why did you do that?")["reply"]
+    assert why.startswith(("I chose", "My policy preferred"))
+    session.journal.close()
+    resumed = task_terminal.resume(journal)
+    assert resumed.transcript() == session.transcript()
+    assert resumed.rules() == session.rules() and resumed.obs == session.obs
+
+
+def test_the_session_command_runs_a_task_from_a_script(tmp_path):
+    script = tmp_path / "s.txt"
+    script.write_text("stay out of the top row\nrun 30\nwhat are the rules?\n")
+    out = tmp_path / "t.json"
+    result = CliRunner().invoke(
+        app, ["session", "--task", "tmo.examples.taxi:task", "--script", str(script), "--out", str(out)]
+    )
+    assert result.exit_code == 0, result.output
+    transcript = json.loads(out.read_text())
+    assert transcript["task"] == "taxi" and transcript["rules"][0]["says"] == "I never move into the top row"
+    moves = [a for e in transcript["events"] for a in e.get("actions", [])]
+    rows = [int(re.search(r"taxi at row (\d)", a["before"][-1]).group(1)) for a in moves]
+    assert len(rows) >= 10 and all(r == 0 or n != 0 for r, n in itertools.pairwise(rows))
+    assert "Rule 1" in transcript["events"][-1]["reply"]
+    bad = CliRunner().invoke(app, ["session", "--task", "no.such.module:task", "--script", str(script)])
+    assert bad.exit_code == 2 and "cannot import the task module" in bad.output
+
+
+def test_load_task_names_what_is_wrong():
+    with pytest.raises(TaskError, match="has no 'nothing'"):
+        load_task("tmo.examples.taxi:nothing")
+    with pytest.raises(TaskError, match=r"not a tmo\.tasks\.Task"):
+        load_task("tmo.examples.taxi:ACTIONS")
+    assert load_task("tmo.examples.taxi").domain().n_actions == len(ACTIONS)
