@@ -124,15 +124,17 @@ def test_not_understood_directives_get_a_reply_and_no_rule(client):
     assert "did not understand" in answer["event"]["reply"] and answer["state"]["rules"] == []
 
 
-@pytest.fixture(scope="module")
-def server(model):
+def serve(app):
     with socket.socket() as probe:
         probe.bind(("127.0.0.1", 0))
         port = probe.getsockname()[1]
-    config = uvicorn.Config(
-        create_app(lambda: Session(model, MEAL, seed=0)), host="127.0.0.1", port=port, log_level="warning"
-    )
-    running = uvicorn.Server(config)
+    config = uvicorn.Config(app, host="127.0.0.1", port=port, log_level="warning")
+    return port, uvicorn.Server(config)
+
+
+@pytest.fixture(scope="module")
+def server(model):
+    port, running = serve(create_app(lambda: Session(model, MEAL, seed=0)))
     thread = threading.Thread(target=running.run, daemon=True)
     thread.start()
     deadline = time.time() + 30
@@ -269,3 +271,70 @@ def test_hundreds_of_rules_keep_the_state_and_the_transcript_small(model):
     assert len(state["timeline"]) == 300
     # Every event once listed every rule in force: 9× the size for 3× the rules. Now linear.
     assert sizes[300] < 3.5 * sizes[100]
+
+
+def taxi_app():
+    from tmo.session.task_session import TaskSession
+    from tmo.tasks import load_task
+
+    task = load_task("tmo.examples.taxi:task")
+    policy = task.load_policy(None)
+    return create_app(lambda: TaskSession(task, policy, seed=2))
+
+
+@pytest.fixture(scope="module")
+def taxi_server():
+    port, running = serve(taxi_app())
+    thread = threading.Thread(target=running.run, daemon=True)
+    thread.start()
+    deadline = time.time() + 30
+    while not running.started and time.time() < deadline:
+        time.sleep(0.05)
+    yield f"http://127.0.0.1:{port}"
+    running.should_exit = True
+    thread.join(timeout=10)
+
+
+def test_the_console_serves_any_task_through_the_same_api():
+    client = TestClient(taxi_app(), base_url="http://127.0.0.1:8765")
+    state = client.get("/api/state").json()
+    assert state["heading"] == "Taxi" and any("taxi at row" in line for line in state["lines"])
+    assert {row["action"] for row in state["decision"]} == {
+        "south",
+        "north",
+        "east",
+        "west",
+        "pickup",
+        "dropoff",
+    }
+    answer = client.post("/api/directive", json={"text": "don't go north"}).json()
+    assert answer["state"]["rules"][0]["says"] == "I never go north"
+    north = next(row for row in answer["state"]["decision"] if row["action"] == "north")
+    assert north["shaped"] == 0.0
+    for _ in range(3):
+        stepped = client.post("/api/run", json={"steps": 20}).json()
+        assert all(h["action"] != "north" for h in stepped["state"]["history"])
+    asked = client.post("/api/directive", json={"text": "don't only go north"}).json()
+    assert "opposite" in asked["event"]["reply"] and len(asked["state"]["rules"]) == 1
+    assert client.delete("/api/rules/1").json()["state"]["rules"] == []
+    assert client.post("/api/reset", json={}).json()["history"] == []
+
+
+def test_the_taxi_page_in_a_real_browser_takes_a_directive(taxi_server, browser):
+    page = browser.new_page(viewport={"width": 1400, "height": 900})
+    page.goto(taxi_server)
+    page.wait_for_selector('#decision tr[data-action="north"]')
+    assert page.text_content("#heading") == "Taxi" and "taxi at row" in page.inner_text("#world")
+    assert page.get_attribute("#directive", "placeholder") == "don't go north"
+    page.fill("#directive", "stay out of the top row")
+    page.click("#say button")
+    page.wait_for_selector("#rules .rule", timeout=5000)
+    assert "I never move into the top row" in page.inner_text("#rules")
+    page.fill("#directive", "don't go north")
+    page.click("#say button")
+    page.wait_for_function("document.querySelectorAll('#rules .rule').length === 2", timeout=5000)
+    assert shaped(page, "north") == 0.0
+    page.click("#run")
+    page.wait_for_function("document.querySelectorAll('#history li').length > 3", timeout=10000)
+    assert "north" not in page.inner_text("#history")
+    page.close()

@@ -371,18 +371,38 @@ def console_command(
     meal: Annotated[int, typer.Option(help="the person's meal preference (an id from `tmo meals`)")] = 137,
     seed: Annotated[int, typer.Option(help="seed of the simulated person's choices")] = 0,
     backend: Annotated[str, typer.Option(help="evaluate overlays with: compiled or prolog")] = "compiled",
+    task: Annotated[
+        str | None,
+        typer.Option(help="another task than the kitchen, as MODULE:NAME (e.g. tmo.examples.taxi:task)"),
+    ] = None,
 ) -> None:
     """A web console over a session: the policy and its overlays, live; steer it by typing."""
     import uvicorn
 
     from tmo.console.app import create_app
-    from tmo.learning.checkpoint import load
-    from tmo.session.engine import Session
+    from tmo.errors import TmoError
 
     _check_backend(backend)
-    chosen = all_meals_or_exit(meal)
-    dqn, _ = load(Path(model) if model else _default_model())
-    app_ = create_app(lambda: Session(dqn, chosen, seed=seed, backend=backend), hosts=(host,))
+    if task:
+        from tmo.session.task_session import TaskSession
+        from tmo.tasks import load_task
+
+        try:
+            chosen_task = load_task(task)
+            policy = chosen_task.load_policy(model)
+            app_ = create_app(
+                lambda: TaskSession(chosen_task, policy, seed=seed, backend=backend), hosts=(host,)
+            )
+        except (TmoError, OSError, ValueError) as error:
+            console.print(f"[red]{escape(str(error))}[/]", highlight=False)
+            raise typer.Exit(2) from None
+    else:
+        from tmo.learning.checkpoint import load
+        from tmo.session.engine import Session
+
+        chosen = all_meals_or_exit(meal)
+        dqn, _ = load(Path(model) if model else _default_model())
+        app_ = create_app(lambda: Session(dqn, chosen, seed=seed, backend=backend), hosts=(host,))
     console.print(f"tmo console on http://{host}:{port}/")
     uvicorn.run(app_, host=host, port=port, log_level="warning")
 

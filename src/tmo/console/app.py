@@ -45,7 +45,7 @@ MAX_BODY = 16 * 1024
 CHANGING = ("POST", "PUT", "PATCH", "DELETE")
 
 
-def create_app(new_session: Callable[[], Session], hosts: tuple[str, ...] = ()) -> FastAPI:
+def create_app(new_session: Callable[[], Any], hosts: tuple[str, ...] = ()) -> FastAPI:
     """`hosts`: names the server answers to beyond the loopback ones (the address it is bound to)."""
     app = FastAPI(title="tmo console", docs_url="/api/docs", openapi_url="/api/openapi.json")
     allowed = {h.strip("[]").lower() for h in (*LOOPBACK, *hosts)}
@@ -78,25 +78,18 @@ def create_app(new_session: Callable[[], Session], hosts: tuple[str, ...] = ()) 
     holder = {"session": new_session(), "replies": []}
 
     def view() -> dict[str, Any]:
-        session: Session = holder["session"]
-        state, goal = session.env.state, session.env.goal
-        kitchen = [f for f, on in zip(FEATURES, state, strict=True) if on and not f.startswith("in_storage")]
+        session = holder["session"]
         actions = [a for e in session.events for a in e.get("actions", [])]
         return {
-            "meal": str(session.meal),
-            "goal": [g for g, on in zip(GOAL_FEATURES, goal, strict=True) if on],
-            "kitchen": kitchen,
-            "dishes_done": [d for d in DISHES if state[FEATURES.index(f"done({d})")]],
-            "errors": dict(session.env.errors),
+            **world(session),
             "finished": session.finished,
-            "pending_correction": None if session.env.pending is None else NAMES[session.env.pending],
             "rules": session.rules(),
             "decision": [] if session.finished else session.decision_view(),
             "history": [
                 {
                     "step": a["step"],
                     "action": a["action"],
-                    "judgement": a["judgement"],
+                    "judgement": a.get("judgement", ""),
                     "says": a["robot_says"],
                 }
                 for a in actions
@@ -158,6 +151,46 @@ def create_app(new_session: Callable[[], Session], hosts: tuple[str, ...] = ()) 
         return {"status": "ok"}
 
     return app
+
+
+def world(session: Any) -> dict[str, Any]:
+    """What the page shows of the task's world: a title, a heading and lines for the left panel, a
+    status line and an example directive — and, for the kitchen, its own fields as well."""
+    if isinstance(session, Session):
+        state, goal = session.env.state, session.env.goal
+        kitchen = [f for f, on in zip(FEATURES, state, strict=True) if on and not f.startswith("in_storage")]
+        goal_names = [g for g, on in zip(GOAL_FEATURES, goal, strict=True) if on]
+        done = [d for d in DISHES if state[FEATURES.index(f"done({d})")]]
+        errors = dict(session.env.errors)
+        pending = None if session.env.pending is None else NAMES[session.env.pending]
+        return {
+            "title": f"the person wants: {session.meal} (the robot does not know)",
+            "heading": "Kitchen",
+            "lines": [
+                "goal: " + (", ".join(goal_names) if goal_names else "none yet"),
+                *kitchen,
+                "dishes done: " + (", ".join(done) or "none"),
+                f"corrections so far: {errors['wrong']} wrong, {errors['wrong_support']} wrong support",
+            ],
+            "status": "the meal is done"
+            if session.finished
+            else (f"next: the person's correction, {pending}" if pending else ""),
+            "placeholder": "don't use anything with dairy",
+            "meal": str(session.meal),
+            "goal": goal_names,
+            "kitchen": kitchen,
+            "dishes_done": done,
+            "errors": errors,
+            "pending_correction": pending,
+        }
+    examples = session.task.phrasebook.examples
+    return {
+        "title": f"task: {session.task.name}",
+        "heading": session.task.name.capitalize(),
+        "lines": [*session.describe_state(), f"steps: {session.steps}, reward: {session.total_reward:g}"],
+        "status": "the episode is over" if session.finished else "",
+        "placeholder": examples[0] if examples else "",
+    }
 
 
 def _refusal(request: Request, allowed: set[str]) -> tuple[int, str] | None:
