@@ -160,3 +160,25 @@ def test_load_task_names_what_is_wrong():
     with pytest.raises(TaskError, match=r"not a tmo\.tasks\.Task"):
         load_task("tmo.examples.taxi:ACTIONS")
     assert load_task("tmo.examples.taxi").domain().n_actions == len(ACTIONS)
+
+
+def test_the_kitchen_is_a_task_too_and_the_default(tmp_path):
+    kitchen = load_task("tmo.kitchen.task:task")
+    assert kitchen.own_session and kitchen.domain().n_actions > 50
+    env = kitchen.make_env()
+    observation, _ = env.reset(seed=0)
+    assert kitchen.describe(observation) and kitchen.action_phrase("wait") == "wait"
+    script = tmp_path / "s.txt"
+    script.write_text("step\n")
+    runner = CliRunner()
+    model = tmp_path / "m"
+    assert (
+        runner.invoke(app, ["train", "--meals", "2", "--episodes", "2", "--out", str(model)]).exit_code == 0
+    )
+    out = [tmp_path / "a.json", tmp_path / "b.json"]
+    for extra, path in zip(([], ["--task", "tmo.kitchen.task:task"]), out, strict=True):
+        result = runner.invoke(
+            app, ["session", "--model", str(model), "--script", str(script), "--out", str(path), *extra]
+        )
+        assert result.exit_code == 0, result.output
+    assert out[0].read_text() == out[1].read_text() and "meal_id" in out[0].read_text()

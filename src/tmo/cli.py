@@ -239,33 +239,17 @@ def _check_backend(backend: str) -> None:
 
 
 def _default_model() -> Path:
-    """A goal-conditioned base model (50 meals, 500 episodes, seed 0), trained once and cached."""
-    import hashlib
-    import os
-
-    from tmo.kitchen.meals import sample_meals
-    from tmo.learning.checkpoint import save
-    from tmo.learning.config import DQNConfig
-    from tmo.learning.protocol import train_base
-
-    config = DQNConfig(goal_conditioned=True, seed=0)
-    # Named by its settings too, so a model cached under other defaults is never picked up.
-    settings = hashlib.sha256(json.dumps(config.to_dict(), sort_keys=True).encode()).hexdigest()[:10]
-    cache = (
-        Path(os.environ.get("TMO_CACHE", Path.home() / ".cache" / "tmo"))
-        / "models"
-        / f"goal-50x500-seed0-{settings}"
-    )
-    if (cache / "model.pt").is_file():
-        return cache
+    """The cached default base model, trained (with a progress bar) the first time."""
     from rich.progress import Progress
 
-    training, _ = sample_meals(0, 50)
+    from tmo.learning.default_model import EPISODES, cached_default_model, default_model
+
+    cached = cached_default_model()
+    if cached is not None:
+        return cached
     with Progress(console=console, transient=True) as progress:
-        task = progress.add_task("training a base model (once; it is cached)", total=500)
-        model, _ = train_base(training, 500, config, lambda _r: progress.advance(task))
-    save(model, cache, {"training_meals": [m.index for m in training], "episodes": 500, "seed": 0})
-    return cache
+        task = progress.add_task("training a base model (once; it is cached)", total=EPISODES)
+        return default_model(lambda _record: progress.advance(task))
 
 
 @app.command()
@@ -287,7 +271,9 @@ def session(
     backend: Annotated[str, typer.Option(help="evaluate overlays with: compiled or prolog")] = "compiled",
     task: Annotated[
         str | None,
-        typer.Option(help="another task than the kitchen, as MODULE:NAME (e.g. tmo.examples.taxi:task)"),
+        typer.Option(
+            help="the task, as MODULE:NAME (default: the kitchen, tmo.kitchen.task:task; also tmo.examples.taxi:task)"
+        ),
     ] = None,
 ) -> None:
     """The robot works through a meal; steer it with directives, corrections and questions."""
@@ -298,6 +284,7 @@ def session(
     from tmo.session.journal import read as read_journal
 
     try:
+        task = _generic_task(task)
         lines = terminal.read_script(Path(script)) if script else None  # before anything is journaled
         resumes_task = bool(resume) and Path(resume).is_file() and "task" in read_journal(resume).header
         if task or resumes_task:
@@ -373,7 +360,9 @@ def console_command(
     backend: Annotated[str, typer.Option(help="evaluate overlays with: compiled or prolog")] = "compiled",
     task: Annotated[
         str | None,
-        typer.Option(help="another task than the kitchen, as MODULE:NAME (e.g. tmo.examples.taxi:task)"),
+        typer.Option(
+            help="the task, as MODULE:NAME (default: the kitchen, tmo.kitchen.task:task; also tmo.examples.taxi:task)"
+        ),
     ] = None,
 ) -> None:
     """A web console over a session: the policy and its overlays, live; steer it by typing."""
@@ -383,6 +372,11 @@ def console_command(
     from tmo.errors import TmoError
 
     _check_backend(backend)
+    try:
+        task = _generic_task(task)
+    except TmoError as error:
+        console.print(f"[red]{escape(str(error))}[/]", highlight=False)
+        raise typer.Exit(2) from None
     if task:
         from tmo.session.task_session import TaskSession
         from tmo.tasks import load_task
@@ -405,6 +399,16 @@ def console_command(
         app_ = create_app(lambda: Session(dqn, chosen, seed=seed, backend=backend), hosts=(host,))
     console.print(f"tmo console on http://{host}:{port}/")
     uvicorn.run(app_, host=host, port=port, log_level="warning")
+
+
+def _generic_task(spec: str | None) -> str | None:
+    """The task spec if it names a task run by the generic session; None for the kitchen (the
+    default), which brings its own session."""
+    if spec is None:
+        return None
+    from tmo.tasks import load_task
+
+    return None if load_task(spec).own_session else spec
 
 
 def all_meals_or_exit(meal: int):

@@ -39,12 +39,16 @@ class Task:
     name: str
     make_env: Callable[[], Any]  # a fresh Gymnasium env
     domain: Callable[[], Domain]
-    phrasebook: Phrasebook
+    phrasebook: Phrasebook | None  # None only for a task with a session (and interpreter) of its own
     load_policy: Callable[[str | None], TaskPolicy]  # a model path, or None for the task's default
     describe: Callable[[Any], Sequence[str]]  # an observation, as lines a person reads
     action_phrase: Callable[[str], str] = lambda name: name  # "north" -> "go north"
     state_of: Callable[[Any, Any], Any] | None = None  # (env, observation) -> what predicates read
     max_steps: int = 200
+    # The kitchen brings a session of its own (tmo.session.engine.Session: a simulated person who
+    # judges and corrects, meal preferences, its own interpreter); the CLI and the console run it
+    # with the kitchen's options. Every other task gets tmo.session.task_session.TaskSession.
+    own_session: bool = False
 
 
 def load_task(spec: str) -> Task:
