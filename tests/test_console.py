@@ -284,15 +284,28 @@ def taxi_app():
 
 @pytest.fixture(scope="module")
 def taxi_server():
-    port, running = serve(taxi_app())
-    thread = threading.Thread(target=running.run, daemon=True)
-    thread.start()
-    deadline = time.time() + 30
-    while not running.started and time.time() < deadline:
-        time.sleep(0.05)
-    yield f"http://127.0.0.1:{port}"
-    running.should_exit = True
-    thread.join(timeout=10)
+    """`tmo console --task tmo.examples.taxi:task`, the command itself, in a process of its own."""
+    import subprocess
+    import sys
+
+    import httpx
+
+    with socket.socket() as probe:
+        probe.bind(("127.0.0.1", 0))
+        port = probe.getsockname()[1]
+    command = ["console", "--task", "tmo.examples.taxi:task", "--port", str(port), "--seed", "2"]
+    process = subprocess.Popen([sys.executable, "-c", "from tmo.cli import app; app()", *command])
+    url = f"http://127.0.0.1:{port}"
+    deadline = time.time() + 60
+    while time.time() < deadline:
+        try:
+            if httpx.get(f"{url}/api/health", timeout=1).status_code == 200:
+                break
+        except httpx.HTTPError:
+            time.sleep(0.1)
+    yield url
+    process.terminate()
+    process.wait(timeout=10)
 
 
 def test_the_console_serves_any_task_through_the_same_api():
