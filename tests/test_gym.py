@@ -154,3 +154,16 @@ def test_maskable_ppo_obeys_the_rules_through_the_wrapper_with_no_other_change()
     assert info["overlays"]["trace"] is not None and info["overlays"]["active"]
     steered = SteeredPolicy(model, stack)  # MaskablePPO's logits, steered like any policy's
     assert steered.predict(observation, deterministic=True)[0] != NORTH
+
+
+@pytest.mark.parametrize("algorithm", ["A2C", "QRDQN", "MaskablePPO"])
+def test_evaluate_policy_runs_every_other_steered_algorithm_within_the_rule(models, algorithm):
+    if algorithm == "MaskablePPO":
+        from sb3_contrib import MaskablePPO
+
+        model = MaskablePPO(
+            "MlpPolicy", OverlayMask(gym.make(ENV_ID), no_north()), n_steps=256, seed=0, device="cpu"
+        )
+    else:
+        model = models[algorithm]
+    assert norths_over_episodes(SteeredPolicy(model, no_north()), episodes=8)["north"] == 0
