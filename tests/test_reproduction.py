@@ -2,11 +2,14 @@
 
 import json
 
+import pytest
 from typer.testing import CliRunner
 
 from tmo.cli import app
 from tmo.experiments.case_studies import CASE_STUDIES
+from tmo.experiments.executors import Job, JobFailed, LocalExecutor
 from tmo.experiments.imperfect import noisy_kitchen
+from tmo.experiments.jobs import fig3_job
 from tmo.experiments.reproduce import reproduce
 from tmo.experiments.settings import Protocol
 from tmo.kitchen.meals import all_meals
@@ -31,27 +34,38 @@ TINY = Protocol(
 )
 
 
-def test_the_same_seed_reproduces_the_same_numbers(tmp_path):
+RESULTS = (
+    "fig3.csv",
+    "fig4.csv",
+    "imperfect.csv",
+    "case_studies.json",
+    "training.csv",
+    "fit.csv",
+    "ablations.csv",
+    "budget.csv",
+    "changes.csv",
+    "floor.json",
+)
+
+
+@pytest.fixture(scope="module")
+def ray_executor():
+    from tmo.experiments.executors import RayExecutor
+
+    executor = RayExecutor(workers=2)
+    yield executor
+    executor.shutdown()
+
+
+def test_the_same_seed_reproduces_the_same_numbers_wherever_the_jobs_run(tmp_path, ray_executor):
+    """Two worker processes, and Ray tasks: the same bytes in every file (the quick protocol is
+    compared the same way from the command line, and the reproduction's own full runs twice)."""
     outputs = []
-    for run in ("one", "two"):
-        reproduce(tmp_path / run, TINY, workers=1)
-        outputs.append(
-            {
-                name: (tmp_path / run / name).read_text()
-                for name in (
-                    "fig3.csv",
-                    "fig4.csv",
-                    "imperfect.csv",
-                    "case_studies.json",
-                    "training.csv",
-                    "fit.csv",
-                    "ablations.csv",
-                    "budget.csv",
-                    "floor.json",
-                )
-            }
-        )
+    for run, executor in (("two", LocalExecutor(2)), ("ray", ray_executor)):
+        reproduce(tmp_path / run, TINY, executor=executor)
+        outputs.append({name: (tmp_path / run / name).read_bytes() for name in RESULTS})
     assert outputs[0] == outputs[1]
+    outputs = [{name: text.decode() for name, text in outputs[0].items()}]
     fig3 = outputs[0]["fig3.csv"].splitlines()
     assert fig3[0].startswith("experiment,seed,family,training_meals,agent,meal,errors")
     assert len(fig3) == 1 + 2 * len(AGENTS) * 2  # families × agents × test meals
@@ -62,10 +76,51 @@ def test_the_same_seed_reproduces_the_same_numbers(tmp_path):
     assert floor["goal+memory"]["errors"] < floor["goal"]["errors"] < floor["no_goal"]["errors"]
 
 
-def test_the_quick_protocol_runs_end_to_end(tmp_path):
-    out = tmp_path / "quick"
-    result = CliRunner().invoke(app, ["reproduce", "--quick", "--out", str(out)])
-    assert result.exit_code == 0, result.output
+@pytest.fixture(scope="module")
+def quick_runs(tmp_path_factory):
+    """`tmo reproduce --quick` from the command line, on the local executor and on Ray."""
+    root = tmp_path_factory.mktemp("quick")
+    outputs = {}
+    for name, extra in (("local", []), ("ray", ["--executor", "ray"])):
+        outputs[name] = root / name
+        result = CliRunner().invoke(app, ["reproduce", "--quick", "--out", str(outputs[name]), *extra])
+        assert result.exit_code == 0, result.output
+    return outputs
+
+
+def test_the_quick_protocol_gives_the_same_files_on_ray_as_on_the_local_executor(quick_runs):
+    for name in RESULTS:
+        assert (quick_runs["ray"] / name).read_bytes() == (quick_runs["local"] / name).read_bytes(), name
+    local, ray = (json.loads((quick_runs[k] / "manifest.json").read_text()) for k in ("local", "ray"))
+    assert local["executor"] == "local" and ray["executor"] == "ray" and ray["cluster_cpus"] >= 1
+
+
+@pytest.mark.parametrize("where", ["local", "ray"])
+def test_a_failing_job_is_reported_with_its_name_and_traceback(where, ray_executor):
+    executor = LocalExecutor(1) if where == "local" else ray_executor
+    broken = Job("fig3 with no protocol", fig3_job, (True, 3, 0, "not a protocol"), 1)
+    with pytest.raises(JobFailed, match="fig3 with no protocol") as failure:
+        executor.run([broken])
+    assert "Traceback" in failure.value.trace and "AttributeError" in failure.value.trace
+
+
+def test_seeds_widen_the_protocol():
+    from tmo.errors import TmoError
+    from tmo.experiments.settings import parse_seeds
+
+    assert parse_seeds("5") == (0, 1000, 888888, 1, 2) and parse_seeds("0,7,42") == (0, 7, 42)
+    assert parse_seeds("7,") == (7,)
+    for bad in ("", "x", "0,0", "-3", "0"):
+        with pytest.raises(TmoError):
+            parse_seeds(bad)
+    result = CliRunner().invoke(app, ["reproduce", "--quick", "--seeds", "0,0"])
+    assert result.exit_code == 2 and "listed twice" in result.output
+    result = CliRunner().invoke(app, ["reproduce", "--quick", "--address", "x:1"])
+    assert result.exit_code == 2 and "--executor ray" in result.output
+
+
+def test_the_quick_protocol_runs_end_to_end(quick_runs, tmp_path):
+    out = quick_runs["local"]
     for name in (
         "fig3.png",
         "fig4.png",

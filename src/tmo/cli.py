@@ -52,25 +52,52 @@ def reproduce(
     quick: Annotated[bool, typer.Option("--quick", help="a reduced protocol, end to end in minutes")] = False,
     workers: Annotated[int | None, typer.Option(help="parallel workers (default: one per core)")] = None,
     backend: Annotated[str, typer.Option(help="evaluate overlays with: compiled or prolog")] = "compiled",
+    executor: Annotated[str, typer.Option(help="where the jobs run: local (processes) or ray")] = "local",
+    address: Annotated[
+        str | None, typer.Option(help="a Ray cluster's address (HOST:6379); default: a local Ray instance")
+    ] = None,
+    seeds: Annotated[
+        str | None,
+        typer.Option(
+            help="how many seeds (N: the known implementation's 0, 1000, 888888, then 1, 2, …) or which (0,7,42)"
+        ),
+    ] = None,
 ) -> None:
     """Fig. 3, Fig. 4, Tables 3–5, the case studies and the imperfect-predicate study (§5)."""
     import dataclasses
 
     from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 
+    from tmo.errors import TmoError
+    from tmo.experiments.executors import JobFailed
+    from tmo.experiments.executors import executor as make_executor
     from tmo.experiments.reproduce import reproduce as run_reproduction
-    from tmo.experiments.settings import Protocol
+    from tmo.experiments.settings import Protocol, parse_seeds
 
     _check_backend(backend)
     protocol = dataclasses.replace(Protocol.quick_protocol() if quick else Protocol.full(), backend=backend)
+    try:
+        if seeds is not None:
+            protocol = dataclasses.replace(protocol, seeds=parse_seeds(seeds))
+        runner = make_executor(executor, address, workers)
+    except TmoError as error:
+        console.print(f"[red]{escape(str(error))}[/]", highlight=False)
+        raise typer.Exit(2) from None
     columns = (
         TextColumn("{task.description}"),
         BarColumn(),
         TextColumn("{task.percentage:>3.0f}%"),
         TimeElapsedColumn(),
     )
-    with Progress(*columns, console=console) as progress:
-        manifest = run_reproduction(Path(out), protocol, workers, progress)
+    try:
+        with Progress(*columns, console=console) as progress:
+            manifest = run_reproduction(Path(out), protocol, workers, progress, runner)
+    except JobFailed as error:
+        console.print(f"[red]{escape(str(error))}[/]", highlight=False)
+        raise typer.Exit(1) from None
+    finally:
+        if hasattr(runner, "shutdown"):
+            runner.shutdown()
     console.print(f"done in {manifest['seconds']:.0f} s: {escape(out)}/report.md")
 
 

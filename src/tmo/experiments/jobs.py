@@ -7,7 +7,6 @@ Fig. 4 trains on its first 50 and retrains on the test meals.
 
 from __future__ import annotations
 
-from pathlib import Path
 from typing import Any
 
 from tmo.experiments.settings import Protocol
@@ -48,16 +47,19 @@ def fig3_job(
     return rows
 
 
-def fig4_job(goal: bool, seed: int, protocol: Protocol, models_dir: str) -> list[dict[str, Any]]:
-    """Train on 50 meals for 500 episodes; retrain a copy per new meal for 10 episodes, per agent."""
+def fig4_job(goal: bool, seed: int, protocol: Protocol) -> list[dict[str, Any]]:
+    """Train on 50 meals for 500 episodes; retrain a copy per new meal for 10 episodes, per agent.
+    The trained model comes back as a row of its own (its files as bytes: no disk is shared with a
+    Ray worker), which the driver saves under models/."""
     pool, test = meal_split(seed, protocol)
     training = pool[: protocol.fig4_meals]
     model, records = train_base(training, protocol.fig4_episodes, DQNConfig(goal_conditioned=goal, seed=seed))
-    checkpoint.save(
-        model,
-        Path(models_dir) / f"fig4-{family_name(goal)}-seed{seed}",
-        {"training_meals": [m.index for m in training], "episodes": protocol.fig4_episodes, "seed": seed},
-    )
+    extra = {"training_meals": [m.index for m in training], "episodes": protocol.fig4_episodes, "seed": seed}
+    saved = {
+        "experiment": "model",
+        "name": model_name(goal, seed),
+        "files": checkpoint.to_files(model, extra),
+    }
     where = {"training_meals": protocol.fig4_meals}
     rows = health_rows(model, records, training, "fig4", seed, goal, **where)
     meals = test[: protocol.retrain_meals]
@@ -66,7 +68,11 @@ def fig4_job(goal: bool, seed: int, protocol: Protocol, models_dir: str) -> list
             rows += [
                 _row(record, "fig4", seed, goal, agent, episode=k) for k, record in enumerate(per_meal, 1)
             ]
-    return rows
+    return [*rows, saved]
+
+
+def model_name(goal: bool, seed: int) -> str:
+    return f"fig4-{family_name(goal)}-seed{seed}"
 
 
 def health_rows(model, records, training, experiment, seed, goal, **where) -> list[dict[str, Any]]:

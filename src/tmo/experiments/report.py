@@ -72,7 +72,7 @@ def write_report(
         f"meals × {protocol['epochs']} epochs, tested on {protocol['test_meals']} new meals; Fig. 4: "
         f"{protocol['fig4_meals']} meals × {protocol['fig4_episodes']} episodes, retrained {protocol['retrain_episodes']} "
         f"episodes on each of {protocol['retrain_meals']} new meals. Wall time {manifest['seconds']:.0f} s with "
-        f"{manifest['workers']} workers on {manifest['cores']} cores. Errors are the person's corrections: completely "
+        f"{_where(manifest)}. Errors are the person's corrections: completely "
         "wrong actions plus wrong support types. Intervals are 95% t-intervals over meals (and seeds); p-values are "
         "paired t-tests over the same meals unless said otherwise. The overlay agents differ only in the generated "
         'support overlay: "overlay" applies the paper\'s printed transfer as a replacement (the desired twin takes the '
@@ -560,3 +560,13 @@ def _rq4(fig3, final, changes=()) -> str:
             "once the policy is retrained (Table 5)."
         )
     return text
+
+
+def _where(manifest: dict[str, Any]) -> str:
+    """Where the jobs ran, as the manifest records it."""
+    if manifest.get("executor") == "ray":
+        return (
+            f"Ray tasks ({manifest.get('address', 'local')} instance: {manifest.get('cluster_cpus', '?')} CPUs "
+            f"on {manifest.get('nodes', '?')} node(s))"
+        )
+    return f"{manifest.get('workers', '?')} workers on {manifest.get('cores', '?')} cores"

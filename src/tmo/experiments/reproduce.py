@@ -15,12 +15,10 @@ from __future__ import annotations
 
 import csv
 import json
-import multiprocessing
 import os
 import platform
 import re
 import time
-from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 from typing import Any
 
@@ -29,85 +27,75 @@ import numpy as np
 from tmo.experiments import plots
 from tmo.experiments.ablations import ablation_job, ablation_weight
 from tmo.experiments.case_studies import CASE_STUDIES, run_case_study
+from tmo.experiments.executors import Job, LocalExecutor
 from tmo.experiments.floor import aliasing_floor
 from tmo.experiments.imperfect import imperfect_rows
-from tmo.experiments.jobs import family_name, fig3_job, fig3_weight, fig4_job, fig4_weight, meal_split
+from tmo.experiments.jobs import (
+    family_name,
+    fig3_job,
+    fig3_weight,
+    fig4_job,
+    fig4_weight,
+    meal_split,
+    model_name,
+)
 from tmo.experiments.report import write_report
 from tmo.experiments.settings import Protocol
 from tmo.learning import checkpoint
 from tmo.learning.protocol import evaluate
 
 
-def reproduce(out: Path, protocol: Protocol, workers: int | None = None, progress=None) -> dict[str, Any]:
+def reproduce(
+    out: Path, protocol: Protocol, workers: int | None = None, progress=None, executor=None
+) -> dict[str, Any]:
+    """Every job on `executor` (default: a process pool of `workers` on this machine): first the
+    trainings and evaluations, then the case studies and the noise study on the goal family's
+    first Fig. 4 model. Rows are gathered in a fixed order, so the files do not depend on where or
+    when each job ran."""
     start = time.perf_counter()
     out.mkdir(parents=True, exist_ok=True)
     models = out / "models"
     models.mkdir(exist_ok=True)
-    workers = workers or max(1, os.cpu_count() or 1)
-    jobs: list[tuple[Any, tuple, int]] = []
-    for seed in protocol.seeds:
-        for goal in protocol.families:
-            jobs.append((fig4_job, (goal, seed, protocol, str(models)), fig4_weight(protocol)))
-            for size in protocol.training_sizes:
-                jobs.append((fig3_job, (goal, size, seed, protocol), fig3_weight(size, protocol)))
-            for size in protocol.budget_sizes:
-                budget = (goal, size, seed, protocol, protocol.budget_episodes)
-                jobs.append((fig3_job, budget, protocol.budget_episodes + 4 * protocol.test_meals))
-        for variant in protocol.ablations:
-            jobs.append((ablation_job, (variant, seed, protocol), ablation_weight(protocol)))
-    for goal in protocol.families:
-        for memory in (False, True):
-            jobs.append((floor_job, (goal, memory), 2000))
-    jobs.sort(key=lambda job: -job[2])  # longest first, so the cores finish together
-    total = sum(weight for *_, weight in jobs)
-    task = progress.add_task("training and testing", total=total) if progress else None
-    results: dict[int, list[dict[str, Any]]] = {}
-    context = multiprocessing.get_context("spawn")
-    with ProcessPoolExecutor(max_workers=workers, mp_context=context, initializer=_die_with_parent) as pool:
-        futures = {pool.submit(fn, *args): (i, weight) for i, (fn, args, weight) in enumerate(jobs)}
-        for future, (i, weight) in futures.items():
-            results[i] = future.result()
-            if progress:
-                progress.advance(task, weight)
-    rows = [row for i in sorted(results, key=lambda i: _job_order(jobs[i])) for row in results[i]]
+    executor = executor or LocalExecutor(workers)
+    first = training_jobs(protocol)
+    task = progress.add_task("training and testing", total=sum(j.weight for j in first)) if progress else None
+    rows = _gathered(first, executor.run(first, lambda job: progress and progress.advance(task, job.weight)))
     by_experiment: dict[str, list[dict[str, Any]]] = {}
     for row in rows:
         by_experiment.setdefault(row["experiment"], []).append(row)
+    for saved in by_experiment.pop("model", []):
+        checkpoint.write_files(saved["files"], models / saved["name"])
     floor = {
         f"{family_name(r['goal'])}{'+memory' if r['memory'] else ''}": r["floor"]
         for r in by_experiment.get("floor", [])
     }
 
     seed = protocol.seeds[0]
-    model, _ = checkpoint.load(models / f"fig4-{family_name(True)}-seed{seed}")
+    files = _model_files(models / model_name(True, seed))
+    second = [
+        Job(f"case study ({case.name})", case_study_job, (i, files, seed, protocol.backend), 1)
+        for i, case in enumerate(CASE_STUDIES)
+    ]
+    second.append(Job("imperfect predicates", noise_job, (files, seed, protocol), 1))
     steps = (
-        progress.add_task("case studies and imperfect predicates", total=len(CASE_STUDIES) + 1)
-        if progress
-        else None
+        progress.add_task("case studies and imperfect predicates", total=len(second)) if progress else None
     )
-    cases = []
-    for case in CASE_STUDIES:
-        cases.append(run_case_study(case, model, seed, protocol.backend))
-        if progress:
-            progress.advance(steps)
-    _, test = meal_split(seed, protocol)
-    noise_meals = test[: protocol.noise_meals]
-    imperfect = imperfect_rows(
-        model, noise_meals, protocol.noise_levels, protocol.thresholds, seed, protocol.backend
+    later = _gathered(
+        second, executor.run(second, lambda job: progress and progress.advance(steps, job.weight))
     )
-    base_reference = float(np.mean([r.errors for r in evaluate(model, noise_meals, "base", seed)]))
-    if progress:
-        progress.advance(steps)
+    cases = [r["result"] for r in later if r["experiment"] == "case"]
+    imperfect = [r for r in later if r["experiment"] == "imperfect"]
+    base_reference = next(r["errors"] for r in later if r["experiment"] == "noise_base")
 
     for experiment, name in FILES.items():
         _write_csv(out / name, by_experiment.get(experiment, []))
-    _write_csv(out / "imperfect.csv", imperfect)
+    _write_csv(out / "imperfect.csv", [{k: v for k, v in r.items() if k != "experiment"} for r in imperfect])
     (out / "floor.json").write_text(json.dumps(floor, indent=1))
     (out / "case_studies.json").write_text(json.dumps(cases, indent=1, ensure_ascii=False))
     manifest = {
         "protocol": protocol.to_dict(),
         "seconds": round(time.perf_counter() - start, 1),
-        "workers": workers,
+        **executor.describe(),
         "cores": os.cpu_count(),
         "base_reference": base_reference,  # the base on the noise study's meals
         **machine_details(),
@@ -115,6 +103,73 @@ def reproduce(out: Path, protocol: Protocol, workers: int | None = None, progres
     (out / "manifest.json").write_text(json.dumps(manifest, indent=1))
     render(out)
     return manifest
+
+
+def training_jobs(protocol: Protocol) -> list[Job]:
+    """Each training with its evaluations, each ablation and the aliasing floors, longest first."""
+    jobs = []
+    for seed in protocol.seeds:
+        for goal in protocol.families:
+            family = family_name(goal)
+            jobs.append(
+                Job(f"fig4 {family} seed {seed}", fig4_job, (goal, seed, protocol), fig4_weight(protocol))
+            )
+            for size in protocol.training_sizes:
+                jobs.append(
+                    Job(
+                        f"fig3 {family} {size} meals seed {seed}",
+                        fig3_job,
+                        (goal, size, seed, protocol),
+                        fig3_weight(size, protocol),
+                    )
+                )
+            for size in protocol.budget_sizes:
+                budget = (goal, size, seed, protocol, protocol.budget_episodes)
+                weight = protocol.budget_episodes + 4 * protocol.test_meals
+                jobs.append(Job(f"fig3 budget {family} {size} meals seed {seed}", fig3_job, budget, weight))
+        for variant in protocol.ablations:
+            jobs.append(
+                Job(
+                    f"ablation {variant} seed {seed}",
+                    ablation_job,
+                    (variant, seed, protocol),
+                    ablation_weight(protocol),
+                )
+            )
+    for goal in protocol.families:
+        for memory in (False, True):
+            name = f"floor {family_name(goal)}{' memory' if memory else ''}"
+            jobs.append(Job(name, floor_job, (goal, memory), 2000))
+    return sorted(jobs, key=lambda job: -job.weight)  # longest first, so the cores finish together
+
+
+def case_study_job(
+    index: int, model_files: dict[str, bytes], seed: int, backend: str
+) -> list[dict[str, Any]]:
+    model, _ = checkpoint.from_files(model_files)
+    return [{"experiment": "case", "result": run_case_study(CASE_STUDIES[index], model, seed, backend)}]
+
+
+def noise_job(model_files: dict[str, bytes], seed: int, protocol: Protocol) -> list[dict[str, Any]]:
+    """The imperfect-predicate study, and the base on the same meals for reference."""
+    model, _ = checkpoint.from_files(model_files)
+    _, test = meal_split(seed, protocol)
+    meals = test[: protocol.noise_meals]
+    rows = imperfect_rows(model, meals, protocol.noise_levels, protocol.thresholds, seed, protocol.backend)
+    base = float(np.mean([r.errors for r in evaluate(model, meals, "base", seed)]))
+    return [{"experiment": "imperfect", **row} for row in rows] + [
+        {"experiment": "noise_base", "errors": base}
+    ]
+
+
+def _gathered(jobs: list[Job], results: list[list[dict[str, Any]]]) -> list[dict[str, Any]]:
+    """Every job's rows, in an order fixed by the jobs themselves (never by completion)."""
+    order = sorted(range(len(jobs)), key=lambda i: _job_order(jobs[i]))
+    return [row for i in order for row in results[i]]
+
+
+def _model_files(directory: Path) -> dict[str, bytes]:
+    return {path.name: path.read_bytes() for path in directory.iterdir() if path.is_file()}
 
 
 # The raw results, by the experiment named in each row, and the file each is written to.
@@ -193,20 +248,8 @@ def _numpy_blas() -> str:
     return f"{blas.get('name', '')} {blas.get('version', '')}".strip()
 
 
-def _die_with_parent() -> None:
-    """A worker ends when the reproduction does, even if that is killed (Linux); elsewhere a no-op."""
-    try:
-        import ctypes
-        import signal
-
-        ctypes.CDLL("libc.so.6", use_errno=True).prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG
-    except (OSError, AttributeError):
-        pass
-
-
-def _job_order(job) -> tuple:
-    fn, args, _ = job
-    return (fn.__name__, *[a for a in args if isinstance(a, bool | int | str)])
+def _job_order(job: Job) -> tuple:
+    return (job.fn.__name__, *[a for a in job.args if isinstance(a, bool | int | str)])
 
 
 def _read_csv(path: Path) -> list[dict[str, Any]]:

@@ -65,3 +65,26 @@ class Protocol:
 
     def to_dict(self) -> dict:
         return asdict(self)
+
+
+KNOWN_SEEDS = (0, 1000, 888888)  # the known implementation's
+
+
+def parse_seeds(text: str) -> tuple[int, ...]:
+    """`--seeds`: a count N (the known implementation's three first, then 1, 2, 3, …) or a list
+    "0,7,42" of distinct seeds."""
+    from tmo.errors import TmoError
+
+    parts = [p.strip() for p in str(text).split(",") if p.strip()]
+    if not parts or not all(p.isascii() and p.isdigit() for p in parts):
+        raise TmoError(f"--seeds takes a count (5) or a list of seeds (0,7,42), got {text!r}")
+    numbers = [int(p[:12]) for p in parts]
+    if len(numbers) == 1 and "," not in str(text):
+        count = numbers[0]
+        if not 1 <= count <= 1000:
+            raise TmoError(f"--seeds {count}: a count from 1 to 1000")
+        extra = (n for n in range(1, count + len(KNOWN_SEEDS) + 1) if n not in KNOWN_SEEDS)
+        return (KNOWN_SEEDS + tuple(extra))[:count]
+    if len(set(numbers)) != len(numbers):
+        raise TmoError(f"--seeds {text}: a seed is listed twice")
+    return tuple(numbers)

@@ -96,3 +96,32 @@ def load(directory: str | Path) -> tuple[DQN, dict[str, Any]]:
             f"{weights} has weights that are NaN or infinite ({', '.join(broken)}): retrain the model"
         )
     return model, meta
+
+
+def to_files(model: DQN, extra: dict[str, Any] | None = None) -> dict[str, bytes]:
+    """The checkpoint's files as bytes, to send where no disk is shared (a Ray worker's result)."""
+    import tempfile
+
+    with tempfile.TemporaryDirectory() as scratch:
+        directory = save(model, Path(scratch) / "model", extra)
+        return {name: (directory / name).read_bytes() for name in (WEIGHTS, METADATA)}
+
+
+def from_files(files: dict[str, bytes]) -> tuple[DQN, dict[str, Any]]:
+    """`load` of a checkpoint given as bytes (to_files), with the same checks."""
+    import tempfile
+
+    with tempfile.TemporaryDirectory() as scratch:
+        directory = Path(scratch) / "model"
+        write_files(files, directory)
+        return load(directory)
+
+
+def write_files(files: dict[str, bytes], directory: str | Path) -> Path:
+    directory = Path(directory)
+    directory.mkdir(parents=True, exist_ok=True)
+    for name in (WEIGHTS, METADATA):
+        if name not in files:
+            raise CheckpointError(f"a checkpoint sent as files lacks {name}")
+        (directory / name).write_bytes(files[name])
+    return directory
