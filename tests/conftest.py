@@ -12,7 +12,11 @@ sys.path.insert(0, os.path.dirname(__file__))
 # Property tests are many small examples: no deadline (a shared CPU stalls at times), and
 # a fixed budget so the suite stays fast in CI.
 settings.register_profile(
-    "tmo", deadline=None, max_examples=120, suppress_health_check=[HealthCheck.too_slow]
+    "tmo",
+    deadline=None,
+    max_examples=120,
+    derandomize=True,  # the same examples on every run: what CI catches, a rerun catches again
+    suppress_health_check=[HealthCheck.too_slow],
 )
 settings.register_profile(
     "thorough", deadline=None, max_examples=2000, suppress_health_check=[HealthCheck.too_slow]

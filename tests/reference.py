@@ -45,12 +45,17 @@ def reference_shape(state, probs, overlays, tau=0.0, feasible=None):
                 for i in range(n):
                     new[i] = max((1.0 - demand[i]) * pi[i], best[i] * pi[source[i]])
             else:
-                claimed = [0.0] * n
+                # move, from its documented meaning: each target asks its source for a share l*
+                # of the source's probability; a source gives what it is asked, or all it has when
+                # asked for more, split in proportion to the asks; what it gives, it no longer has.
+                asked = [0.0] * n
                 for i in range(n):
-                    claimed[source[i]] += best[i]
+                    if best[i] > 0:
+                        asked[source[i]] += best[i]
+                given = [min(1.0, asked[j]) * pi[j] for j in range(n)]  # probability leaving j
+                new = [pi[j] - given[j] if asked[j] < 1.0 else 0.0 for j in range(n)]
                 for i in range(n):
-                    keep = 1.0 - min(claimed[i], 1.0)
-                    share = best[i] / max(claimed[source[i]], 1.0)
-                    new[i] = keep * pi[i] + share * pi[source[i]]
+                    if best[i] > 0:
+                        new[i] += given[source[i]] * best[i] / asked[source[i]]
         pi = new
     return np.array(pi)

@@ -381,3 +381,32 @@ def test_allowing_is_not_wanting_and_being_off_is_not_having():
 def test_a_negation_stops_where_the_polarity_changes(text, expected):
     meaning = read(text)
     assert isinstance(meaning, NewOverlays) and set(meaning.overlays) == expected
+
+
+def test_the_length_limit_is_what_refuses_a_long_sentence_not_its_words():
+    from tmo.kitchen.lexicon import kitchen_lexicon
+    from tmo.language.directives import Interpreter, NewOverlays, NotUnderstood
+    from tmo.language.normalize import MAX_DIRECTIVE_LENGTH
+
+    interpreter = Interpreter(kitchen_lexicon())
+    short = "please don't use anything with dairy"
+    long = "please " * 90 + "don't use anything with dairy"  # the filler is dropped when read
+    assert len(long) > 600 > MAX_DIRECTIVE_LENGTH
+    assert isinstance(interpreter.interpret(short), NewOverlays)
+    refused = interpreter.interpret(long)
+    assert isinstance(refused, NotUnderstood) and f"longer than {MAX_DIRECTIVE_LENGTH}" in refused.reason
+
+
+def test_the_forms_suggested_are_the_closest_by_token_set_ratio():
+    from rapidfuzz import fuzz
+
+    from tmo.kitchen.lexicon import kitchen_lexicon
+    from tmo.language.directives import EXAMPLES, Interpreter, NotUnderstood
+
+    interpreter = Interpreter(kitchen_lexicon())
+    for text in ("sing me a song about the oatmeal", "what a lovely shelf", "make it rain"):
+        meaning = interpreter.interpret(text)
+        assert isinstance(meaning, NotUnderstood) and len(meaning.suggestions) == 3
+        score = {e: fuzz.token_set_ratio(text.lower(), e) for e in EXAMPLES}
+        worst_suggested = min(score[s] for s in meaning.suggestions)
+        assert all(score[e] <= worst_suggested for e in EXAMPLES if e not in meaning.suggestions), text

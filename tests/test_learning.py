@@ -360,3 +360,35 @@ def test_nan_weights_and_hostile_files_are_refused_in_our_words(tmp_path):
     with pytest.raises(checkpoint.CheckpointError) as refused:
         checkpoint.load(tmp_path / "evil")
     assert "weights_only=False" not in str(refused.value) and "never unpickles" in str(refused.value)
+
+
+def test_the_q_learning_target_is_pinned_on_known_transitions():
+    """A frozen target network that answers Q = [1, 5, 3] everywhere; the online network differs."""
+    import torch
+
+    from tmo.learning.dqn import DQN
+
+    learner = DQN(2, 3, DQNConfig(seed=0, gamma=0.9, target_network=True))
+    with torch.no_grad():
+        last = learner.target.net[-1]
+        last.weight.zero_()
+        last.bias.copy_(torch.tensor([1.0, 5.0, 3.0]))
+    rewards = np.array([0.5, -1.0, 0.25, 1.0], dtype=np.float32)
+    next_obs = np.ones((4, 2), dtype=np.float32)
+    terminals = np.array([0.0, 1.0, 0.0, 0.0], dtype=np.float32)
+    masks = np.array(
+        [
+            [True, False, True],  # the best action (5) is infeasible next: max over {1, 3} = 3
+            [True, True, True],  # terminal: no bootstrap
+            [True, True, True],  # everything feasible: 5
+            [False, False, False],  # nothing feasible next: no bootstrap either
+        ]
+    )
+    target = learner.td_target(rewards, next_obs, terminals, masks).numpy()
+    np.testing.assert_allclose(target, [0.5 + 0.9 * 3, -1.0, 0.25 + 0.9 * 5, 1.0], rtol=1e-6)
+    without = DQN(2, 3, DQNConfig(seed=0, gamma=0.9, target_network=False))  # bootstraps from itself
+    online = without.q_network(torch.from_numpy(next_obs)).detach().numpy()
+    expected = 0.5 + 0.9 * max(online[0, 0], online[0, 2])
+    assert without.td_target(rewards[:1], next_obs[:1], terminals[:1], masks[:1]).item() == pytest.approx(
+        expected, rel=1e-6
+    )

@@ -508,3 +508,19 @@ def test_resume_honours_the_journals_backend(model_dir, tmp_path):
     session.journal.close()
     resumed = terminal.resume(path)
     assert resumed.stack.backend == "prolog" and resumed.transcript() == session.transcript()
+
+
+def test_every_journal_entry_is_synced_to_disk_before_it_is_acted_on(tmp_path, monkeypatch):
+    import tmo.session.journal as journal_module
+
+    synced = []
+    real = os.fsync
+    monkeypatch.setattr(journal_module.os, "fsync", lambda fd: (synced.append(fd), real(fd))[1])
+    journal = Journal(tmp_path / "j.jsonl", {"meal": 1})
+    assert len(synced) == 1  # the header
+    for n, text in enumerate(("step", "don't use the milk", "run 3"), 2):
+        journal.record(text)
+        assert len(synced) == n and (tmp_path / "j.jsonl").read_text().splitlines()[-1].endswith(
+            f'"{text}"}}'
+        )
+    journal.close()

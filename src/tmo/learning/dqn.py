@@ -75,18 +75,22 @@ class DQN:
         for group in self.optimizer.param_groups:
             group["lr"] = learning_rate
 
+    @torch.no_grad()
+    def td_target(
+        self, rewards: np.ndarray, next_obs: np.ndarray, terminals: np.ndarray, next_masks: np.ndarray
+    ) -> torch.Tensor:
+        """r + γ · max over the next state's *feasible* actions of the target network's Q (the
+        online network's without one); r alone after a terminal, or where nothing is feasible."""
+        next_q = (self.target or self.q_network)(torch.from_numpy(next_obs))
+        next_q = next_q.masked_fill(~torch.from_numpy(next_masks), -torch.inf).max(dim=1).values
+        next_q = torch.where(torch.isfinite(next_q), next_q, torch.zeros_like(next_q))
+        return torch.from_numpy(rewards) + self.config.gamma * next_q * (1.0 - torch.from_numpy(terminals))
+
     def update(self, batch_size: int, rng: np.random.Generator) -> float:
         """One gradient step on a batch from the replay buffer; returns the loss."""
         obs, actions, rewards, next_obs, terminals, next_masks = self.buffer.sample(batch_size, rng)
-        obs, next_obs = torch.from_numpy(obs), torch.from_numpy(next_obs)
-        with torch.no_grad():
-            next_q = (self.target or self.q_network)(next_obs)
-            next_q = next_q.masked_fill(~torch.from_numpy(next_masks), -torch.inf).max(dim=1).values
-            next_q = torch.where(torch.isfinite(next_q), next_q, torch.zeros_like(next_q))
-            td_target = torch.from_numpy(rewards) + self.config.gamma * next_q * (
-                1.0 - torch.from_numpy(terminals)
-            )
-        q = self.q_network(obs).gather(1, torch.from_numpy(actions)[:, None])[:, 0]
+        td_target = self.td_target(rewards, next_obs, terminals, next_masks)
+        q = self.q_network(torch.from_numpy(obs)).gather(1, torch.from_numpy(actions)[:, None])[:, 0]
         loss = F.smooth_l1_loss(q, td_target)  # Huber
         self.optimizer.zero_grad()
         loss.backward()
