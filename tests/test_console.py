@@ -164,13 +164,15 @@ def shaped(page, action):
     return float(page.get_attribute(f'#decision tr[data-action="{action}"]', "data-shaped"))
 
 
-def test_the_page_in_a_real_browser(server, browser, tmp_path):
+def test_the_page_in_a_real_browser(server, browser):
+    from playwright.sync_api import expect
+
     page = browser.new_page(viewport={"width": 1400, "height": 900})
     page.goto(server)
     page.wait_for_selector('#decision tr[data-action="gather(milk)"]')
     page.click("#reset")
-    page.wait_for_timeout(300)
-    assert shaped(page, "gather(milk)") > 0
+    expect(page.locator("#rules .rule")).to_have_count(0)
+    expect(page.locator('#decision tr[data-action="gather(milk)"]')).not_to_have_attribute("data-shaped", "0")
     page.fill("#directive", "don't use anything with dairy")
     page.click("#say button")
     page.wait_for_selector("#rules .rule", timeout=5000)
@@ -192,12 +194,16 @@ def test_the_page_in_a_real_browser(server, browser, tmp_path):
     for _ in range(5):
         if "the meal is done" in page.inner_text("#status"):
             break
+        before = page.locator("#history li").count()
         page.click("#run")
-        page.wait_for_timeout(1500)
-    assert "the meal is done" in page.inner_text("#status")
+        page.wait_for_function(  # the run's answer has been drawn: more history, or the meal's end
+            f"document.querySelectorAll('#history li').length > {before}"
+            " || document.querySelector('#status').innerText.includes('the meal is done')",
+            timeout=20000,
+        )
+    expect(page.locator("#status")).to_contain_text("the meal is done")
     assert page.locator("#history li").count() > 5
-    page.screenshot(path=str(tmp_path / "console.png"))
-    assert (tmp_path / "console.png").stat().st_size > 10_000
+    assert page.locator("#timeline td.acted").count() > 0  # the rule's steps are drawn as acted
     page.close()
 
 
@@ -231,7 +237,13 @@ def test_a_browser_closing_mid_run_leaves_the_server_healthy(server, browser):
         "() => { fetch('/api/run', {method: 'POST', headers: {'content-type': 'application/json'}, body: JSON.stringify({steps: 200})}); }"
     )
     page.close()
-    time.sleep(0.5)
+    deadline = time.time() + 10  # the server answers again once the abandoned run is done
+    while time.time() < deadline:
+        try:
+            if httpx.get(f"{server}/api/health", timeout=2).json() == {"status": "ok"}:
+                break
+        except httpx.HTTPError:
+            continue
     assert httpx.get(f"{server}/api/health").json() == {"status": "ok"}
     state = httpx.get(f"{server}/api/state", timeout=30).json()
     assert "decision" in state
