@@ -327,7 +327,9 @@ def test_the_labelled_set_is_read_right_and_never_with_the_opposite_polarity():
 
     result = score(INTERPRETER)
     assert result["wrong_polarity"] == 0, result["misread"]
-    assert result["accuracy"] >= 0.95, result["misread"]
+    assert result["accuracy"] == 1.0, result[
+        "misread"
+    ]  # every sentence of the set: a new miss is a regression
     categories = [c for c, _, _ in SET]
     assert len(SET) >= 150 and categories.count("removal") >= 20
     assert categories.count("negation") + categories.count("contrast") >= 40
