@@ -3,6 +3,7 @@
 import io
 import json
 
+import pytest
 from rich.console import Console
 from typer.testing import CliRunner
 
@@ -52,8 +53,17 @@ def test_bench_overlays_json_has_the_documented_keys():
         "user_predicates_us",
     ):
         assert report[key] > 0
-    assert "overhead_us_per_state_action_post" in report and len(report["state_action_overlays"]) == 4
+    assert len(report["state_action_overlays"]) == 4
     assert report["actions"] >= 100 and len(report["overlays"]) == 4
+    # the derived figures are what the documented formulas make of the measured ones
+    assert report["ratio_to_floor"] == pytest.approx(
+        report["median_us_per_decision"] / report["floor_median_us"], abs=0.011
+    )
+    overhead = (
+        report["state_action_median_us"] - report["frozen_twin_median_us"] - report["user_predicates_us"]
+    ) / 2
+    assert report["overhead_us_per_state_action_post"] == pytest.approx(overhead, abs=0.011)
+    assert report["p90_us_per_decision"] >= report["median_us_per_decision"]
     unknown = runner.invoke(app, ["bench", "overlays", "--backend", "nope"])
     assert unknown.exit_code == 2
 

@@ -251,9 +251,9 @@ def test_bench_directives_json():
     assert result.exit_code == 0, result.output
     report = json.loads(result.output)
     assert report["median_ms"] > 0 and report["samples"] == 60
-    assert (
-        report["accuracy"] >= 0.95 and report["wrong_polarity"] == 0 and report["labelled_sentences"] >= 150
-    )
+    assert report["accuracy"] == 1.0 and report["wrong_polarity"] == 0 and report["labelled_sentences"] >= 160
+    assert sum(c["of"] for c in report["by_category"].values()) == report["labelled_sentences"]
+    assert all(c["right"] == c["of"] for c in report["by_category"].values())
 
 
 NEGATED = [

@@ -326,6 +326,7 @@ def test_bench_train_json():
     assert result.exit_code == 0, result.output
     report = json.loads(result.output)
     assert report["updates_per_second"] > 0 and report["torch_threads"] == 1
+    assert report["episodes"] == 4
 
 
 def test_action_index_of_the_paper_example():
