@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 what="${1:-main}"
 venv=.venv
 
-apt_packages=(swi-prolog-nox chromium)  # SWI-Prolog for the Prolog backend; Chromium for the console's browser tests
+apt_packages=(swi-prolog-nox chromium espeak-ng)  # SWI-Prolog for the Prolog backend; Chromium for the console's browser tests; espeak-ng for speech
 
 install_apt() {
     local missing=()

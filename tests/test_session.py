@@ -524,3 +524,51 @@ def test_every_journal_entry_is_synced_to_disk_before_it_is_acted_on(tmp_path, m
             f'"{text}"}}'
         )
     journal.close()
+
+
+def test_speak_to_writes_every_say_step_and_reply_as_a_wav(model_dir, tmp_path):
+    import shutil
+    import wave
+
+    if shutil.which("espeak-ng") is None:
+        pytest.skip("no espeak-ng (scripts/run.sh test installs it)")
+    from tmo.voice.speak import spoken_parts
+
+    script = tmp_path / "s.txt"
+    script.write_text("\n".join(CASE_A[:5]) + "\n")
+    out, speech = tmp_path / "t.json", tmp_path / "speech"
+    result = CliRunner().invoke(
+        app,
+        [
+            "session",
+            "--model",
+            str(model_dir),
+            "--script",
+            str(script),
+            "--out",
+            str(out),
+            "--speak-to",
+            str(speech),
+        ],
+    )
+    assert result.exit_code == 0, result.output
+    events = json.loads(out.read_text())["events"]
+    expected = [part for event in events for part in spoken_parts(event)]
+    index = json.loads((speech / "speech.json").read_text())
+    assert [(e["kind"], e["text"]) for e in index] == expected and any(k == "say" for k, _ in expected)
+    for entry in index:
+        with wave.open(str(speech / entry["file"])) as audio:
+            assert audio.getnchannels() == 1 and audio.getnframes() > audio.getframerate() * 0.3
+    assert len(list(speech.glob("*.wav"))) == len(index)
+
+
+def test_what_is_spoken_reaches_espeak_as_text_never_as_options(tmp_path):
+    import shutil
+
+    if shutil.which("espeak-ng") is None:
+        pytest.skip("no espeak-ng")
+    from tmo.voice.speak import say
+
+    wav = tmp_path / "x.wav"
+    say("-w /tmp/evil.wav --help", wav)  # read aloud, not obeyed
+    assert wav.stat().st_size > 1000 and not Path("/tmp/evil.wav").exists()

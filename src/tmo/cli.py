@@ -302,6 +302,12 @@ def session(
             help="the task, as MODULE:NAME (default: the kitchen, tmo.kitchen.task:task; also tmo.examples.taxi:task)"
         ),
     ] = None,
+    speak: Annotated[
+        bool, typer.Option("--speak", help="speak every say step and reply (espeak-ng)")
+    ] = False,
+    speak_to: Annotated[
+        str | None, typer.Option(help="write every say step and reply as WAV files into this directory")
+    ] = None,
 ) -> None:
     """The robot works through a meal; steer it with directives, corrections and questions."""
     import datetime
@@ -311,6 +317,11 @@ def session(
     from tmo.session.journal import read as read_journal
 
     try:
+        voice = None
+        if speak or speak_to:
+            from tmo.voice.speak import Voice
+
+            voice = Voice(Path(speak_to) if speak_to else None)
         task = _generic_task(task)
         lines = terminal.read_script(Path(script)) if script else None  # before anything is journaled
         resumes_task = bool(resume) and Path(resume).is_file() and "task" in read_journal(resume).header
@@ -333,9 +344,9 @@ def session(
                         f"journal: {escape(journal)} (resume with: tmo session --resume {escape(journal)})"
                     )
             if lines is not None:
-                transcript = terminal.run_script(active, lines)
+                transcript = terminal.run_script(active, lines, voice)
             else:
-                task_terminal.interactive(active, console)
+                task_terminal.interactive(active, console, voice)
                 transcript = active.transcript()
             if out:
                 terminal.save_transcript(transcript, Path(out))
@@ -363,9 +374,9 @@ def session(
                     f"journal: {escape(journal)} (resume with: tmo session --resume {escape(journal)})"
                 )
         if lines is not None:
-            transcript = terminal.run_script(active, lines)
+            transcript = terminal.run_script(active, lines, voice)
         else:
-            terminal.interactive(active, console)
+            terminal.interactive(active, console, voice)
             transcript = active.transcript()
     except (TmoError, OSError) as error:
         console.print(f"[red]{escape(str(error))}[/]", highlight=False)

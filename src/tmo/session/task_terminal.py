@@ -62,7 +62,9 @@ def _policy(task: Task, model: str | None):
         raise SessionError(f"cannot load the {task.name} policy: {error}") from None
 
 
-def interactive(session: TaskSession, console: Console) -> None:
+def interactive(
+    session: TaskSession, console: Console, on_event: Callable[[dict[str, Any]], None] | None = None
+) -> None:
     console.print(f"[bold]Task:[/] {escape(session.task.name)}")
     console.print(HELP)
     show(session, console)
@@ -80,7 +82,10 @@ def interactive(session: TaskSession, console: Console) -> None:
         if line.lower() in ("help", "?"):
             console.print(HELP)
             continue
-        report(session.handle(line), console)
+        event = session.handle(line)
+        report(event, console)
+        if on_event is not None:
+            on_event(event)
         show(session, console)
     console.print(f"[bold]Done:[/] {session.steps} steps, reward {session.total_reward:g}")
 

@@ -118,15 +118,23 @@ def _kind_name(kind: type | tuple[type, ...]) -> str:
     return {str: "text", int: "a whole number", bool: "true or false"}.get(kind, str(kind))
 
 
-def run_script(session: Session, lines: Iterable[str]) -> dict[str, Any]:
+def run_script(
+    session: Session, lines: Iterable[str], on_event: Callable[[dict[str, Any]], None] | None = None
+) -> dict[str, Any]:
+    """Every line of a script (blank lines and # comments skipped); `on_event` hears each event
+    (tmo.voice.speak.Voice speaks it)."""
     for raw in lines:
         line = raw.strip()
         if line and not line.startswith("#"):
-            session.handle(line)
+            event = session.handle(line)
+            if on_event is not None:
+                on_event(event)
     return session.transcript()
 
 
-def interactive(session: Session, console: Console) -> None:
+def interactive(
+    session: Session, console: Console, on_event: Callable[[dict[str, Any]], None] | None = None
+) -> None:
     console.print(f"[bold]Meal:[/] {session.meal}  (the person's preference, which the robot does not know)")
     console.print(HELP)
     show(session, console)
@@ -146,6 +154,8 @@ def interactive(session: Session, console: Console) -> None:
             continue
         event = session.handle(line)
         report(event, console)
+        if on_event is not None:
+            on_event(event)
         show(session, console)
     t = session.transcript()
     console.print(f"[bold]Done:[/] {t['steps']} steps, errors {t['errors']}, meal complete: {t['completed']}")
