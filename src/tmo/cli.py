@@ -325,50 +325,25 @@ def session(
         task = _generic_task(task)
         lines = terminal.read_script(Path(script)) if script else None  # before anything is journaled
         resumes_task = bool(resume) and Path(resume).is_file() and "task" in read_journal(resume).header
-        if task or resumes_task:
-            if resume:
-                active = task_terminal.resume(
-                    Path(resume), lambda n: console.print(f"[yellow]{escape(n)}[/]")
-                )
-                console.print(f"resumed {escape(resume)}: {len(active.events)} inputs replayed")
-            else:
-                _check_backend(backend)
-                if journal is None and script is None:
-                    stamp = datetime.datetime.now().strftime("%Y%m%d-%H%M%S")
-                    journal = f"runs/sessions/session-{stamp}.jsonl"
-                if journal:
-                    Path(journal).parent.mkdir(parents=True, exist_ok=True)
-                active = task_terminal.start(task, model, seed, Path(journal) if journal else None, backend)
-                if journal:
-                    console.print(
-                        f"journal: {escape(journal)} (resume with: tmo session --resume {escape(journal)})"
-                    )
-            if lines is not None:
-                transcript = terminal.run_script(active, lines, voice)
-            else:
-                task_terminal.interactive(active, console, voice)
-                transcript = active.transcript()
-            if out:
-                terminal.save_transcript(transcript, Path(out))
-                console.print(f"transcript: {escape(out)}")
-            return
+        generic = bool(task) or resumes_task  # any task but the kitchen, whose session is its own
+        front = task_terminal if generic else terminal
         if resume:
-            active = terminal.resume(
-                Path(resume), lambda notice: console.print(f"[yellow]{escape(notice)}[/]")
-            )
+            active = front.resume(Path(resume), lambda notice: console.print(f"[yellow]{escape(notice)}[/]"))
             console.print(f"resumed {escape(resume)}: {len(active.events)} inputs replayed")
         else:
+            _check_backend(backend)
             if journal is None and script is None:
                 stamp = datetime.datetime.now().strftime("%Y%m%d-%H%M%S")
                 journal = f"runs/sessions/session-{stamp}.jsonl"
             if journal:
                 Path(journal).parent.mkdir(parents=True, exist_ok=True)
-            _check_backend(backend)
-            catalogue = all_meals_or_exit(meal)
-            model_dir = Path(model) if model else _default_model()
-            active = terminal.start(
-                model_dir, catalogue, seed, Path(journal) if journal else None, overlays, backend
-            )
+            journal_path = Path(journal) if journal else None
+            if generic:
+                active = task_terminal.start(task, model, seed, journal_path, backend)
+            else:
+                catalogue = all_meals_or_exit(meal)
+                model_dir = Path(model) if model else _default_model()
+                active = terminal.start(model_dir, catalogue, seed, journal_path, overlays, backend)
             if journal:
                 console.print(
                     f"journal: {escape(journal)} (resume with: tmo session --resume {escape(journal)})"
@@ -376,7 +351,7 @@ def session(
         if lines is not None:
             transcript = terminal.run_script(active, lines, voice)
         else:
-            terminal.interactive(active, console, voice)
+            front.interactive(active, console, voice)
             transcript = active.transcript()
     except (TmoError, OSError) as error:
         console.print(f"[red]{escape(str(error))}[/]", highlight=False)

@@ -48,8 +48,6 @@ class OverlayPolicy:
     def distribution(
         self, state: Any, values: np.ndarray, feasible: np.ndarray | None = None, trace: bool = False
     ) -> Shaped:
-        if feasible is not None and (type(feasible) is not np.ndarray or feasible.dtype != bool):
-            feasible = checked_mask(feasible, (self.stack.domain.n_actions,))  # an int8 mask, say
         return self.stack.apply(state, self.log_weights(values, feasible), feasible, trace)
 
     def distributions(

@@ -6,6 +6,7 @@ deterministic given its model, meal and seed, so a journal of inputs replays it 
 
 from __future__ import annotations
 
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -135,26 +136,15 @@ class Session:
             return {"input": text if isinstance(text, str) else repr(text), "refused": True, "reply": refusal}
         if self.journal is not None:
             self.journal.record(text)
-        command = text.strip().lower()
-        if command in STEP_WORDS:
-            event = self._steps("step", 1)
-        elif command == "run" or command.startswith("run "):
-            count = command.split()[1] if len(command.split()) > 1 else ""
-            if count and not (count.isascii() and count.isdigit()):
-                event = {
-                    "understood": {"kind": "not_understood"},
-                    "reply": "“run” takes a number of steps, e.g. “run 5”.",
-                }
-            else:  # "run 99999…" is the rest of the meal, never more
-                steps = min(int(count[:6]), self.env.max_steps) if count else self.env.max_steps
-                event = self._steps("run", steps)
-        else:
+        asked = steps_asked(text, self.env.max_steps)
+        if asked is None:
             event = self._directive(text)
+        elif asked[0] == "bad run":
+            event = {"understood": {"kind": "not_understood"}, "reply": RUN_USAGE}
+        else:
+            event = self._steps(*asked)
         event["input"] = text
-        added = [g["number"] for g in self.rule_log if g["added_at"] == len(self.events)]
-        removed = [g["number"] for g in self.rule_log if g["removed_at"] == len(self.events)]
-        if added or removed:  # each event names only what changed: a transcript grows linearly
-            event["rule_changes"] = {"added": added, "removed": removed}
+        record_changes(event, self.rule_log, len(self.events))
         self.events.append(event)
         return event
 
@@ -332,29 +322,7 @@ class Session:
         """Every action's probability under the base policy, after each acting rule in turn, and
         shaped (Fig. 1), ordered by the base policy's preference."""
         shaped, action, _ = self.decide()
-        # One layer per rule (a directive's overlays act as one), the last MAX_LAYERS of them: a
-        # page polled every second need not carry 40 × 600 numbers when 600 rules act.
-        layers: dict[int, np.ndarray] = {}
-        for step in shaped.trace.active_steps if shaped.trace else ():
-            number = self._number(step.overlay_id)
-            layers.pop(number, None)
-            layers[number] = step.after
-        shown = list(layers.items())[-MAX_LAYERS:]
-        feasible = self.env.action_masks()
-        order = np.argsort(-shaped.base_probs, kind="stable")
-        return [
-            {
-                "action": NAMES[i],
-                "said": SAID[i],
-                "feasible": bool(feasible[i]),
-                "base": float(shaped.base_probs[i]),
-                "layers": [{"rule": number, "p": float(after[i])} for number, after in shown],
-                "layers_hidden": len(layers) - len(shown),
-                "shaped": float(shaped.probs[i]),
-                "next": int(i) == action,
-            }
-            for i in order
-        ]
+        return decision_rows(shaped, action, NAMES, SAID, self.env.action_masks(), self._number)
 
     def candidates(self, k: int = 5) -> list[dict[str, Any]]:
         shaped, _, _ = self.decide()
@@ -456,6 +424,67 @@ class Session:
             "steps": self.env.steps,
             "completed": bool(self.finished and self.env.person.meal_complete(self.env.done)),
         }
+
+
+RUN_USAGE = "“run” takes a number of steps, e.g. “run 5”."
+
+
+def steps_asked(text: str, cap: int) -> tuple[str, int] | None:
+    """("step", 1) or ("run", n) for a command to act, ("bad run", 0) for a "run" whose count is
+    not a plain number, None for anything else (a directive). "run 99999…" is the rest of the
+    episode (`cap` steps), never more."""
+    command = text.strip().lower()
+    if command in STEP_WORDS:
+        return "step", 1
+    if command != "run" and not command.startswith("run "):
+        return None
+    count = command.split()[1] if len(command.split()) > 1 else ""
+    if count and not (count.isascii() and count.isdigit()):
+        return "bad run", 0
+    return "run", min(int(count[:6]), cap) if count else cap
+
+
+def record_changes(event: dict[str, Any], rule_log: list[dict[str, Any]], index: int) -> None:
+    """Name in event `index` the rules it added and removed, and only those: a transcript grows
+    with the session, not with sessions × rules."""
+    added = [r["number"] for r in rule_log if r["added_at"] == index]
+    removed = [r["number"] for r in rule_log if r["removed_at"] == index]
+    if added or removed:
+        event["rule_changes"] = {"added": added, "removed": removed}
+
+
+def decision_rows(
+    shaped: Shaped,
+    action: int,
+    names: Sequence[str],
+    said: Sequence[str],
+    feasible: np.ndarray | None,
+    number_of: Callable[[int], int],
+) -> list[dict[str, Any]]:
+    """Every action's probability under the base policy, after each acting rule, and shaped
+    (Fig. 1), ordered by the base policy's preference. One layer per rule (a directive's overlays
+    act as one), the last MAX_LAYERS of them: a page polled every second need not carry 40 × 600
+    numbers when 600 rules act."""
+    layers: dict[int, np.ndarray] = {}
+    for step in shaped.trace.active_steps if shaped.trace else ():
+        number = number_of(step.overlay_id)
+        layers.pop(number, None)
+        layers[number] = step.after
+    shown = list(layers.items())[-MAX_LAYERS:]
+    order = np.argsort(-shaped.base_probs, kind="stable")
+    return [
+        {
+            "action": names[i],
+            "said": said[i],
+            "feasible": True if feasible is None else bool(feasible[i]),
+            "base": float(shaped.base_probs[i]),
+            "layers": [{"rule": number, "p": float(after[i])} for number, after in shown],
+            "layers_hidden": len(layers) - len(shown),
+            "shaped": float(shaped.probs[i]),
+            "next": int(i) == action,
+        }
+        for i in order
+    ]
 
 
 def refused_input(text: Any) -> str | None:

@@ -27,7 +27,7 @@ from tmo.logic.printer import format_rule
 from tmo.overlays import OverlayStack, Shaped
 from tmo.overlays.masks import checked_mask
 from tmo.policies import OverlayPolicy
-from tmo.session.engine import MAX_LAYERS, NO, STEP_WORDS, YES, refused_input
+from tmo.session.engine import NO, RUN_USAGE, YES, decision_rows, record_changes, refused_input, steps_asked
 from tmo.session.journal import Journal
 from tmo.tasks import Task, TaskPolicy
 
@@ -79,27 +79,15 @@ class TaskSession:
             return {"input": text if isinstance(text, str) else repr(text), "refused": True, "reply": refusal}
         if self.journal is not None:
             self.journal.record(text)
-        command = text.strip().lower()
-        if command in STEP_WORDS:
-            event = self._steps(1)
-        elif command == "run" or command.startswith("run "):
-            count = command.split()[1] if len(command.split()) > 1 else ""
-            if count and not (count.isascii() and count.isdigit()):
-                event = {
-                    "understood": {"kind": "not_understood"},
-                    "reply": "“run” takes a number of steps, e.g. “run 5”.",
-                }
-            else:
-                event = self._steps(
-                    min(int(count[:6]), self.task.max_steps) if count else self.task.max_steps
-                )
-        else:
+        asked = steps_asked(text, self.task.max_steps)
+        if asked is None:
             event = self._directive(text)
+        elif asked[0] == "bad run":
+            event = {"understood": {"kind": "not_understood"}, "reply": RUN_USAGE}
+        else:
+            event = self._steps(asked[1])
         event["input"] = text
-        added = [r["number"] for r in self.rule_log if r["added_at"] == len(self.events)]
-        removed = [r["number"] for r in self.rule_log if r["removed_at"] == len(self.events)]
-        if added or removed:
-            event["rule_changes"] = {"added": added, "removed": removed}
+        record_changes(event, self.rule_log, len(self.events))
         self.events.append(event)
         return event
 
@@ -239,27 +227,7 @@ class TaskSession:
 
     def decision_view(self) -> list[dict[str, Any]]:
         shaped, action, _ = self.decide()
-        layers: dict[int, np.ndarray] = {}
-        for step in shaped.trace.active_steps if shaped.trace else ():
-            number = self._number(step.overlay_id)
-            layers.pop(number, None)
-            layers[number] = step.after
-        shown = list(layers.items())[-MAX_LAYERS:]
-        feasible = self.feasible()
-        order = np.argsort(-shaped.base_probs, kind="stable")
-        return [
-            {
-                "action": self.names[i],
-                "said": self.said[i],
-                "feasible": True if feasible is None else bool(feasible[i]),
-                "base": float(shaped.base_probs[i]),
-                "layers": [{"rule": n, "p": float(after[i])} for n, after in shown],
-                "layers_hidden": len(layers) - len(shown),
-                "shaped": float(shaped.probs[i]),
-                "next": int(i) == action,
-            }
-            for i in order
-        ]
+        return decision_rows(shaped, action, self.names, self.said, self.feasible(), self._number)
 
     def candidates(self, k: int = 5) -> list[dict[str, Any]]:
         rows = self.decision_view()

@@ -12,9 +12,9 @@ from rich.markup import escape
 from rich.table import Table
 
 from tmo.session.engine import SessionError
-from tmo.session.journal import Journal, JournalError
+from tmo.session.journal import Journal
 from tmo.session.task_session import TaskSession
-from tmo.session.terminal import _read_line
+from tmo.session.terminal import check_seed_and_backend, converse, header_field
 from tmo.tasks import Task, load_task
 
 HELP = (
@@ -38,15 +38,17 @@ def start(
 def resume(journal_path: Path, notify: Callable[[str], None] | None = None) -> TaskSession:
     journal, contents = Journal.reopen(journal_path)
     header = contents.header
-    spec, model, seed, backend = (header.get(k) for k in ("task", "model", "seed", "backend"))
-    if not isinstance(spec, str) or not (model is None or isinstance(model, str)):
-        raise JournalError(f"{journal_path}: the header's task or model is missing or not text")
-    if not isinstance(seed, int) or isinstance(seed, bool) or seed < 0:
-        raise JournalError(f"{journal_path}: the header's seed {seed!r} is not a whole number ≥ 0")
-    if backend not in ("compiled", "prolog"):
-        raise JournalError(f"{journal_path}: the header's backend {backend!r} is not compiled or prolog")
-    task = load_task(spec)
-    session = TaskSession(task, _policy(task, model), seed=seed, backend=backend)
+    settings = {
+        "task": header_field(journal_path, header, "task", str),
+        "seed": header_field(journal_path, header, "seed", int),
+        "backend": header_field(journal_path, header, "backend", str),
+    }
+    model = header.get("model")  # None: the task's default policy
+    if model is not None:
+        header_field(journal_path, header, "model", str)
+    check_seed_and_backend(journal_path, settings)
+    task = load_task(settings["task"])
+    session = TaskSession(task, _policy(task, model), seed=settings["seed"], backend=settings["backend"])
     for text in contents.inputs:
         session.handle(text)
     session.journal = journal
@@ -66,27 +68,7 @@ def interactive(
     session: TaskSession, console: Console, on_event: Callable[[dict[str, Any]], None] | None = None
 ) -> None:
     console.print(f"[bold]Task:[/] {escape(session.task.name)}")
-    console.print(HELP)
-    show(session, console)
-    while not session.finished:
-        try:
-            line = _read_line(console)
-        except (EOFError, KeyboardInterrupt):
-            break
-        if line is None:
-            console.print("[yellow]That line is not UTF-8 text; please type it again.[/]")
-            continue
-        line = line.strip() or "step"
-        if line.lower() in ("quit", "exit", "bye"):
-            break
-        if line.lower() in ("help", "?"):
-            console.print(HELP)
-            continue
-        event = session.handle(line)
-        report(event, console)
-        if on_event is not None:
-            on_event(event)
-        show(session, console)
+    converse(session, console, HELP, report, show, on_event)
     console.print(f"[bold]Done:[/] {session.steps} steps, reward {session.total_reward:g}")
 
 

@@ -87,31 +87,36 @@ def resume(journal_path: Path, notify: Callable[[str], None] | None = None) -> S
 def _header_settings(path: Path, header: dict[str, Any]) -> dict[str, Any]:
     """The header's settings, each checked: a journal edited by hand or by another version must
     fail here, naming the field, not somewhere in the replay."""
-
-    def field(name: str, kind: type | tuple[type, ...], default: Any = None) -> Any:
-        value = header.get(name, default)
-        if value is None or isinstance(value, bool) != (kind is bool) or not isinstance(value, kind):
-            raise JournalError(f"{path}: the header's {name!r} is {value!r}; expected {_kind_name(kind)}")
-        return value
-
     meals = len(all_meals())
     settings = {
-        "model": field("model", str),
-        "model_sha256": field("model_sha256", str),
-        "meal": field("meal", int),
-        "seed": field("seed", int),
-        "overlays_on": field("overlays_on", bool, True),
-        "backend": field("backend", str, "compiled"),
+        "model": header_field(path, header, "model", str),
+        "model_sha256": header_field(path, header, "model_sha256", str),
+        "meal": header_field(path, header, "meal", int),
+        "seed": header_field(path, header, "seed", int),
+        "overlays_on": header_field(path, header, "overlays_on", bool, True),
+        "backend": header_field(path, header, "backend", str, "compiled"),
     }
     if not 0 <= settings["meal"] < meals:
         raise JournalError(
             f"{path}: the header's meal {settings['meal']} is not one of the meals 0 to {meals - 1}"
         )
+    check_seed_and_backend(path, settings)
+    return settings
+
+
+def header_field(path: Path, header: dict[str, Any], name: str, kind: type, default: Any = None) -> Any:
+    """A header field of the given type (a bool is not an int here), or an error naming it."""
+    value = header.get(name, default)
+    if value is None or isinstance(value, bool) != (kind is bool) or not isinstance(value, kind):
+        raise JournalError(f"{path}: the header's {name!r} is {value!r}; expected {_kind_name(kind)}")
+    return value
+
+
+def check_seed_and_backend(path: Path, settings: dict[str, Any]) -> None:
     if settings["seed"] < 0:
         raise JournalError(f"{path}: the header's seed {settings['seed']} is negative")
     if settings["backend"] not in ("compiled", "prolog"):
         raise JournalError(f"{path}: the header's backend {settings['backend']!r} is not compiled or prolog")
-    return settings
 
 
 def _kind_name(kind: type | tuple[type, ...]) -> str:
@@ -119,9 +124,10 @@ def _kind_name(kind: type | tuple[type, ...]) -> str:
 
 
 def run_script(
-    session: Session, lines: Iterable[str], on_event: Callable[[dict[str, Any]], None] | None = None
+    session: Any, lines: Iterable[str], on_event: Callable[[dict[str, Any]], None] | None = None
 ) -> dict[str, Any]:
-    """Every line of a script (blank lines and # comments skipped); `on_event` hears each event
+    """Every line of a script (blank lines and # comments skipped) handled by any session (the
+    kitchen's or a TaskSession); `on_event` hears each event
     (tmo.voice.speak.Voice speaks it)."""
     for raw in lines:
         line = raw.strip()
@@ -136,8 +142,23 @@ def interactive(
     session: Session, console: Console, on_event: Callable[[dict[str, Any]], None] | None = None
 ) -> None:
     console.print(f"[bold]Meal:[/] {session.meal}  (the person's preference, which the robot does not know)")
-    console.print(HELP)
-    show(session, console)
+    converse(session, console, HELP, report, show, on_event)
+    t = session.transcript()
+    console.print(f"[bold]Done:[/] {t['steps']} steps, errors {t['errors']}, meal complete: {t['completed']}")
+
+
+def converse(
+    session: Any,
+    console: Console,
+    help_text: str,
+    report_event: Callable[[dict[str, Any], Console], None],
+    show_state: Callable[[Any, Console], None],
+    on_event: Callable[[dict[str, Any]], None] | None = None,
+) -> None:
+    """The terminal loop of any session: read a line (Enter is "step"), answer it, show the state,
+    until the episode ends, the input ends, or the person says quit."""
+    console.print(help_text)
+    show_state(session, console)
     while not session.finished:
         try:
             line = _read_line(console)
@@ -150,15 +171,13 @@ def interactive(
         if line.lower() in ("quit", "exit", "bye"):
             break
         if line.lower() in ("help", "?"):
-            console.print(HELP)
+            console.print(help_text)
             continue
         event = session.handle(line)
-        report(event, console)
+        report_event(event, console)
         if on_event is not None:
             on_event(event)
-        show(session, console)
-    t = session.transcript()
-    console.print(f"[bold]Done:[/] {t['steps']} steps, errors {t['errors']}, meal complete: {t['completed']}")
+        show_state(session, console)
 
 
 def _read_line(console: Console) -> str | None:
