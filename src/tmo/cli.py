@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
-from typing import Annotated
+from typing import Annotated, Any
 
 import typer
 from rich.console import Console
@@ -279,6 +279,41 @@ def _default_model() -> Path:
         return default_model(lambda _record: progress.advance(task))
 
 
+class _Hearing:
+    """`tmo session --listen`: utterances heard, shown with what was heard and how sure, answered."""
+
+    def __init__(self, session: Any, front: Any, voice: Any):
+        from tmo.voice import listen
+
+        self.listen, self.session, self.front, self.voice = listen, session, front, voice
+        self.recognizer = listen.Recognizer.for_interpreter(session.interpreter)
+
+    def file(self, path: str) -> dict[str, Any]:
+        return self._answer(self.listen.hear(self.session, self.recognizer.transcribe_wav(path)))
+
+    def microphone(self) -> None:  # pragma: no cover - needs a sound card
+        console.print("listening; say “quit” to stop")
+        for samples in self.listen.utterances(self.listen.microphone_frames()):
+            heard = self.recognizer.transcribe(samples)
+            if heard.text in ("quit", "stop listening", "goodbye"):
+                return
+            self.spoken(self._answer(self.listen.hear(self.session, heard)))
+            if self.session.finished:
+                return
+
+    def spoken(self, event: dict[str, Any]) -> None:
+        if self.voice is not None:
+            self.voice(event)
+
+    def _answer(self, event: dict[str, Any]) -> dict[str, Any]:
+        confidence = event.get("heard", {}).get("confidence", 0.0)
+        console.print(
+            f"[cyan]heard:[/] “{escape(event['input'])}” (confidence {confidence:.2f})", highlight=False
+        )
+        self.front.report(event, console)
+        return event
+
+
 @app.command()
 def session(
     model: Annotated[
@@ -308,6 +343,13 @@ def session(
     speak_to: Annotated[
         str | None, typer.Option(help="write every say step and reply as WAV files into this directory")
     ] = None,
+    listen: Annotated[
+        list[str] | None,
+        typer.Option(
+            help="hear a WAV file (one utterance; repeat the option for more) or 'mic' (the microphone, "
+            "until you say quit); a script line @FILE.wav is heard too (pocketsphinx: the voice extra)"
+        ),
+    ] = None,
 ) -> None:
     """The robot works through a meal; steer it with directives, corrections and questions."""
     import datetime
@@ -332,7 +374,7 @@ def session(
             console.print(f"resumed {escape(resume)}: {len(active.events)} inputs replayed")
         else:
             _check_backend(backend)
-            if journal is None and script is None:
+            if journal is None and script is None and not listen:
                 stamp = datetime.datetime.now().strftime("%Y%m%d-%H%M%S")
                 journal = f"runs/sessions/session-{stamp}.jsonl"
             if journal:
@@ -348,11 +390,16 @@ def session(
                 console.print(
                     f"journal: {escape(journal)} (resume with: tmo session --resume {escape(journal)})"
                 )
+        recorded = listen or any(line.strip().startswith("@") for line in lines or ())
+        hearing = _Hearing(active, front, voice) if recorded else None
         if lines is not None:
-            transcript = terminal.run_script(active, lines, voice)
-        else:
+            terminal.run_script(active, lines, voice, hearing.file if hearing else None)
+        for source in listen or ():
+            assert hearing is not None
+            hearing.microphone() if source == "mic" else hearing.spoken(hearing.file(source))
+        if lines is None and not listen:
             front.interactive(active, console, voice)
-            transcript = active.transcript()
+        transcript = active.transcript()
     except (TmoError, OSError) as error:
         console.print(f"[red]{escape(str(error))}[/]", highlight=False)
         raise typer.Exit(2) from None
@@ -377,8 +424,11 @@ def console_command(
             help="the task, as MODULE:NAME (default: the kitchen, tmo.kitchen.task:task; also tmo.examples.taxi:task)"
         ),
     ] = None,
+    voice: Annotated[
+        bool, typer.Option("--voice", help="a record button and spoken replies (pocketsphinx, espeak-ng)")
+    ] = False,
 ) -> None:
-    """A web console over a session: the policy and its overlays, live; steer it by typing."""
+    """A web console over a session: the policy and its overlays, live; steer it by typing or speaking."""
     import uvicorn
 
     from tmo.console.app import create_app
@@ -387,6 +437,11 @@ def console_command(
     _check_backend(backend)
     try:
         task = _generic_task(task)
+        if voice:
+            from tmo.voice.listen import recognizer_library
+            from tmo.voice.speak import espeak
+
+            recognizer_library(), espeak()  # both there, or one line saying which is missing
     except TmoError as error:
         console.print(f"[red]{escape(str(error))}[/]", highlight=False)
         raise typer.Exit(2) from None
@@ -398,7 +453,9 @@ def console_command(
             chosen_task = load_task(task)
             policy = chosen_task.load_policy(model)
             app_ = create_app(
-                lambda: TaskSession(chosen_task, policy, seed=seed, backend=backend), hosts=(host,)
+                lambda: TaskSession(chosen_task, policy, seed=seed, backend=backend),
+                hosts=(host,),
+                voice=voice,
             )
         except (TmoError, OSError, ValueError) as error:
             console.print(f"[red]{escape(str(error))}[/]", highlight=False)
@@ -409,7 +466,9 @@ def console_command(
 
         chosen = all_meals_or_exit(meal)
         dqn, _ = load(Path(model) if model else _default_model())
-        app_ = create_app(lambda: Session(dqn, chosen, seed=seed, backend=backend), hosts=(host,))
+        app_ = create_app(
+            lambda: Session(dqn, chosen, seed=seed, backend=backend), hosts=(host,), voice=voice
+        )
     console.print(f"tmo console on http://{host}:{port}/")
     uvicorn.run(app_, host=host, port=port, log_level="warning")
 

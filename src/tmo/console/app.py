@@ -10,6 +10,12 @@ its Host header (loopback names, or the address it was bound to: DNS rebinding f
 that changes anything must be JSON and, if it says where it comes from (Origin), come from this
 very server (a foreign page's form or fetch fails); no page may frame the console; bodies over
 16 KiB are refused; a 4xx answer is a short message, never an echo of what was sent.
+
+With voice on (`tmo console --voice`; the voice extra), the page has a record button: the browser
+records with MediaRecorder, turns the recording into a 16 kHz WAV and posts it to /api/listen
+(audio/wav, at most 1 MiB — also never a simple cross-site request), where the session's
+recognizer hears it as `tmo session --listen` does. A switch speaks each reply: /api/speech/N is
+espeak-ng's WAV of what event N says (only the session's own words, never the request's).
 """
 
 from __future__ import annotations
@@ -23,7 +29,7 @@ from urllib.parse import urlsplit
 
 from fastapi import FastAPI, HTTPException, Request
 from fastapi.exceptions import RequestValidationError
-from fastapi.responses import HTMLResponse, JSONResponse
+from fastapi.responses import HTMLResponse, JSONResponse, Response
 from pydantic import BaseModel, Field
 
 from tmo.kitchen.items import DISHES
@@ -42,11 +48,14 @@ class Run(BaseModel):
 
 LOOPBACK = ("127.0.0.1", "localhost", "::1")
 MAX_BODY = 16 * 1024
+MAX_AUDIO = 1024 * 1024  # 30 s of 16 kHz 16-bit speech
+WAV_TYPES = ("audio/wav", "audio/wave", "audio/x-wav")
 CHANGING = ("POST", "PUT", "PATCH", "DELETE")
 
 
-def create_app(new_session: Callable[[], Any], hosts: tuple[str, ...] = ()) -> FastAPI:
-    """`hosts`: names the server answers to beyond the loopback ones (the address it is bound to)."""
+def create_app(new_session: Callable[[], Any], hosts: tuple[str, ...] = (), voice: bool = False) -> FastAPI:
+    """`hosts`: names the server answers to beyond the loopback ones (the address it is bound to);
+    `voice`: the record button and spoken replies (the recognizer is built on first use)."""
     app = FastAPI(title="tmo console", docs_url="/api/docs", openapi_url="/api/openapi.json")
     allowed = {h.strip("[]").lower() for h in (*LOOPBACK, *hosts)}
 
@@ -75,7 +84,7 @@ def create_app(new_session: Callable[[], Any], hosts: tuple[str, ...] = ()) -> F
     async def serial(work: Callable[[], Any]) -> Any:
         return await asyncio.get_running_loop().run_in_executor(worker, work)
 
-    holder = {"session": new_session(), "replies": []}
+    holder: dict[str, Any] = {"session": new_session(), "replies": [], "recognizer": None}
 
     def view() -> dict[str, Any]:
         session = holder["session"]
@@ -96,14 +105,40 @@ def create_app(new_session: Callable[[], Any], hosts: tuple[str, ...] = ()) -> F
             ],
             "timeline": rule_timeline(session.events, session.rule_log),
             "replies": holder["replies"][-8:],
+            "voice": voice,
         }
 
-    def act(line: str) -> dict[str, Any]:
-        event = holder["session"].handle(line)
+    def act(line: str, confidence: float | None = None) -> dict[str, Any]:
+        session = holder["session"]
+        event = session.handle(line, confidence)
         reply = event.get("reply") or ""
         if reply:
             holder["replies"].append({"input": line, "reply": reply})
-        return {"event": event, "state": view()}
+        return {"event": event, "index": len(session.events) - 1, "state": view()}
+
+    def hear(audio: bytes) -> dict[str, Any]:
+        from tmo.voice import listen
+
+        if holder["recognizer"] is None:
+            holder["recognizer"] = listen.Recognizer.for_interpreter(holder["session"].interpreter)
+        try:
+            heard = holder["recognizer"].transcribe_wav(audio)
+        except listen.ListenError as error:
+            raise HTTPException(422, str(error)) from None
+        if not heard.text:
+            return {"event": listen.hear(holder["session"], heard), "index": None, "state": view()}
+        return act(heard.text, heard.confidence)
+
+    def speech(index: int) -> bytes:
+        from tmo.voice.speak import SpeechError, spoken_wav
+
+        events = holder["session"].events
+        if not 0 <= index < len(events):
+            raise HTTPException(404, f"there is no event {index}")
+        try:
+            return spoken_wav(events[index])
+        except SpeechError as error:
+            raise HTTPException(503, str(error)) from None
 
     @app.get("/", response_class=HTMLResponse)
     def page() -> str:
@@ -145,6 +180,23 @@ def create_app(new_session: Callable[[], Any], hosts: tuple[str, ...] = ()) -> F
     @app.delete("/api/rules/{number}")
     async def revoke(number: int) -> dict[str, Any]:
         return await serial(lambda: revoke_rule(number))
+
+    @app.post("/api/listen")
+    async def listen_to(request: Request) -> dict[str, Any]:
+        if not voice:
+            raise HTTPException(404, "voice is off; start the console with --voice")
+        audio = bytearray()
+        async for chunk in request.stream():  # a body without a length is bounded here too
+            audio += chunk
+            if len(audio) > MAX_AUDIO:
+                raise HTTPException(413, f"the recording is larger than {MAX_AUDIO} bytes")
+        return await serial(lambda: hear(bytes(audio)))
+
+    @app.get("/api/speech/{index}")
+    async def spoken(index: int) -> Response:
+        if not voice:
+            raise HTTPException(404, "voice is off; start the console with --voice")
+        return Response(await serial(lambda: speech(index)), media_type="audio/wav")
 
     @app.get("/api/health")
     def health() -> dict[str, str]:
@@ -204,10 +256,16 @@ def _refusal(request: Request, allowed: set[str]) -> tuple[int, str] | None:
     origin = request.headers.get("origin")
     if origin is not None and urlsplit(origin).netloc.lower() != host.lower():
         return 403, "requests from other sites are refused"
-    json = (request.headers.get("content-type") or "").split(";")[0].strip().lower() == "application/json"
-    if request.method != "DELETE" and not json:  # a DELETE from another site needs a preflight we never grant
-        return 415, "send JSON (content-type: application/json)"
-    length = request.headers.get("content-length")
-    if length is not None and (not length.isdigit() or int(length) > MAX_BODY):
-        return 413, f"the request body is larger than {MAX_BODY} bytes"
+    kind = (request.headers.get("content-type") or "").split(";")[0].strip().lower()
+    recording = request.url.path == "/api/listen"
+    if recording and kind not in WAV_TYPES:  # like JSON, never a type a foreign form can send
+        return 415, "send a WAV recording (content-type: audio/wav)"
+    if not recording and request.method != "DELETE" and kind != "application/json":
+        return (
+            415,
+            "send JSON (content-type: application/json)",
+        )  # a foreign DELETE needs a preflight we never grant
+    length, limit = request.headers.get("content-length"), MAX_AUDIO if recording else MAX_BODY
+    if length is not None and (not length.isdigit() or int(length) > limit):
+        return 413, f"the request body is larger than {limit} bytes"
     return None

@@ -138,13 +138,29 @@ class NewOverlays:
 class Proposal:
     """A reading the interpreter is not sure of: asked back, applied only after a yes."""
 
-    reading: NewOverlays
+    reading: NewOverlays | Removal | Correction
     doubt: str  # what made it unsure, for the question
     kind: str = field(default="proposal", init=False)
 
     @property
     def reply(self) -> str:
-        return f"{self.doubt}Do you mean: from now on {future(self.reading.description)}? (yes/no)"
+        return f"{self.doubt}Do you mean: {meant(self.reading)}? (yes/no)"
+
+
+def meant(reading: NewOverlays | Removal | Correction) -> str:
+    """What a reading would do, as the end of "Do you mean: …?"."""
+    if isinstance(reading, NewOverlays):
+        return f"from now on {future(reading.description)}"
+    if isinstance(reading, Removal):
+        which = {"last": "the last rule", "all": "every rule"}.get(reading.which)
+        if which is None:
+            which = (
+                f"rule {reading.position}"
+                if reading.position
+                else "the rule about " + " ".join(reading.about)
+            )
+        return f"forget {which}"
+    return reading.reply.removeprefix("OK: ").rstrip(".")
 
 
 def future(description: str) -> str:

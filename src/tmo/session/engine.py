@@ -38,7 +38,8 @@ from tmo.learning.dqn import DQN
 from tmo.logic.printer import format_rule
 from tmo.overlays import OverlayStack, Shaped
 from tmo.policies import OverlayPolicy
-from tmo.session.journal import Journal
+from tmo.session.journal import Journal, checked_confidence
+from tmo.voice import confirm
 
 NAMES = tuple(str(a) for a in ACTIONS)
 # The longest line the session journals: a paste, not a directive (the interpreter reads at most
@@ -126,37 +127,44 @@ class Session:
 
     # -- inputs ---------------------------------------------------------------------------
 
-    def handle(self, text: str) -> dict[str, Any]:
+    def handle(self, text: str, confidence: float | None = None) -> dict[str, Any]:
         """One line from the person. Journaled before it is acted on, so nothing is lost — once it
         is known to be a line the session can take: what it refuses outright (not Unicode text,
         too long to be a directive) is answered, never journaled, and changes nothing, so every
-        journal can be replayed."""
+        journal can be replayed. `confidence` is the recognizer's, for words heard rather than
+        typed (tmo.voice.confirm): journaled with them, and recorded in the transcript."""
         refusal = refused_input(text)
         if refusal is not None:
             return {"input": text if isinstance(text, str) else repr(text), "refused": True, "reply": refusal}
+        confidence = checked_confidence(confidence)
         if self.journal is not None:
-            self.journal.record(text)
+            self.journal.record(text, confidence)
         asked = steps_asked(text, self.env.max_steps)
         if asked is None:
-            event = self._directive(text)
+            event = self._directive(text, confidence)
         elif asked[0] == "bad run":
             event = {"understood": {"kind": "not_understood"}, "reply": RUN_USAGE}
         else:
             event = self._steps(*asked)
         event["input"] = text
+        if confidence is not None:
+            event["heard"] = {"confidence": confidence}
         record_changes(event, self.rule_log, len(self.events))
         self.events.append(event)
         return event
 
-    def _directive(self, text: str) -> dict[str, Any]:
+    def _directive(self, text: str, confidence: float | None = None) -> dict[str, Any]:
         answer = " ".join(text.strip().lower().strip(".!").split())
         pending, self.pending = self.pending, None
+        if pending is not None and (answer in YES or answer in NO) and confirm.unsure(confidence):
+            self.pending = pending  # a yes or no that may be misheard settles nothing
+            return {"understood": {"kind": "not_caught"}, "reply": confirm.not_caught(text, confidence)}
         if pending is not None and answer in NO:
             return {"input": text, "understood": {"kind": "declined"}, "reply": "OK, I leave that rule out."}
         if pending is not None and answer in YES:
             meaning: Any = pending.reading  # asked back and confirmed
         else:  # anything else is a new directive (an edit of the one asked about, say)
-            meaning = self.interpreter.interpret(text, self._context())
+            meaning = confirm.as_heard(self.interpreter.interpret(text, self._context()), text, confidence)
         understood: dict[str, Any] = {"kind": meaning.kind}
         event: dict[str, Any] = {"input": text, "understood": understood}
         if isinstance(meaning, Proposal):

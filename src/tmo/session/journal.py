@@ -36,6 +36,7 @@ class JournalError(TmoError, ValueError):
 class Contents:
     header: dict[str, Any]
     inputs: list[str]
+    confidences: list[float | None]  # per input: the recognizer's confidence, None for typed text
     dropped: str | None  # a last line cut off mid-write, dropped on resume; None if there was none
     unterminated: bool  # the last entry is complete but lacks its newline
 
@@ -67,8 +68,12 @@ class Journal:
             raise JournalError(_cannot_write(journal.path, error)) from None
         return journal, contents
 
-    def record(self, text: str) -> None:
-        self._write({"type": "input", "text": text})
+    def record(self, text: str, confidence: float | None = None) -> None:
+        """One input; `confidence` is the recognizer's, for words heard rather than typed."""
+        entry: dict[str, Any] = {"type": "input", "text": text}
+        if confidence is not None:
+            entry["confidence"] = confidence
+        self._write(entry)
 
     def _open(self) -> None:
         try:
@@ -141,12 +146,29 @@ def read(path: str | Path) -> Contents:
     _, header = entries[0]
     if header.get("type") != "header" or header.get("format") != FORMAT:
         raise JournalError(f"{path} is not a {FORMAT} journal")
-    inputs = []
+    inputs, confidences = [], []
     for number, entry in entries[1:]:
         if entry.get("type") != "input" or not isinstance(entry.get("text"), str):
             raise JournalError(f"{path}, line {number}: expected an input entry, got {_short(entry)}")
+        try:
+            confidences.append(checked_confidence(entry.get("confidence")))
+        except ValueError as error:
+            raise JournalError(f"{path}, line {number}: {error}") from None
         inputs.append(entry["text"])
-    return Contents(header, inputs, dropped, unterminated)
+    return Contents(header, inputs, confidences, dropped, unterminated)
+
+
+def checked_confidence(confidence: object) -> float | None:
+    """A recognizer's confidence: a number from 0 to 1 (a bool is not one), or None."""
+    if confidence is None:
+        return None
+    if (
+        isinstance(confidence, bool)
+        or not isinstance(confidence, int | float)
+        or not 0.0 <= confidence <= 1.0
+    ):
+        raise ValueError(f"a confidence is a number from 0 to 1, got {_short(confidence)}")
+    return float(confidence)
 
 
 def _entry_or_none(line: str) -> dict[str, Any] | None:

@@ -28,8 +28,9 @@ from tmo.overlays import OverlayStack, Shaped
 from tmo.overlays.masks import checked_mask
 from tmo.policies import OverlayPolicy
 from tmo.session.engine import NO, RUN_USAGE, YES, decision_rows, record_changes, refused_input, steps_asked
-from tmo.session.journal import Journal
+from tmo.session.journal import Journal, checked_confidence
 from tmo.tasks import Task, TaskPolicy
+from tmo.voice import confirm
 
 
 @dataclass
@@ -73,32 +74,38 @@ class TaskSession:
 
     # -- inputs ---------------------------------------------------------------------------------
 
-    def handle(self, text: str) -> dict[str, Any]:
+    def handle(self, text: str, confidence: float | None = None) -> dict[str, Any]:
         refusal = refused_input(text)
         if refusal is not None:
             return {"input": text if isinstance(text, str) else repr(text), "refused": True, "reply": refusal}
+        confidence = checked_confidence(confidence)
         if self.journal is not None:
-            self.journal.record(text)
+            self.journal.record(text, confidence)
         asked = steps_asked(text, self.task.max_steps)
         if asked is None:
-            event = self._directive(text)
+            event = self._directive(text, confidence)
         elif asked[0] == "bad run":
             event = {"understood": {"kind": "not_understood"}, "reply": RUN_USAGE}
         else:
             event = self._steps(asked[1])
         event["input"] = text
+        if confidence is not None:
+            event["heard"] = {"confidence": confidence}
         record_changes(event, self.rule_log, len(self.events))
         self.events.append(event)
         return event
 
-    def _directive(self, text: str) -> dict[str, Any]:
+    def _directive(self, text: str, confidence: float | None = None) -> dict[str, Any]:
         answer = " ".join(text.strip().lower().strip(".!").split())
         pending, self.pending = self.pending, None
+        if pending is not None and (answer in YES or answer in NO) and confirm.unsure(confidence):
+            self.pending = pending  # a yes or no that may be misheard settles nothing
+            return {"understood": {"kind": "not_caught"}, "reply": confirm.not_caught(text, confidence)}
         if pending is not None and answer in NO:
             return {"understood": {"kind": "declined"}, "reply": "OK, I leave that rule out."}
         meaning: Any = pending.reading if pending is not None and answer in YES else None
         if meaning is None:
-            meaning = self.interpreter.interpret(text, self._context())
+            meaning = confirm.as_heard(self.interpreter.interpret(text, self._context()), text, confidence)
         understood: dict[str, Any] = {"kind": meaning.kind}
         event: dict[str, Any] = {"understood": understood}
         if isinstance(meaning, Proposal):

@@ -49,8 +49,8 @@ def resume(journal_path: Path, notify: Callable[[str], None] | None = None) -> T
     check_seed_and_backend(journal_path, settings)
     task = load_task(settings["task"])
     session = TaskSession(task, _policy(task, model), seed=settings["seed"], backend=settings["backend"])
-    for text in contents.inputs:
-        session.handle(text)
+    for text, confidence in zip(contents.inputs, contents.confidences, strict=True):
+        session.handle(text, confidence)
     session.journal = journal
     if contents.dropped is not None and notify is not None:
         notify(f"the journal's last line was cut off mid-write and is dropped: {contents.dropped[:60]!r}")

@@ -73,8 +73,8 @@ def resume(journal_path: Path, notify: Callable[[str], None] | None = None) -> S
         use_overlays=settings["overlays_on"],
         backend=settings["backend"],
     )
-    for text in contents.inputs:
-        session.handle(text)
+    for text, confidence in zip(contents.inputs, contents.confidences, strict=True):
+        session.handle(text, confidence)
     session.journal = journal
     if contents.dropped is not None and notify is not None:
         notify(
@@ -124,15 +124,23 @@ def _kind_name(kind: type | tuple[type, ...]) -> str:
 
 
 def run_script(
-    session: Any, lines: Iterable[str], on_event: Callable[[dict[str, Any]], None] | None = None
+    session: Any,
+    lines: Iterable[str],
+    on_event: Callable[[dict[str, Any]], None] | None = None,
+    hear: Callable[[str], dict[str, Any]] | None = None,
 ) -> dict[str, Any]:
     """Every line of a script (blank lines and # comments skipped) handled by any session (the
-    kitchen's or a TaskSession); `on_event` hears each event
-    (tmo.voice.speak.Voice speaks it)."""
+    kitchen's or a TaskSession); `on_event` hears each event (tmo.voice.speak.Voice speaks it).
+    A line "@FILE.wav" is an utterance, heard by `hear` (tmo session --listen)."""
     for raw in lines:
         line = raw.strip()
         if line and not line.startswith("#"):
-            event = session.handle(line)
+            if line.startswith("@"):
+                if hear is None:
+                    raise SessionError(f"the script line {line!r} is a recording; hearing it needs --listen")
+                event = hear(line[1:].strip())
+            else:
+                event = session.handle(line)
             if on_event is not None:
                 on_event(event)
     return session.transcript()

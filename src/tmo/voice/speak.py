@@ -31,9 +31,9 @@ def espeak() -> str:
     return found
 
 
-def say(text: str, wav: Path | None = None) -> None:
-    """Speak `text`: to the speaker, or into `wav`."""
-    command = [espeak(), "-v", VOICE, "-s", str(WORDS_PER_MINUTE), "--stdin"]
+def say(text: str, wav: Path | None = None, voice: str = VOICE) -> None:
+    """Speak `text`: to the speaker, or into `wav`, in one of espeak-ng's voices."""
+    command = [espeak(), "-v", voice, "-s", str(WORDS_PER_MINUTE), "--stdin"]
     if wav is not None:
         command += ["-w", str(wav)]
     done = subprocess.run(command, input=text.encode("utf-8"), capture_output=True, timeout=60)
@@ -73,3 +73,14 @@ class Voice:
             say(text, wav)
         if self.directory is not None:
             (self.directory / "speech.json").write_text(json.dumps(self.index, indent=1, ensure_ascii=False))
+
+
+def spoken_wav(event: dict[str, Any]) -> bytes:
+    """What an event says (its say steps, then its reply), as one WAV."""
+    import tempfile
+
+    text = " ".join(part for _kind, part in spoken_parts(event)) or "OK."
+    with tempfile.TemporaryDirectory(prefix="tmo-speech-") as directory:
+        wav = Path(directory) / "speech.wav"
+        say(text, wav)
+        return wav.read_bytes()

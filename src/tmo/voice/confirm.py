@@ -1,0 +1,40 @@
+"""What a session does with words it heard rather than read: a reading that would change the
+rules (add one, take one back, correct the robot) is applied only when the recognizer is sure of
+the words; otherwise it is asked back, quoting what was heard. Questions are answered either way.
+
+MIN_CONFIDENCE was chosen on espeak-ng's voice reading the labelled directive set (docs/session.md):
+at 0.3 no misheard sentence was applied; below it, misheard object names ("never use oatmeal" for
+"never use milk", confidence 0.24) were.
+"""
+
+from __future__ import annotations
+
+from tmo.language.directives import Correction, Interpretation, NewOverlays, Proposal, Removal
+from tmo.language.normalize import quotable
+
+MIN_CONFIDENCE = 0.3
+
+
+def unsure(confidence: float | None) -> bool:
+    return confidence is not None and confidence < MIN_CONFIDENCE
+
+
+def doubt(heard: str, confidence: float) -> str:
+    return f"I heard “{quotable(heard)}”, but I am not sure I heard it right (confidence {confidence:.2f}). "
+
+
+def as_heard(meaning: Interpretation, heard: str, confidence: float | None) -> Interpretation:
+    """`meaning`, or a question back when it would change something and the words may be wrong."""
+    if not unsure(confidence):
+        return meaning
+    assert confidence is not None
+    if isinstance(meaning, NewOverlays | Removal | Correction):
+        return Proposal(meaning, doubt(heard, confidence))
+    if isinstance(meaning, Proposal):
+        return Proposal(meaning.reading, doubt(heard, confidence) + meaning.doubt)
+    return meaning
+
+
+def not_caught(heard: str, confidence: float) -> str:
+    """The reply to a yes or no that may have been misheard: the question stays open."""
+    return f"{doubt(heard, confidence)}Please say yes or no."

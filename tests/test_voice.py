@@ -1,0 +1,260 @@
+"""Speech in: the language model, WAV reading, what a session does with words it may have
+misheard, and — with espeak-ng and pocketsphinx installed — sentences spoken, heard and read."""
+
+import io
+import json
+import math
+import shutil
+import wave
+from collections import defaultdict
+
+import numpy as np
+import pytest
+from fastapi.testclient import TestClient
+from typer.testing import CliRunner
+
+from test_session import MEAL, model_dir, new_session  # noqa: F401 - the module's trained model
+from tmo.cli import app
+from tmo.console.app import create_app
+from tmo.kitchen.lexicon import kitchen_lexicon
+from tmo.language.directives import Interpreter, NewOverlays, Proposal, Question, Removal
+from tmo.session.journal import JournalError, read
+from tmo.voice import confirm, forms
+from tmo.voice.language_model import arpa
+
+needs_speech = pytest.mark.skipif(
+    shutil.which("espeak-ng") is None or __import__("importlib").util.find_spec("pocketsphinx") is None,
+    reason="needs espeak-ng and pocketsphinx (scripts/run.sh test installs both)",
+)
+
+
+def _parse(text):
+    grams, order = defaultdict(dict), 0
+    for line in text.splitlines():
+        if line.startswith("\\") and line.endswith("-grams:"):
+            order = int(line[1])
+        elif order and line.strip() and not line.startswith("\\"):
+            fields = line.split("\t")
+            words = tuple(fields[1].split())
+            grams[order][words] = (float(fields[0]), float(fields[2]) if len(fields) > 2 else 0.0)
+    return grams
+
+
+def test_the_language_model_is_a_distribution_after_every_context():
+    sentences = [
+        ("let's make the pastry", 1.0),
+        ("don't make the pastry", 2.0),
+        ("forget the last rule", 0.5),
+    ]
+    grams = _parse(arpa(sentences, vocabulary=["milk", "dairy"]))
+    vocabulary = [w for (w,) in grams[1] if w != "<s>"]
+    assert {"milk", "dairy", "pastry", "</s>"} <= set(vocabulary)
+
+    def logp(history, word):
+        gram = (*history, word)
+        if gram in grams[len(gram)]:
+            return grams[len(gram)][gram][0]
+        backoff = grams[len(history)].get(history, (0.0, 0.0))[1]
+        return backoff + logp(history[1:], word)
+
+    for order in (1, 2):
+        for history in grams[order]:
+            if history[-1] == "</s>":
+                continue
+            total = sum(10 ** logp(history, w) for w in vocabulary)
+            assert math.isclose(total, 1.0, rel_tol=1e-4), (history, total)
+    # a seen continuation is likelier than an unseen one, and weights count
+    assert logp(("make", "the"), "pastry") > logp(("make", "the"), "milk")
+    assert logp(("<s>",), "don't") > logp(("<s>",), "let's")
+
+
+def test_the_forms_fill_every_slot_with_the_lexicons_names_and_weigh_things_not_names():
+    sentences = dict(forms.lexicon_forms(kitchen_lexicon()))
+    assert "don't use anything with dairy" in sentences and "forget the last rule" in sentences
+    assert "you make the rest of the oatmeal" in sentences and "never use milk" in sentences
+    assert not any("{" in s or "}" in s for s in sentences)
+    # a thing with many names ("chocolate chips", "choc chips", …) weighs what "salt" weighs
+    weights = forms._weights({"chips": ("chocolate chips", "choc chips", "chips"), "salt": ("salt",)})
+    assert math.isclose(sum(weights[n] for n in ("chocolate chips", "choc chips", "chips")), weights["salt"])
+    shared = forms._weights({"chips": ("chocolate chips", "chocolate"), "puffs": ("chocolate", "puffs")})
+    assert math.isclose(shared["chocolate"], 2 * shared["puffs"])  # a name of two things has both shares
+    from tmo.examples.taxi import task
+
+    taxi = dict(forms.phrasebook_forms(task().phrasebook))
+    assert any(s.startswith("don't ") for s in taxi) and "forget the last rule" in taxi
+
+
+def _wav(samples, rate=22050, channels=1, width=2):
+    buffer = io.BytesIO()
+    with wave.open(buffer, "wb") as w:
+        w.setnchannels(channels)
+        w.setsampwidth(width)
+        w.setframerate(rate)
+        w.writeframes(samples.tobytes())
+    return buffer.getvalue()
+
+
+@needs_speech
+def test_wavs_are_read_at_any_rate_and_bad_audio_is_named(tmp_path):
+    from tmo.voice.listen import ListenError, read_wav
+
+    tone = (np.sin(np.arange(22050) / 10) * 8000).astype(np.int16)
+    assert len(read_wav(_wav(tone))) == 16000  # one second at 16 kHz
+    stereo = np.stack([tone, tone], axis=1)
+    assert len(read_wav(_wav(stereo, channels=2))) == 16000
+    eight = ((tone // 256) + 128).astype(np.uint8)
+    assert np.corrcoef(read_wav(_wav(eight, width=1)), read_wav(_wav(tone)))[0, 1] > 0.99
+    with pytest.raises(ListenError, match="not a PCM WAV"):
+        read_wav(b"RIFF1234 not audio at all")
+    with pytest.raises(ListenError, match="no audio file at"):
+        read_wav(tmp_path / "missing.wav")
+    with pytest.raises(ListenError, match="at most 30 s"):
+        read_wav(_wav(np.zeros(16000 * 31, np.int16), rate=16000))
+    with pytest.raises(ListenError, match="holds no sound"):
+        read_wav(_wav(np.zeros(0, np.int16)))
+
+
+def test_words_that_may_be_misheard_are_asked_back_before_they_change_anything():
+    interpreter = Interpreter(kitchen_lexicon())
+    reading = interpreter.interpret("never use milk")
+    assert isinstance(reading, NewOverlays)
+    assert confirm.as_heard(reading, "never use milk", 0.9) is reading
+    assert confirm.as_heard(reading, "never use milk", None) is reading  # typed
+    asked = confirm.as_heard(reading, "never use milk", 0.2)
+    assert isinstance(asked, Proposal) and asked.reading is reading
+    assert "I heard “never use milk”" in asked.reply and "will not use the milk" in asked.reply
+    removal = confirm.as_heard(interpreter.interpret("forget the last rule"), "forget the last rule", 0.1)
+    assert isinstance(removal, Proposal) and isinstance(removal.reading, Removal)
+    assert removal.reply.endswith("Do you mean: forget the last rule? (yes/no)")
+    question = interpreter.interpret("what are the rules")
+    assert (
+        isinstance(question, Question) and confirm.as_heard(question, "what are the rules", 0.01) is question
+    )
+
+
+def test_a_session_journals_what_it_heard_and_asks_again_for_a_misheard_yes(model_dir, tmp_path):  # noqa: F811
+    from tmo.session import terminal
+
+    path = tmp_path / "j.jsonl"
+    session = terminal.start(model_dir, MEAL, 0, path, True, "compiled")
+    assert session.handle("never use milk", 0.2)["understood"]["kind"] == "proposal"
+    assert session.rules() == []
+    unsure = session.handle("yes", 0.1)
+    assert unsure["understood"]["kind"] == "not_caught" and "Please say yes or no" in unsure["reply"]
+    assert session.pending is not None and session.rules() == []
+    sure = session.handle("yes", 0.95)
+    assert sure["understood"]["kind"] == "overlay" and len(session.rules()) == 1
+    assert session.handle("don't use anything with dairy", 0.8)["understood"]["kind"] == "overlay"
+    assert session.events[0]["heard"] == {"confidence": 0.2}
+    contents = read(path)
+    assert contents.confidences == [0.2, 0.1, 0.95, 0.8]
+    resumed = terminal.resume(path)
+    assert resumed.transcript()["events"] == session.transcript()["events"]
+    with pytest.raises(ValueError, match="from 0 to 1"):
+        session.handle("step", float("nan"))
+    lines = path.read_text().splitlines()
+    lines[2] = json.dumps({"type": "input", "text": "yes", "confidence": "high"})
+    path.write_text("\n".join(lines) + "\n")
+    with pytest.raises(JournalError, match="line 3: a confidence is a number from 0 to 1"):
+        read(path)
+
+
+@needs_speech
+def test_spoken_directives_are_heard_and_read_as_intended():
+    """The issue's measure: espeak-ng says the case studies' directives and a dozen sentences of
+    the labelled set (every tenth); docs/session.md has the figures over the whole set."""
+    from tmo.bench import voice
+
+    cases = voice.measure(voice.case_study_sentences())
+    assert cases["sentences"] == 10 and cases["rule_accuracy"] >= 0.8, cases["rows"]
+    assert cases["word_error_rate"] < 0.1
+    more = voice.measure(voice.labelled_sentences(every=10))
+    assert more["sentences"] >= 12
+    # What was misheard was asked back, never applied.
+    assert cases["applied_wrong"] == 0 and more["applied_wrong"] == 0, more["rows"]
+
+
+@needs_speech
+def test_tmo_session_listens_to_wav_files_and_script_recordings(model_dir, tmp_path):  # noqa: F811
+    from tmo.voice.speak import say
+
+    say("don't use anything with dairy", tmp_path / "dairy.wav", voice="en-us+f5")
+    say("what are the rules", tmp_path / "rules.wav", voice="en-us+f5")
+    script = tmp_path / "s.txt"
+    script.write_text(f"step\n@{tmp_path / 'dairy.wav'}\nyes\n")
+    out = tmp_path / "t.json"
+    result = CliRunner().invoke(
+        app,
+        [
+            "session",
+            "--model",
+            str(model_dir),
+            "--script",
+            str(script),
+            "--listen",
+            str(tmp_path / "rules.wav"),
+            "--out",
+            str(out),
+        ],
+    )
+    assert result.exit_code == 0, result.output
+    events = json.loads(out.read_text())["events"]
+    assert [e["input"] for e in events] == [
+        "step",
+        "don't use anything with dairy",
+        "yes",
+        "what are the rules",
+    ]
+    assert (
+        0 <= events[1]["heard"]["confidence"] <= 1
+        and "heard: “don't use anything with dairy”" in result.output
+    )
+    assert "not use anything with dairy" in events[3]["reply"]  # the rule, applied after the yes
+    unheard = CliRunner().invoke(
+        app, ["session", "--model", str(model_dir), "--listen", str(tmp_path / "x.wav")]
+    )
+    assert unheard.exit_code == 2 and "no audio file at" in unheard.output
+
+
+@needs_speech
+def test_the_console_hears_a_recording_through_its_endpoint(model_dir, tmp_path):  # noqa: F811
+    from tmo.voice.speak import say
+
+    say("forget the last rule", tmp_path / "forget.wav", voice="en-us+f5")
+    say("don't use anything with dairy", tmp_path / "dairy.wav", voice="en-us+f5")
+    client = TestClient(
+        create_app(lambda: new_session(model_dir), voice=True), base_url="http://127.0.0.1:8765"
+    )
+    wav = {"content-type": "audio/wav"}
+    answer = client.post("/api/listen", content=(tmp_path / "dairy.wav").read_bytes(), headers=wav).json()
+    assert answer["event"]["input"] == "don't use anything with dairy"
+    assert answer["event"]["understood"]["kind"] in ("overlay", "proposal")
+    speech = client.get(f"/api/speech/{answer['index']}")
+    assert speech.status_code == 200 and speech.content[:4] == b"RIFF"
+    assert client.get("/api/speech/99").status_code == 404
+    # the same guards as every other change: no form-like types, no foreign origin, bounded size
+    assert client.post("/api/listen", content=b"x", headers={"content-type": "text/plain"}).status_code == 415
+    foreign = {**wav, "origin": "http://evil.example"}
+    assert client.post("/api/listen", content=b"x", headers=foreign).status_code == 403
+    assert client.post("/api/listen", content=b"\0" * (1024 * 1024 + 1), headers=wav).status_code == 413
+    bad = client.post("/api/listen", content=b"RIFF not a wav", headers=wav)
+    assert bad.status_code == 422 and "not a PCM WAV" in bad.json()["detail"]
+    off = TestClient(create_app(lambda: new_session(model_dir)), base_url="http://127.0.0.1:8765")
+    assert off.post("/api/listen", content=b"x", headers=wav).status_code == 404
+    assert off.get("/api/state").json()["voice"] is False
+
+
+@needs_speech
+def test_utterances_are_cut_where_speech_starts_and_ends(tmp_path):
+    from tmo.voice.listen import read_wav, utterances, wav_frames
+    from tmo.voice.speak import say
+
+    say("forget the last rule", tmp_path / "a.wav", voice="en-us+f5")
+    say("what are the rules", tmp_path / "b.wav", voice="en-us+f5")
+    silence = np.zeros(16000, np.int16)
+    stream = np.concatenate(
+        [silence, read_wav(tmp_path / "a.wav"), silence, read_wav(tmp_path / "b.wav"), silence]
+    )
+    found = list(utterances(wav_frames(_wav(stream, rate=16000))))
+    assert len(found) == 2
+    assert all(0.8 < len(u) / 16000 < 3.0 for u in found)
