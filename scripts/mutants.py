@@ -102,7 +102,7 @@ MUTANTS = (
            ("tests/test_tasks.py",)),
     # -- sessions ------------------------------------------------------------------------------
     Mutant("inputs not journaled", "session", "src/tmo/session/engine.py",
-           "        if self.journal is not None:\n            self.journal.record(text)",
+           "        if self.journal is not None:\n            self.journal.record(text, confidence)",
            "        pass",
            ("tests/test_session.py",)),
     Mutant("journal not synced", "session", "src/tmo/session/journal.py",
