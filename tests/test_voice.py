@@ -169,9 +169,11 @@ def test_spoken_directives_are_heard_and_read_as_intended():
     assert cases["sentences"] == 10 and cases["rule_accuracy"] >= 0.8, cases["rows"]
     assert cases["word_error_rate"] < 0.1
     more = voice.measure(voice.labelled_sentences(every=10))
-    assert more["sentences"] >= 12
+    assert more["sentences"] == 12
+    rows = cases["rows"] + more["rows"]
+    assert sum(r["intended"] for r in rows) >= 0.8 * len(rows), [r for r in rows if not r["intended"]]
     # What was misheard was asked back, never applied.
-    assert cases["applied_wrong"] == 0 and more["applied_wrong"] == 0, more["rows"]
+    assert not any(r["applied_wrong"] for r in rows), rows
 
 
 @needs_speech
@@ -258,3 +260,55 @@ def test_utterances_are_cut_where_speech_starts_and_ends(tmp_path):
     found = list(utterances(wav_frames(_wav(stream, rate=16000))))
     assert len(found) == 2
     assert all(0.8 < len(u) / 16000 < 3.0 for u in found)
+
+
+@needs_speech
+def test_the_record_button_in_a_real_browser(model_dir, tmp_path):  # noqa: F811
+    """Chromium's fake microphone plays a WAV: the page records it with MediaRecorder, turns it
+    into a 16 kHz WAV, posts it, and shows what was heard and the reply."""
+    import threading
+    import time
+
+    from test_console import BROWSER_ARGS, serve
+    from tmo.voice.listen import read_wav
+    from tmo.voice.speak import say
+
+    sync_api = pytest.importorskip("playwright.sync_api", reason="playwright is not installed")
+    executable = next(filter(None, map(shutil.which, ("chromium", "chromium-browser"))), None)
+    if executable is None:
+        pytest.skip("no Chromium installed (scripts/run.sh test installs it)")
+    say("don't use anything with dairy", tmp_path / "said.wav", voice="en-us+f5")
+    padded = np.concatenate(
+        [np.zeros(4000, np.int16), read_wav(tmp_path / "said.wav"), np.zeros(64000, np.int16)]
+    )
+    (tmp_path / "mic.wav").write_bytes(_wav(padded, rate=16000))
+    port, running = serve(create_app(lambda: new_session(model_dir), voice=True))
+    thread = threading.Thread(target=running.run, daemon=True)
+    thread.start()
+    while not running.started:
+        time.sleep(0.05)
+    fake_microphone = [
+        "--use-fake-ui-for-media-stream",
+        "--use-fake-device-for-media-stream",
+        f"--use-file-for-fake-audio-capture={tmp_path / 'mic.wav'}",
+    ]
+    try:
+        with sync_api.sync_playwright() as playwright:
+            chromium = playwright.chromium.launch(
+                executable_path=executable, headless=True, args=BROWSER_ARGS + fake_microphone
+            )
+            page = chromium.new_page()
+            page.goto(f"http://127.0.0.1:{port}")
+            sync_api.expect(page.locator("#voice")).to_be_visible()
+            page.click("#record")
+            sync_api.expect(page.locator("#record")).to_have_text("■ stop")
+            page.wait_for_timeout(3500)
+            page.click("#record")
+            sync_api.expect(page.locator("#heard")).to_contain_text("heard:", timeout=20000)
+            heard = page.inner_text("#heard")
+            assert "dairy" in heard, heard
+            assert "dairy" in page.inner_text("#reply")
+            chromium.close()
+    finally:
+        running.should_exit = True
+        thread.join(timeout=10)

@@ -3,8 +3,8 @@ rules (add one, take one back, correct the robot) is applied only when the recog
 the words; otherwise it is asked back, quoting what was heard. Questions are answered either way.
 
 MIN_CONFIDENCE was chosen on espeak-ng's voice reading the labelled directive set (docs/session.md):
-at 0.3 no misheard sentence was applied; below it, misheard object names ("never use oatmeal" for
-"never use milk", confidence 0.24) were.
+a misheard sentence was heard with confidence up to 0.39 ("never add any sodium" for "never add any
+sugar"), so the bar leaves a margin above that; it costs a question for most sentences.
 """
 
 from __future__ import annotations
@@ -12,7 +12,7 @@ from __future__ import annotations
 from tmo.language.directives import Correction, Interpretation, NewOverlays, Proposal, Removal
 from tmo.language.normalize import quotable
 
-MIN_CONFIDENCE = 0.3
+MIN_CONFIDENCE = 0.5
 
 
 def unsure(confidence: float | None) -> bool:

@@ -127,6 +127,7 @@ THINGS = (
     "something {adjective}",
     "the {item}",
     "any {item}",
+    "any {property}",
     "{item}",
     "{property}",
     "any ingredients from the {shelf} shelf",
@@ -184,6 +185,10 @@ KITCHEN_FORMS = (
 )
 
 _SLOT = re.compile(r"\{(\w+)\}")
+# What each form weighs in the language model's counts, in all (Witten–Bell discounting counts
+# the kinds of words after a context, so the counts should not all be fractions).
+FORM_WEIGHT = 100.0
+FILLER_WEIGHT = 10.0  # each of a form's five sentences with words before or after it
 
 
 def _spoken(phrase: str) -> str:
@@ -196,19 +201,23 @@ def expand(
     slots: dict[str, list[str]],
     weights: dict[str, float] | None = None,
 ) -> list[tuple[str, float]]:
-    """Every sentence of every template, each slot filled with each of its names in turn, with
-    the product of the names' weights (1 unless given); a template whose slot has no names is
-    left out."""
+    """Every sentence of every template, each slot filled with each of its names in turn. Each
+    template weighs FORM_WEIGHT in all, shared among its sentences by the product of their names'
+    weights (1 unless given): a form with two slots is no likelier than one with none, though it
+    has hundreds of sentences. A template whose slot has no names is left out."""
     weights = weights or {}
     sentences = []
     for template in templates:
         names = [slots.get(slot, []) for slot in _SLOT.findall(template)]
         if any(not n for n in names):
             continue
+        total = 1.0
+        for choices in names:
+            total *= sum(weights.get(name, 1.0) for name in choices)
         parts = _SLOT.split(template)
         for choice in itertools.product(*names):
             filled = [choice[i // 2] if i % 2 else part for i, part in enumerate(parts)]
-            weight = 1.0
+            weight = FORM_WEIGHT / total
             for name in choice:
                 weight *= weights.get(name, 1.0)
             sentences.append((" ".join("".join(filled).split()), weight))
@@ -286,10 +295,10 @@ def _with_fillers(templates: list[str], slots: dict[str, list[str]]) -> list[tup
     firsts = {slot: names[:1] for slot, names in slots.items()}
     plain = [sentence for sentence, _ in expand(templates, firsts)]
     return [
-        *((f"{before} {s}", 1.0) for s in plain for before in BEFORE_ANY[:2]),
-        *((f"{s} {after}", 1.0) for s in plain for after in AFTER_ANY[:2]),
+        *((f"{before} {s}", FILLER_WEIGHT) for s in plain for before in BEFORE_ANY[:2]),
+        *((f"{s} {after}", FILLER_WEIGHT) for s in plain for after in AFTER_ANY[:2]),
         *(
-            (f"{BEFORE_ANY[i % len(BEFORE_ANY)]} {s} {AFTER_ANY[i % len(AFTER_ANY)]}", 1.0)
+            (f"{BEFORE_ANY[i % len(BEFORE_ANY)]} {s} {AFTER_ANY[i % len(AFTER_ANY)]}", FILLER_WEIGHT)
             for i, s in enumerate(plain)
         ),
     ]
@@ -347,4 +356,4 @@ def phrasebook_forms(book: Phrasebook) -> list[tuple[str, float]]:
         "ordinal": list(ORDINALS),
     }
     sentences = expand(templates + list(REMOVALS) + list(QUESTIONS) + list(SESSION_FORMS), slots)
-    return sentences + [(_spoken(e), 1.0) for e in book.examples]
+    return sentences + [(_spoken(e), FORM_WEIGHT) for e in book.examples]

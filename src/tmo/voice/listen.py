@@ -28,6 +28,9 @@ from tmo.voice.language_model import arpa
 
 RATE = 16000  # what the bundled acoustic model was trained on
 MAX_SECONDS = 30.0  # one utterance; longer audio is refused, not cut
+# pocketsphinx's options beyond its defaults: wider search beams (its defaults prune paths that
+# would win: on the labelled set, 77% of intended readings with them, 82% without; ~2x the time).
+DECODER: dict[str, Any] = {"beam": 1e-60, "wbeam": 1e-40, "lpbeam": 1e-60, "lponlybeam": 1e-50}
 
 
 class ListenError(TmoError, ValueError):
@@ -116,7 +119,9 @@ class Recognizer:
     """pocketsphinx, with a trigram model of `sentences` and every word of `vocabulary` (words
     the acoustic model's dictionary cannot pronounce are left out, and listed in `unheard`)."""
 
-    def __init__(self, sentences: Iterable[tuple[str, float]], vocabulary: Iterable[str] = ()):
+    def __init__(
+        self, sentences: Iterable[tuple[str, float]], vocabulary: Iterable[str] = (), **options: Any
+    ):
         ps = recognizer_library()
         probe = ps.Decoder(samprate=RATE, lm=None)
         known = lambda word: probe.lookup_word(word) is not None  # noqa: E731
@@ -136,7 +141,7 @@ class Recognizer:
             partial = path.with_suffix(f".{os.getpid()}.tmp")
             partial.write_text(text, encoding="utf-8")
             partial.replace(path)
-        self.decoder = ps.Decoder(samprate=RATE, lm=str(path))
+        self.decoder = ps.Decoder(samprate=RATE, lm=str(path), **{**DECODER, **options})
 
     @classmethod
     def for_interpreter(cls, interpreter: Any) -> Recognizer:
