@@ -312,3 +312,20 @@ def test_the_record_button_in_a_real_browser(model_dir, tmp_path):  # noqa: F811
     finally:
         running.should_exit = True
         thread.join(timeout=10)
+
+
+def test_without_the_voice_extra_listening_says_what_to_install(model_dir, tmp_path, monkeypatch):  # noqa: F811
+    import sys
+
+    monkeypatch.setitem(sys.modules, "pocketsphinx", None)  # as if it were not installed
+    from tmo.voice.listen import ListenError, Recognizer
+
+    with pytest.raises(ListenError, match=r"pip install 'tmo\[voice\]'"):
+        Recognizer([("forget the last rule", 1.0)])
+    (tmp_path / "a.wav").write_bytes(_wav(np.zeros(1600, np.int16), rate=16000))
+    result = CliRunner().invoke(
+        app, ["session", "--model", str(model_dir), "--listen", str(tmp_path / "a.wav")]
+    )
+    assert result.exit_code == 2 and "tmo[voice]" in result.output
+    typed = CliRunner().invoke(app, ["session", "--model", str(model_dir), "--script", "/dev/null"])
+    assert typed.exit_code == 0, typed.output  # everything else works without it

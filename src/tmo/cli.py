@@ -550,6 +550,36 @@ def bench_directives(
     )
 
 
+@bench_app.command("voice")
+def bench_voice(
+    as_json: Annotated[
+        bool, typer.Option("--json", help="print one JSON object (with every sentence)")
+    ] = False,
+    voice: Annotated[str, typer.Option(help="the espeak-ng voice that says the sentences")] = "en-us+f5",
+    every: Annotated[int, typer.Option(help="every N-th sentence of the labelled set", min=1)] = 1,
+) -> None:
+    """Speech in: espeak-ng says the directives, pocketsphinx hears them, the interpreter reads them."""
+    from tmo.bench.voice import run
+    from tmo.errors import TmoError
+
+    try:
+        result = run(voice, every)
+    except TmoError as error:
+        console.print(f"[red]{escape(str(error))}[/]", highlight=False)
+        raise typer.Exit(2) from None
+    if as_json:
+        typer.echo(json.dumps(result))
+        return
+    for name, part in result.items():
+        intended = sum(row["intended"] for row in part["rows"])
+        console.print(
+            f"[bold]{name}[/] ({part['sentences']} sentences, {voice}): word error rate {part['word_error_rate']:.1%}, "
+            f"intended reading {intended} ({part['rule_accuracy']:.0%}), applied at once {part['applied_at_once']}, "
+            f"applied and wrong {part['applied_wrong']}; {part['median_ms_per_utterance']} ms per utterance "
+            f"(real-time factor {part['real_time_factor']})"
+        )
+
+
 @bench_app.command("train")
 def bench_train(
     as_json: Annotated[bool, typer.Option("--json", help="print one JSON object")] = False,

@@ -3,20 +3,23 @@ session's recognizer hears it, the kitchen's interpreter reads what was heard, a
 scored against the label of the typed sentence (tmo.bench.directive_set) — or, for the case
 studies' directives, against the reading of the typed text.
 
-Reported: the word error rate (over the spoken words, contractions kept), the rule accuracy (the
-intended reading, applied at once or after the yes the question back asks for), how many were
-applied at once, and how many were applied at once and wrong — the one failure that matters.
+`tmo bench voice` runs it. Reported: the word error rate (over the spoken words, contractions
+kept), the rule accuracy (the intended reading, applied at once or after the yes the question
+back asks for), how many were applied at once, how many were applied at once and wrong — the one
+failure that matters — and the recognizer's time per utterance.
 
-    python -m tmo.bench.voice            # the case studies and the whole labelled set
+    tmo bench voice [--voice en-us+f2] [--every 10] [--json]
 """
 
 from __future__ import annotations
 
-import json
-import sys
+import statistics
 import tempfile
+import time
 from pathlib import Path
 from typing import Any
+
+import numpy as np
 
 from tmo.bench.directive_set import CONTEXT, SET, matches
 from tmo.experiments.case_studies import CASE_STUDIES
@@ -50,12 +53,16 @@ def _edits(reference: list[str], heard: list[str]) -> int:
 def measure(sentences: list[tuple[str, Any]], voice: str = VOICE) -> dict[str, Any]:
     interpreter = Interpreter(kitchen_lexicon())
     recognizer = listen.Recognizer.for_interpreter(interpreter)
-    rows, errors, words = [], 0, 0
+    rows, errors, words, took, audio = [], 0, 0, [], 0.0
+    recognizer.transcribe(np.zeros(1600, np.int16))  # the decoder's first utterance sets it up
     with tempfile.TemporaryDirectory(prefix="tmo-voice-") as directory:
         wav = Path(directory) / "utterance.wav"
         for text, label in sentences:
             say(text, wav, voice=voice)
+            started = time.perf_counter()
             heard = recognizer.transcribe_wav(wav)
+            took.append(time.perf_counter() - started)
+            audio += heard.seconds
             reference = listen.spoken_words(text)
             errors += _edits(reference, heard.text.split())
             words += len(reference)
@@ -83,23 +90,15 @@ def measure(sentences: list[tuple[str, Any]], voice: str = VOICE) -> dict[str, A
         "applied_at_once": sum(r["applied"] for r in rows),
         "applied_wrong": sum(r["applied_wrong"] for r in rows),
         "min_confidence": confirm.MIN_CONFIDENCE,
+        "median_ms_per_utterance": round(1000 * statistics.median(took), 1) if took else None,
+        "real_time_factor": round(sum(took) / audio, 3) if audio else None,
         "rows": rows,
     }
 
 
-def main() -> None:  # pragma: no cover - a measurement, run by hand
-    every = int(sys.argv[1]) if len(sys.argv) > 1 else 1
-    for name, sentences in (
-        ("case studies", case_study_sentences()),
-        ("labelled set", labelled_sentences(every)),
-    ):
-        result = measure(sentences)
-        summary = {k: v for k, v in result.items() if k != "rows"}
-        print(name, json.dumps(summary))
-        for row in result["rows"]:
-            if not row["intended"] or row["applied_wrong"]:
-                print("   ", json.dumps(row))
-
-
-if __name__ == "__main__":
-    main()
+def run(voice: str = VOICE, every: int = 1) -> dict[str, Any]:
+    """The case studies' directives and the labelled set (every `every`-th sentence)."""
+    return {
+        "case_studies": measure(case_study_sentences(), voice),
+        "labelled": measure(labelled_sentences(every), voice),
+    }
