@@ -304,9 +304,14 @@ def _with_fillers(templates: list[str], slots: dict[str, list[str]]) -> list[tup
     ]
 
 
+def _names(table: dict[str, tuple[str, ...]]) -> list[str]:
+    """Every name in a table of things and their names, as said."""
+    return sorted({_spoken(name) for names in table.values() for name in names})
+
+
 def lexicon_forms(lexicon: Lexicon) -> list[tuple[str, float]]:
     """The kitchen interpreter's sentence forms, with the lexicon's names in their slots."""
-    names = lambda table: sorted({_spoken(n) for ns in table.values() for n in ns})  # noqa: E731
+    names = _names
     slots = {
         "item": names(lexicon.items),
         "dish": names(lexicon.dishes) + [_spoken(n) for n in lexicon.main_names],
@@ -333,8 +338,7 @@ def lexicon_forms(lexicon: Lexicon) -> list[tuple[str, float]]:
 
 def phrasebook_forms(book: Phrasebook) -> list[tuple[str, float]]:
     """A phrasebook reader's forms (tmo.language.phrasebook), with the book's phrases in the slots."""
-    phrases = lambda table: sorted({_spoken(p) for ps in table.values() for p in ps})  # noqa: E731
-    actions, conditions, regions = phrases(book.actions), phrases(book.conditions), phrases(book.regions)
+    actions, conditions, regions = _names(book.actions), _names(book.conditions), _names(book.regions)
     negations = [_spoken(n) for n in NEGATIONS] + ["don't", "you can't", "you must not"]
     templates = [
         *(f"{n} {{action}}" for n in negations),
