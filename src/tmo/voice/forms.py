@@ -311,14 +311,13 @@ def _names(table: dict[str, tuple[str, ...]]) -> list[str]:
 
 def lexicon_forms(lexicon: Lexicon) -> list[tuple[str, float]]:
     """The kitchen interpreter's sentence forms, with the lexicon's names in their slots."""
-    names = _names
     slots = {
-        "item": names(lexicon.items),
-        "dish": names(lexicon.dishes) + [_spoken(n) for n in lexicon.main_names],
-        "property": names(lexicon.properties) + names(lexicon.negated_properties),
+        "item": _names(lexicon.items),
+        "dish": _names(lexicon.dishes) + [_spoken(n) for n in lexicon.main_names],
+        "property": _names(lexicon.properties) + _names(lexicon.negated_properties),
         "adjective": sorted({_spoken(lexicon.property_phrase(p)) for p in lexicon.properties}),
-        "shelf": names(lexicon.shelves),
-        "appliance": names(lexicon.appliances),
+        "shelf": _names(lexicon.shelves),
+        "appliance": _names(lexicon.appliances),
         "container": sorted({_spoken(c) for c in lexicon.containers}),
         "number": list(NUMBERS),
         "ordinal": list(ORDINALS),
