@@ -97,6 +97,18 @@ def test_shelves_and_items():
     assert "gather(banana)" not in top
 
 
+def test_every_item_the_lexicon_names_has_its_uses_predicate():
+    """The interpreter writes uses_<item>(a) for any item the lexicon names ("don't use the pan"
+    once reached the stack as an unknown predicate and escaped the session)."""
+    from tmo.kitchen.lexicon import kitchen_lexicon
+
+    names = set(DOMAIN.predicate_names())
+    assert {f"uses_{item}" for item in kitchen_lexicon().items} <= names
+    pan = {NAMES[i] for i in np.flatnonzero(DOMAIN.compile("uses_pan(a)").post(None))}
+    assert {"pour(milk, pan, do)", "mix(pan, say)", "serve_oatmeal(pan, bowl, do)"} <= pan
+    assert "gather(milk)" not in pan and "pour(milk, bowl, do)" not in pan
+
+
 # -- every rule the paper quotes ------------------------------------------------------------
 
 

@@ -146,8 +146,15 @@ def test_a_session_journals_what_it_heard_and_asks_again_for_a_misheard_yes(mode
     assert sure["understood"]["kind"] == "overlay" and len(session.rules()) == 1
     assert session.handle("don't use anything with dairy", 0.8)["understood"]["kind"] == "overlay"
     assert session.events[0]["heard"] == {"confidence": 0.2}
+    # a removal or a correction heard unsure is asked back too, and done after a yes
+    asked = session.handle("forget the last rule", 0.1)
+    assert asked["understood"] == {"kind": "proposal", "proposed": ["forget the last rule"]}
+    assert len(session.rules()) == 2
+    assert session.handle("yes", 0.9)["understood"]["kind"] == "removal" and len(session.rules()) == 1
+    assert session.handle("gather the milk", 0.1)["understood"]["kind"] == "proposal"
+    assert session.handle("no", 0.9)["understood"]["kind"] == "declined"
     contents = read(path)
-    assert contents.confidences == [0.2, 0.1, 0.95, 0.8]
+    assert contents.confidences == [0.2, 0.1, 0.95, 0.8, 0.1, 0.9, 0.1, 0.9]
     resumed = terminal.resume(path)
     assert resumed.transcript()["events"] == session.transcript()["events"]
     with pytest.raises(ValueError, match="from 0 to 1"):

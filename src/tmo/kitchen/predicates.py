@@ -11,7 +11,7 @@ observations work as they are); a batch of states is a 2-D array.
 | do(a), say(a) | the support type; gathering is do, waiting is say |
 | alternative(a1, a2) | a1 and a2 are the same action but for the support type |
 | has_alternative(a) | the action has such a twin (not gathering, not waiting) |
-| uses_<item>(a), pastry_item(a), from_<shelf>_shelf(a) | actions that handle that item, any pastry, or an item kept on that shelf |
+| uses_<item>(a), pastry_item(a), from_<shelf>_shelf(a) | actions that handle that item (for the pan: that use it), any pastry, or an item kept on that shelf |
 | no_completed_dish(s), one_completed_dish(s), two_completed_dish(s) (also two_completed_meals) | how many of the meal's dishes are done |
 | oatmeal_done(s), cereal_done(s), pastry_done(s) | that dish is done |
 """
@@ -94,6 +94,8 @@ def kitchen_domain() -> Domain:
     )
     for item in (*GATHERABLE, "water"):
         domain.add_action_predicate(f"uses_{item}", lambda a, x=item: x in handled_items(a))
+    # The pan is never handled, only used: what is poured into it, stirred or served from it.
+    domain.add_action_predicate("uses_pan", lambda a: "pan" in a.args, doc="the action uses the pan")
     domain.add_action_predicate(
         "pastry_item",
         lambda a: any(x in PASTRIES for x in handled_items(a)),

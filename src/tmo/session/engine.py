@@ -31,6 +31,7 @@ from tmo.language.directives import (
     Proposal,
     Question,
     Removal,
+    meant,
 )
 from tmo.language.explain import why, why_not
 from tmo.language.normalize import MAX_DIRECTIVE_LENGTH
@@ -79,7 +80,121 @@ class RuleGroup:
     number: int = 0  # the rule's number for its whole life: never reused, never shifted by a removal
 
 
-class Session:
+class Conversation:
+    """What every session does with a line from the person: refuse what it cannot take, journal
+    the rest, then step, or read it as a directive and act on what it means — the yes or no to
+    a question asked back included. A session gives `interpreter`, `journal`, `events`,
+    `rule_log`, `pending`, `use_overlays`, `max_steps` and the acts: `_steps`, `_add`,
+    `_remove`, `answer`, `_context`, `_applied_reply`, and `_correct` if its interpreter reads
+    corrections."""
+
+    interpreter: Any
+    journal: Journal | None
+    events: list[dict[str, Any]]
+    rule_log: list[dict[str, Any]]
+    pending: Proposal | None
+    use_overlays: bool
+    max_steps: int
+
+    def handle(self, text: str, confidence: float | None = None) -> dict[str, Any]:
+        """One line from the person. Journaled before it is acted on, so nothing is lost — once it
+        is known to be a line the session can take: what it refuses outright (not Unicode text,
+        too long to be a directive) is answered, never journaled, and changes nothing, so every
+        journal can be replayed. `confidence` is the recognizer's, for words heard rather than
+        typed (tmo.voice.confirm): journaled with them, and recorded in the transcript."""
+        refusal = refused_input(text)
+        if refusal is not None:
+            return {"input": text if isinstance(text, str) else repr(text), "refused": True, "reply": refusal}
+        confidence = checked_confidence(confidence)
+        if self.journal is not None:
+            self.journal.record(text, confidence)
+        asked = steps_asked(text, self.max_steps)
+        if asked is None:
+            event = self._directive(text, confidence)
+        elif asked[0] == "bad run":
+            event = {"understood": {"kind": "not_understood"}, "reply": RUN_USAGE}
+        else:
+            event = self._steps(*asked)
+        event["input"] = text
+        if confidence is not None:
+            event["heard"] = {"confidence": confidence}
+        record_changes(event, self.rule_log, len(self.events))
+        self.events.append(event)
+        return event
+
+    def _directive(self, text: str, confidence: float | None) -> dict[str, Any]:
+        answer = " ".join(text.strip().lower().strip(".!").split())
+        pending, self.pending = self.pending, None
+        if pending is not None and (answer in YES or answer in NO) and confirm.unsure(confidence):
+            self.pending = pending  # a yes or no that may be misheard settles nothing
+            return {"understood": {"kind": "not_caught"}, "reply": confirm.not_caught(text, confidence)}
+        if pending is not None and answer in NO:
+            return {"understood": {"kind": "declined"}, "reply": "OK, I leave that rule out."}
+        if pending is not None and answer in YES:
+            meaning: Any = pending.reading  # asked back and confirmed
+        else:  # anything else is a new directive (an edit of the one asked about, say)
+            meaning = confirm.as_heard(self.interpreter.interpret(text, self._context()), text, confidence)
+        understood: dict[str, Any] = {"kind": meaning.kind}
+        event: dict[str, Any] = {"input": text, "understood": understood}
+        if isinstance(meaning, Proposal):
+            self.pending = meaning
+            reading = meaning.reading
+            understood["proposed"] = (
+                [f"{k}: {r}" for k, r in reading.overlays]
+                if isinstance(reading, NewOverlays)
+                else [meant(reading)]
+            )
+            event["reply"] = meaning.reply
+        elif isinstance(meaning, NewOverlays):
+            group = self._add(meaning, text)
+            understood.update(rules_added=group.rules, description=group.description)
+            if meaning.goal:
+                understood["goal"] = list(meaning.goal)
+            event["reply"] = self._applied_reply(meaning)
+        elif isinstance(meaning, Removal):
+            removed = self._remove(meaning)
+            understood["rules_removed"] = [rule for group in removed for rule in group.rules]
+            event["reply"] = (
+                "OK: I forget " + "; ".join(f"“{g.description}”" for g in removed) + "."
+                if removed
+                else "There are no rules to forget."
+            )
+        elif isinstance(meaning, Correction):
+            event["reply"] = self._correct(meaning)
+            understood.update(action=meaning.action, dish_complete=meaning.dish_complete)
+        elif isinstance(meaning, Question):
+            understood.update(asks=meaning.asks, subject=meaning.subject)
+            event["reply"] = self.answer(meaning)
+        elif isinstance(meaning, Ambiguous | NotUnderstood):
+            event["reply"] = meaning.reply
+            if isinstance(meaning, NotUnderstood):
+                understood["suggestions"] = list(meaning.suggestions)
+        return event
+
+    def _correct(self, meaning: Correction) -> str:
+        raise TypeError(f"a {type(self).__name__} takes no corrections")
+
+    # the acts each session gives
+    def _steps(self, command: str, count: int) -> dict[str, Any]:
+        raise NotImplementedError
+
+    def _add(self, meaning: NewOverlays, text: str) -> Any:
+        raise NotImplementedError
+
+    def _remove(self, meaning: Removal) -> list[Any]:
+        raise NotImplementedError
+
+    def answer(self, question: Question) -> str:
+        raise NotImplementedError
+
+    def _context(self) -> Context:
+        raise NotImplementedError
+
+    def _applied_reply(self, meaning: NewOverlays) -> str:
+        raise NotImplementedError
+
+
+class Session(Conversation):
     def __init__(
         self,
         model: DQN,
@@ -127,77 +242,12 @@ class Session:
 
     # -- inputs ---------------------------------------------------------------------------
 
-    def handle(self, text: str, confidence: float | None = None) -> dict[str, Any]:
-        """One line from the person. Journaled before it is acted on, so nothing is lost — once it
-        is known to be a line the session can take: what it refuses outright (not Unicode text,
-        too long to be a directive) is answered, never journaled, and changes nothing, so every
-        journal can be replayed. `confidence` is the recognizer's, for words heard rather than
-        typed (tmo.voice.confirm): journaled with them, and recorded in the transcript."""
-        refusal = refused_input(text)
-        if refusal is not None:
-            return {"input": text if isinstance(text, str) else repr(text), "refused": True, "reply": refusal}
-        confidence = checked_confidence(confidence)
-        if self.journal is not None:
-            self.journal.record(text, confidence)
-        asked = steps_asked(text, self.env.max_steps)
-        if asked is None:
-            event = self._directive(text, confidence)
-        elif asked[0] == "bad run":
-            event = {"understood": {"kind": "not_understood"}, "reply": RUN_USAGE}
-        else:
-            event = self._steps(*asked)
-        event["input"] = text
-        if confidence is not None:
-            event["heard"] = {"confidence": confidence}
-        record_changes(event, self.rule_log, len(self.events))
-        self.events.append(event)
-        return event
+    @property
+    def max_steps(self) -> int:
+        return self.env.max_steps
 
-    def _directive(self, text: str, confidence: float | None = None) -> dict[str, Any]:
-        answer = " ".join(text.strip().lower().strip(".!").split())
-        pending, self.pending = self.pending, None
-        if pending is not None and (answer in YES or answer in NO) and confirm.unsure(confidence):
-            self.pending = pending  # a yes or no that may be misheard settles nothing
-            return {"understood": {"kind": "not_caught"}, "reply": confirm.not_caught(text, confidence)}
-        if pending is not None and answer in NO:
-            return {"input": text, "understood": {"kind": "declined"}, "reply": "OK, I leave that rule out."}
-        if pending is not None and answer in YES:
-            meaning: Any = pending.reading  # asked back and confirmed
-        else:  # anything else is a new directive (an edit of the one asked about, say)
-            meaning = confirm.as_heard(self.interpreter.interpret(text, self._context()), text, confidence)
-        understood: dict[str, Any] = {"kind": meaning.kind}
-        event: dict[str, Any] = {"input": text, "understood": understood}
-        if isinstance(meaning, Proposal):
-            self.pending = meaning
-            understood.update(proposed=[f"{k}: {r}" for k, r in meaning.reading.overlays])
-            event["reply"] = meaning.reply
-        elif isinstance(meaning, NewOverlays):
-            group = self._add(meaning, text)
-            understood.update(rules_added=group.rules, description=group.description)
-            if meaning.goal:
-                understood["goal"] = list(meaning.goal)
-            event["reply"] = meaning.reply + (
-                "" if self.use_overlays else " (overlays are off: noted, not applied)"
-            )
-        elif isinstance(meaning, Removal):
-            removed = self._remove(meaning)
-            understood["rules_removed"] = [rule for group in removed for rule in group.rules]
-            event["reply"] = (
-                "OK: I forget " + "; ".join(f"“{g.description}”" for g in removed) + "."
-                if removed
-                else "There are no rules to forget."
-            )
-        elif isinstance(meaning, Correction):
-            event["reply"] = self._correct(meaning)
-            understood.update(action=meaning.action, dish_complete=meaning.dish_complete)
-        elif isinstance(meaning, Question):
-            understood.update(asks=meaning.asks, subject=meaning.subject)
-            event["reply"] = self.answer(meaning)
-        elif isinstance(meaning, Ambiguous | NotUnderstood):
-            event["reply"] = meaning.reply
-            if isinstance(meaning, NotUnderstood):
-                understood["suggestions"] = list(meaning.suggestions)
-        return event
+    def _applied_reply(self, meaning: NewOverlays) -> str:
+        return meaning.reply + ("" if self.use_overlays else " (overlays are off: noted, not applied)")
 
     def _add(self, meaning: NewOverlays, text: str) -> RuleGroup:
         ids, rules = [], []

@@ -12,10 +12,8 @@ from typing import Any
 import numpy as np
 
 from tmo.language.directives import (
-    Ambiguous,
     Context,
     NewOverlays,
-    NotUnderstood,
     OverlayNote,
     Proposal,
     Question,
@@ -27,10 +25,9 @@ from tmo.logic.printer import format_rule
 from tmo.overlays import OverlayStack, Shaped
 from tmo.overlays.masks import checked_mask
 from tmo.policies import OverlayPolicy
-from tmo.session.engine import NO, RUN_USAGE, YES, decision_rows, record_changes, refused_input, steps_asked
-from tmo.session.journal import Journal, checked_confidence
+from tmo.session.engine import Conversation, decision_rows
+from tmo.session.journal import Journal
 from tmo.tasks import Task, TaskPolicy
-from tmo.voice import confirm
 
 
 @dataclass
@@ -43,7 +40,7 @@ class TaskRule:
     number: int
 
 
-class TaskSession:
+class TaskSession(Conversation):
     def __init__(
         self,
         task: Task,
@@ -74,66 +71,12 @@ class TaskSession:
 
     # -- inputs ---------------------------------------------------------------------------------
 
-    def handle(self, text: str, confidence: float | None = None) -> dict[str, Any]:
-        refusal = refused_input(text)
-        if refusal is not None:
-            return {"input": text if isinstance(text, str) else repr(text), "refused": True, "reply": refusal}
-        confidence = checked_confidence(confidence)
-        if self.journal is not None:
-            self.journal.record(text, confidence)
-        asked = steps_asked(text, self.task.max_steps)
-        if asked is None:
-            event = self._directive(text, confidence)
-        elif asked[0] == "bad run":
-            event = {"understood": {"kind": "not_understood"}, "reply": RUN_USAGE}
-        else:
-            event = self._steps(asked[1])
-        event["input"] = text
-        if confidence is not None:
-            event["heard"] = {"confidence": confidence}
-        record_changes(event, self.rule_log, len(self.events))
-        self.events.append(event)
-        return event
+    @property
+    def max_steps(self) -> int:
+        return self.task.max_steps
 
-    def _directive(self, text: str, confidence: float | None = None) -> dict[str, Any]:
-        answer = " ".join(text.strip().lower().strip(".!").split())
-        pending, self.pending = self.pending, None
-        if pending is not None and (answer in YES or answer in NO) and confirm.unsure(confidence):
-            self.pending = pending  # a yes or no that may be misheard settles nothing
-            return {"understood": {"kind": "not_caught"}, "reply": confirm.not_caught(text, confidence)}
-        if pending is not None and answer in NO:
-            return {"understood": {"kind": "declined"}, "reply": "OK, I leave that rule out."}
-        meaning: Any = pending.reading if pending is not None and answer in YES else None
-        if meaning is None:
-            meaning = confirm.as_heard(self.interpreter.interpret(text, self._context()), text, confidence)
-        understood: dict[str, Any] = {"kind": meaning.kind}
-        event: dict[str, Any] = {"understood": understood}
-        if isinstance(meaning, Proposal):
-            self.pending = meaning
-            understood["proposed"] = [f"{k}: {r}" for k, r in meaning.reading.overlays]
-            event["reply"] = meaning.reply
-        elif isinstance(meaning, NewOverlays):
-            rule = self._add(meaning, text)
-            understood.update(rules_added=rule.rules, description=rule.description)
-            event["reply"] = f"OK: {meaning.description}." + (
-                "" if self.use_overlays else " (overlays are off)"
-            )
-        elif isinstance(meaning, Removal):
-            removed = self._remove(meaning)
-            understood["rules_removed"] = [r for g in removed for r in g.rules]
-            event["reply"] = (
-                "OK: I forget " + "; ".join(f"“{g.description}”" for g in removed) + "."
-                if removed
-                else "There are no rules to forget."
-            )
-        elif isinstance(meaning, Question):
-            understood.update(asks=meaning.asks, subject=meaning.subject)
-            event["reply"] = self.answer(meaning)
-        elif isinstance(meaning, Ambiguous | NotUnderstood):
-            event["reply"] = meaning.reply
-            if isinstance(meaning, NotUnderstood):
-                understood["suggestions"] = list(meaning.suggestions)
-        return event
+    def _applied_reply(self, meaning: NewOverlays) -> str:
+        return f"OK: {meaning.description}." + ("" if self.use_overlays else " (overlays are off)")
 
     def _add(self, meaning: NewOverlays, text: str) -> TaskRule:
         ids, rules = [], []
@@ -195,7 +138,7 @@ class TaskSession:
         base = int(np.argmax(shaped.base_probs))
         return shaped, shaped.greedy(), base
 
-    def _steps(self, count: int) -> dict[str, Any]:
+    def _steps(self, _command: str, count: int) -> dict[str, Any]:
         actions = []
         for _ in range(count):
             if self.finished:
