@@ -326,8 +326,9 @@ def lexicon_forms(lexicon: Lexicon) -> list[tuple[str, float]]:
     slots["want"], slots["avoid"] = list(WANT), list(AVOID)
     slots["thing"] = list(THINGS)
     # Lead-ins and things are phrases, not names: put them in first, then expand the names.
-    forms = [*KITCHEN_FORMS, *_cue_forms()]
-    templates = _flatten(_flatten(_flatten(forms, slots, "thing"), slots, "want"), slots, "avoid")
+    templates = [*KITCHEN_FORMS, *_cue_forms()]
+    for phrases in ("thing", "want", "avoid"):
+        templates = _flatten(templates, slots, phrases)
     templates += [*REMOVALS, *QUESTIONS]
     weights = _weights(
         lexicon.items, lexicon.dishes, lexicon.properties, lexicon.negated_properties, lexicon.shelves

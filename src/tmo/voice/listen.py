@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import hashlib
 import io
+import math
 import os
 import re
 import tempfile
@@ -102,11 +103,9 @@ def read_wav(source: str | Path | bytes) -> np.ndarray:
 def to_rate(samples: np.ndarray, rate: int) -> np.ndarray:
     """Samples at `rate` as 16-bit samples at 16 kHz."""
     if rate != RATE:
-        from math import gcd
-
         from scipy.signal import resample_poly
 
-        g = gcd(RATE, rate)
+        g = math.gcd(RATE, rate)
         samples = resample_poly(np.asarray(samples, dtype=np.float64), RATE // g, rate // g)
     return np.clip(np.round(samples), -32768, 32767).astype(np.int16)
 
@@ -119,18 +118,14 @@ class Recognizer:
     """pocketsphinx, with a trigram model of `sentences` and every word of `vocabulary` (words
     the acoustic model's dictionary cannot pronounce are left out, and listed in `unheard`)."""
 
-    def __init__(
-        self, sentences: Iterable[tuple[str, float]], vocabulary: Iterable[str] = (), **options: Any
-    ):
+    def __init__(self, sentences: Iterable[tuple[str, float]], vocabulary: Iterable[str] = ()):
         ps = recognizer_library()
         probe = ps.Decoder(samprate=RATE, lm=None)
         known = lambda word: probe.lookup_word(word) is not None  # noqa: E731
-        self.sentences = [(s, w) for s, w in ((" ".join(spoken_words(x)), w) for x, w in sentences) if s]
-        words = {w for s, _ in self.sentences for w in s.split()} | {
-            w for v in vocabulary for w in spoken_words(v)
-        }
+        said = [(s, w) for s, w in ((" ".join(spoken_words(x)), w) for x, w in sentences) if s]
+        words = {w for s, _ in said for w in s.split()} | {w for v in vocabulary for w in spoken_words(v)}
         self.unheard = sorted(w for w in words if not known(w))
-        heard = [(s, w) for s, w in self.sentences if all(known(x) for x in s.split())]
+        heard = [(s, w) for s, w in said if all(known(x) for x in s.split())]
         if not heard:
             raise ListenError("none of the task's sentences can be pronounced by the recognizer's dictionary")
         text = arpa(heard, sorted(w for w in words if known(w)))
@@ -141,7 +136,7 @@ class Recognizer:
             partial = path.with_suffix(f".{os.getpid()}.tmp")
             partial.write_text(text, encoding="utf-8")
             partial.replace(path)
-        self.decoder = ps.Decoder(samprate=RATE, lm=str(path), **{**DECODER, **options})
+        self.decoder = ps.Decoder(samprate=RATE, lm=str(path), **DECODER)
 
     @classmethod
     def for_interpreter(cls, interpreter: Any) -> Recognizer:
