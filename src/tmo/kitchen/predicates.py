@@ -14,6 +14,8 @@ observations work as they are); a batch of states is a 2-D array.
 | uses_<item>(a), pastry_item(a), from_<shelf>_shelf(a) | actions that handle that item (for the pan: that use it), any pastry, or an item kept on that shelf |
 | no_completed_dish(s), one_completed_dish(s), two_completed_dish(s) (also two_completed_meals) | how many of the meal's dishes are done |
 | oatmeal_done(s), cereal_done(s), pastry_done(s) | that dish is done |
+| stove_on(s), microwave_on(s) | that appliance is on |
+| uses_stove(a), uses_microwave(a) | actions that use that appliance |
 """
 
 from __future__ import annotations
@@ -67,6 +69,14 @@ def kitchen_domain() -> Domain:
             lambda s, c=column: bool(s[c]),
             batch=lambda states, c=column: np.asarray(states)[:, c],
         )
+    for appliance in ("stove", "microwave"):
+        column = feature(f"on({appliance})")
+        domain.add_state_predicate(
+            f"{appliance}_on",
+            lambda s, c=column: bool(s[c]),
+            batch=lambda states, c=column: np.asarray(states)[:, c],
+            doc=f"the {appliance} is on",
+        )
     for prop in DIET_PROPERTIES:
         domain.add_action_predicate(
             prop,
@@ -96,6 +106,12 @@ def kitchen_domain() -> Domain:
         domain.add_action_predicate(f"uses_{item}", lambda a, x=item: x in handled_items(a))
     # The pan is never handled, only used: what is poured into it, stirred or served from it.
     domain.add_action_predicate("uses_pan", lambda a: "pan" in a.args, doc="the action uses the pan")
+    for appliance, uses in (("stove", _USES_STOVE), ("microwave", _USES_MICROWAVE)):
+        domain.add_action_predicate(
+            f"uses_{appliance}",
+            lambda a, f=uses, x=appliance: a.functor in f or x in a.args,
+            doc=f"the action uses the {appliance}",
+        )
     domain.add_action_predicate(
         "pastry_item",
         lambda a: any(x in PASTRIES for x in handled_items(a)),
@@ -106,6 +122,11 @@ def kitchen_domain() -> Domain:
             f"from_{shelf}_shelf", lambda a, kept=items: any(x in kept for x in handled_items(a))
         )
     return domain
+
+
+# Steps that need the appliance on, beside those that name it
+_USES_STOVE = ("boil_wait", "reduce_heat", "cook_oatmeal_wait")
+_USES_MICROWAVE = ("put_in_microwave", "microwave_wait", "take_out_microwave")
 
 
 def _support(term: ActionTerm, explicit: bool = False) -> str | None:
