@@ -3,7 +3,9 @@
 Each timed sample reads one sentence (the case studies' and the task's templates, in turn),
 compiles the overlays it asks for into a fresh stack, and shapes one decision of the kitchen
 with a fixed Q-vector and mask. Beside the latency: the accuracy over the labelled set of
-tmo.bench.directive_set and its count of readings applied with the opposite polarity.
+tmo.bench.directive_set and its count of readings applied with the opposite polarity, and the
+figures of the labelled sets of docs/directive-labels.md (tmo.bench.labelled) per task and split:
+right at once, asked back, needless asks, applied wrong, proposed wrong.
 """
 
 from __future__ import annotations
@@ -13,6 +15,7 @@ from typing import Any
 
 import numpy as np
 
+from tmo.bench import labelled
 from tmo.bench.directive_set import CONTEXT, SET, score
 from tmo.bench.timing import median, per_call_us, percentile
 from tmo.kitchen import KitchenEnv
@@ -62,7 +65,41 @@ def run(samples: int = 2000, seed: int = 0) -> dict[str, Any]:
         "median_ms": round(median(times_ms), 3),
         "p90_ms": round(percentile(times_ms, 0.9), 3),
         **_accuracy(interpreter),
+        "sets": labelled_figures(),
         "python": platform.python_version(),
+    }
+
+
+def reader(task: str):
+    """The reader a session on `task` reads directives with."""
+    if task == "kitchen":
+        return Interpreter(kitchen_lexicon())
+    from tmo.language.phrasebook import PhrasebookInterpreter
+    from tmo.tasks import load_task
+
+    return PhrasebookInterpreter(load_task(f"tmo.examples.{task}:task").phrasebook)
+
+
+def labelled_figures(misread: str | None = None) -> dict[str, Any]:
+    """Each split's figures per task; the misreadings of the split `misread` (never the held-out
+    one, which no one tunes on)."""
+    from tmo.session.engine import steps_asked
+
+    if misread == "heldout":
+        raise labelled.LabelError("the held-out split's misreadings are not shown: it is never tuned on")
+    readers = {task: reader(task) for task in labelled.TASKS}
+    contexts = {task: labelled.context(task) for task in labelled.TASKS}
+
+    def read(entry: labelled.Labelled) -> Any:
+        asked = steps_asked(entry.text, 10**6)
+        if asked is not None and asked[0] != "bad run":
+            command, count = asked
+            return ("command", command, None if count == 10**6 else count)
+        return readers[entry.task].interpret(entry.text, contexts[entry.task])
+
+    return {
+        split: labelled.score(labelled.load(split), read, show_misreadings=split == misread)
+        for split in labelled.SPLITS
     }
 
 

@@ -1,0 +1,200 @@
+"""Gymnasium's MountainCar (MountainCar-v0) as a tmo task: a continuous observation (position,
+velocity), three actions, and predicates over where the car is and how it moves, so rules can
+say "don't push left", "never push when you're near the flag", "keep away from the left wall",
+"only coast while you're moving fast".
+
+    tmo session --task tmo.examples.mountaincar:task
+
+The dynamics are Gymnasium's own (documented in its MountainCarEnv): one step adds
+(action − 1) · 0.001 − 0.0025 · cos(3 · position) to the velocity (clipped to ±0.07), then the
+velocity to the position (clipped to [−1.2, 0.6]; at the left wall a leftward velocity stops).
+The `enters_<region>` predicates run that step for each action, so they say where an action
+takes the car, not where it is.
+"""
+
+from __future__ import annotations
+
+from typing import NamedTuple
+
+import numpy as np
+
+from tmo.domain import Domain
+
+ENV_ID = "MountainCar-v0"
+ACTIONS = ("push_left", "coast", "push_right")  # MountainCar's own order, 0–2
+MIN_POSITION, MAX_POSITION, MAX_SPEED, GOAL_POSITION = -1.2, 0.6, 0.07, 0.5
+FORCE, GRAVITY = 0.001, 0.0025
+VALLEY = (-0.6, -0.4)  # the bottom of the valley is at about −0.52
+LEFT_EDGE = -1.1
+NEAR_GOAL = 0.3
+FAST, SLOW = 0.035, 0.01
+
+
+class CarState(NamedTuple):
+    position: float
+    velocity: float
+
+    @classmethod
+    def of(cls, observation) -> CarState:
+        values = np.asarray(observation, dtype=float).reshape(-1)
+        if values.shape != (2,) or not np.isfinite(values).all():
+            raise ValueError(f"a MountainCar observation is two finite numbers, got {observation!r}")
+        return cls(float(values[0]), float(values[1]))
+
+    def after(self, action: int) -> CarState:
+        """Gymnasium's step for `action` (0, 1, 2)."""
+        velocity = self.velocity + (action - 1) * FORCE - GRAVITY * np.cos(3 * self.position)
+        velocity = float(np.clip(velocity, -MAX_SPEED, MAX_SPEED))
+        position = float(np.clip(self.position + velocity, MIN_POSITION, MAX_POSITION))
+        if position == MIN_POSITION and velocity < 0:
+            velocity = 0.0
+        return CarState(position, velocity)
+
+
+REGIONS = {
+    "left_edge": lambda s: s.position <= LEFT_EDGE,
+    "valley": lambda s: VALLEY[0] <= s.position <= VALLEY[1],
+    "goal": lambda s: s.position >= GOAL_POSITION,
+}
+CONDITIONS = {
+    "moving_left": (lambda s: s.velocity < 0, "the car moves left"),
+    "moving_right": (lambda s: s.velocity > 0, "the car moves right"),
+    "fast": (lambda s: abs(s.velocity) >= FAST, f"the car's speed is at least {FAST}"),
+    "slow": (lambda s: abs(s.velocity) < SLOW, f"the car's speed is below {SLOW}"),
+    "on_left_hill": (lambda s: s.position < VALLEY[0], "the car is up the left slope"),
+    "in_valley": (lambda s: VALLEY[0] <= s.position <= VALLEY[1], "the car is near the valley's bottom"),
+    "on_right_hill": (lambda s: s.position > VALLEY[1], "the car is up the right slope"),
+    "near_goal": (lambda s: s.position >= NEAR_GOAL, "the car is near the flag"),
+    "at_left_edge": (lambda s: s.position <= LEFT_EDGE, "the car is at the far left wall"),
+}
+
+
+def mountaincar_domain() -> Domain:
+    domain = Domain(ENV_ID, ACTIONS)
+    for name in ACTIONS:
+        domain.add_action_predicate(name, [name], doc=f"the action {name.replace('_', ' ')}")
+    domain.add_action_predicate("pushing", ["push_left", "push_right"], doc="pushing either way")
+    for name, (fn, doc) in CONDITIONS.items():
+        domain.add_state_predicate(
+            name,
+            lambda obs, f=fn: f(CarState.of(obs)),
+            batch=lambda obs, f=fn: [f(CarState.of(o)) for o in np.asarray(obs, dtype=float)],
+            doc=doc,
+        )
+    for region, inside in REGIONS.items():
+        domain.add_state_action_predicate(
+            f"enters_{region}",
+            lambda obs, f=inside: _enters(CarState.of(obs), f),
+            doc=f"the action takes the car into the {region.replace('_', ' ')} from outside it",
+        )
+    return domain
+
+
+def _enters(state: CarState, inside) -> np.ndarray:
+    if inside(state):
+        return np.zeros(len(ACTIONS))
+    return np.array([float(inside(state.after(a))) for a in range(len(ACTIONS))])
+
+
+# -- the task: `tmo session --task tmo.examples.mountaincar:task` -----------------------------------
+
+PHRASEBOOK_ACTIONS = {
+    "push_left": (
+        "push left", "accelerate left", "go left", "drive left", "move left", "push to the left",
+        "accelerate to the left", "go backwards", "reverse",
+    ),
+    "push_right": (
+        "push right", "accelerate right", "go right", "drive right", "move right", "push to the right",
+        "accelerate to the right", "go forwards", "go forward",
+    ),
+    "coast": ("coast", "do nothing", "let it roll", "idle", "not push", "brake", "no push"),
+    "pushing": ("push", "accelerate", "push at all", "use the engine", "use the motor"),
+}  # fmt: skip
+PHRASEBOOK_CONDITIONS = {
+    "moving_left": ("moving left", "rolling left", "going left", "heading left", "moving backwards"),
+    "moving_right": ("moving right", "rolling right", "going right", "heading right", "moving forwards"),
+    "fast": ("fast", "going fast", "moving fast", "at speed", "at full speed"),
+    "slow": ("slow", "going slow", "moving slowly", "nearly still", "stopped", "stationary"),
+    "on_left_hill": ("on the left hill", "on the left slope", "up the left hill", "up the left slope"),
+    "in_valley": ("in the valley", "at the bottom", "in the dip", "at the bottom of the valley"),
+    "on_right_hill": ("on the right hill", "on the right slope", "up the right hill", "up the right slope"),
+    "near_goal": ("near the flag", "near the goal", "close to the flag", "close to the goal", "near the top"),
+    "at_left_edge": ("at the left wall", "at the left edge", "against the left wall"),
+}
+PHRASEBOOK_REGIONS = {
+    "enters_left_edge": ("the left wall", "the left edge", "the far left"),
+    "enters_valley": ("the valley", "the bottom of the valley"),
+    "enters_goal": ("the flag", "the goal"),
+}
+EXAMPLES = (
+    "don't push left",
+    "never push when you're near the flag",
+    "keep away from the left wall",
+    "only push right while moving right",
+    "forget the last rule",
+    "why did you do that?",
+    "what are the rules?",
+)
+ACTION_PHRASES = {"push_left": "push left", "coast": "coast", "push_right": "push right"}
+
+
+def mountaincar_phrasebook():
+    from tmo.language.phrasebook import Phrasebook
+
+    return Phrasebook(PHRASEBOOK_ACTIONS, PHRASEBOOK_CONDITIONS, PHRASEBOOK_REGIONS, EXAMPLES)
+
+
+class PumpingPolicy:
+    """Preferences that pump energy into the swing: push the way the car moves (the classic
+    hand-written solution, which reaches the flag from every start). Its values are logits."""
+
+    output = "logits"
+
+    def __init__(self, strength: float = 4.0):
+        self.strength = strength
+
+    def values(self, observation) -> np.ndarray:
+        state = CarState.of(observation)
+        way = 1.0 if state.velocity >= 0 else -1.0
+        return self.strength * np.array([-way, 0.0, way])
+
+
+def load_policy(path: str | None = None) -> PumpingPolicy:
+    if path is not None:
+        raise ValueError(
+            "the mountain car example has one built-in policy; to steer your own model, build a Task "
+            "from it (docs/tasks.md)"
+        )
+    return PumpingPolicy()
+
+
+def describe(observation) -> list[str]:
+    """A strip of the track with the car (C) and the flag (F), then the numbers."""
+    state = CarState.of(observation)
+    width = 41
+    cell = round((state.position - MIN_POSITION) / (MAX_POSITION - MIN_POSITION) * (width - 1))
+    flag = round((GOAL_POSITION - MIN_POSITION) / (MAX_POSITION - MIN_POSITION) * (width - 1))
+    track = ["."] * width
+    track[flag] = "F"
+    track[cell] = "C"
+    way = "still" if state.velocity == 0 else ("right" if state.velocity > 0 else "left")
+    return ["".join(track), f"position {state.position:+.3f}, velocity {state.velocity:+.4f} ({way})"]
+
+
+def _task():
+    import gymnasium as gym
+
+    from tmo.tasks import Task
+
+    return Task(
+        name="mountaincar",
+        make_env=lambda: gym.make(ENV_ID),
+        domain=mountaincar_domain,
+        phrasebook=mountaincar_phrasebook(),
+        load_policy=load_policy,
+        describe=describe,
+        action_phrase=lambda name: ACTION_PHRASES.get(name, name),
+    )
+
+
+task = _task
