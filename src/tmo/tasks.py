@@ -49,6 +49,9 @@ class Task:
     # judges and corrects, meal preferences, its own interpreter); the CLI and the console run it
     # with the kitchen's options. Every other task gets tmo.session.task_session.TaskSession.
     own_session: bool = False
+    # The words for the task's actions, things, conditions, regions, subgoals and roles
+    # (tmo.language.words.Lexicon, or a function giving one); None: read from the phrasebook.
+    lexicon: Any = None
 
 
 def load_task(spec: str) -> Task:

@@ -70,24 +70,33 @@ def run(samples: int = 2000, seed: int = 0) -> dict[str, Any]:
     }
 
 
-def reader(task: str):
-    """The reader a session on `task` reads directives with."""
+def reader(task: str, which: str = "grammar"):
+    """The reader for `task`: the directive grammar's ("grammar"), or the older one a session on it
+    used before ("keywords": the kitchen's interpreter, a phrasebook's)."""
+    from tmo.tasks import load_task
+
+    if which == "grammar":
+        from tmo.language.reader import Reader
+        from tmo.language.words import task_lexicon
+
+        return Reader(
+            task_lexicon(load_task(f"tmo.{'kitchen.task' if task == 'kitchen' else 'examples.' + task}:task"))
+        )
     if task == "kitchen":
         return Interpreter(kitchen_lexicon())
     from tmo.language.phrasebook import PhrasebookInterpreter
-    from tmo.tasks import load_task
 
     return PhrasebookInterpreter(load_task(f"tmo.examples.{task}:task").phrasebook)
 
 
-def labelled_figures(misread: str | None = None) -> dict[str, Any]:
+def labelled_figures(misread: str | None = None, which: str = "grammar") -> dict[str, Any]:
     """Each split's figures per task; the misreadings of the split `misread` (never the held-out
     one, which no one tunes on)."""
     from tmo.session.engine import steps_asked
 
     if misread == "heldout":
         raise labelled.LabelError("the held-out split's misreadings are not shown: it is never tuned on")
-    readers = {task: reader(task) for task in labelled.TASKS}
+    readers = {task: reader(task, which) for task in labelled.TASKS}
     contexts = {task: labelled.context(task) for task in labelled.TASKS}
 
     def read(entry: labelled.Labelled) -> Any:

@@ -64,14 +64,30 @@ RULES_IN_FORCE: dict[str, tuple[tuple[str, tuple[str, ...], tuple[str, ...]], ..
         ("I only make something with protein", ("protein",), ("permit: making_protein(a)",)),
     ),
     "taxi": (
-        ("I never go north", ("go", "north"), ("prohibit: north(a)",)),
-        ("I never move into the top row", ("the", "top", "row"), ("prohibit: enters_top_row(s, a)",)),
-        ("I pick up only at a stand", ("pick", "up", "stand"), ("prohibit: ¬at_stand(s) → pickup(a)",)),
+        ("I never go north", ("north",), ("prohibit: north(a)",)),
+        (
+            "I never move into the top row",
+            ("enters_top_row", "top", "row"),
+            ("prohibit: enters_top_row(s, a)",),
+        ),
+        (
+            "I pick up only at a stand",
+            ("pickup", "at_stand", "pick", "stand"),
+            ("prohibit: ¬at_stand(s) → pickup(a)",),
+        ),
     ),
     "mountaincar": (
-        ("I never push left", ("push", "left"), ("prohibit: push_left(a)",)),
-        ("I never push near the flag", ("push", "flag", "goal"), ("prohibit: near_goal(s) → pushing(a)",)),
-        ("I never move into the left wall", ("left", "wall", "edge"), ("prohibit: enters_left_edge(s, a)",)),
+        ("I never push left", ("push_left", "push", "left"), ("prohibit: push_left(a)",)),
+        (
+            "I never push near the flag",
+            ("near_goal", "pushing", "flag", "goal"),
+            ("prohibit: near_goal(s) → pushing(a)",),
+        ),
+        (
+            "I never move into the left wall",
+            ("enters_left_edge", "left", "wall", "edge"),
+            ("prohibit: enters_left_edge(s, a)",),
+        ),
     ),
 }
 
@@ -260,13 +276,17 @@ def outcome(entry: Labelled, meaning: Any) -> str:
         ok = (
             expect == "question"
             and meaning.asks == label["asks"]
-            and (label["asks"] != "why_not" or not label.get("subject") or meaning.subject == label["subject"])
+            and (
+                label["asks"] != "why_not" or not label.get("subject") or meaning.subject == label["subject"]
+            )
         )
         return "right" if ok else "missed"
     if isinstance(meaning, NotUnderstood):
         if expect == "unknown" or (expect == "ask" and not label["proposals"]):
             return "right"
         return "missed"
+    if getattr(meaning, "kind", None) == "command":
+        meaning = ("command", meaning.command, meaning.count)
     if isinstance(meaning, tuple) and meaning[:1] == ("command",):
         return "right" if _command_matches(label, expect, meaning) else "applied_wrong"
     return "missed"

@@ -107,7 +107,7 @@ PHRASEBOOK_ACTIONS = {
         "push right", "accelerate right", "go right", "drive right", "move right", "push to the right",
         "accelerate to the right", "go forwards", "go forward",
     ),
-    "coast": ("coast", "do nothing", "let it roll", "idle", "not push", "brake", "no push"),
+    "coast": ("coast", "do nothing", "let it roll", "idle", "brake", "freewheel", "roll", "just roll"),
     "pushing": ("push", "accelerate", "push at all", "use the engine", "use the motor"),
 }  # fmt: skip
 PHRASEBOOK_CONDITIONS = {

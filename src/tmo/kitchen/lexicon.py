@@ -136,3 +136,135 @@ def action_phrase(term: str) -> str:
         return said[2:].rstrip(".")
     phrase = said.removeprefix("Please ").rstrip(".")
     return phrase if phrase.startswith("wait") or phrase.startswith("let ") else f"ask you to {phrase}"
+
+
+# -- the kitchen as a lexicon of the one directive reader (tmo.language.words) ------------------
+
+ORDER_RULES = (
+    "no_completed_dish(s) → making_{0}(a)",
+    "¬two_completed_dish(s) → (no_completed_dish(s) ∧ making_{0}(a)) ∨ (one_completed_dish(s) ∧ making_{1}(a))",
+    "no_completed_dish(s) → ¬making_{0}(a)",
+)
+VERBS = {
+    "gather": ("gather", "get", "grab", "fetch", "bring", "pass", "bring over", "get out"),
+    "pour": ("pour", "add", "put", "tip", "chuck", "throw", "pour in", "put in", "add in"),
+    "turn_on": ("turn on", "switch on", "turn", "switch", "put on", "fire up", "start up"),
+    "mix": ("mix", "stir", "give it a stir", "stir it"),
+    "reduce_heat": ("reduce the heat", "lower the heat", "turn down the heat", "turn the heat down",
+                    "turn it down", "reduce", "lower", "turn down"),
+    "serve": ("serve", "dish up", "plate up", "plate", "serve up"),
+    "take_out": ("take out", "take", "get out of", "pull out"),
+    "collect_water": ("fill", "collect", "fill up"),
+}  # fmt: skip
+
+
+def kitchen_words():
+    """The kitchen's lexicon for tmo.language.reader: its items, properties, shelves and
+    appliances as things, its dishes as subgoals with an order, do/say as roles, and the verbs of
+    its corrections."""
+    from tmo.language.words import Concept, Lexicon, Order, Roles
+
+    old = kitchen_lexicon()
+    concepts = []
+    for item, names in old.items.items():
+        said = f"the {old.item_name(item)}"
+        concepts.append(Concept(item, "thing", names, said, avoid=f"uses_{item}(a)"))
+    for prop, names in old.properties.items():
+        said = f"anything {old.property_phrase(prop)}"
+        concepts.append(Concept(prop, "thing", names, said, avoid=f"{prop}(a)", want=f"making_{prop}(a)"))
+    for prop, names in old.negated_properties.items():
+        concepts.append(
+            Concept(
+                prop,
+                "thing",
+                names,
+                f"anything {old.property_phrase(prop)}",
+                avoid=f"{prop}(a)",
+                negated=True,
+            )
+        )
+    for shelf, names in old.shelves.items():
+        shelf_names = tuple(f"{n} {word}" for n in names for word in ("shelf", "shelves"))
+        said = f"anything from the {shelf.replace('_', ' ')} shelf"
+        concepts.append(Concept(f"{shelf}_shelf", "thing", shelf_names, said, avoid=f"from_{shelf}_shelf(a)"))
+    for appliance, names in old.appliances.items():
+        uses = f"uses_{appliance}(a)" if appliance in ("stove", "microwave") else None
+        holds = f"{appliance}_on(s)" if uses else None
+        concepts.append(Concept(appliance, "thing", names, f"the {appliance}", avoid=uses, holds=holds))
+    for dish, names in old.dishes.items():
+        concepts.append(
+            Concept(dish, "subgoal", names, f"the {dish}", avoid=f"making_{dish}(a)", want=f"making_{dish}(a)", holds=f"{dish}_done(s)")
+        )  # fmt: skip
+    concepts.append(Concept("main", "subgoal", old.main_names, "the main dish"))
+    concepts.append(
+        Concept("first_dish", "thing", ("first dish", "first one", "one dish", "one of the dishes", "first course"),
+                "the first dish", holds="¬no_completed_dish(s)")
+    )  # fmt: skip
+    concepts.append(
+        Concept("both_dishes", "thing", ("both dishes", "both", "two dishes", "everything"), "both dishes",
+                holds="two_completed_dish(s)")
+    )  # fmt: skip
+    return Lexicon(
+        "kitchen",
+        tuple(concepts),
+        order=Order(*ORDER_RULES),
+        roles=Roles("do", "say", "alternative"),
+        command=_command,
+        verbs=VERBS,
+        actions=old.actions,
+        examples=_EXAMPLES,
+        episodic=False,
+    )
+
+
+_EXAMPLES = (
+    "first let's make the oatmeal and then the pastry",
+    "let's make something fruity",
+    "don't use anything with dairy",
+    "you make the cereal",
+    "I'll make the pastry",
+    "forget the last rule",
+    "gather the bowl",
+    "you add the milk to the pan",
+    "the oatmeal is complete",
+    "why not the milk?",
+    "what are the rules?",
+)
+
+
+def _command(verb: str, things, who: str, particle: str) -> str | None:
+    """A correction's verb and things as one of the kitchen's action terms (or None)."""
+    lexicon = kitchen_lexicon()
+    first = things[0] if things else None
+    if verb == "gather" and particle != "out" and first:
+        return f"gather({first})"
+    if verb == "turn_on" and first in ("stove", "microwave"):
+        return f"turn_on({first}, {who})"
+    if verb == "mix":
+        return f"mix(pan, {who})"
+    if verb == "reduce_heat":
+        return f"reduce_heat(pan, {who})"
+    if verb == "serve":
+        return f"serve_oatmeal(pan, bowl, {who})"
+    if verb == "collect_water":
+        return f"collect_water(measuringcup, {who})"
+    if verb in ("take_out", "gather") and first in PASTRIES:
+        return f"take_out_microwave({first}, {who})"
+    if verb == "pour" and first:
+        places = [t for t in things[1:] if t in (*lexicon.containers, "microwave")]
+        if first == "water":
+            return (
+                f"collect_water(measuringcup, {who})"
+                if places[:1] == ["measuringcup"]
+                else f"pour_water(pan, {who})"
+            )
+        if places and places[0] == "microwave":
+            return f"put_in_microwave({first}, {who})"
+        if places:
+            return f"pour({first}, {places[0]}, {who})"
+        options = [c for c in lexicon.containers if lexicon.has_action(f"pour({first}, {c}, {who})")]
+        if len(options) == 1:
+            return f"pour({first}, {options[0]}, {who})"
+        if not options and lexicon.has_action(f"put_in_microwave({first}, {who})"):
+            return f"put_in_microwave({first}, {who})"
+    return None

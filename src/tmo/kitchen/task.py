@@ -9,7 +9,7 @@ from pathlib import Path
 from typing import Any
 
 from tmo.kitchen import KitchenEnv
-from tmo.kitchen.lexicon import action_phrase
+from tmo.kitchen.lexicon import action_phrase, kitchen_words
 from tmo.kitchen.predicates import kitchen_domain
 from tmo.kitchen.state import FEATURES
 from tmo.tasks import Task
@@ -43,6 +43,7 @@ task = Task(
     describe=_describe,
     action_phrase=action_phrase,
     own_session=True,
+    lexicon=kitchen_words,
 )
 
 

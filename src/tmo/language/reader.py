@@ -1,0 +1,887 @@
+"""The directive reader: a sentence parsed by the directive grammar (directives.lark) over the
+task's lexicon (tmo.language.words), read compositionally into a logical form, and the form
+turned into rules, a removal, a correction, a question or a command.
+
+    tag      words → tokens: the longest phrase at each point, from the task's lexicon (concepts)
+             and the closed word classes (tmo.language.word_classes); fillers read and dropped
+    parse    Earley over the tokens, every ambiguity kept
+    read     each parse → a logical form (`Clause`s, or a removal, a question …), bottom up
+    resolve  each form → what a "yes" would apply, with its restatement generated from it
+
+Where the parses mean different things the reader asks which; where a word is unknown, or a
+clause cannot be read, the question names it; a condition is never dropped. Text is data: it
+is only ever matched against phrases, and rules are assembled from the lexicon's formulas.
+"""
+
+from __future__ import annotations
+
+import itertools
+from collections.abc import Sequence
+from dataclasses import dataclass, field, replace
+from functools import cached_property
+from importlib.resources import files
+from typing import Any
+
+from lark import Lark, Token, Tree
+from lark.exceptions import LarkError
+from lark.lexer import Lexer
+from rapidfuzz import fuzz, process
+
+from tmo.language import word_classes as wc
+from tmo.language.directives import (
+    Ambiguous,
+    Context,
+    Correction,
+    NewOverlays,
+    NotUnderstood,
+    Proposal,
+    Question,
+    Removal,
+)
+from tmo.language.normalize import MAX_DIRECTIVE_LENGTH, normalize, quotable
+from tmo.language.words import Concept, Lexicon
+
+MAX_PARSES = 64  # distinct readings kept per node: a sentence with more is asked back anyway
+
+
+@dataclass(frozen=True)
+class Command:
+    """Act now: a step, a run of steps (None: to the end), the next episode."""
+
+    command: str  # "step", "run", "next_episode"
+    count: int | None = None
+    kind: str = field(default="command", init=False)
+
+    @property
+    def reply(self) -> str:
+        return ""
+
+
+# -- tokens ----------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Tagged:
+    classes: frozenset[str]
+    text: str
+    concepts: tuple[Concept, ...] = ()
+    number: int | None = None
+    filler: bool = False  # also a filler ("like", "so", "okay"): dropped if the sentence reads without it
+
+    @property
+    def type(self) -> str:
+        return "__".join(sorted(self.classes))
+
+
+class _Stream(Lexer):
+    """Hands Lark the tagged tokens as they are."""
+
+    def __init__(self, conf: Any) -> None:
+        pass
+
+    def lex(self, data: Any):  # data: the Tagged tokens of one sentence
+        for position, token in enumerate(data):
+            yield Token(token.type, (position, token))
+
+
+# -- logical forms ---------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Ref:
+    """A name in the sentence, with every concept it may name."""
+
+    position: int
+    text: str
+    concepts: tuple[Concept, ...]
+    verb: str = ""  # a verb before it inside the target ("anything containing milk")
+
+
+@dataclass(frozen=True)
+class Every:
+    text: str = "everything"
+
+
+@dataclass(frozen=True)
+class Cond:
+    formula: str
+    said: str
+
+    def negated(self) -> Cond:
+        return Cond(f"¬({self.formula})", f"not {self.said}")
+
+
+@dataclass(frozen=True)
+class Clause:
+    act: str
+    targets: tuple[Ref | Every, ...] = ()
+    joiner: str = "and"
+    exceptions: tuple[Ref | Every, ...] = ()
+    who: str | None = None
+    condition: Cond | None = None
+    always: bool = False
+    where: Ref | None = None
+
+
+@dataclass(frozen=True)
+class Clauses:
+    items: tuple[Clause, ...]
+
+
+@dataclass(frozen=True)
+class RemoveForm:
+    how: str  # last, all, numbered, ordinal, about, about_maybe, bare, rule_only
+    number: int | None = None
+    about: tuple[Ref | Every, ...] = ()
+
+
+@dataclass(frozen=True)
+class AskForm:
+    asks: str
+    about: tuple[Ref | Every, ...] = ()
+
+
+@dataclass(frozen=True)
+class StepForm:
+    verb: Ref | None
+    things: tuple[Ref, ...]
+    who: str
+    particle: str = ""
+
+
+@dataclass(frozen=True)
+class DoneForm:
+    thing: Ref
+
+
+# -- the reader ------------------------------------------------------------------------------------
+
+
+class Reader:
+    """Reads a task's directives. `interpret(text, context)` as the older interpreters do."""
+
+    def __init__(self, lexicon: Lexicon):
+        self.lexicon = lexicon
+        self.table = self._phrase_table()
+        self.longest = max(len(p.split()) for p in self.table)
+        self.known_words = {w for phrase in self.table for w in phrase.split()}
+        self.names = frozenset(lexicon.words())
+
+    # -- building ---------------------------------------------------------------------------------
+
+    def _phrase_table(self) -> dict[str, tuple[frozenset[str], tuple[Concept, ...], bool]]:
+        """phrase → (classes, concepts, filler)."""
+        classes: dict[str, set[str]] = {}
+        for name, phrases in wc.CLASSES.items():
+            for phrase in phrases:
+                classes.setdefault(phrase, set()).add(name)
+        for word, _ in (*wc.NUMBER_WORDS.items(),):
+            classes.setdefault(word, set()).add("NUMBER")
+        for word in wc.ORDINAL_WORDS:
+            classes.setdefault(word, set()).add("ORDINAL")
+        for phrase in self.lexicon.verbs_phrases():
+            classes.setdefault(phrase, set()).add("CMD")
+        concepts: dict[str, tuple[Concept, ...]] = dict(self.lexicon.phrases)
+        for phrase, named in concepts.items():
+            kinds = {"STATE" if c.kind == "condition" else "NAME" for c in named}
+            classes.setdefault(phrase, set()).update(kinds)
+        table = {}
+        for phrase in {*classes, *wc.IGNORED, *wc.FILLERS}:
+            table[phrase] = (
+                frozenset(classes.get(phrase, ())),
+                concepts.get(phrase, ()),
+                phrase in wc.FILLERS or phrase in wc.IGNORED,
+            )
+        return table
+
+    @cached_property
+    def parser(self) -> Lark:
+        grammar = files("tmo.language").joinpath("directives.lark").read_text(encoding="utf-8")
+        combos = {frozenset(c) for c, _, _ in self.table.values() if c} | {
+            frozenset({name}) for name in _CLASS_NAMES_UPPER
+        }
+        names = sorted({"__".join(sorted(c)) for c in combos})
+        rules = []
+        for cls in sorted({c for combo in combos for c in combo}):
+            alternatives = sorted(n for n in names if cls in n.split("__"))
+            rules.append(f"{cls.lower()}: " + " | ".join(alternatives))
+        generated = "\n".join(rules) + "\n%declare " + " ".join(names) + "\n"
+        return Lark(grammar + "\n" + generated, parser="earley", lexer=_Stream, ambiguity="explicit")
+
+    # -- reading ----------------------------------------------------------------------------------
+
+    def interpret(self, text: str, context: Context | None = None):
+        if not isinstance(text, str):
+            raise TypeError(f"a directive is text, got {type(text).__name__}")
+        context = context or Context()
+        if len(text) > MAX_DIRECTIVE_LENGTH:
+            return self.not_understood(text, f"longer than {MAX_DIRECTIVE_LENGTH} characters")
+        tokens, corrections = self.tag(text)
+        if not tokens:
+            return self.not_understood(text, "it is empty" if not text.strip() else "")
+        doubts = [f"I read “{typed}” as “{read}”." for typed, read, certain in corrections if not certain]
+        unknown = [t.text for t in tokens if "UNKNOWN" in t.classes]
+        meanings = self._parse(tokens, context)
+        if meanings is None and any(t.filler for t in tokens):
+            kept = [t for t in tokens if not t.filler]
+            meanings = self._parse(kept, context) if kept else None
+            if meanings is not None:
+                tokens = kept
+        if meanings is None and unknown:
+            kept = self._without_vocatives(tokens)
+            if kept is not None:
+                meanings, tokens = self._parse(kept, context), kept
+                unknown = [t.text for t in tokens if "UNKNOWN" in t.classes]
+        if meanings is None:
+            return self._partial(text, tokens, context, doubts)
+        return self._settle(
+            text, meanings, doubts + ([f"I do not know “{' '.join(unknown)}”."] if unknown else [])
+        )
+
+    def tag(self, text: str) -> tuple[list[Tagged], tuple]:
+        normalized = normalize(_spelled(text), self.known_words, preferred=self.names)
+        words = list(normalized.words)
+        out: list[Tagged] = []
+        i = 0
+        while i < len(words):
+            for n in range(min(self.longest, len(words) - i), 0, -1):
+                phrase = " ".join(words[i : i + n])
+                entry = self.table.get(phrase)
+                if entry is None:
+                    continue
+                classes, concepts, droppable = entry
+                if droppable and not classes:
+                    break  # a filler or a word of no meaning: read and dropped
+                number = wc.NUMBER_WORDS.get(phrase, wc.ORDINAL_WORDS.get(phrase))
+                out.append(Tagged(classes, phrase, concepts, number, droppable))
+                break
+            else:
+                n = 1
+                word = words[i]
+                if word.isdigit():
+                    out.append(Tagged(frozenset({"NUMBER"}), word, (), int(word[:6])))
+                else:
+                    out.append(Tagged(frozenset({"UNKNOWN"}), word))
+            i += n
+        while out and out[-1].classes <= {"COMMA", "SEMI"}:
+            out.pop()
+        while out and out[0].classes <= {"COMMA", "SEMI", "AND", "BUT"}:
+            out.pop(0)
+        return out, normalized.corrections
+
+    def _without_vocatives(self, tokens: list[Tagged]) -> list[Tagged] | None:
+        """A name at the start, or after a comma at the end, is someone spoken to: dropped."""
+        kept = list(tokens)
+        if kept and "UNKNOWN" in kept[0].classes:
+            kept.pop(0)
+            while kept and kept[0].classes <= {"COMMA"}:
+                kept.pop(0)
+        if len(kept) >= 2 and "UNKNOWN" in kept[-1].classes and kept[-2].classes <= {"COMMA"}:
+            kept = kept[:-2]
+        return kept if len(kept) < len(tokens) and kept else None
+
+    def _parse(self, tokens: Sequence[Tagged], context: Context) -> list[Any] | None:
+        """The distinct meanings of every parse, or None when the sentence does not parse."""
+        try:
+            tree = self.parser.parse(list(tokens))
+        except LarkError:
+            return None
+        forms = _Semantics(self, context).of(tree)
+        return forms or None
+
+    def _partial(self, text: str, tokens: list[Tagged], context: Context, doubts: list[str]):
+        """A sentence that does not parse whole: its clauses one by one. What some clauses mean is
+        proposed, naming the clause that could not be read; nothing is applied."""
+        pieces, current = [], []
+        for token in tokens:
+            if token.classes <= _SEPARATORS:  # never "while", "except", "only": they modify a clause
+                if current:
+                    pieces.append(current)
+                current = []
+            else:
+                current.append(token)
+        if current:
+            pieces.append(current)
+        if len(pieces) < 2:
+            return self.not_understood(text)
+        readings, unread = [], []
+        for piece in pieces:
+            meanings = self._parse(piece, context)
+            said = " ".join(t.text for t in piece)
+            if meanings is None:
+                unread.append((said, piece))
+                continue
+            resolved = _simplest([m for m in meanings if isinstance(m, NewOverlays)])
+            if len({_key(r) for r in resolved}) != 1:
+                unread.append((said, piece))
+                continue
+            readings.append(resolved[0])
+        if not readings:
+            return self.not_understood(text)
+        unread = [u for u, piece in unread if _instructs(piece) and not piece[0].classes & {"REASON"}]
+        if not unread:  # the rest is comment ("I'm in a hurry"): no name, no rule word
+            return _merge(readings) if not doubts else Proposal(_merge(readings), " ".join(doubts) + " ")
+        # A clause left unread may be a condition or an exception of the rest: applying the rest
+        # would do more than was said. Say what was understood, and ask for the whole again.
+        left = "; ".join(f"“{u}”" for u in unread)
+        understood = _merge(readings).description
+        return Ambiguous(
+            f"I understood “{understood}” but not {left}, which may change it. Please say it again, "
+            "perhaps in two parts."
+        )
+
+    def _settle(self, text: str, meanings: list[Any], doubts: list[str]):
+        resolved = []
+        for meaning in meanings:
+            result = self._resolve_any(meaning)
+            if result is not None and all(_key(result) != _key(r) for r in resolved):
+                resolved.append(result)
+        if not resolved:
+            return self.not_understood(text)
+        acts = _simplest([r for r in resolved if not isinstance(r, Ambiguous | NotUnderstood)])
+        if len(acts) > 1:
+            options = tuple(_meant(r) for r in acts)
+            listed = " or ".join(f"({k}) {o}" for k, o in enumerate(options, 1))
+            return Ambiguous(f"That could mean {listed}. Which do you mean? Please say it again.", options)
+        result = acts[0] if acts else resolved[0]
+        if isinstance(result, Proposal):
+            return replace(result, doubt=" ".join([*doubts, result.doubt.strip()]).strip() + " ")
+        if doubts and isinstance(result, NewOverlays | Removal | Correction):
+            return Proposal(result, " ".join(doubts) + " ")
+        return result
+
+    def _resolve_any(self, meaning: Any):
+        return meaning  # already resolved by _Semantics (kept apart for the partial path)
+
+    def _resolve(self, meaning: Any, context: Context):
+        return meaning
+
+    def not_understood(self, text: str, reason: str = "") -> NotUnderstood:
+        examples = self.lexicon.examples
+        close = (
+            process.extract(text.lower(), examples, scorer=fuzz.token_set_ratio, limit=3) if examples else []
+        )
+        return NotUnderstood(quotable(text), tuple(c[0] for c in close) or examples[:3], reason)
+
+
+_CLITICS = (
+    ("n't", " not"),
+    ("'re", " are"),
+    ("'ll", " will"),
+    ("'ve", " have"),
+    ("'d", " would"),
+    ("'m", " am"),
+)
+
+
+def _spelled(text: str) -> str:
+    """Other Englishes' and speech's spellings of function words as the standard ones, and a
+    clitic "'s" as "is" ("the stove's on")."""
+    from tmo.language.normalize import CONTRACTIONS
+
+    out = []
+    for raw in text.replace("’", "'").split():
+        core = raw.strip(".,!?;:")
+        tail = raw[len(core) :] if raw.startswith(core) else ""
+        low = core.lower()
+        if low in CONTRACTIONS or not low:
+            out.append(raw)
+            continue
+        if low in wc.SPELLINGS:
+            out.append(wc.SPELLINGS[low] + tail)
+            continue
+        if low.endswith("'s") and len(low) > 2:
+            out.append(f"{core[:-2]} is{tail}")
+            continue
+        for clitic, full in _CLITICS:
+            if low.endswith(clitic) and len(low) > len(clitic):
+                out.append(f"{core[: -len(clitic)]}{full}{tail}")
+                break
+        else:
+            out.append(raw)
+    return " ".join(out)
+
+
+# Word classes that make a clause an instruction: a clause without them and without a name is
+# a comment ("I'm in a hurry") and is read as such.
+_INSTRUCTING = frozenset(
+    {"NEG", "AVOID", "STOP", "KEEP_OUT", "ONLY", "EXCEPT", "UNLESS", "COND", "UNTIL", "DISLIKE", "POSTNEG",
+     "SOFT", "FORGET", "INSTEAD", "ENTER", "ALWAYS", "WANT", "NAME", "STATE", "CMD"}
+)  # fmt: skip
+
+
+_SEPARATORS = frozenset({"COMMA", "SEMI", "BUT", "AND", "REASON"})
+
+
+def _instructs(piece: Sequence[Tagged]) -> bool:
+    """Whether a clause the grammar could not read may change the rest. Only a statement about
+    oneself or the world ("I'm wrecked", "it's all expired") with no name and no rule word is a
+    comment; anything else with a word it does not know may be a condition it cannot read."""
+    if any(t.classes & _INSTRUCTING for t in piece):
+        return True
+    if not any("UNKNOWN" in t.classes for t in piece):
+        return False
+    statement = len(piece) >= 2 and piece[0].classes & {"I", "SOMETHING"} and piece[1].classes & {"BE", "CAN"}
+    return not statement
+
+
+def _simplest(readings: list[Any]) -> list[Any]:
+    """Of several readings of rules, those with the fewest rules and conditions: a sentence read
+    as one ordered pair of dishes is not also two separate starts."""
+
+    def size(r):
+        inner = r.reading if isinstance(r, Proposal) else r
+        if not isinstance(inner, NewOverlays):
+            return (0, 0)
+        return (len(inner.overlays), sum(rule.count("→") for _, rule in inner.overlays))
+
+    if len(readings) < 2:
+        return readings
+    smallest = min(size(r) for r in readings)
+    return [r for r in readings if size(r) == smallest]
+
+
+def _key(meaning: Any) -> Any:
+    if isinstance(meaning, NewOverlays):
+        return ("overlays", frozenset(meaning.overlays))
+    if isinstance(meaning, Proposal):
+        return ("proposal", _key(meaning.reading))
+    return meaning
+
+
+def _meant(meaning: Any) -> str:
+    from tmo.language.directives import meant
+
+    if isinstance(meaning, Proposal):
+        return meant(meaning.reading)
+    if isinstance(meaning, NewOverlays | Removal | Correction):
+        return meant(meaning)
+    if isinstance(meaning, Question):
+        return f"a question ({meaning.asks})"
+    if isinstance(meaning, Command):
+        return f"{meaning.command} {meaning.count or ''}".strip()
+    return getattr(meaning, "reply", str(meaning))
+
+
+def _merge(readings: list[NewOverlays]) -> NewOverlays:
+    if len(readings) == 1:
+        return readings[0]
+    goals = [r.goal for r in readings if r.goal]
+    return NewOverlays(
+        tuple(o for r in readings for o in r.overlays),
+        "; ".join(r.description for r in readings),
+        goal=goals[0] if goals else None,
+        keywords=frozenset().union(*(r.keywords for r in readings)),
+        permits=frozenset().union(*(r.permits for r in readings)),
+    )
+
+
+# -- from parse trees to meanings -----------------------------------------------------------------
+
+
+class _Semantics:
+    """Bottom-up over the parse forest: each node's readings from its children's."""
+
+    def __init__(self, reader: Reader, context: Context):
+        self.reader = reader
+        self.lexicon = reader.lexicon
+        self.context = context
+        self.memo: dict[int, list[Any]] = {}
+
+    def of(self, tree: Tree) -> list[Any]:
+        forms = self._node(tree)
+        out: list[Any] = []
+        for form in forms:
+            resolved = self.resolve(form)
+            if resolved is not None:
+                out.append(resolved)
+        return out
+
+    def _node(self, node: Any) -> list[Any]:
+        if isinstance(node, Token):
+            return [node.value[1]]
+        key = id(node)
+        if key in self.memo:
+            return self.memo[key]
+        if node.data == "_ambig":
+            values: list[Any] = []
+            for child in node.children:
+                for value in self._node(child):
+                    if value not in values:
+                        values.append(value)
+            self.memo[key] = values[:MAX_PARSES]
+            return self.memo[key]
+        name = node.data if isinstance(node.data, str) else node.data.value
+        children = [self._node(c) for c in node.children]
+        values = []
+        for combo in itertools.product(*children):
+            try:
+                value = self._build(name, list(combo))
+            except _NoReading:
+                continue
+            if value not in values:
+                values.append(value)
+            if len(values) >= MAX_PARSES:
+                break
+        self.memo[key] = values
+        return values
+
+    # each grammar rule's meaning, from its children's
+    def _build(self, name: str, kids: list[Any]) -> Any:
+        tagged = [k for k in kids if isinstance(k, Tagged)]
+        builder = getattr(self, f"_r_{name}", None)
+        if builder is not None:
+            return builder(kids)
+        if name in wc_lower():  # a word class: its token
+            return kids[0]
+        if name in ("name", "state"):
+            return kids[0]
+        if name in ("start", "directive"):
+            return kids[0]
+        if len(kids) == 1:
+            return kids[0]
+        return tuple(tagged) if tagged else tuple(kids)
+
+    # -- pieces --
+    def _r_targets(self, kids):
+        items = [k for k in kids if isinstance(k, Ref | Every)]
+        joiner = "or" if any(isinstance(k, Tagged) and "OR" in k.classes for k in kids) else "and"
+        return (tuple(items), joiner)
+
+    def _r_target(self, kids):
+        verb = next(
+            (
+                k.text
+                for k in kids
+                if isinstance(k, Tagged) and not k.concepts and k.classes & {"USE", "MAKE", "WANT", "MOVE"}
+            ),
+            "",
+        )
+        for k in kids:
+            if isinstance(k, Ref):
+                return replace(k, verb=verb)
+            if isinstance(k, Tagged) and k.concepts:
+                return Ref(0, k.text, k.concepts, verb)
+            if isinstance(k, Every):
+                return k
+        raise _NoReading
+
+    def _r_name(self, kids):
+        token = kids[0]
+        return Ref(0, token.text, token.concepts) if token.concepts else token
+
+    def _r_everything(self, kids):
+        return Every(kids[0].text)
+
+    def _r_place(self, kids):
+        ref = _ref(kids[0])
+        return ("place", ref)
+
+    def _r_subject(self, kids):
+        token = kids[0]
+        if isinstance(token, Tagged) and token.classes & {"YOU"}:
+            return ("subject", "you")
+        if isinstance(token, Tagged) and token.classes & {"US"}:
+            return ("subject", "us")
+        if isinstance(token, Tagged) and token.classes & {"I"}:
+            return ("subject", "i")
+        return ("subject", "it")
+
+    def _r_condition(self, kids):
+        return kids[0]
+
+    def _r_d_when(self, kids):
+        return _cond_of(kids[-1])
+
+    def _r_d_until(self, kids):
+        return _cond_of(kids[-1]).negated()
+
+    def _r_d_after(self, kids):
+        return _cond_of(kids[-1])
+
+    def _r_d_before(self, kids):
+        return _cond_of(kids[-1]).negated()
+
+    def _r_d_at(self, kids):
+        return self._state(kids[0])
+
+    def _r_d_holds(self, kids):
+        conds = [self._state(k) for k in kids if isinstance(k, Tagged) and "STATE" in k.classes]
+        if len(conds) == 1:
+            return conds[0]
+        return Cond(" ∧ ".join(c.formula for c in conds), " and ".join(c.said for c in conds))
+
+    def _state(self, token):
+        concept = next((c for c in token.concepts if c.kind == "condition"), None)
+        if concept is None or concept.holds is None:
+            raise _NoReading
+        return Cond(concept.holds, concept.said)
+
+    def _r_d_is_on(self, kids):
+        ref = _ref(kids[0])
+        concept = next((c for c in ref.concepts if c.holds and c.kind == "thing"), None)
+        if concept is None:
+            raise _NoReading
+        return Cond(concept.holds, f"{concept.said} is on")
+
+    def _r_done_phrase(self, kids):
+        ref = _ref(kids[0])
+        concept = next((c for c in ref.concepts if c.holds and c.kind in ("subgoal", "thing")), None)
+        if concept is None:
+            raise _NoReading
+        return Cond(concept.holds, f"{concept.said} is done")
+
+    # -- clauses --
+    def _clause(self, act, kids, **extra):
+        groups = [k for k in kids if isinstance(k, tuple) and len(k) == 2 and isinstance(k[0], tuple)]
+        targets, joiner = groups[0] if groups else ((), "and")
+        exceptions = groups[1][0] if len(groups) > 1 else ()
+        place = next((k[1] for k in kids if isinstance(k, tuple) and k[:1] == ("place",)), None)
+        subject = next((k[1] for k in kids if isinstance(k, tuple) and k[:1] == ("subject",)), None)
+        if subject == "you" and act in ("want",):
+            raise _NoReading  # "you want …" is not a wish of the person's
+        return Clause(act, targets, joiner, exceptions, where=place, **extra)
+
+    def _r_d_avoid(self, kids):
+        return self._clause("avoid", kids)
+
+    def _r_d_avoid_except(self, kids):
+        return self._clause("avoid", kids)
+
+    _r_d_avoid_but = _r_d_avoid
+
+    def _r_d_avoid_enter(self, kids):
+        return self._clause("avoid_enter", kids)
+
+    def _r_d_double_negative(self, kids):
+        return self._clause("double_negative", kids)
+
+    def _r_d_hedged(self, kids):
+        return self._clause("hedged", kids)
+
+    def _r_d_allowed(self, kids):
+        return self._clause("allowed", kids)
+
+    def _r_d_fine_but_not(self, kids):
+        groups = [k for k in kids if isinstance(k, tuple) and len(k) == 2 and isinstance(k[0], tuple)]
+        return Clause("avoid", groups[-1][0], groups[-1][1])
+
+    def _r_d_want(self, kids):
+        return self._clause("want", kids)
+
+    def _r_d_keep_doing(self, kids):
+        return replace(self._clause("want", kids), always=True)
+
+    def _r_d_want_plain(self, kids):
+        return self._clause("want_plain", kids)
+
+    def _r_d_only(self, kids):
+        return self._clause("only", kids)
+
+    def _r_d_only_where(self, kids):
+        clause = self._clause("only", kids)
+        cond = next(k for k in kids if isinstance(k, Cond))
+        return replace(clause, condition=cond.negated(), act="avoid_action")
+
+    def _r_anything_else_but(self, kids):
+        return kids[-1]
+
+    def _role(self, who, kids, everything=False):
+        clause = self._clause("role", kids, who=who)
+        if everything:
+            clause = replace(clause, targets=(Every(),))
+        return clause
+
+    def _r_d_role_by_subject(self, kids):
+        subject = next((k[1] for k in kids if isinstance(k, tuple) and k[:1] == ("subject",)), None)
+        if subject not in (None, "you", "i"):
+            raise _NoReading  # "let's make the cereal" is a wish, not a role
+        return self._role("say" if subject == "i" else "do", kids)
+
+    def _r_d_role_do(self, kids):
+        return self._role("do", kids)
+
+    def _r_d_role_do_all(self, kids):
+        return self._role("do", kids, True)
+
+    def _r_d_role_say(self, kids):
+        return self._role("say", kids)
+
+    def _r_d_role_say_all(self, kids):
+        return self._role("say", kids, True)
+
+    def _order_names(self, kids):
+        refs = [_ref(k) for k in kids if isinstance(k, Ref | Tagged) and _has_concepts(k)]
+        return refs
+
+    def _r_d_sequence(self, kids):
+        refs = self._order_names(kids)
+        if len(refs) != 2:
+            raise _NoReading
+        return Clause("sequence", tuple(refs))
+
+    def _r_d_sequence_after(self, kids):
+        refs = self._order_names(kids)
+        if len(refs) != 2:
+            raise _NoReading
+        return Clause("sequence", (refs[1], refs[0]))
+
+    def _r_d_begin(self, kids):
+        return Clause("start", tuple(self._order_names(kids)))
+
+    def _r_d_not_first(self, kids):
+        return Clause("not_first", tuple(self._order_names(kids)))
+
+    def _r_d_conditioned(self, kids):
+        cond = next(k for k in kids if isinstance(k, Cond))
+        clause = next(k for k in kids if isinstance(k, Clause))
+        if clause.act == "only":
+            raise _NoReading  # "only A when C" restricts A to C (d_only_where), it permits nothing
+        if clause.act in ("sequence", "start", "not_first"):
+            raise _NoReading  # "the oatmeal before the pastry" is an order, not a start under a condition
+        return _with_condition(clause, cond)
+
+    def _r_d_unless(self, kids):
+        cond = next(k for k in kids if isinstance(k, Cond)).negated()
+        clause = next(k for k in kids if isinstance(k, Clause))
+        return _with_condition(clause, cond)
+
+    def _r_d_always(self, kids):
+        clause = next(k for k in kids if isinstance(k, Clause))
+        return replace(clause, always=True)
+
+    def _r_clauses(self, kids):
+        return Clauses(tuple(k for k in kids if isinstance(k, Clause)))
+
+    # -- removals, questions, commands, corrections --
+    def _r_d_forget(self, kids):
+        form = next((k for k in kids if isinstance(k, RemoveForm)), None)
+        if form is None:
+            raise _NoReading
+        return form
+
+    def _r_d_forget_bare(self, kids):
+        return RemoveForm("bare")
+
+    def _r_d_forget_all(self, kids):
+        return RemoveForm("all")
+
+    def _r_d_last(self, kids):
+        return RemoveForm("last")
+
+    def _r_d_numbered(self, kids):
+        number = next((k.number for k in kids if isinstance(k, Tagged) and k.number is not None), None)
+        if number is None:
+            raise _NoReading
+        return RemoveForm("numbered", number)
+
+    def _r_d_ordinal(self, kids):
+        number = next((k.number for k in kids if isinstance(k, Tagged) and k.number is not None), None)
+        if number is None:
+            raise _NoReading
+        return RemoveForm("ordinal", number)
+
+    def _r_d_about(self, kids):
+        groups = [k for k in kids if isinstance(k, tuple) and len(k) == 2 and isinstance(k[0], tuple)]
+        return RemoveForm("about", about=groups[0][0])
+
+    def _r_d_about_maybe(self, kids):
+        groups = [k for k in kids if isinstance(k, tuple) and len(k) == 2 and isinstance(k[0], tuple)]
+        return RemoveForm("about_maybe", about=groups[0][0])
+
+    def _r_d_rule_only(self, kids):
+        return RemoveForm("rule_only")
+
+    def _r_d_why(self, kids):
+        groups = [k for k in kids if isinstance(k, tuple) and len(k) == 2 and isinstance(k[0], tuple)]
+        negative = any(isinstance(k, Tagged) and k.classes & {"NEG", "AVOID"} for k in kids)
+        return AskForm("why_not" if negative else "why", groups[0][0] if groups else ())
+
+    def _r_d_rules(self, kids):
+        return AskForm("rules")
+
+    def _r_d_strategy(self, kids):
+        return AskForm("strategy")
+
+    def _r_d_step(self, kids):
+        return Command("step")
+
+    def _r_d_run(self, kids):
+        number = next((k.number for k in kids if isinstance(k, Tagged) and k.number is not None), None)
+        return Command("run", number)
+
+    def _r_d_run_out(self, kids):
+        return Command("run", None)
+
+    def _r_d_next_episode(self, kids):
+        if not self.lexicon.episodic:
+            raise _NoReading
+        return Command("next_episode")
+
+    def _r_d_act_now(self, kids):
+        subject = next((k[1] for k in kids if isinstance(k, tuple) and k[:1] == ("subject",)), None)
+        ref = _ref(next(k for k in kids if isinstance(k, Ref | Tagged) and _has_concepts(k)))
+        return StepForm(None, (ref,), "say" if subject == "i" else "do")
+
+    def _r_d_verb_now(self, kids):
+        subject = next((k[1] for k in kids if isinstance(k, tuple) and k[:1] == ("subject",)), None)
+        verb = next((k for k in kids if isinstance(k, Tagged) and "CMD" in k.classes), None)
+        things = tuple(_ref(k) for k in kids if isinstance(k, Ref) or (isinstance(k, Tagged) and k.concepts))
+        place = next((k[1] for k in kids if isinstance(k, tuple) and k[:1] == ("place",)), None)
+        if place is not None:
+            things = (*things, place)
+        particle = "on" if any(isinstance(k, Tagged) and "ON" in k.classes for k in kids) else ""
+        particle = particle or (
+            "out" if any(isinstance(k, Tagged) and "OUT" in k.classes for k in kids) else ""
+        )
+        if verb is None:
+            raise _NoReading
+        return StepForm(Ref(0, verb.text, ()), things, "say" if subject == "i" else "do", particle)
+
+    def _r_d_done(self, kids):
+        return DoneForm(_ref(kids[0]))
+
+    # -- from a form to what it does --------------------------------------------------------------
+
+    def resolve(self, form: Any):
+        from tmo.language.resolve import resolve
+
+        return resolve(self.lexicon, self.context, form)
+
+
+class _NoReading(Exception):
+    """This derivation means nothing in the task (a thing where an action is needed, …)."""
+
+
+def _ref(item: Any) -> Ref:
+    if isinstance(item, Ref):
+        return item
+    if isinstance(item, Tagged) and item.concepts:
+        return Ref(0, item.text, item.concepts)
+    raise _NoReading
+
+
+def _has_concepts(item: Any) -> bool:
+    return isinstance(item, Ref) or (isinstance(item, Tagged) and bool(item.concepts))
+
+
+def _cond_of(item: Any) -> Cond:
+    if isinstance(item, Cond):
+        return item
+    raise _NoReading
+
+
+def _with_condition(clause: Clause, cond: Cond) -> Clause:
+    if clause.condition is not None:
+        cond = Cond(
+            f"({clause.condition.formula}) ∧ ({cond.formula})", f"{clause.condition.said} and {cond.said}"
+        )
+    return replace(clause, condition=cond)
+
+
+_CLASS_NAMES_UPPER = frozenset((*wc.CLASSES, "NUMBER", "ORDINAL", "CMD", "UNKNOWN", "NAME", "STATE"))
+_CLASS_NAMES = frozenset(name.lower() for name in _CLASS_NAMES_UPPER)
+
+
+def wc_lower() -> frozenset[str]:
+    return _CLASS_NAMES

@@ -1,0 +1,443 @@
+"""From a directive's logical form (tmo.language.reader) to what it does: rules with their
+restatement, a removal, a correction, a question, a command — built from the task's lexicon.
+
+Every restatement is generated here, from the same form the rules are: what the robot says it
+will do is exactly what a "yes" applies. A form that cannot be made into rules in this task
+(wanting an item, a double negation, a role in a task without roles) becomes a question back
+or nothing, never a rule that says less or more.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from tmo.language.directives import (
+    Ambiguous,
+    Context,
+    Correction,
+    NewOverlays,
+    Proposal,
+    Question,
+    Removal,
+)
+from tmo.language.words import Concept, Lexicon
+
+# The reader's forms are imported lazily by name to keep the two modules one-directional.
+
+
+class Unreadable(Exception):
+    """A form with no meaning in this task."""
+
+
+def resolve(lexicon: Lexicon, context: Context, form: Any):
+    from tmo.language import reader as r
+
+    try:
+        if isinstance(form, r.Clauses):
+            return _clauses(lexicon, context, form.items)
+        if isinstance(form, r.Clause):
+            return _clauses(lexicon, context, (form,))
+        if isinstance(form, r.RemoveForm):
+            return _removal(lexicon, context, form)
+        if isinstance(form, r.AskForm):
+            return _question(form)
+        if isinstance(form, r.Command):
+            return form
+        if isinstance(form, r.StepForm):
+            return _step(lexicon, form)
+        if isinstance(form, r.DoneForm):
+            subgoal = _pick(form.thing, ("subgoal",))
+            return Correction(dish_complete=subgoal.key)
+    except Unreadable:
+        return None
+    return None
+
+
+# -- rules ------------------------------------------------------------------------------------------
+
+
+def _clauses(lexicon: Lexicon, context: Context, clauses) -> Any:
+    readings, doubts, roles = [], [], []
+    if len(clauses) > 1:  # "fruit's fine, but no bananas": what is only allowed adds no rule
+        clauses = [c for c in clauses if c.act != "allowed"] or clauses
+    for clause in clauses:
+        if clause.act == "role":
+            roles.append(clause)
+            continue
+        result = _clause(lexicon, context, clause)
+        if isinstance(result, Ambiguous):
+            return result
+        reading, doubt = result
+        readings.append(reading)
+        if doubt:
+            doubts.append(doubt)
+    if roles:
+        readings.append(_roles(lexicon, context, roles))
+    reading = _merge(readings)
+    if doubts:
+        return Proposal(reading, " ".join(doubts) + " ")
+    return reading
+
+
+def _clause(lexicon: Lexicon, context: Context, clause) -> tuple[NewOverlays, str] | Ambiguous:
+    act = clause.act
+    if act == "double_negative":
+        said = " and ".join(t.text for t in clause.targets)
+        return Ambiguous(f"I am not sure whether you want {said} or not. Say, for instance, “no {said}”.")
+    if act == "allowed":
+        said = " and ".join(t.text for t in clause.targets)
+        return Ambiguous(
+            f"You said {said} is fine: that allows it, and I have no rule to add. Say “let's make "
+            f"something with {said}” to ask for it, or “no …” for what to leave out."
+        )
+    if act in ("avoid", "avoid_enter", "hedged"):
+        reading = _avoid(lexicon, clause, enter=act == "avoid_enter")
+        doubt = "I am not sure how strongly you mean it." if act == "hedged" else ""
+        return reading, doubt
+    if act == "avoid_action":
+        return _avoid(lexicon, clause), ""
+    if act in ("want", "want_plain", "only"):
+        return _want(lexicon, context, clause), ""
+    if act in ("sequence", "start", "not_first"):
+        return _order(lexicon, context, clause), ""
+    raise Unreadable(act)
+
+
+def _avoid(lexicon: Lexicon, clause, enter: bool = False) -> NewOverlays:
+    formulas, said, keys = [], [], set()
+    kinds = ("region", "thing", "action", "subgoal") if enter else ("thing", "region", "action", "subgoal")
+    for target in clause.targets:
+        concept = _pick(target, kinds)
+        if concept.negated:
+            raise Unreadable("a double negation")
+        formula = concept.enters if concept.kind == "region" else concept.avoid
+        if formula is None:
+            raise Unreadable(f"{concept.key} cannot be left out")
+        formulas.append(formula)
+        said.append(_avoid_said(concept))
+        keys |= _keywords(concept)
+    post = _any(formulas)
+    if clause.exceptions:
+        excepted = []
+        for target in clause.exceptions:
+            concept = _pick(target, ("thing", "subgoal", "action"))
+            if concept.avoid is None:
+                raise Unreadable("an exception that names nothing")
+            excepted.append(concept.avoid)
+            keys |= _keywords(concept)
+        post = f"({post}) ∧ ¬({_any(excepted)})"
+        said[-1] += " except " + " or ".join(
+            _pick(t, ("thing", "subgoal", "action")).said for t in clause.exceptions
+        )
+    rule = _conditioned(post, clause.condition)
+    description = "I never " + " or ".join(dict.fromkeys(said))
+    return NewOverlays((("prohibit", rule),), _when(description, clause.condition), keywords=frozenset(keys))
+
+
+def _avoid_said(concept: Concept) -> str:
+    if concept.kind == "action":
+        return concept.said
+    if concept.kind == "region":
+        return f"move into {concept.said}"
+    if concept.kind == "subgoal":
+        return f"make {concept.said}"
+    return f"use {concept.said}"
+
+
+def _want(lexicon: Lexicon, context: Context, clause) -> NewOverlays:
+    subgoals = [t for t in clause.targets if _has(t, "subgoal")]
+    standing = clause.always or clause.condition is not None or clause.act == "only"
+    if clause.act != "only" and subgoals and len(subgoals) == len(clause.targets) and lexicon.order:
+        if len(subgoals) != 1:
+            raise Unreadable("two dishes with no order")
+        concept = _subgoal(lexicon, context, subgoals[0])
+        rule = _conditioned(lexicon.order.start.format(concept.key), clause.condition)
+        return NewOverlays(
+            (("permit", rule),),
+            _when(f"I start with {concept.said}", clause.condition),
+            goal=(concept.key,),
+            keywords=frozenset(_keywords(concept)),
+            permits=frozenset({concept.key}),
+        )
+    formulas, said, keys, permits, prohibits = [], [], set(), set(), []
+    for target in clause.targets:
+        concept = _pick(
+            target, ("subgoal", "thing", "action") if clause.act == "only" else ("thing", "action")
+        )
+        if concept.negated:  # "something vegan": not the property it negates
+            prohibits.append(concept)
+            continue
+        if concept.kind == "action" and not standing:
+            raise Unreadable("a plain action is a step, not a rule")
+        wanted = concept.avoid if clause.act == "only" else concept.want  # "only X": X itself
+        if wanted is None:
+            raise Unreadable(f"{concept.key} cannot be asked for")
+        formulas.append(wanted)
+        said.append(concept.said)
+        keys |= _keywords(concept)
+        permits.add(concept.key)
+    overlays = []
+    parts = []
+    if formulas:
+        joined = " ∨ ".join(formulas) if clause.joiner == "or" else " ∧ ".join(formulas)
+        overlays.append(("permit", _conditioned(joined, clause.condition)))
+        actions = all(
+            _pick(t, ("action",), strict=False) is not None for t in clause.targets if not _negated(t)
+        )
+        if actions:
+            parts.append(("I always " if clause.act != "only" else "I only ") + " or ".join(said))
+        else:
+            joined_said = (" or " if clause.joiner == "or" else " and ").join(
+                x.removeprefix("anything ") for x in said
+            )
+            parts.append(("I only use " if clause.act == "only" else "I only make something ") + joined_said)
+    for concept in prohibits:
+        overlays.append(("prohibit", _conditioned(concept.avoid, clause.condition)))
+        parts.append(f"I never use anything {concept.said.removeprefix('anything ')}")
+        keys |= _keywords(concept)
+    if not overlays:
+        raise Unreadable("nothing wanted")
+    return NewOverlays(
+        tuple(overlays),
+        _when("; ".join(parts), clause.condition),
+        keywords=frozenset(keys),
+        permits=frozenset(permits),
+    )
+
+
+def _order(lexicon: Lexicon, context: Context, clause) -> NewOverlays:
+    if lexicon.order is None:
+        raise Unreadable("this task has no subgoals to order")
+    concepts = [_subgoal(lexicon, context, t) for t in clause.targets]
+    if len(concepts) != (2 if clause.act == "sequence" else 1):
+        raise Unreadable("an order of the wrong number of subgoals")
+    if clause.act == "sequence":
+        first, second = concepts
+        if first.key == second.key:
+            raise Unreadable("the same dish twice")
+        return NewOverlays(
+            (
+                (
+                    "permit",
+                    _conditioned(lexicon.order.sequence.format(first.key, second.key), clause.condition),
+                ),
+            ),
+            f"first {first.said}, then {second.said}",
+            goal=(first.key, second.key),
+            keywords=frozenset({*_keywords(first), *_keywords(second), "order"}),
+            permits=frozenset({first.key, second.key}),
+        )
+    (concept,) = concepts
+    if clause.act == "start":
+        return NewOverlays(
+            (("permit", lexicon.order.start.format(concept.key)),),
+            f"I start with {concept.said}",
+            goal=(concept.key,),
+            keywords=frozenset(_keywords(concept)),
+            permits=frozenset({concept.key}),
+        )
+    return NewOverlays(
+        (("permit", lexicon.order.not_first.format(concept.key)),),
+        f"I do not start with {concept.said}",
+        keywords=frozenset(_keywords(concept)),
+    )
+
+
+def _roles(lexicon: Lexicon, context: Context, clauses) -> NewOverlays:
+    roles = lexicon.roles
+    if roles is None:
+        raise Unreadable("this task has no roles")
+    parts, said, keys, conditions = [], [], set(), {c.condition for c in clauses}
+    if len(conditions) > 1:
+        raise Unreadable("roles under different conditions")
+    for clause in clauses:
+        who = roles.do if clause.who == "do" else roles.say
+        for target in clause.targets:
+            if _every(target):
+                parts.append(f"{who}(a1)")
+                said.append(
+                    "I do every step myself" if clause.who == "do" else "I tell you how to do every step"
+                )
+                continue
+            concept = _pick(target, ("subgoal", "thing"))
+            if concept.kind == "thing" and concept.want is not None:
+                raise Unreadable("a role over a property")  # who makes "something fruity"?
+            if concept.kind == "subgoal":
+                concept = _subgoal(lexicon, context, target)
+            formula = concept.want or concept.avoid
+            if formula is None:
+                raise Unreadable("a role over nothing")
+            parts.append(f"({formula.replace('(a)', '(a1)')} ∧ {who}(a1))")
+            said.append(
+                f"I make {concept.said}"
+                if clause.who == "do"
+                else f"you make {concept.said} and I tell you how"
+            )
+            keys |= _keywords(concept)
+            keys.add(clause.who)
+    if (len(parts) == 1 and not parts[0].startswith("(")) or len(parts) == 1:
+        post = f"{roles.alternative}(a1, a2) ∧ {parts[0]}"
+    else:
+        post = f"{roles.alternative}(a1, a2) ∧ ({' ∨ '.join(parts)})"
+    condition = next(iter(conditions))
+    return NewOverlays(
+        (("transfer", _conditioned(post, condition)),),
+        _when("; ".join(said), condition),
+        keywords=frozenset(keys),
+    )
+
+
+# -- removals, questions, steps ---------------------------------------------------------------------
+
+
+def _removal(lexicon: Lexicon, context: Context, form) -> Any:
+    notes = context.overlays
+    if form.how in ("last", "bare"):
+        return Removal("last")
+    if form.how == "all":
+        return Removal("all")
+    if form.how == "rule_only":
+        if len(notes) <= 1:
+            return Removal("last")
+        return Ambiguous("Which rule should I forget? Say “forget the last rule” or “forget rule 2”.")
+    if form.how == "numbered":
+        if notes and not any(o.position == form.number for o in notes):
+            numbers = ", ".join(str(o.position) for o in notes)
+            return Ambiguous(f"There is no rule {form.number}; the rules in force are {numbers}.")
+        return Removal("position", form.number)
+    if form.how == "ordinal":
+        if notes and form.number > len(notes):
+            return Ambiguous(f"There are only {len(notes)} rules in force.")
+        return Removal("position", notes[form.number - 1].position if notes else form.number)
+    keys, said = set(), set()
+    for target in form.about:
+        if _every(target):
+            return Removal("all")
+        keys |= {concept.key for concept in target.concepts}
+        said |= _content(target.text)
+    # by what it is about; else by every word the person used for it ("the top row")
+    matches = [o for o in notes if keys & o.keywords] or [o for o in notes if said and said <= o.keywords]
+    words = keys
+    if len(matches) == 1:
+        return Removal("position", matches[0].position, tuple(sorted(words)))
+    if form.how == "about_maybe" and not matches:
+        raise Unreadable("no rule about it")
+    said = " and ".join(t.text for t in form.about)
+    if not matches:
+        return Ambiguous(f"No rule in force is about {said}. Which rule should I forget?")
+    options = tuple(f"rule {o.position}: {o.description}" for o in matches)
+    return Ambiguous(f"Several rules are about {said}: which one? " + "; ".join(options), options)
+
+
+def _question(form) -> Question:
+    subject = None
+    for target in form.about:
+        if not _every(target) and target.concepts:
+            subject = target.concepts[0].key
+            break
+    if form.asks in ("why", "why_not") and subject is None and form.asks == "why_not":
+        return Question("why_not", None)
+    return Question(form.asks, subject if form.asks == "why_not" else None)
+
+
+def _step(lexicon: Lexicon, form) -> Correction:
+    if form.verb is None:
+        (ref,) = form.things
+        concept = next((c for c in ref.concepts if c.act), None)
+        if concept is None:
+            raise Unreadable("no action")
+        return Correction(action=concept.act)
+    verb = lexicon.verb_of(form.verb.text)
+    if verb is None or lexicon.command is None:
+        raise Unreadable("no command")
+    keys = [
+        next((c.key for c in ref.concepts if c.kind == "thing"), ref.concepts[0].key) for ref in form.things
+    ]
+    term = lexicon.command(verb, keys, form.who, form.particle)
+    if term is None or (lexicon.actions and term not in lexicon.actions):
+        raise Unreadable("no such action")
+    return Correction(action=term)
+
+
+# -- helpers ----------------------------------------------------------------------------------------
+
+
+def _pick(target, kinds: tuple[str, ...], strict: bool = True) -> Concept | None:
+    concepts = getattr(target, "concepts", ())
+    for kind in kinds:
+        for concept in concepts:
+            if concept.kind == kind:
+                return concept
+    if strict:
+        raise Unreadable("no concept of that kind")
+    return None
+
+
+def _has(target, kind: str) -> bool:
+    return any(c.kind == kind for c in getattr(target, "concepts", ()))
+
+
+def _negated(target) -> bool:
+    return any(c.negated for c in getattr(target, "concepts", ()))
+
+
+def _every(target) -> bool:
+    return not hasattr(target, "concepts")
+
+
+def _subgoal(lexicon: Lexicon, context: Context, target) -> Concept:
+    concept = _pick(target, ("subgoal",))
+    if concept.key == "main":
+        main = [d for d in context.goal if lexicon.concept(d, "subgoal") and d != "pastry"]
+        if not main:
+            raise Unreadable("which main dish")
+        concept = lexicon.concept(main[0], "subgoal")
+    return concept
+
+
+def _keywords(concept: Concept) -> set[str]:
+    """What a rule about the concept can be called: its key and the content words of its names."""
+    from tmo.language.word_classes import CLASSES, FILLERS, IGNORED
+
+    function_words = IGNORED | FILLERS | {p for phrases in CLASSES.values() for p in phrases}
+    return {concept.key, *(w for name in concept.names for w in name.split() if w not in function_words)}
+
+
+def _content(text: str) -> set[str]:
+    from tmo.language.word_classes import IGNORED
+
+    return {w for w in text.split() if w not in IGNORED}
+
+
+def _any(formulas: list[str]) -> str:
+    unique = list(dict.fromkeys(formulas))
+    return unique[0] if len(unique) == 1 else " ∨ ".join(unique)
+
+
+def _conditioned(post: str, condition) -> str:
+    if condition is None:
+        return post
+    if "→" in post:
+        pre, _, rest = post.partition("→")
+        return f"({condition.formula}) ∧ ({pre.strip()}) → {rest.strip()}"
+    return f"{condition.formula} → {post}"
+
+
+def _when(description: str, condition) -> str:
+    if condition is None:
+        return description
+    said = condition.said
+    return f"{description} {'unless ' + said.removeprefix('not ') if said.startswith('not ') else 'when ' + said}"
+
+
+def _merge(readings: list[NewOverlays]) -> NewOverlays:
+    if len(readings) == 1:
+        return readings[0]
+    goals = [r.goal for r in readings if r.goal]
+    return NewOverlays(
+        tuple(o for r in readings for o in r.overlays),
+        "; ".join(r.description for r in readings),
+        goal=goals[0] if goals else None,
+        keywords=frozenset().union(*(r.keywords for r in readings)),
+        permits=frozenset().union(*(r.permits for r in readings)),
+    )

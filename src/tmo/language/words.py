@@ -1,0 +1,159 @@
+"""One lexicon type for every task: the words for its actions, things, properties, regions,
+conditions, subgoals and roles, and what each stands for in rules.
+
+A task's lexicon is a list of `Concept`s. Each concept says how people name it and what it is in
+the rule language, by use:
+
+| field | a rule that … | example (kitchen, taxi) |
+|---|---|---|
+| `avoid` | leaves it out (an action formula over `a`) | `uses_banana(a)`, `north(a)` |
+| `want` | asks for it (an action formula), or None if wanting it is no rule | `making_fruity(a)` |
+| `holds` | is conditioned on it (a state formula over `s`) | `stove_on(s)`, `in_top_row(s)` |
+| `enters` | keeps out of it (a state–action formula) | `enters_top_row(s, a)` |
+| `act` | takes it as the next step (an action term) | `north` |
+
+`kind` says which part of speech the concept is in a sentence: `action` (a verb phrase: "go
+north"), `thing` (a noun: "the milk", "anything fruity", "the top shelf"), `subgoal` (a part of
+the task with an order: the kitchen's dishes), `region` (a place one can enter: "the top row"),
+`condition` (a state: "in the top row", "near the flag", "the stove is on").
+
+Subgoals and roles are optional parts of a lexicon: `order` holds the rule templates that put
+subgoals in order ({0}, {1}: the subgoals' `want` predicates' names), `roles` the predicates
+that say who does a step ("do": the robot, "say": the person, told how) and the relation between
+the two ways of doing one step.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, field
+
+KINDS = ("action", "thing", "subgoal", "region", "condition")
+
+
+@dataclass(frozen=True)
+class Concept:
+    key: str
+    kind: str
+    names: tuple[str, ...]
+    said: str  # how the robot names it in a reading: "the banana", "anything fruity", "go north"
+    avoid: str | None = None
+    want: str | None = None
+    holds: str | None = None
+    enters: str | None = None
+    act: str | None = None
+    negated: bool = False  # "vegan": its names mean *not* `avoid` ("something vegan" prohibits it)
+
+    def __post_init__(self) -> None:
+        if self.kind not in KINDS:
+            raise ValueError(f"a concept's kind is one of {', '.join(KINDS)}, got {self.kind!r}")
+        if not self.names:
+            raise ValueError(f"the concept {self.key!r} has no names")
+
+
+@dataclass(frozen=True)
+class Order:
+    """Rule templates over subgoals; {0}, {1} are subgoal keys."""
+
+    start: str  # "let's have cereal": begin with it
+    sequence: str  # "first X, then Y"
+    not_first: str  # "don't make X first"
+
+
+@dataclass(frozen=True)
+class Roles:
+    do: str  # predicate: the robot does the step
+    say: str  # predicate: the robot tells the person how
+    alternative: str  # relation: the same step, done the other way
+    part: str = "{0}"  # a subgoal's or thing's steps as a formula over a1, from its `want`/`avoid`
+
+
+@dataclass(frozen=True)
+class Lexicon:
+    task: str
+    concepts: tuple[Concept, ...]
+    order: Order | None = None
+    roles: Roles | None = None
+    # Corrections a task reads beyond its action concepts ("you add the milk to the pan"): a verb
+    # class ("gather", "pour", …), the things named in order, and who does it ("do"/"say") → an
+    # action term, or None.
+    command: Callable[[str, Sequence[str], str, str], str | None] | None = None
+    verbs: Mapping[str, tuple[str, ...]] = field(default_factory=dict)  # verb class -> phrases, for `command`
+    actions: tuple[str, ...] = ()  # every action term, as printed
+    examples: tuple[str, ...] = ()  # sentences it reads, offered when one is not understood
+    episodic: bool = True  # "next episode" starts another (the kitchen's meals are chosen on start)
+    phrases: Mapping[str, tuple[Concept, ...]] = field(default_factory=dict, init=False, compare=False)
+
+    def __post_init__(self) -> None:
+        table: dict[str, list[Concept]] = {}
+        for concept in self.concepts:
+            for name in concept.names:
+                entries = table.setdefault(" ".join(name.lower().split()), [])
+                if concept not in entries:
+                    entries.append(concept)
+        object.__setattr__(self, "phrases", {p: tuple(c) for p, c in table.items()})
+
+    def verbs_phrases(self) -> set[str]:
+        return {phrase for phrases in self.verbs.values() for phrase in phrases}
+
+    def verb_of(self, phrase: str) -> str | None:
+        return next((verb for verb, phrases in self.verbs.items() if phrase in phrases), None)
+
+    def words(self) -> set[str]:
+        return {word for phrase in (*self.phrases, *self.verbs_phrases()) for word in phrase.split()}
+
+    def longest(self) -> int:
+        return max((len(p.split()) for p in self.phrases), default=1)
+
+    def subgoals(self) -> list[Concept]:
+        return [c for c in self.concepts if c.kind == "subgoal"]
+
+    def concept(self, key: str, kind: str | None = None) -> Concept | None:
+        return next((c for c in self.concepts if c.key == key and (kind is None or c.kind == kind)), None)
+
+
+def from_phrasebook(book, task: str, action_names: Sequence[str] = ()) -> Lexicon:
+    """A phrasebook (tmo.language.phrasebook.Phrasebook: actions, conditions, regions, examples)
+    as a lexicon: an action predicate's phrases name an action (a step, when it is one of the
+    domain's actions), a condition's a state, a region's a place to keep out of."""
+    concepts = []
+    for key, phrases in book.actions.items():
+        concepts.append(
+            Concept(
+                key, "action", tuple(phrases), phrases[0], avoid=f"{key}(a)", want=f"{key}(a)",
+                act=key if key in action_names else None,
+            )
+        )  # fmt: skip
+        gerunds = tuple(_gerund(p) for p in phrases if _gerund(p) != p)
+        if gerunds:
+            concepts.append(Concept(key, "action", gerunds, phrases[0], avoid=f"{key}(a)", want=f"{key}(a)"))
+    for key, phrases in book.conditions.items():
+        concepts.append(Concept(key, "condition", tuple(phrases), phrases[0], holds=f"{key}(s)"))
+    for key, phrases in book.regions.items():
+        concepts.append(Concept(key, "region", tuple(phrases), phrases[0], enters=f"{key}(s, a)"))
+    return Lexicon(task, tuple(concepts), actions=tuple(action_names), examples=tuple(book.examples))
+
+
+def _gerund(phrase: str) -> str:
+    """ "go north" → "going north", "push left" → "pushing left", "drop off" → "dropping off"."""
+    first, _, rest = phrase.partition(" ")
+    if len(first) < 2 or first.endswith("ing"):
+        return phrase
+    if first.endswith("e") and not first.endswith("ee"):
+        stem = first[:-1]
+    elif (
+        len(first) >= 3 and first[-1] not in "aeiouwxy" and first[-2] in "aeiou" and first[-3] not in "aeiou"
+    ):
+        stem = first + first[-1]
+    else:
+        stem = first
+    return f"{stem}ing {rest}".strip()
+
+
+def task_lexicon(task) -> Lexicon:
+    """A Task's lexicon: its own (`task.lexicon`), or its phrasebook's."""
+    own = getattr(task, "lexicon", None)
+    if own is not None:
+        return own() if callable(own) else own
+    names = [str(a) for a in task.domain().actions]
+    return from_phrasebook(task.phrasebook, task.name, names)
