@@ -15,16 +15,12 @@ is only ever matched against phrases, and rules are assembled from the lexicon's
 
 from __future__ import annotations
 
-import itertools
 from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
 from functools import cached_property
 from importlib.resources import files
 from typing import Any
 
-from lark import Lark, Token, Tree
-from lark.exceptions import LarkError
-from lark.lexer import Lexer
 from rapidfuzz import fuzz, process
 
 from tmo.language import word_classes as wc
@@ -38,6 +34,7 @@ from tmo.language.directives import (
     Question,
     Removal,
 )
+from tmo.language.earley import EarleyParser, NoMeaning
 from tmo.language.normalize import MAX_DIRECTIVE_LENGTH, normalize, quotable
 from tmo.language.words import Concept, Lexicon
 
@@ -71,17 +68,6 @@ class Tagged:
     @property
     def type(self) -> str:
         return "__".join(sorted(self.classes))
-
-
-class _Stream(Lexer):
-    """Hands Lark the tagged tokens as they are."""
-
-    def __init__(self, conf: Any) -> None:
-        pass
-
-    def lex(self, data: Any):  # data: the Tagged tokens of one sentence
-        for position, token in enumerate(data):
-            yield Token(token.type, (position, token))
 
 
 # -- logical forms ---------------------------------------------------------------------------------
@@ -195,18 +181,11 @@ class Reader:
         return table
 
     @cached_property
-    def parser(self) -> Lark:
+    def parser(self) -> EarleyParser:
         grammar = files("tmo.language").joinpath("directives.lark").read_text(encoding="utf-8")
-        combos = {frozenset(c) for c, _, _ in self.table.values() if c} | {
-            frozenset({name}) for name in _CLASS_NAMES_UPPER
-        }
-        names = sorted({"__".join(sorted(c)) for c in combos})
-        rules = []
-        for cls in sorted({c for combo in combos for c in combo}):
-            alternatives = sorted(n for n in names if cls in n.split("__"))
-            rules.append(f"{cls.lower()}: " + " | ".join(alternatives))
-        generated = "\n".join(rules) + "\n%declare " + " ".join(names) + "\n"
-        return Lark(grammar + "\n" + generated, parser="earley", lexer=_Stream, ambiguity="explicit")
+        classes = sorted(_CLASS_NAMES_UPPER)
+        generated = "\n".join(f"{c.lower()}: {c}" for c in classes) + "\n%declare " + " ".join(classes) + "\n"
+        return EarleyParser(grammar + "\n" + generated, cap=MAX_PARSES)
 
     # -- reading ----------------------------------------------------------------------------------
 
@@ -282,12 +261,11 @@ class Reader:
 
     def _parse(self, tokens: Sequence[Tagged], context: Context) -> list[Any] | None:
         """The distinct meanings of every parse, or None when the sentence does not parse."""
-        try:
-            tree = self.parser.parse(list(tokens))
-        except LarkError:
+        semantics = _Semantics(self, context)
+        forms = self.parser.meanings([t.classes for t in tokens], list(tokens), semantics.build)
+        if forms is None:
             return None
-        forms = _Semantics(self, context).of(tree)
-        return forms or None
+        return semantics.resolved(forms) or None
 
     def _partial(self, text: str, tokens: list[Tagged], context: Context, doubts: list[str]):
         """A sentence that does not parse whole: its clauses one by one. What some clauses mean is
@@ -486,10 +464,8 @@ class _Semantics:
         self.reader = reader
         self.lexicon = reader.lexicon
         self.context = context
-        self.memo: dict[int, list[Any]] = {}
 
-    def of(self, tree: Tree) -> list[Any]:
-        forms = self._node(tree)
+    def resolved(self, forms: list[Any]) -> list[Any]:
         out: list[Any] = []
         for form in forms:
             resolved = self.resolve(form)
@@ -497,34 +473,11 @@ class _Semantics:
                 out.append(resolved)
         return out
 
-    def _node(self, node: Any) -> list[Any]:
-        if isinstance(node, Token):
-            return [node.value[1]]
-        key = id(node)
-        if key in self.memo:
-            return self.memo[key]
-        if node.data == "_ambig":
-            values: list[Any] = []
-            for child in node.children:
-                for value in self._node(child):
-                    if value not in values:
-                        values.append(value)
-            self.memo[key] = values[:MAX_PARSES]
-            return self.memo[key]
-        name = node.data if isinstance(node.data, str) else node.data.value
-        children = [self._node(c) for c in node.children]
-        values = []
-        for combo in itertools.product(*children):
-            try:
-                value = self._build(name, list(combo))
-            except _NoReading:
-                continue
-            if value not in values:
-                values.append(value)
-            if len(values) >= MAX_PARSES:
-                break
-        self.memo[key] = values
-        return values
+    def build(self, name: str, kids: list[Any]) -> Any:
+        try:
+            return self._build(name, kids)
+        except StopIteration:  # a part the form needs is not among the children
+            raise NoMeaning(name) from None
 
     # each grammar rule's meaning, from its children's
     def _build(self, name: str, kids: list[Any]) -> Any:
@@ -849,8 +802,7 @@ class _Semantics:
         return resolve(self.lexicon, self.context, form)
 
 
-class _NoReading(Exception):
-    """This derivation means nothing in the task (a thing where an action is needed, …)."""
+_NoReading = NoMeaning  # this derivation means nothing in the task (a thing where an action is needed, …)
 
 
 def _ref(item: Any) -> Ref:
