@@ -101,30 +101,53 @@ def _enters(state: CarState, inside) -> np.ndarray:
 PHRASEBOOK_ACTIONS = {
     "push_left": (
         "push left", "accelerate left", "go left", "drive left", "move left", "push to the left",
-        "accelerate to the left", "go backwards", "reverse",
+        "accelerate to the left", "go backwards", "reverse", "left", "leftwards",
+        "push it left", "give it a push left", "gas it to the left", "floor it to the left",
+        "full throttle left", "left pushes", "push the car left", "push leftwards",
     ),
     "push_right": (
         "push right", "accelerate right", "go right", "drive right", "move right", "push to the right",
-        "accelerate to the right", "go forwards", "go forward",
+        "accelerate to the right", "go forwards", "go forward", "right", "rightwards",
+        "push it right", "give it a push right", "gas it to the right", "floor it to the right",
+        "full throttle right", "right pushes", "push the car right", "push rightwards",
     ),
-    "coast": ("coast", "do nothing", "let it roll", "idle", "brake", "freewheel", "roll", "just roll"),
-    "pushing": ("push", "accelerate", "push at all", "use the engine", "use the motor"),
+    "coast": (
+        "coast", "do nothing", "let it roll", "idle", "brake", "freewheel", "roll", "just roll",
+        "let her roll", "let the car roll", "ease off", "ease off the gas", "take your foot off",
+        "leave it", "hold off", "let it coast",
+    ),
+    "pushing": ("push", "accelerate", "push at all", "use the engine", "use the motor", "pushes", "gas it",
+                "give it gas", "hit the gas", "throttle", "accelerating"),
 }  # fmt: skip
 PHRASEBOOK_CONDITIONS = {
-    "moving_left": ("moving left", "rolling left", "going left", "heading left", "moving backwards"),
-    "moving_right": ("moving right", "rolling right", "going right", "heading right", "moving forwards"),
-    "fast": ("fast", "going fast", "moving fast", "at speed", "at full speed"),
-    "slow": ("slow", "going slow", "moving slowly", "nearly still", "stopped", "stationary"),
-    "on_left_hill": ("on the left hill", "on the left slope", "up the left hill", "up the left slope"),
-    "in_valley": ("in the valley", "at the bottom", "in the dip", "at the bottom of the valley"),
-    "on_right_hill": ("on the right hill", "on the right slope", "up the right hill", "up the right slope"),
-    "near_goal": ("near the flag", "near the goal", "close to the flag", "close to the goal", "near the top"),
-    "at_left_edge": ("at the left wall", "at the left edge", "against the left wall"),
-}
+    "moving_left": (
+        "moving left", "rolling left", "going left", "heading left", "moving backwards", "going backwards",
+        "rolling backwards", "moving to the left", "going to the left", "heading to the left",
+    ),
+    "moving_right": (
+        "moving right", "rolling right", "going right", "heading right", "moving forwards", "going forwards",
+        "rolling forwards", "moving to the right", "going to the right", "heading to the right",
+    ),
+    "fast": ("fast", "going fast", "moving fast", "at speed", "at full speed", "quick", "going quickly",
+             "speeding", "flying", "really moving", "picking up speed"),
+    "slow": ("slow", "going slow", "moving slowly", "nearly still", "stopped", "stationary", "slowly",
+             "nearly stopped", "almost stopped", "barely moving", "still", "going slowly", "crawling"),
+    "on_left_hill": ("on the left hill", "on the left slope", "up the left hill", "up the left slope",
+                     "on the left side", "up on the left"),
+    "in_valley": ("in the valley", "at the bottom", "in the dip", "at the bottom of the valley",
+                  "in the middle", "down in the valley", "at the lowest point"),
+    "on_right_hill": ("on the right hill", "on the right slope", "up the right hill", "up the right slope",
+                      "on the right side", "climbing the right hill", "up on the right"),
+    "near_goal": ("near the flag", "near the goal", "close to the flag", "close to the goal", "near the top",
+                  "near to the flag", "nearly there", "almost there", "by the flag", "close", "near the finish",
+                  "there"),
+    "at_left_edge": ("at the left wall", "at the left edge", "against the left wall", "at the far left",
+                     "hitting the left wall"),
+}  # fmt: skip
 PHRASEBOOK_REGIONS = {
-    "enters_left_edge": ("the left wall", "the left edge", "the far left"),
-    "enters_valley": ("the valley", "the bottom of the valley"),
-    "enters_goal": ("the flag", "the goal"),
+    "enters_left_edge": ("the left wall", "the left edge", "the far left", "the wall", "the left end"),
+    "enters_valley": ("the valley", "the bottom of the valley", "the dip"),
+    "enters_goal": ("the flag", "the goal", "the finish"),
 }
 EXAMPLES = (
     "don't push left",

@@ -108,32 +108,72 @@ def _enters(state: TaxiState, inside) -> np.ndarray:
 # -- the task: `tmo session --task tmo.examples.taxi:task` --------------------------------------
 
 PHRASEBOOK_ACTIONS = {
-    "north": ("go north", "north", "move north", "drive north", "go up", "move up", "head north"),
-    "south": ("go south", "south", "move south", "drive south", "go down", "move down", "head south"),
-    "east": ("go east", "east", "move east", "drive east", "go right", "move right", "head east"),
-    "west": ("go west", "west", "move west", "drive west", "go left", "move left", "head west"),
-    "pickup": ("pick up", "pick the passenger up", "pick up the passenger", "pickup", "pick anyone up"),
+    "north": (
+        "go north", "north", "move north", "drive north", "go up", "move up", "head north", "up", "upwards",
+        "northwards", "head up", "drive up", "go upwards", "turn up",
+    ),
+    "south": (
+        "go south", "south", "move south", "drive south", "go down", "move down", "head south", "down",
+        "downwards", "southwards", "head down", "drive down", "go downwards", "turn down",
+    ),
+    "east": (
+        "go east", "east", "move east", "drive east", "go right", "move right", "head east", "right",
+        "eastwards", "head right", "drive right", "turn right", "hang a right",
+    ),
+    "west": (
+        "go west", "west", "move west", "drive west", "go left", "move left", "head west", "left",
+        "westwards", "head left", "drive left", "turn left", "hang a left",
+    ),
+    "pickup": (
+        "pick up", "pick the passenger up", "pick up the passenger", "pickup", "pick anyone up",
+        "pick them up", "pick em up", "pick her up", "pick him up", "pick someone up", "pickups",
+        "pick up a passenger", "collect the passenger", "let the passenger in", "let them in",
+        "take the passenger on", "load the passenger",
+    ),
     "dropoff": (
         "drop off", "drop the passenger off", "drop off the passenger", "drop the passenger", "dropoff",
-        "drop anyone off", "let the passenger out",
+        "drop anyone off", "let the passenger out", "drop them off", "drop em off", "drop her off",
+        "drop him off", "drop someone off", "let them out", "let them off", "let the passenger off",
+        "dropoffs", "drop offs", "drop them", "unload the passenger", "set them down", "set down",
     ),
-    "moving": ("move", "drive", "go anywhere"),
+    "moving": (
+        "move", "drive", "go anywhere", "moves", "drive anywhere", "move anywhere", "budge", "go",
+        "move at all", "drive around",
+    ),
 }  # fmt: skip
 PHRASEBOOK_CONDITIONS = {
-    "in_top_row": ("in the top row", "on the top row"),
-    "in_bottom_row": ("in the bottom row", "on the bottom row"),
-    "in_left_column": ("in the left column",),
-    "in_right_column": ("in the right column",),
-    "at_destination": ("at the destination", "the destination", "at the passenger's destination"),
-    "at_stand": ("at a stand", "at the stands", "at stands", "at a taxi stand", "a stand"),
-    "at_passenger": ("where the passenger is", "at the passenger", "where the passenger waits"),
-    "carrying": ("with the passenger", "with a passenger", "while carrying the passenger"),
-}
+    "in_top_row": ("in the top row", "on the top row", "at the top", "in the upper row", "up top"),
+    "in_bottom_row": ("in the bottom row", "on the bottom row", "at the bottom", "in the lower row"),
+    "in_left_column": ("in the left column", "on the left side", "in the left hand column", "on the left edge"),
+    "in_right_column": ("in the right column", "on the right side", "in the right hand column", "on the right edge"),
+    "at_destination": (
+        "at the destination", "the destination", "at the passenger's destination", "their destination",
+        "at their destination", "the drop off point", "at the drop off", "where they are going",
+        "where the passenger is going", "the passengers destination", "the right stand",
+    ),
+    "at_stand": (
+        "at a stand", "at the stands", "at stands", "at a taxi stand", "a stand", "the stands", "stands",
+        "a taxi stand", "a rank", "a taxi rank", "at a rank", "the stand", "stand", "a pickup point",
+    ),
+    "at_passenger": (
+        "where the passenger is", "at the passenger", "where the passenger waits", "the passenger",
+        "where they are waiting", "where the passenger is waiting", "the pickup",
+    ),
+    "carrying": (
+        "with the passenger", "with a passenger", "while carrying the passenger", "carrying",
+        "carrying the passenger", "carrying someone", "carrying anyone", "carrying a passenger",
+        "got a passenger", "got the passenger", "have a passenger", "have the passenger",
+        "got someone", "someone in the back", "somebody in the back", "a passenger in", "got a fare",
+        "a fare", "have a fare", "the passenger is with you", "the passenger is in the taxi",
+        "picked up", "picked them up", "picked someone up", "picked the passenger up", "got em",
+        "got them", "passenger on board", "on board", "full", "loaded", "have someone",
+    ),
+}  # fmt: skip
 PHRASEBOOK_REGIONS = {
-    "enters_top_row": ("the top row",),
-    "enters_bottom_row": ("the bottom row",),
-    "enters_left_column": ("the left column",),
-    "enters_right_column": ("the right column",),
+    "enters_top_row": ("the top row", "the upper row", "the top"),
+    "enters_bottom_row": ("the bottom row", "the lower row", "the bottom"),
+    "enters_left_column": ("the left column", "the left hand column", "the left side", "the left edge"),
+    "enters_right_column": ("the right column", "the right hand column", "the right side", "the right edge"),
 }
 EXAMPLES = (
     "don't go north",

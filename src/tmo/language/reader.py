@@ -242,6 +242,8 @@ class Reader:
                 else:
                     out.append(Tagged(frozenset({"UNKNOWN"}), word))
             i += n
+        out = [t for k, t in enumerate(out) if not (k and t.text == out[k - 1].text and not t.concepts)]
+        out = _without_set_off_fillers(out)
         while out and out[-1].classes <= {"COMMA", "SEMI"}:
             out.pop()
         while out and out[0].classes <= {"COMMA", "SEMI", "AND", "BUT"}:
@@ -386,6 +388,18 @@ _INSTRUCTING = frozenset(
     {"NEG", "AVOID", "STOP", "KEEP_OUT", "ONLY", "EXCEPT", "UNLESS", "COND", "UNTIL", "DISLIKE", "POSTNEG",
      "SOFT", "FORGET", "INSTEAD", "ENTER", "ALWAYS", "WANT", "NAME", "STATE", "CMD"}
 )  # fmt: skip
+
+
+def _without_set_off_fillers(tokens: list[Tagged]) -> list[Tagged]:
+    """A word that can be a filler ("right", "so", "like"), set off by commas or the sentence's
+    edges from a sentence of more, is that filler: "right, you keep out of the top row"."""
+
+    def edge(k: int) -> bool:
+        return k < 0 or k >= len(tokens) or tokens[k].classes <= {"COMMA", "SEMI"}
+
+    if len(tokens) < 3:
+        return tokens
+    return [t for k, t in enumerate(tokens) if not (t.filler and edge(k - 1) and edge(k + 1))]
 
 
 _SEPARATORS = frozenset({"COMMA", "SEMI", "BUT", "AND", "REASON"})

@@ -95,7 +95,7 @@ def _clause(lexicon: Lexicon, context: Context, clause) -> tuple[NewOverlays, st
         doubt = "I am not sure how strongly you mean it." if act == "hedged" else ""
         return reading, doubt
     if act == "avoid_action":
-        return _avoid(lexicon, clause), ""
+        return _avoid(lexicon, clause, enter=any(_has(t, "region") for t in clause.targets)), ""
     if act in ("want", "want_plain", "only"):
         return _want(lexicon, context, clause), ""
     if act in ("sequence", "start", "not_first"):
@@ -316,7 +316,7 @@ def _removal(lexicon: Lexicon, context: Context, form) -> Any:
         keys |= {concept.key for concept in target.concepts}
         said |= _content(target.text)
     # by what it is about; else by every word the person used for it ("the top row")
-    matches = [o for o in notes if keys & o.keywords] or [o for o in notes if said and said <= o.keywords]
+    matches = [o for o in notes if keys & o.keywords or (said and said <= o.keywords)]
     words = keys
     if len(matches) == 1:
         return Removal("position", matches[0].position, tuple(sorted(words)))
