@@ -197,6 +197,15 @@ def kitchen_words():
         )  # fmt: skip
     concepts.append(Concept("main", "subgoal", old.main_names, "the main dish"))
     concepts.append(
+        Concept(
+            "berries",
+            "thing",
+            ("berries", "berry"),
+            "the berries",
+            avoid="uses_blueberry(a) ∨ uses_strawberry(a)",
+        )
+    )
+    concepts.append(
         Concept("first_dish", "thing", ("first dish", "first one", "one dish", "one of the dishes", "first course"),
                 "the first dish", holds="¬no_completed_dish(s)")
     )  # fmt: skip

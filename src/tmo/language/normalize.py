@@ -64,9 +64,14 @@ class Tokens:
 
 
 def normalize(
-    text: str, known_words: set[str], fuzzy_cutoff: float = 80.0, preferred: frozenset[str] = frozenset()
+    text: str,
+    known_words: set[str],
+    fuzzy_cutoff: float = 80.0,
+    preferred: frozenset[str] = frozenset(),
+    targets: set[str] | None = None,
 ) -> Tokens:
-    """Lowercase, expand contractions, drop punctuation and filler, correct typos of known words."""
+    """Lowercase, expand contractions, drop punctuation and filler, correct typos of known words
+    (into one of `targets`, if given: the known words a typo may be read as)."""
     cleaned = text.lower().replace("’", "'").replace("`", "'").replace(";", " | ").replace(",", " , ")
     question = "?" in cleaned
     cleaned = cleaned.replace("thank you", " ")
@@ -85,7 +90,7 @@ def normalize(
     words = [w for i, w in enumerate(words) if not (w in BREAKS and i and words[i - 1] in BREAKS)]
     if len(words) == 1 and words[0] in BREAKS:
         words = []
-    vocabulary = sorted(known_words)
+    vocabulary = sorted(known_words if targets is None else targets)
     corrected, corrections = [], []
     for word in words:
         fixed = _correct(word, known_words, vocabulary, fuzzy_cutoff, preferred)

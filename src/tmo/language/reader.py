@@ -151,6 +151,10 @@ class Reader:
         self.table = self._phrase_table()
         self.longest = max(len(p.split()) for p in self.table)
         self.known_words = {w for phrase in self.table for w in phrase.split()}
+        # a typo is read as a name or a rule word, never as a filler ("change" is no "chance")
+        self.correctable = {
+            w for phrase, (classes, _, _) in self.table.items() if classes for w in phrase.split()
+        } - {w for phrase in wc.FILLERS for w in phrase.split()}
         self.names = frozenset(lexicon.words())
 
     # -- building ---------------------------------------------------------------------------------
@@ -218,7 +222,9 @@ class Reader:
         )
 
     def tag(self, text: str) -> tuple[list[Tagged], tuple]:
-        normalized = normalize(_spelled(text), self.known_words, preferred=self.names)
+        normalized = normalize(
+            _spelled(text), self.known_words, preferred=self.names, targets=self.correctable
+        )
         words = list(normalized.words)
         out: list[Tagged] = []
         i = 0
@@ -617,6 +623,12 @@ class _Semantics:
 
     _r_d_avoid_but = _r_d_avoid
 
+    def _r_d_avoid_except_first(self, kids):
+        groups = [k for k in kids if isinstance(k, tuple) and len(k) == 2 and isinstance(k[0], tuple)]
+        if len(groups) != 2:
+            raise _NoReading
+        return Clause("avoid", groups[1][0], groups[1][1], groups[0][0])
+
     def _r_d_avoid_enter(self, kids):
         return self._clause("avoid_enter", kids)
 
@@ -638,6 +650,13 @@ class _Semantics:
 
     def _r_d_keep_doing(self, kids):
         return replace(self._clause("want", kids), always=True)
+
+    def _r_d_identity(self, kids):
+        """ "I'm vegan": who one is says what to leave out; nothing else is a rule."""
+        clause = self._clause("want", kids)
+        if not all(isinstance(t, Ref) and any(c.negated for c in t.concepts) for t in clause.targets):
+            raise _NoReading
+        return clause
 
     def _r_d_want_plain(self, kids):
         return self._clause("want_plain", kids)
