@@ -505,6 +505,8 @@ class _Semantics:
         builder = getattr(self, f"_r_{name}", None)
         if builder is not None:
             return builder(kids)
+        if name.startswith("d_"):
+            raise TypeError(f"the directive grammar names a meaning {name!r} the reader does not build")
         if name in wc_lower():  # a word class: its token
             return kids[0]
         if name in ("name", "state"):
@@ -597,6 +599,9 @@ class _Semantics:
             raise _NoReading
         return Cond(concept.holds, f"{concept.said} is on")
 
+    def _r_d_is_off(self, kids):
+        return self._r_d_is_on(kids).negated()
+
     def _r_done_phrase(self, kids):
         ref = _ref(kids[0])
         concept = next((c for c in ref.concepts if c.holds and c.kind in ("subgoal", "thing")), None)
@@ -650,6 +655,13 @@ class _Semantics:
 
     def _r_d_keep_doing(self, kids):
         return replace(self._clause("want", kids), always=True)
+
+    def _r_d_identity(self, kids):
+        """ "I'm vegan": who one is says what to leave out; nothing else is a rule."""
+        clause = self._clause("want", kids)
+        if not all(isinstance(t, Ref) and any(c.negated for c in t.concepts) for t in clause.targets):
+            raise _NoReading
+        return clause
 
     def _r_d_identity(self, kids):
         """ "I'm vegan": who one is says what to leave out; nothing else is a rule."""
@@ -723,7 +735,11 @@ class _Semantics:
         clause = next(k for k in kids if isinstance(k, Clause))
         if clause.act == "only":
             raise _NoReading  # "only A when C" restricts A to C (d_only_where), it permits nothing
-        if clause.act in ("sequence", "start", "not_first"):
+        if clause.act in ("sequence", "start", "not_first") or (
+            clause.act in ("want", "want_plain")
+            and clause.targets
+            and all(_only_subgoal(t) for t in clause.targets)
+        ):
             raise _NoReading  # "the oatmeal before the pastry" is an order, not a start under a condition
         return _with_condition(clause, cond)
 
@@ -844,6 +860,10 @@ def _ref(item: Any) -> Ref:
     if isinstance(item, Tagged) and item.concepts:
         return Ref(0, item.text, item.concepts)
     raise _NoReading
+
+
+def _only_subgoal(target: Any) -> bool:
+    return isinstance(target, Ref) and all(c.kind == "subgoal" for c in target.concepts)
 
 
 def _has_concepts(item: Any) -> bool:

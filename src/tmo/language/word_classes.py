@@ -165,6 +165,8 @@ IGNORED = frozenset(
         "for me", "for us", "at all", "whatsoever", "there", "here", "little", "these", "those", "lot",
         "lots", "whole", "entire", "certain", "bit of", "more", "in", "type", "sort of", "kind of",
         "with", "from", "by", "at", "this time", "for now", "for the moment", "again", "even", "ever", "either",
+        "number", "the day", "the noo", "off the", "a bowl of", "bowl of", "a plate of", "a cup of",
+        "a piece of", "a slice of", "in any direction", "any direction", "at any time", "well",
     }
 )  # fmt: skip
 # Read and ignored: greetings, thanks, vocatives, hedges, discourse markers, reactions.
@@ -182,7 +184,9 @@ FILLERS = frozenset(
         "tbh", "kinda", "sorta", "maybe", "perhaps", "probably", "definitely", "certainly", "by the way",
         "quick question", "one thing", "bro", "innit", "eh", "aye", "och", "ach", "jeez", "crikey",
         "righto", "no worries", "mind you", "if you please", "if you would", "if you could",
-        "thank you very much", "many thanks", "much appreciated", "appreciate it", "if it is no bother",
+        "thank you very much", "many thanks", "much appreciated", "appreciate it", "for a change",
+        "would you", "will you", "could you", "can you", "would ya", "will ya", "can ya", "could ya",
+        "would you please", "sure thing", "if you like", "when you can", "if it is no bother",
         "if it is not too much trouble", "if that is alright", "if that is okay", "if that is ok",
         "if that is all right", "if you do not mind", "if you can", "if possible", "if it is all the same to you", "when you get a chance", "would you be a dear and",
         "be a dear and", "if you would not mind", "i would appreciate it if",
