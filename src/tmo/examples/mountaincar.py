@@ -101,13 +101,13 @@ def _enters(state: CarState, inside) -> np.ndarray:
 PHRASEBOOK_ACTIONS = {
     "push_left": (
         "push left", "accelerate left", "go left", "drive left", "move left", "push to the left",
-        "accelerate to the left", "go backwards", "reverse", "left", "leftwards",
+        "accelerate to the left", "go backwards", "reverse", "leftwards",
         "push it left", "give it a push left", "gas it to the left", "floor it to the left",
         "full throttle left", "left pushes", "push the car left", "push leftwards",
     ),
     "push_right": (
         "push right", "accelerate right", "go right", "drive right", "move right", "push to the right",
-        "accelerate to the right", "go forwards", "go forward", "right", "rightwards",
+        "accelerate to the right", "go forwards", "go forward", "rightwards",
         "push it right", "give it a push right", "gas it to the right", "floor it to the right",
         "full throttle right", "right pushes", "push the car right", "push rightwards",
     ),
@@ -131,7 +131,7 @@ PHRASEBOOK_CONDITIONS = {
     "fast": ("fast", "going fast", "moving fast", "at speed", "at full speed", "quick", "going quickly",
              "speeding", "flying", "really moving", "picking up speed"),
     "slow": ("slow", "going slow", "moving slowly", "nearly still", "stopped", "stationary", "slowly",
-             "nearly stopped", "almost stopped", "barely moving", "still", "going slowly", "crawling"),
+             "nearly stopped", "almost stopped", "barely moving", "going slowly", "crawling"),
     "on_left_hill": ("on the left hill", "on the left slope", "up the left hill", "up the left slope",
                      "on the left side", "up on the left"),
     "in_valley": ("in the valley", "at the bottom", "in the dip", "at the bottom of the valley",
@@ -139,8 +139,7 @@ PHRASEBOOK_CONDITIONS = {
     "on_right_hill": ("on the right hill", "on the right slope", "up the right hill", "up the right slope",
                       "on the right side", "climbing the right hill", "up on the right"),
     "near_goal": ("near the flag", "near the goal", "close to the flag", "close to the goal", "near the top",
-                  "near to the flag", "nearly there", "almost there", "by the flag", "close", "near the finish",
-                  "there"),
+                  "near to the flag", "nearly there", "almost there", "by the flag", "near the finish"),
     "at_left_edge": ("at the left wall", "at the left edge", "against the left wall", "at the far left",
                      "hitting the left wall"),
 }  # fmt: skip

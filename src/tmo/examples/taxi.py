@@ -117,11 +117,11 @@ PHRASEBOOK_ACTIONS = {
         "downwards", "southwards", "head down", "drive down", "go downwards", "turn down",
     ),
     "east": (
-        "go east", "east", "move east", "drive east", "go right", "move right", "head east", "right",
+        "go east", "east", "move east", "drive east", "go right", "move right", "head east",
         "eastwards", "head right", "drive right", "turn right", "hang a right",
     ),
     "west": (
-        "go west", "west", "move west", "drive west", "go left", "move left", "head west", "left",
+        "go west", "west", "move west", "drive west", "go left", "move left", "head west",
         "westwards", "head left", "drive left", "turn left", "hang a left",
     ),
     "pickup": (
@@ -153,11 +153,11 @@ PHRASEBOOK_CONDITIONS = {
     ),
     "at_stand": (
         "at a stand", "at the stands", "at stands", "at a taxi stand", "a stand", "the stands", "stands",
-        "a taxi stand", "a rank", "a taxi rank", "at a rank", "the stand", "stand", "a pickup point",
+        "a taxi stand", "a rank", "a taxi rank", "at a rank", "at the stand", "a pickup point",
     ),
     "at_passenger": (
-        "where the passenger is", "at the passenger", "where the passenger waits", "the passenger",
-        "where they are waiting", "where the passenger is waiting", "the pickup",
+        "where the passenger is", "at the passenger", "where the passenger waits",
+        "where they are waiting", "where the passenger is waiting",
     ),
     "carrying": (
         "with the passenger", "with a passenger", "while carrying the passenger", "carrying",
@@ -166,7 +166,7 @@ PHRASEBOOK_CONDITIONS = {
         "got someone", "someone in the back", "somebody in the back", "a passenger in", "got a fare",
         "a fare", "have a fare", "the passenger is with you", "the passenger is in the taxi",
         "picked up", "picked them up", "picked someone up", "picked the passenger up", "got em",
-        "got them", "passenger on board", "on board", "full", "loaded", "have someone",
+        "got them", "passenger on board", "have someone",
     ),
 }  # fmt: skip
 PHRASEBOOK_REGIONS = {
