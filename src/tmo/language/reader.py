@@ -64,6 +64,7 @@ class Tagged:
     concepts: tuple[Concept, ...] = ()
     number: int | None = None
     filler: bool = False  # also a filler ("like", "so", "okay"): dropped if the sentence reads without it
+    pause: bool = False  # a filler was dropped right before it ("robbie um could you …")
 
     @property
     def type(self) -> str:
@@ -227,7 +228,7 @@ class Reader:
         )
         words = list(normalized.words)
         out: list[Tagged] = []
-        i = 0
+        i, pause = 0, False
         while i < len(words):
             for n in range(min(self.longest, len(words) - i), 0, -1):
                 phrase = " ".join(words[i : i + n])
@@ -236,17 +237,20 @@ class Reader:
                     continue
                 classes, concepts, droppable = entry
                 if droppable and not classes:
+                    pause = pause or phrase in wc.FILLERS
                     break  # a filler or a word of no meaning: read and dropped
                 number = wc.NUMBER_WORDS.get(phrase, wc.ORDINAL_WORDS.get(phrase))
-                out.append(Tagged(classes, phrase, concepts, number, droppable))
+                out.append(Tagged(classes, phrase, concepts, number, droppable, pause))
+                pause = False
                 break
             else:
                 n = 1
                 word = words[i]
                 if word.isdigit():
-                    out.append(Tagged(frozenset({"NUMBER"}), word, (), int(word[:6])))
+                    out.append(Tagged(frozenset({"NUMBER"}), word, (), int(word[:6]), pause=pause))
                 else:
-                    out.append(Tagged(frozenset({"UNKNOWN"}), word))
+                    out.append(Tagged(frozenset({"UNKNOWN"}), word, pause=pause))
+                pause = False
             i += n
         out = [t for k, t in enumerate(out) if not (k and t.text == out[k - 1].text and not t.concepts)]
         out = _without_set_off_fillers(out)
@@ -257,14 +261,24 @@ class Reader:
         return out, normalized.corrections
 
     def _without_vocatives(self, tokens: list[Tagged]) -> list[Tagged] | None:
-        """A name at the start, or after a comma at the end, is someone spoken to: dropped."""
+        """A name set off at the start or the end — by a comma, or a filler ("robbie um …") — is
+        someone spoken to: dropped. An unknown word that runs into the sentence ("fly north") is
+        not."""
         kept = list(tokens)
-        if kept and "UNKNOWN" in kept[0].classes:
+        if (
+            len(kept) >= 2
+            and "UNKNOWN" in kept[0].classes
+            and (kept[1].classes <= {"COMMA"} or kept[1].pause)
+        ):
             kept.pop(0)
             while kept and kept[0].classes <= {"COMMA"}:
                 kept.pop(0)
-        if len(kept) >= 2 and "UNKNOWN" in kept[-1].classes and kept[-2].classes <= {"COMMA"}:
-            kept = kept[:-2]
+        if (
+            len(kept) >= 2
+            and "UNKNOWN" in kept[-1].classes
+            and (kept[-2].classes <= {"COMMA"} or kept[-1].pause)
+        ):
+            kept = kept[:-2] if kept[-2].classes <= {"COMMA"} else kept[:-1]
         return kept if len(kept) < len(tokens) and kept else None
 
     def _parse(self, tokens: Sequence[Tagged], context: Context) -> list[Any] | None:
