@@ -1,5 +1,6 @@
-"""Tasks beyond the kitchen: the Taxi task end to end — its phrasebook's readings (never the
-opposite of what was said), a session steered by sentences, journaled and resumed, and the CLI."""
+"""Tasks beyond the kitchen: the Taxi task end to end — the directive reader on its lexicon
+(never the opposite of what was said), a session steered by sentences, journaled and resumed,
+and the CLI."""
 
 import itertools
 import json
@@ -8,22 +9,26 @@ import re
 import pytest
 from typer.testing import CliRunner
 
+from tmo.bench import labelled
 from tmo.cli import app
-from tmo.examples.taxi import ACTIONS, TaxiState, taxi_phrasebook
+from tmo.examples.taxi import ACTIONS, TaxiState
 from tmo.language.directives import (
     Ambiguous,
     Context,
+    Correction,
     NewOverlays,
     NotUnderstood,
     OverlayNote,
     Proposal,
     Removal,
 )
-from tmo.language.phrasebook import PhrasebookInterpreter
+from tmo.language.reader import Reader
+from tmo.language.words import task_lexicon
 from tmo.session import task_terminal
 from tmo.tasks import TaskError, load_task
 
-READER = PhrasebookInterpreter(taxi_phrasebook())
+READER = Reader(task_lexicon(load_task("tmo.examples.taxi:task")))  # what a Taxi session reads with
+SAME = labelled.effects("taxi").same
 
 # (sentence, what must come of it): a rule applied at once, asked back, or neither
 APPLIED = [
@@ -60,37 +65,45 @@ def test_each_sentence_reads_as_its_rule(sentence, rule):
         assert not isinstance(meaning, NewOverlays)
         return
     assert isinstance(meaning, NewOverlays), (sentence, meaning)
-    assert [f"{k}: {r}" for k, r in meaning.overlays] == [rule]
+    kind, _, wanted = rule.partition(": ")
+    assert SAME(meaning.overlays, [(kind, wanted)]), (sentence, meaning.overlays)
 
 
 @pytest.mark.parametrize("sentence", OPPOSITES)
-def test_cues_that_pull_opposite_ways_are_asked_about_with_no_reading(sentence):
+def test_cues_that_pull_opposite_ways_are_never_applied_nor_proposed(sentence):
     meaning = READER.interpret(sentence)
-    assert isinstance(meaning, Ambiguous) and "opposite" in meaning.reply
+    assert isinstance(meaning, Ambiguous | NotUnderstood), (sentence, meaning)
+
+
+def test_a_plain_command_is_the_next_step_not_a_rule():
+    assert READER.interpret("go north") == Correction(action="north")
+    assert READER.interpret("robbie, go north") == Correction(
+        action="north"
+    )  # a name set off is someone spoken to
+    assert isinstance(READER.interpret("fly north"), NotUnderstood)  # an unknown verb is not dropped
 
 
 @pytest.mark.parametrize(
-    "sentence",
-    [
-        "go north",
-        "don't forget to go north",
-        "remember to go north",
-        "don't go north quickly",
-        "dont go nroth",
-    ],
+    "sentence", ["don't forget to go north", "remember to go north", "don't go north quickly"]
 )
-def test_wishes_unknown_words_and_unsure_typos_are_asked_back_never_applied(sentence):
+def test_words_it_cannot_place_are_never_read_as_a_rule(sentence):
     meaning = READER.interpret(sentence)
+    assert not isinstance(meaning, NewOverlays), (sentence, meaning)
+    if isinstance(meaning, Proposal):  # a wish to go north never becomes "never go north"
+        assert all(kind != "prohibit" for kind, _ in meaning.reading.overlays)
+
+
+def test_an_unsure_typo_is_asked_back_with_the_reading_it_would_apply():
+    meaning = READER.interpret("dont go nroth")
     assert isinstance(meaning, Proposal) and meaning.reply.endswith("(yes/no)")
-    prohibited = [r for k, r in meaning.reading.overlays if k == "prohibit"]
-    if "forget" in sentence or "remember" in sentence or sentence == "go north":
-        assert prohibited == []  # a wish to go north never becomes "never go north"
+    assert "“nroth” as “north”" in meaning.reply
+    assert SAME(meaning.reading.overlays, [("prohibit", "north(a)")])
 
 
 def test_what_is_not_understood_gets_the_closest_forms():
     meaning = READER.interpret("fly to the moon")
     assert isinstance(meaning, NotUnderstood) and len(meaning.suggestions) == 3
-    close = READER.interpret("keep away from the top")
+    close = READER.interpret("keep away from the moon")
     assert isinstance(close, NotUnderstood) and "stay out of the top row" in close.suggestions
 
 

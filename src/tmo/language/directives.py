@@ -126,6 +126,7 @@ class NewOverlays:
     goal: tuple[str, ...] | None = None  # the dish types, in order, when the directive sets a goal
     keywords: frozenset[str] = frozenset()  # what the overlay is about, for "forget the dairy rule"
     permits: frozenset[str] = frozenset()  # what its permits favour (a property, a dish): the polarity check
+    avoids: frozenset[str] = frozenset()  # what its prohibits leave out, by the same names
     doubt: str = ""  # why the reader would rather ask first, if it would
     kind: str = field(default="overlay", init=False)
 
@@ -138,7 +139,7 @@ class NewOverlays:
 class Proposal:
     """A reading the interpreter is not sure of: asked back, applied only after a yes."""
 
-    reading: NewOverlays | Removal | Correction
+    reading: NewOverlays | Removal | Correction | Command
     doubt: str  # what made it unsure, for the question
     kind: str = field(default="proposal", init=False)
 
@@ -147,8 +148,10 @@ class Proposal:
         return f"{self.doubt}Do you mean: {meant(self.reading)}? (yes/no)"
 
 
-def meant(reading: NewOverlays | Removal | Correction) -> str:
+def meant(reading: NewOverlays | Removal | Correction | Command) -> str:
     """What a reading would do, as the end of "Do you mean: …?"."""
+    if isinstance(reading, Command):
+        return reading.said
     if isinstance(reading, NewOverlays):
         return f"from now on {future(reading.description)}"
     if isinstance(reading, Removal):
@@ -207,6 +210,27 @@ class Correction:
 
 
 @dataclass(frozen=True)
+class Command:
+    """Act now: a step, a run of steps (count None: to the end of the episode), the next episode."""
+
+    command: str  # "step", "run", "next_episode"
+    count: int | None = None
+    kind: str = field(default="command", init=False)
+
+    @property
+    def said(self) -> str:
+        if self.command == "next_episode":
+            return "start the next episode"
+        if self.command == "step":
+            return "take one step"
+        return f"take {self.count} steps" if self.count else "run to the end"
+
+    @property
+    def reply(self) -> str:
+        return f"OK: I {self.said}."
+
+
+@dataclass(frozen=True)
 class Question:
     asks: str  # "why", "why_not", "rules", "strategy"
     subject: str | None = None  # an item or dish, for "why not the milk?"
@@ -242,7 +266,9 @@ class NotUnderstood:
         return f"Sorry, I did not understand “{self.text}”{why}. You can say, for instance: {forms}."
 
 
-Interpretation = NewOverlays | Proposal | Removal | Correction | Question | Ambiguous | NotUnderstood
+Interpretation = (
+    NewOverlays | Proposal | Removal | Correction | Command | Question | Ambiguous | NotUnderstood
+)
 
 
 @dataclass(frozen=True)

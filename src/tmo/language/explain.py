@@ -111,12 +111,13 @@ def why_not(
     describe: Describe,
     numbered: Callable[[int], int],
 ) -> str:
-    """Why the robot is not doing anything about `subject` (the actions `candidates`)."""
+    """Why the robot is not doing anything about `subject` (the actions `candidates`; `subject` as a
+    person names it, article and all: "the milk", "“go north”")."""
     if not candidates:
         return f"I have no action with {subject}."
     chosen = int(np.argmax(shaped.probs))
     if feasible is not None and not feasible[list(candidates)].any():
-        return f"Nothing with the {subject} can be done right now: its steps are not possible in this state."
+        return f"Nothing with {subject} can be done right now: its steps are not possible in this state."
     possible = [c for c in candidates if feasible is None or feasible[c]]
     best = max(possible, key=lambda c: shaped.probs[c])
     if shaped.trace is not None and best != chosen:
@@ -132,7 +133,7 @@ def why_not(
                 f"rule {numbered(s.overlay_id)} — {describe(s.overlay_id)} —" for s in lowering
             )
             verb = ("rules" if len(lowering) == 1 else "each rule") + (" out" if removed else " lowers")
-            return f"Because {rules} {verb} the {subject}" + (
+            return f"Because {rules} {verb} {subject}" + (
                 "."
                 if removed
                 else f" ({names[target]}: {shaped.base_probs[target]:.0%} → {shaped.probs[target]:.0%})."
@@ -140,7 +141,7 @@ def why_not(
     if best == chosen:
         return f"I am about to: {names[best]}."
     return (
-        f"My policy rates {names[chosen]} higher ({shaped.probs[chosen]:.0%}) than anything with the {subject} "
+        f"My policy rates {names[chosen]} higher ({shaped.probs[chosen]:.0%}) than anything with {subject} "
         f"(best: {names[best]}, {shaped.probs[best]:.0%})."
     )
 

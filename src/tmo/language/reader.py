@@ -16,7 +16,7 @@ is only ever matched against phrases, and rules are assembled from the lexicon's
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, replace
 from functools import cached_property
 from importlib.resources import files
 from typing import Any
@@ -26,6 +26,7 @@ from rapidfuzz import fuzz, process
 from tmo.language import word_classes as wc
 from tmo.language.directives import (
     Ambiguous,
+    Command,
     Context,
     Correction,
     NewOverlays,
@@ -36,22 +37,10 @@ from tmo.language.directives import (
 )
 from tmo.language.earley import EarleyParser, NoMeaning
 from tmo.language.normalize import MAX_DIRECTIVE_LENGTH, normalize, quotable
+from tmo.language.resolve import contradicts
 from tmo.language.words import Concept, Lexicon
 
 MAX_PARSES = 64  # distinct readings kept per node: a sentence with more is asked back anyway
-
-
-@dataclass(frozen=True)
-class Command:
-    """Act now: a step, a run of steps (None: to the end), the next episode."""
-
-    command: str  # "step", "run", "next_episode"
-    count: int | None = None
-    kind: str = field(default="command", init=False)
-
-    @property
-    def reply(self) -> str:
-        return ""
 
 
 # -- tokens ----------------------------------------------------------------------------------------
@@ -252,7 +241,7 @@ class Reader:
                     out.append(Tagged(frozenset({"UNKNOWN"}), word, pause=pause))
                 pause = False
             i += n
-        out = [t for k, t in enumerate(out) if not (k and t.text == out[k - 1].text and not t.concepts)]
+        out = _without_stutters(out)
         out = _without_set_off_fillers(out)
         while out and out[-1].classes <= {"COMMA", "SEMI"}:
             out.pop()
@@ -318,6 +307,9 @@ class Reader:
             readings.append(resolved[0])
         if not readings:
             return self.not_understood(text)
+        contradiction = contradicts(readings)
+        if contradiction is not None:
+            return contradiction
         unread = [u for u, piece in unread if _instructs(piece) and not piece[0].classes & {"REASON"}]
         if not unread:  # the rest is comment ("I'm in a hurry"): no name, no rule word
             return _merge(readings) if not doubts else Proposal(_merge(readings), " ".join(doubts) + " ")
@@ -339,6 +331,8 @@ class Reader:
         if not resolved:
             return self.not_understood(text)
         acts = _simplest([r for r in resolved if not isinstance(r, Ambiguous | NotUnderstood)])
+        if len(acts) > 1 and all(isinstance(a, Question) and a.asks == acts[0].asks for a in acts):
+            acts = acts[:1]  # one question, whichever words it is about first
         if len(acts) > 1:
             options = tuple(_meant(r) for r in acts)
             listed = " or ".join(f"({k}) {o}" for k, o in enumerate(options, 1))
@@ -408,6 +402,35 @@ _INSTRUCTING = frozenset(
     {"NEG", "AVOID", "STOP", "KEEP_OUT", "ONLY", "EXCEPT", "UNLESS", "COND", "UNTIL", "DISLIKE", "POSTNEG",
      "SOFT", "FORGET", "INSTEAD", "ENTER", "ALWAYS", "WANT", "NAME", "STATE", "CMD"}
 )  # fmt: skip
+
+
+def _without_stutters(tokens: list[Tagged]) -> list[Tagged]:
+    """Speech repeats itself: "don't um don't go east" says "don't" once, and so does "no, no,
+    don't": a "no" before a comma or another negation is an interjection. ("never not go north"
+    is two negations, and stays so.)"""
+    out = list(tokens)
+    for n in (3, 2, 1):
+        k = 0
+        while k + 2 * n <= len(out):
+            if [t.text for t in out[k : k + n]] == [t.text for t in out[k + n : k + 2 * n]] and not any(
+                t.concepts for t in out[k : k + n]
+            ):
+                del out[k : k + n]
+            else:
+                k += 1
+    return [
+        t
+        for k, t in enumerate(out)
+        if not (
+            t.text in ("no", "nope", "nah")
+            and k + 1 < len(out)
+            and (
+                out[k + 1].classes <= {"COMMA"}
+                or "NEG" in out[k + 1].classes
+                or (k + 2 < len(out) and "CAN" in out[k + 1].classes and "NEG" in out[k + 2].classes)
+            )
+        )
+    ]
 
 
 def _without_set_off_fillers(tokens: list[Tagged]) -> list[Tagged]:
@@ -485,6 +508,7 @@ def _merge(readings: list[NewOverlays]) -> NewOverlays:
         goal=goals[0] if goals else None,
         keywords=frozenset().union(*(r.keywords for r in readings)),
         permits=frozenset().union(*(r.permits for r in readings)),
+        avoids=frozenset().union(*(r.avoids for r in readings)),
     )
 
 
@@ -653,6 +677,9 @@ class _Semantics:
 
     def _r_d_double_negative(self, kids):
         return self._clause("double_negative", kids)
+
+    def _r_d_opposites(self, kids):
+        return self._clause("opposites", kids)
 
     def _r_d_hedged(self, kids):
         return self._clause("hedged", kids)

@@ -73,6 +73,9 @@ def _clauses(lexicon: Lexicon, context: Context, clauses) -> Any:
             doubts.append(doubt)
     if roles:
         readings.append(_roles(lexicon, context, roles))
+    contradiction = contradicts(readings)
+    if contradiction is not None:
+        return contradiction
     reading = _merge(readings)
     if doubts:
         return Proposal(reading, " ".join(doubts) + " ")
@@ -84,6 +87,12 @@ def _clause(lexicon: Lexicon, context: Context, clause) -> tuple[NewOverlays, st
     if act == "double_negative":
         said = " and ".join(t.text for t in clause.targets)
         return Ambiguous(f"I am not sure whether you want {said} or not. Say, for instance, “no {said}”.")
+    if act == "opposites":
+        examples = "; ".join(f"“{e}”" for e in lexicon.examples[:2])
+        return Ambiguous(
+            "Two negations, or a negation and an “only”, together could mean opposite things; please "
+            f"say it another way, for instance: {examples}."
+        )
     if act == "allowed":
         said = " and ".join(t.text for t in clause.targets)
         return Ambiguous(
@@ -131,7 +140,10 @@ def _avoid(lexicon: Lexicon, clause, enter: bool = False) -> NewOverlays:
         )
     rule = _conditioned(post, clause.condition)
     description = "I never " + " or ".join(dict.fromkeys(said))
-    return NewOverlays((("prohibit", rule),), _when(description, clause.condition), keywords=frozenset(keys))
+    avoided = frozenset(_pick(t, kinds).key for t in clause.targets)
+    return NewOverlays(
+        (("prohibit", rule),), _when(description, clause.condition), keywords=frozenset(keys), avoids=avoided
+    )
 
 
 def _avoid_said(concept: Concept) -> str:
@@ -317,9 +329,8 @@ def _removal(lexicon: Lexicon, context: Context, form) -> Any:
         said |= _content(target.text)
     # by what it is about; else by every word the person used for it ("the top row")
     matches = [o for o in notes if keys & o.keywords or (said and said <= o.keywords)]
-    words = keys
     if len(matches) == 1:
-        return Removal("position", matches[0].position, tuple(sorted(words)))
+        return Removal("position", matches[0].position)
     if form.how == "about_maybe" and not matches:
         raise Unreadable("no rule about it")
     said = " and ".join(t.text for t in form.about)
@@ -430,6 +441,17 @@ def _when(description: str, condition) -> str:
     return f"{description} {'unless ' + said.removeprefix('not ') if said.startswith('not ') else 'when ' + said}"
 
 
+def contradicts(readings: list[NewOverlays]) -> Ambiguous | None:
+    """Readings that ask for a thing and leave it out ("something sweet, no wait, nothing sweet"):
+    which does the person want?"""
+    wanted = frozenset().union(*(r.permits for r in readings))
+    avoided = frozenset().union(*(r.avoids for r in readings))
+    if not wanted & avoided:
+        return None
+    said = ", ".join(sorted(wanted & avoided))
+    return Ambiguous(f"You asked both for {said} and against it. Which do you want?")
+
+
 def _merge(readings: list[NewOverlays]) -> NewOverlays:
     if len(readings) == 1:
         return readings[0]
@@ -440,4 +462,5 @@ def _merge(readings: list[NewOverlays]) -> NewOverlays:
         goal=goals[0] if goals else None,
         keywords=frozenset().union(*(r.keywords for r in readings)),
         permits=frozenset().union(*(r.permits for r in readings)),
+        avoids=frozenset().union(*(r.avoids for r in readings)),
     )

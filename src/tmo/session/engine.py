@@ -22,6 +22,7 @@ from tmo.kitchen.predicates import handled_items, kitchen_domain
 from tmo.kitchen.state import feature
 from tmo.language.directives import (
     Ambiguous,
+    Command,
     Context,
     Correction,
     Interpreter,
@@ -162,6 +163,16 @@ class Conversation:
         elif isinstance(meaning, Correction):
             event["reply"] = self._correct(meaning)
             understood.update(action=meaning.action, dish_complete=meaning.dish_complete)
+        elif isinstance(meaning, Command):  # "do five steps", "keep going till the end", "next episode"
+            understood.update(command=meaning.command, count=meaning.count)
+            if meaning.command == "next_episode":
+                event["reply"] = self._next_episode()
+            else:
+                count = (
+                    1 if meaning.command == "step" else min(meaning.count or self.max_steps, self.max_steps)
+                )
+                acted = self._steps("step" if count == 1 else "run", count)
+                event.update(actions=acted["actions"], reply=acted["reply"])
         elif isinstance(meaning, Question):
             understood.update(asks=meaning.asks, subject=meaning.subject)
             event["reply"] = self.answer(meaning)
@@ -173,6 +184,9 @@ class Conversation:
 
     def _correct(self, meaning: Correction) -> str:
         raise TypeError(f"a {type(self).__name__} takes no corrections")
+
+    def _next_episode(self) -> str:
+        return "This task has no episodes to start again: its session runs one."
 
     # the acts each session gives
     def _steps(self, command: str, count: int) -> dict[str, Any]:
@@ -426,7 +440,15 @@ class Session(Conversation):
             for i, a in enumerate(ACTIONS)
             if subject and (subject in handled_items(a.term) or subject in str(a))
         ]
-        answer = why_not(shaped, candidates, subject or "that", SAID, possible, self._describe, self._number)
+        answer = why_not(
+            shaped,
+            candidates,
+            f"the {subject}" if subject else "that",
+            SAID,
+            possible,
+            self._describe,
+            self._number,
+        )
         if self.env.pending is not None:
             answer = f"First I do what was corrected: {SAID[self.env.pending]}. " + answer
         return answer

@@ -13,6 +13,7 @@ import numpy as np
 
 from tmo.language.directives import (
     Context,
+    Correction,
     NewOverlays,
     OverlayNote,
     Proposal,
@@ -20,7 +21,8 @@ from tmo.language.directives import (
     Removal,
 )
 from tmo.language.explain import why, why_not
-from tmo.language.phrasebook import PhrasebookInterpreter
+from tmo.language.reader import Reader
+from tmo.language.words import task_lexicon
 from tmo.logic.printer import format_rule
 from tmo.overlays import OverlayStack, Shaped
 from tmo.overlays.masks import checked_mask
@@ -56,7 +58,8 @@ class TaskSession(Conversation):
         self.domain = task.domain()
         self.names = tuple(str(a) for a in self.domain.actions)
         self.said = tuple(task.action_phrase(n) for n in self.names)
-        self.interpreter = PhrasebookInterpreter(task.phrasebook)
+        self.lexicon = task_lexicon(task)
+        self.interpreter = Reader(self.lexicon)
         self.stack = OverlayStack(self.domain, backend=backend)
         self.policy = OverlayPolicy(self.stack, policy.output, temperature)
         self.env = task.make_env()
@@ -66,6 +69,8 @@ class TaskSession(Conversation):
         self._next_number = 1
         self.events: list[dict[str, Any]] = []
         self.steps, self.total_reward, self.finished = 0, 0.0, False
+        self.episode = 1
+        self.next_action: int | None = None  # a step the person asked for ("go north"), taken next
         self.last: tuple[Shaped, int, dict[int, tuple[int, str]]] | None = None
         self.pending: Proposal | None = None
 
@@ -122,6 +127,28 @@ class TaskSession(Conversation):
     def _context(self) -> Context:
         return Context(tuple(OverlayNote(g.number, g.description, g.keywords) for g in self.groups))
 
+    def _correct(self, meaning: Correction) -> str:
+        """ "go north": the next step is that action (if it can be taken now), rules or not."""
+        if meaning.action is None:
+            return "This task has no parts to mark as done."
+        index = self.domain.index(meaning.action)
+        feasible = self.feasible()
+        said = self.said[index]
+        if self.finished:
+            return "The episode is over; say “next episode” to start another."
+        if feasible is not None and not feasible[index]:
+            return f"I cannot {said} right now."
+        self.next_action = index
+        return f"OK: next, I {said}."
+
+    def _next_episode(self) -> str:
+        """The next episode, from the seed the session started with plus the episode's number, so a
+        journal replays it exactly; the rules stay in force."""
+        self.episode += 1
+        self.obs, self.info = self.env.reset(seed=self.seed + self.episode - 1)
+        self.steps, self.finished, self.next_action, self.last = 0, False, None, None
+        return f"OK: episode {self.episode} begins."
+
     # -- acting -----------------------------------------------------------------------------------
 
     def feasible(self) -> np.ndarray | None:
@@ -144,6 +171,9 @@ class TaskSession(Conversation):
             if self.finished:
                 break
             shaped, action, base = self.decide()
+            forced = self.next_action is not None
+            if forced:
+                action, self.next_action = self.next_action, None
             self.last = (
                 shaped,
                 action,
@@ -160,7 +190,9 @@ class TaskSession(Conversation):
                     "step": self.steps,
                     "action": self.names[action],
                     "base_action": self.names[base],
-                    "changed_by_overlays": base != action,
+                    "changed_by_overlays": base != action and not forced,
+                    "forced": forced,
+                    "episode": self.episode,
                     "robot_says": f"I {self.said[action]}.",
                     "reward": float(reward),
                     "before": list(before),
@@ -210,11 +242,25 @@ class TaskSession(Conversation):
         shaped, _, _ = self.decide()
         feasible = self.feasible()
         subject = question.subject or ""
-        candidates = [i for i, n in enumerate(self.names) if subject and subject in n]
+        candidates = self._actions_named(subject)
         possible = np.ones(self.domain.n_actions, bool) if feasible is None else feasible
-        return why_not(
-            shaped, candidates, subject or "that", self.said, possible, self._describe, self._number
+        concept = next((c for c in self.lexicon.concepts if c.key == subject), None)
+        named = (
+            "that" if concept is None else (f"“{concept.said}”" if concept.kind == "action" else concept.said)
         )
+        return why_not(shaped, candidates, named, self.said, possible, self._describe, self._number)
+
+    def _actions_named(self, key: str) -> list[int]:
+        """The actions a why-not asks about: where the lexicon's concept holds ("why not push?":
+        both pushes), by the words the task gave for them."""
+        concept = next((c for c in self.lexicon.concepts if c.key == key and (c.avoid or c.enters)), None)
+        if concept is None:
+            return [i for i, n in enumerate(self.names) if key and key == n]
+        compiled = self.domain.compile(concept.avoid or concept.enters)
+        degrees = np.broadcast_to(
+            np.asarray(compiled.post(self._state()), dtype=float), (self.domain.n_actions,)
+        )
+        return [int(i) for i in np.flatnonzero(degrees > 0)]
 
     def describe_state(self) -> list[str]:
         return list(self.task.describe(self.obs))
@@ -236,6 +282,7 @@ class TaskSession(Conversation):
             "events": self.events,
             "rules": self.rule_log,
             "steps": self.steps,
+            "episode": self.episode,
             "reward": self.total_reward,
             "finished": self.finished,
         }

@@ -9,7 +9,7 @@ sugar"), so the bar leaves a margin above that; it costs a question for most sen
 
 from __future__ import annotations
 
-from tmo.language.directives import Correction, Interpretation, NewOverlays, Proposal, Removal
+from tmo.language.directives import Command, Correction, Interpretation, NewOverlays, Proposal, Removal
 from tmo.language.normalize import quotable
 
 MIN_CONFIDENCE = 0.5
@@ -28,7 +28,7 @@ def as_heard(meaning: Interpretation, heard: str, confidence: float | None) -> I
     if not unsure(confidence):
         return meaning
     assert confidence is not None
-    if isinstance(meaning, NewOverlays | Removal | Correction):
+    if isinstance(meaning, NewOverlays | Removal | Correction | Command):
         return Proposal(meaning, doubt(heard, confidence))
     if isinstance(meaning, Proposal):
         return Proposal(meaning.reading, doubt(heard, confidence) + meaning.doubt)

@@ -361,3 +361,15 @@ def phrasebook_forms(book: Phrasebook) -> list[tuple[str, float]]:
     }
     sentences = expand(templates + list(REMOVALS) + list(QUESTIONS) + list(SESSION_FORMS), slots)
     return sentences + [(_spoken(e), FORM_WEIGHT) for e in book.examples]
+
+
+def task_lexicon_forms(lexicon) -> list[tuple[str, float]]:
+    """A task lexicon's (tmo.language.words) forms: its actions, conditions and regions in the
+    phrasebook's sentence forms."""
+    by_kind: dict[str, dict[str, tuple[str, ...]]] = {"action": {}, "condition": {}, "region": {}}
+    for concept in lexicon.concepts:
+        if concept.kind in by_kind:
+            table = by_kind[concept.kind]
+            table[concept.key] = (*table.get(concept.key, ()), *concept.names)
+    book = Phrasebook(by_kind["action"], by_kind["condition"], by_kind["region"], lexicon.examples)
+    return phrasebook_forms(book)

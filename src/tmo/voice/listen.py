@@ -141,8 +141,11 @@ class Recognizer:
     @classmethod
     def for_interpreter(cls, interpreter: Any) -> Recognizer:
         """The recognizer for a session's interpreter: the kitchen's (a lexicon) or a phrasebook's."""
+        from tmo.language.words import Lexicon as TaskLexicon
         from tmo.voice import forms
 
+        if isinstance(getattr(interpreter, "lexicon", None), TaskLexicon):  # the directive reader
+            return cls(forms.task_lexicon_forms(interpreter.lexicon), interpreter.known_words)
         if hasattr(interpreter, "lexicon"):
             return cls(forms.lexicon_forms(interpreter.lexicon), interpreter.known_words)
         if hasattr(interpreter, "book"):
