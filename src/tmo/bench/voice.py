@@ -23,8 +23,9 @@ import numpy as np
 
 from tmo.bench.directive_set import CONTEXT, SET, matches
 from tmo.experiments.case_studies import CASE_STUDIES
-from tmo.kitchen.lexicon import kitchen_lexicon
-from tmo.language.directives import Correction, Interpreter, NewOverlays, NotUnderstood, Removal
+from tmo.kitchen.lexicon import kitchen_words
+from tmo.language.directives import Correction, NewOverlays, NotUnderstood, Removal
+from tmo.language.reader import Reader
 from tmo.voice import confirm, listen
 from tmo.voice.speak import say
 
@@ -51,7 +52,7 @@ def _edits(reference: list[str], heard: list[str]) -> int:
 
 
 def measure(sentences: list[tuple[str, Any]], voice: str = VOICE) -> dict[str, Any]:
-    interpreter = Interpreter(kitchen_lexicon())
+    interpreter = Reader(kitchen_words())
     recognizer = listen.Recognizer.for_interpreter(interpreter)
     rows, errors, words, took, audio = [], 0, 0, [], 0.0
     recognizer.transcribe(np.zeros(1600, np.int16))  # the decoder's first utterance sets it up

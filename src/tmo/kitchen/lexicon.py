@@ -7,6 +7,8 @@ use anything …", "you make the …" — and fills their slots from here.
 
 from __future__ import annotations
 
+from functools import cache
+
 from tmo.kitchen.actions import ACTION_TERMS
 from tmo.kitchen.items import GATHERABLE, PASTRIES, SHELVES
 from tmo.language.lexicon import Lexicon
@@ -158,6 +160,7 @@ VERBS = {
 }  # fmt: skip
 
 
+@cache
 def kitchen_words():
     """The kitchen's lexicon for tmo.language.reader: its items, properties, shelves and
     appliances as things, its dishes as subgoals with an order, do/say as roles, and the verbs of
@@ -206,7 +209,7 @@ def kitchen_words():
         )
     )
     concepts.append(
-        Concept("first_dish", "thing", ("first dish", "first one", "one dish", "one of the dishes", "first course"),
+        Concept("first_dish", "thing", ("first dish", "one dish", "one of the dishes", "first course"),
                 "the first dish", holds="¬no_completed_dish(s)")
     )  # fmt: skip
     concepts.append(
@@ -223,7 +226,18 @@ def kitchen_words():
         actions=old.actions,
         examples=_EXAMPLES,
         episodic=False,
+        sentence_forms=_sentence_forms,
     )
+
+
+def _sentence_forms():
+    """The kitchen's spoken forms and the words the recognizer hears alone (those its forms were
+    tuned with: tmo.voice.forms)."""
+    from tmo.language.directives import GRAMMAR_WORDS
+    from tmo.voice.forms import lexicon_forms
+
+    lexicon = kitchen_lexicon()
+    return lexicon_forms(lexicon), GRAMMAR_WORDS | lexicon.words()
 
 
 _EXAMPLES = (

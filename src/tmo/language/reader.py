@@ -17,7 +17,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
-from functools import cached_property
+from functools import cache
 from importlib.resources import files
 from typing import Any
 
@@ -97,6 +97,7 @@ class Clause:
     condition: Cond | None = None
     always: bool = False
     where: Ref | None = None
+    implicit: bool = False  # a role read from a bare imperative ("make the cereal for me")
 
 
 @dataclass(frozen=True)
@@ -174,12 +175,9 @@ class Reader:
             )
         return table
 
-    @cached_property
+    @property
     def parser(self) -> EarleyParser:
-        grammar = files("tmo.language").joinpath("directives.lark").read_text(encoding="utf-8")
-        classes = sorted(_CLASS_NAMES_UPPER)
-        generated = "\n".join(f"{c.lower()}: {c}" for c in classes) + "\n%declare " + " ".join(classes) + "\n"
-        return EarleyParser(grammar + "\n" + generated, cap=MAX_PARSES)
+        return directive_parser()
 
     # -- reading ----------------------------------------------------------------------------------
 
@@ -681,6 +679,15 @@ class _Semantics:
     def _r_d_opposites(self, kids):
         return self._clause("opposites", kids)
 
+    def _r_d_want_without(self, kids):
+        """ "oatmeal without milk": the dish, and not the thing."""
+        groups = [k for k in kids if isinstance(k, tuple) and len(k) == 2 and isinstance(k[0], tuple)]
+        if len(groups) != 2:
+            raise _NoReading
+        return Clauses(
+            (Clause("want", groups[0][0], groups[0][1]), Clause("avoid", groups[1][0], groups[1][1]))
+        )
+
     def _r_d_hedged(self, kids):
         return self._clause("hedged", kids)
 
@@ -735,7 +742,7 @@ class _Semantics:
         subject = next((k[1] for k in kids if isinstance(k, tuple) and k[:1] == ("subject",)), None)
         if subject not in (None, "you", "i"):
             raise _NoReading  # "let's make the cereal" is a wish, not a role
-        return self._role("say" if subject == "i" else "do", kids)
+        return replace(self._role("say" if subject == "i" else "do", kids), implicit=subject is None)
 
     def _r_d_role_do(self, kids):
         return self._role("do", kids)
@@ -776,6 +783,8 @@ class _Semantics:
         clause = next(k for k in kids if isinstance(k, Clause))
         if clause.act == "only":
             raise _NoReading  # "only A when C" restricts A to C (d_only_where), it permits nothing
+        if clause.implicit:
+            raise _NoReading  # "make the oatmeal after the pastry" orders the dishes; it hands nothing over
         if clause.act in ("sequence", "start", "not_first") or (
             clause.act in ("want", "want_plain")
             and clause.targets
@@ -794,7 +803,10 @@ class _Semantics:
         return replace(clause, always=True)
 
     def _r_clauses(self, kids):
-        return Clauses(tuple(k for k in kids if isinstance(k, Clause)))
+        items = []
+        for k in kids:
+            items.extend(k.items if isinstance(k, Clauses) else [k] if isinstance(k, Clause) else [])
+        return Clauses(tuple(items))
 
     # -- removals, questions, commands, corrections --
     def _r_d_forget(self, kids):
@@ -831,6 +843,10 @@ class _Semantics:
     def _r_d_about_maybe(self, kids):
         groups = [k for k in kids if isinstance(k, tuple) and len(k) == 2 and isinstance(k[0], tuple)]
         return RemoveForm("about_maybe", about=groups[0][0])
+
+    def _r_d_about_word(self, kids):
+        word = kids[-1].text  # "forget the rule about the order": a rule's own word for itself
+        return RemoveForm("about", about=(Ref(0, word, ()),))
 
     def _r_d_rule_only(self, kids):
         return RemoveForm("rule_only")
@@ -890,6 +906,16 @@ class _Semantics:
         from tmo.language.resolve import resolve
 
         return resolve(self.lexicon, self.context, form)
+
+
+@cache
+def directive_parser() -> EarleyParser:
+    """The directive grammar, with a rule per word class; the same for every task (it is read
+    once: a session, or a fuzzer's thousand sessions, shares it)."""
+    grammar = files("tmo.language").joinpath("directives.lark").read_text(encoding="utf-8")
+    classes = sorted(_CLASS_NAMES_UPPER)
+    generated = "\n".join(f"{c.lower()}: {c}" for c in classes) + "\n%declare " + " ".join(classes) + "\n"
+    return EarleyParser(grammar + "\n" + generated, cap=MAX_PARSES)
 
 
 _NoReading = NoMeaning  # this derivation means nothing in the task (a thing where an action is needed, …)

@@ -139,7 +139,9 @@ def _avoid(lexicon: Lexicon, clause, enter: bool = False) -> NewOverlays:
             _pick(t, ("thing", "subgoal", "action")).said for t in clause.exceptions
         )
     rule = _conditioned(post, clause.condition)
-    description = "I never " + " or ".join(dict.fromkeys(said))
+    # "I do not use the milk", "I do not make the pastry"; "I never go north", "I never move into …"
+    steps = all(_pick(t, kinds).kind in ("action", "region") for t in clause.targets)
+    description = ("I never " if steps else "I do not ") + " or ".join(dict.fromkeys(said))
     avoided = frozenset(_pick(t, kinds).key for t in clause.targets)
     return NewOverlays(
         (("prohibit", rule),), _when(description, clause.condition), keywords=frozenset(keys), avoids=avoided
@@ -326,7 +328,7 @@ def _removal(lexicon: Lexicon, context: Context, form) -> Any:
         if _every(target):
             return Removal("all")
         keys |= {concept.key for concept in target.concepts}
-        said |= _content(target.text)
+        said |= _content(target.text) if target.concepts else {target.text}
     # by what it is about; else by every word the person used for it ("the top row")
     matches = [o for o in notes if keys & o.keywords or (said and said <= o.keywords)]
     if len(matches) == 1:

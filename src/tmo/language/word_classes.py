@@ -20,7 +20,7 @@ CLASSES: dict[str, tuple[str, ...]] = {
     "AVOID": (
         "avoid", "avoiding", "skip", "skipping", "omit", "exclude", "leave out", "leave off", "cut out",
         "hold", "ditch", "get rid of", "lay off", "go without", "do without", "refuse", "ban", "forbid",
-        "drop", "lose", "scrap", "nix", "pass on", "forget about", "forgo", "cut", "steer clear of",
+        "drop", "lose", "scrap", "nix", "pass on", "forgo", "cut", "steer clear of",
         "keep clear of", "stay away from", "keep away from", "stay clear of", "stay off", "keep off",
     ),
     "KEEP_OUT": ("stay out of", "keep out of", "stay away from", "keep away from", "keep clear of",
@@ -64,7 +64,9 @@ CLASSES: dict[str, tuple[str, ...]] = {
              "second", "secondly", "and after that"),
     # who does it
     "YOU": ("you", "yourself", "you yourself", "robot", "you guys"),
-    "I": ("i", "myself", "i myself", "we", "us", "ourselves"),
+    "I": ("i", "myself", "i myself", "we", "us", "ourselves", "she", "he", "they", "my son", "my daughter",
+          "my husband", "my wife", "my partner", "my kid", "my kids", "the kids", "my friend", "my mum",
+          "my mom", "my dad", "the children", "my boyfriend", "my girlfriend", "everyone", "nobody here"),
     "LET_ME": ("let me", "allow me", "leave it to me", "i will do", "i can do", "i am doing", "i will handle"),
     "TELL_ME": ("tell me how to", "tell me how", "show me how to", "show me how", "walk me through",
                 "talk me through", "guide me through", "explain how to", "coach me through",
@@ -118,7 +120,7 @@ CLASSES: dict[str, tuple[str, ...]] = {
     ),
     "RULE": ("rule", "rules", "one", "instruction", "instructions", "request", "bit", "part",
              "overlay", "thing", "order", "directive", "restriction", "what i said", "what i told you",
-             "what i just said", "that rule", "constraint", "ones"),
+             "what i just said", "constraint", "ones"),
     "LAST": ("last", "previous", "latest", "most recent", "that", "this", "it", "just now", "recent"),
     "ALL": ("all", "everything", "every", "each", "all of them", "the lot", "all of that"),
     "ABOUT": ("about", "to do with", "regarding", "on", "concerning", "for", "re"),
@@ -164,6 +166,9 @@ IGNORED = frozenset(
         "for me", "for us", "at all", "whatsoever", "there", "here", "little", "these", "those", "lot",
         "lots", "whole", "entire", "certain", "bit of", "more", "in", "type", "sort of", "kind of",
         "with", "from", "by", "at", "this time", "for now", "for the moment", "again", "even", "ever", "either",
+        "the rest of", "rest of", "all of", "that comes from", "that come from", "which comes from", "which come from", "made with",
+        "made from", "that has", "that have", "that contains", "that contain", "that uses", "that use",
+        "that needs", "that need", "which has", "which contains", "which uses", "which needs",
         "number", "the day", "the noo", "off the", "a bowl of", "bowl of", "a plate of", "a cup of",
         "a piece of", "a slice of", "in any direction", "any direction", "at any time", "well",
     }

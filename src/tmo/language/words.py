@@ -82,6 +82,10 @@ class Lexicon:
     actions: tuple[str, ...] = ()  # every action term, as printed
     examples: tuple[str, ...] = ()  # sentences it reads, offered when one is not understood
     episodic: bool = True  # "next episode" starts another (the kitchen's meals are chosen on start)
+    # What a recognizer should expect where the task has forms of its own: the sentences with
+    # their weights (tmo.voice.forms) and the words heard one by one; None: built from the
+    # lexicon's actions, conditions and regions.
+    sentence_forms: Callable[[], tuple[list[tuple[str, float]], set[str]]] | None = None
     phrases: Mapping[str, tuple[Concept, ...]] = field(default_factory=dict, init=False, compare=False)
 
     def __post_init__(self) -> None:

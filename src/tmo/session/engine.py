@@ -16,7 +16,7 @@ from tmo.errors import TmoError
 from tmo.kitchen import KitchenEnv
 from tmo.kitchen.actions import ACTIONS, action_index
 from tmo.kitchen.env import feasible_actions
-from tmo.kitchen.lexicon import action_phrase, kitchen_lexicon, spoken
+from tmo.kitchen.lexicon import action_phrase, kitchen_words, spoken
 from tmo.kitchen.meals import Meal
 from tmo.kitchen.predicates import handled_items, kitchen_domain
 from tmo.kitchen.state import feature
@@ -25,7 +25,6 @@ from tmo.language.directives import (
     Command,
     Context,
     Correction,
-    Interpreter,
     NewOverlays,
     NotUnderstood,
     OverlayNote,
@@ -36,6 +35,7 @@ from tmo.language.directives import (
 )
 from tmo.language.explain import why, why_not
 from tmo.language.normalize import MAX_DIRECTIVE_LENGTH
+from tmo.language.reader import Reader
 from tmo.learning.dqn import DQN
 from tmo.logic.printer import format_rule
 from tmo.overlays import OverlayStack, Shaped
@@ -229,7 +229,7 @@ class Session(Conversation):
         self.journal = journal
         self.use_overlays = use_overlays
         self.domain = kitchen_domain()
-        self.interpreter = Interpreter(kitchen_lexicon())
+        self.interpreter = Reader(kitchen_words())
         self.stack = OverlayStack(self.domain, backend=backend, transfer_mode=transfer_mode)
         self.policy = OverlayPolicy(self.stack, "q_values", temperature)
         self.groups: list[RuleGroup] = []

@@ -144,8 +144,14 @@ class Recognizer:
         from tmo.language.words import Lexicon as TaskLexicon
         from tmo.voice import forms
 
-        if isinstance(getattr(interpreter, "lexicon", None), TaskLexicon):  # the directive reader
-            return cls(forms.task_lexicon_forms(interpreter.lexicon), interpreter.known_words)
+        lexicon = getattr(interpreter, "lexicon", None)
+        if isinstance(lexicon, TaskLexicon):  # the directive reader
+            if lexicon.sentence_forms is not None:
+                return cls(*lexicon.sentence_forms())
+            made = forms.task_lexicon_forms(lexicon)
+            # the words of its forms and names, not every word the reader knows: a wider floor
+            # of single words makes the recognizer hear more of them where there are none
+            return cls(made, {w for sentence, _ in made for w in sentence.split()} | lexicon.words())
         if hasattr(interpreter, "lexicon"):
             return cls(forms.lexicon_forms(interpreter.lexicon), interpreter.known_words)
         if hasattr(interpreter, "book"):
