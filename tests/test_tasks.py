@@ -195,3 +195,30 @@ def test_the_kitchen_is_a_task_too_and_the_default(tmp_path):
         )
         assert result.exit_code == 0, result.output
     assert out[0].read_text() == out[1].read_text() and "meal_id" in out[0].read_text()
+
+
+def test_a_task_with_a_continuous_observation_is_steered_read_and_restarted():
+    """Mountain Car: a rule over a condition holds at every step, a plain command is the next
+    step, why-not finds the actions by the task's words, and the next episode starts afresh
+    with the rules in force."""
+    from tmo.examples.mountaincar import CarState
+
+    session = task_terminal.start("tmo.examples.mountaincar:task", None, 0, None)
+    assert session.handle("never push left when you're on the right hill")["understood"]["kind"] == "overlay"
+    assert session.handle("let it roll")["understood"]["action"] == "coast"
+    taken = session.handle("step")["actions"][0]
+    assert taken["action"] == "coast" and taken["forced"]
+    event = session.handle("do five steps")
+    assert event["understood"] == {"kind": "command", "command": "run", "count": 5}
+    assert len(event["actions"]) == 5
+    pushed_left_on_the_right = 0
+    for _ in range(60):
+        before = CarState.of(session.obs)
+        action = session.handle("step")["actions"][0]["action"]
+        pushed_left_on_the_right += action == "push_left" and before.position > -0.4
+    assert pushed_left_on_the_right == 0
+    why_not = session.handle("why not push?")["reply"]
+    assert "push" in why_not
+    restarted = session.handle("start a new episode")
+    assert restarted["understood"]["command"] == "next_episode" and session.episode == 2
+    assert session.steps == 0 and [r["number"] for r in session.rules()] == [1]
