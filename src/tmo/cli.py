@@ -548,6 +548,17 @@ def bench_directives(
         f"[bold]directives[/]: median {result['median_ms']} ms, p90 {result['p90_ms']} ms; labelled set: accuracy "
         f"{result['accuracy']:.1%} of {result['labelled_sentences']}, wrong polarity {result['wrong_polarity']}"
     )
+    sets = result["sets"]
+    for split in ("dev", "heldout"):
+        for task, f in sets[split].items():
+            console.print(
+                f"  {split:8} {task:12} {f['sentences']:4} sentences: right at once {f['right_at_once']:.1%}, "
+                f"asked back {f['asked_back']} ({f['needless_asks']} needless), applied wrong "
+                f"{f['applied_wrong']}, proposed wrong {f['proposed_wrong']}"
+            )
+    console.print(
+        f"  reading one sentence: median {sets['reading_median_ms']} ms, p90 {sets['reading_p90_ms']} ms"
+    )
 
 
 @bench_app.command("voice")

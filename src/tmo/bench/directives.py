@@ -11,6 +11,7 @@ right at once, asked back, needless asks, applied wrong, proposed wrong.
 from __future__ import annotations
 
 import platform
+import time
 from typing import Any
 
 import numpy as np
@@ -39,7 +40,7 @@ SENTENCES = (
 
 def run(samples: int = 2000, seed: int = 0) -> dict[str, Any]:
     domain = kitchen_domain()
-    interpreter = Interpreter(kitchen_lexicon())
+    interpreter = reader("kitchen")
     env = KitchenEnv(goal_conditioned=True)
     obs, info = env.reset(seed=seed)
     mask = info["action_mask"].astype(bool)
@@ -98,18 +99,27 @@ def labelled_figures(misread: str | None = None, which: str = "grammar") -> dict
         raise labelled.LabelError("the held-out split's misreadings are not shown: it is never tuned on")
     readers = {task: reader(task, which) for task in labelled.TASKS}
     contexts = {task: labelled.context(task) for task in labelled.TASKS}
+    for task in labelled.TASKS:  # the grammar is read once per process, not in the timing
+        readers[task].interpret("no", contexts[task])
+    times_ms: list[float] = []
 
     def read(entry: labelled.Labelled) -> Any:
         asked = steps_asked(entry.text, 10**6)
         if asked is not None and asked[0] != "bad run":
             command, count = asked
             return ("command", command, None if count == 10**6 else count)
-        return readers[entry.task].interpret(entry.text, contexts[entry.task])
+        started = time.perf_counter()
+        meaning = readers[entry.task].interpret(entry.text, contexts[entry.task])
+        times_ms.append((time.perf_counter() - started) * 1000)
+        return meaning
 
-    return {
+    figures: dict[str, Any] = {
         split: labelled.score(labelled.load(split), read, show_misreadings=split == misread)
         for split in labelled.SPLITS
     }
+    figures["reading_median_ms"] = round(median(times_ms), 3)  # each sentence read once, afresh
+    figures["reading_p90_ms"] = round(percentile(times_ms, 0.9), 3)
+    return figures
 
 
 def _accuracy(interpreter: Interpreter) -> dict[str, Any]:
