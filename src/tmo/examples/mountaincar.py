@@ -163,7 +163,13 @@ ACTION_PHRASES = {"push_left": "push left", "coast": "coast", "push_right": "pus
 def mountaincar_phrasebook():
     from tmo.language.phrasebook import Phrasebook
 
-    return Phrasebook(PHRASEBOOK_ACTIONS, PHRASEBOOK_CONDITIONS, PHRASEBOOK_REGIONS, EXAMPLES)
+    return Phrasebook(
+        PHRASEBOOK_ACTIONS,
+        PHRASEBOOK_CONDITIONS,
+        PHRASEBOOK_REGIONS,
+        EXAMPLES,
+        agent=("the car", "car", "the cart"),
+    )
 
 
 class PumpingPolicy:

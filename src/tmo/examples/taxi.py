@@ -190,7 +190,13 @@ EXAMPLES = (
 def taxi_phrasebook():
     from tmo.language.phrasebook import Phrasebook
 
-    return Phrasebook(PHRASEBOOK_ACTIONS, PHRASEBOOK_CONDITIONS, PHRASEBOOK_REGIONS, EXAMPLES)
+    return Phrasebook(
+        PHRASEBOOK_ACTIONS,
+        PHRASEBOOK_CONDITIONS,
+        PHRASEBOOK_REGIONS,
+        EXAMPLES,
+        agent=("the taxi", "taxi", "the cab", "cab"),
+    )
 
 
 class TaxiQTable:

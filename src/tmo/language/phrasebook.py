@@ -63,6 +63,7 @@ class Phrasebook:
     conditions: dict[str, tuple[str, ...]]  # state predicate -> phrases ("at_stand": ("at a stand",))
     regions: dict[str, tuple[str, ...]] = field(default_factory=dict)  # enters_<x> predicate -> phrases
     examples: tuple[str, ...] = ()  # sentences it understands, offered when one is not
+    agent: tuple[str, ...] = ()  # what people call the one that acts ("the taxi", "the car"): read as "you"
 
     def vocabulary(self) -> set[str]:
         phrases = [

@@ -162,6 +162,8 @@ class Reader:
             classes.setdefault(word, set()).add("ORDINAL")
         for phrase in self.lexicon.verbs_phrases():
             classes.setdefault(phrase, set()).add("CMD")
+        for phrase in self.lexicon.agent:
+            classes.setdefault(phrase, set()).add("YOU")
         concepts: dict[str, tuple[Concept, ...]] = dict(self.lexicon.phrases)
         for phrase, named in concepts.items():
             kinds = {"STATE" if c.kind == "condition" else "NAME" for c in named}
@@ -240,6 +242,11 @@ class Reader:
                 pause = False
             i += n
         out = _without_stutters(out)
+        out = [  # "… anymore", "… if you can": an auxiliary that ends a clause says nothing
+            t
+            for k, t in enumerate(out)
+            if not (t.classes == {"CAN"} and (k + 1 == len(out) or out[k + 1].classes <= {"COMMA", "SEMI"}))
+        ]
         out = _without_set_off_fillers(out)
         while out and out[-1].classes <= {"COMMA", "SEMI"}:
             out.pop()

@@ -97,7 +97,7 @@ CLASSES: dict[str, tuple[str, ...]] = {
     "MOVE": ("go", "move", "drive", "head", "steer", "travel", "get", "roll", "going", "moving",
              "driving", "heading"),
     "ARRIVE": ("get to", "reach", "arrive at", "come to", "pull up at", "pull up to", "make it to",
-               "are at", "get near", "get close to", "reached", "got to", "arrived at"),
+               "get near", "get close to", "reached", "got to", "arrived at"),
     "ENTER": ("through", "drive through", "go through", "pass through", "cut through", "go across",
               "drive across", "enter", "go into", "drive into", "move into", "get into", "go in", "into", "onto",
               "go onto", "drive onto", "in to", "wander into", "head into", "entering", "going into",

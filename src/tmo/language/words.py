@@ -82,6 +82,7 @@ class Lexicon:
     actions: tuple[str, ...] = ()  # every action term, as printed
     examples: tuple[str, ...] = ()  # sentences it reads, offered when one is not understood
     episodic: bool = True  # "next episode" starts another (the kitchen's meals are chosen on start)
+    agent: tuple[str, ...] = ()  # what people call the one that acts ("the car"): read as "you"
     # What a recognizer should expect where the task has forms of its own: the sentences with
     # their weights (tmo.voice.forms) and the words heard one by one; None: built from the
     # lexicon's actions, conditions and regions.
@@ -135,7 +136,13 @@ def from_phrasebook(book, task: str, action_names: Sequence[str] = ()) -> Lexico
         concepts.append(Concept(key, "condition", tuple(phrases), phrases[0], holds=f"{key}(s)"))
     for key, phrases in book.regions.items():
         concepts.append(Concept(key, "region", tuple(phrases), phrases[0], enters=f"{key}(s, a)"))
-    return Lexicon(task, tuple(concepts), actions=tuple(action_names), examples=tuple(book.examples))
+    return Lexicon(
+        task,
+        tuple(concepts),
+        actions=tuple(action_names),
+        examples=tuple(book.examples),
+        agent=tuple(getattr(book, "agent", ())),
+    )
 
 
 def _gerund(phrase: str) -> str:
