@@ -671,6 +671,11 @@ class _Semantics:
 
     _r_d_avoid_but = _r_d_avoid
 
+    def _r_d_avoid_second(self, kids):
+        """ "water instead of milk": the milk is left out; the water asks for nothing."""
+        groups = [k for k in kids if isinstance(k, tuple) and len(k) == 2 and isinstance(k[0], tuple)]
+        return Clause("avoid", groups[-1][0], groups[-1][1])
+
     def _r_d_avoid_except_first(self, kids):
         groups = [k for k in kids if isinstance(k, tuple) and len(k) == 2 and isinstance(k[0], tuple)]
         if len(groups) != 2:
