@@ -222,3 +222,28 @@ def test_a_task_with_a_continuous_observation_is_steered_read_and_restarted():
     restarted = session.handle("start a new episode")
     assert restarted["understood"]["command"] == "next_episode" and session.episode == 2
     assert session.steps == 0 and [r["number"] for r in session.rules()] == [1]
+
+
+def test_the_mountain_car_predicates_follow_gymnasiums_own_step():
+    """enters_<region> runs the env's dynamics for each action: checked against env.step."""
+    import gymnasium as gym
+    import numpy as np
+
+    from tmo.examples.mountaincar import ENV_ID, CarState, PumpingPolicy, mountaincar_domain
+
+    env, domain, policy = gym.make(ENV_ID), mountaincar_domain(), PumpingPolicy()
+    compiled = domain.compile("enters_goal(s, a)")
+    reached = False
+    for seed in range(3):
+        obs, _ = env.reset(seed=seed)
+        for _ in range(200):
+            action = int(np.argmax(policy.values(obs)))
+            predicted = CarState.of(obs).after(action)
+            entering = compiled.post(obs)[action]
+            obs, _, terminated, truncated, _ = env.step(action)
+            assert np.allclose([predicted.position, predicted.velocity], obs, atol=1e-6)
+            reached |= bool(entering and terminated)
+            if terminated or truncated:
+                break
+        assert terminated  # the pumping policy reaches the flag from every start
+    assert reached  # and the predicate saw the step that entered the goal coming
