@@ -37,7 +37,7 @@ from tmo.language.directives import (
 )
 from tmo.language.earley import EarleyParser, NoMeaning
 from tmo.language.normalize import MAX_DIRECTIVE_LENGTH, normalize, quotable
-from tmo.language.resolve import contradicts
+from tmo.language.resolve import contradicts, merge
 from tmo.language.words import Concept, Lexicon
 
 MAX_PARSES = 64  # distinct readings kept per node: a sentence with more is asked back anyway
@@ -317,11 +317,11 @@ class Reader:
             return contradiction
         unread = [u for u, piece in unread if _instructs(piece) and not piece[0].classes & {"REASON"}]
         if not unread:  # the rest is comment ("I'm in a hurry"): no name, no rule word
-            return _merge(readings) if not doubts else Proposal(_merge(readings), " ".join(doubts) + " ")
+            return merge(readings) if not doubts else Proposal(merge(readings), " ".join(doubts) + " ")
         # A clause left unread may be a condition or an exception of the rest: applying the rest
         # would do more than was said. Say what was understood, and ask for the whole again.
         left = "; ".join(f"“{u}”" for u in unread)
-        understood = _merge(readings).description
+        understood = merge(readings).description
         return Ambiguous(
             f"I understood “{understood}” but not {left}, which may change it. Please say it again, "
             "perhaps in two parts."
@@ -501,20 +501,6 @@ def _meant(meaning: Any) -> str:
     if isinstance(meaning, Command):
         return f"{meaning.command} {meaning.count or ''}".strip()
     return getattr(meaning, "reply", str(meaning))
-
-
-def _merge(readings: list[NewOverlays]) -> NewOverlays:
-    if len(readings) == 1:
-        return readings[0]
-    goals = [r.goal for r in readings if r.goal]
-    return NewOverlays(
-        tuple(o for r in readings for o in r.overlays),
-        "; ".join(r.description for r in readings),
-        goal=goals[0] if goals else None,
-        keywords=frozenset().union(*(r.keywords for r in readings)),
-        permits=frozenset().union(*(r.permits for r in readings)),
-        avoids=frozenset().union(*(r.avoids for r in readings)),
-    )
 
 
 # -- from parse trees to meanings -----------------------------------------------------------------

@@ -76,7 +76,7 @@ def _clauses(lexicon: Lexicon, context: Context, clauses) -> Any:
     contradiction = contradicts(readings)
     if contradiction is not None:
         return contradiction
-    reading = _merge(readings)
+    reading = merge(readings)
     if doubts:
         return Proposal(reading, " ".join(doubts) + " ")
     return reading
@@ -454,7 +454,8 @@ def contradicts(readings: list[NewOverlays]) -> Ambiguous | None:
     return Ambiguous(f"You asked both for {said} and against it. Which do you want?")
 
 
-def _merge(readings: list[NewOverlays]) -> NewOverlays:
+def merge(readings: list[NewOverlays]) -> NewOverlays:
+    """A directive of several clauses: each clause's rules, revoked together as one group."""
     if len(readings) == 1:
         return readings[0]
     goals = [r.goal for r in readings if r.goal]
