@@ -194,16 +194,19 @@ class Reader:
             return self.not_understood(text, "it is empty" if not text.strip() else "")
         doubts = [f"I read “{typed}” as “{read}”." for typed, read, certain in corrections if not certain]
         unknown = [t.text for t in tokens if "UNKNOWN" in t.classes]
+        # as said; then without the words that may be fillers; then without a name set off as
+        # someone spoken to (with or without those fillers)
         meanings = self._parse(tokens, context)
-        if meanings is None and any(t.filler for t in tokens):
-            kept = [t for t in tokens if not t.filler]
-            meanings = self._parse(kept, context) if kept else None
+        unfilled = _unfilled(tokens)
+        tries = [unfilled] if len(unfilled) < len(tokens) else []
+        if unknown:
+            tries += [v for v in (self._without_vocatives(tokens), self._without_vocatives(unfilled)) if v]
+        for kept in tries:
+            if meanings is not None:
+                break
+            meanings = self._parse(kept, context)
             if meanings is not None:
                 tokens = kept
-        if meanings is None and unknown:
-            kept = self._without_vocatives(tokens)
-            if kept is not None:
-                meanings, tokens = self._parse(kept, context), kept
                 unknown = [t.text for t in tokens if "UNKNOWN" in t.classes]
         if meanings is None:
             return self._partial(text, tokens, context, doubts)
@@ -215,10 +218,17 @@ class Reader:
         normalized = normalize(
             _spelled(text), self.known_words, preferred=self.names, targets=self.correctable
         )
-        words = list(normalized.words)
+        # hesitations go first, so that "push um right" is "push right"; the pause stays marked
+        words, paused = [], set()
+        for word in normalized.words:
+            if word in wc.HESITATIONS:
+                paused.add(len(words))
+            else:
+                words.append(word)
         out: list[Tagged] = []
         i, pause = 0, False
         while i < len(words):
+            pause = pause or i in paused
             for n in range(min(self.longest, len(words) - i), 0, -1):
                 phrase = " ".join(words[i : i + n])
                 entry = self.table.get(phrase)
@@ -407,6 +417,18 @@ _INSTRUCTING = frozenset(
     {"NEG", "AVOID", "STOP", "KEEP_OUT", "ONLY", "EXCEPT", "UNLESS", "COND", "UNTIL", "DISLIKE", "POSTNEG",
      "SOFT", "FORGET", "INSTEAD", "ENTER", "ALWAYS", "WANT", "NAME", "STATE", "CMD"}
 )  # fmt: skip
+
+
+def _unfilled(tokens: list[Tagged]) -> list[Tagged]:
+    """Without the words that may be fillers; a pause before one passes to the word after it."""
+    out, pause = [], False
+    for t in tokens:
+        if t.filler:
+            pause = True
+            continue
+        out.append(replace(t, pause=t.pause or pause))
+        pause = False
+    return out
 
 
 def _without_stutters(tokens: list[Tagged]) -> list[Tagged]:
@@ -896,7 +918,7 @@ class _Semantics:
         return StepForm(Ref(0, verb.text, ()), things, "say" if subject == "i" else "do", particle)
 
     def _r_d_done(self, kids):
-        return DoneForm(_ref(kids[0]))
+        return DoneForm(_ref(next(k for k in kids if _has_concepts(k))))
 
     # -- from a form to what it does --------------------------------------------------------------
 

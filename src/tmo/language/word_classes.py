@@ -109,7 +109,7 @@ CLASSES: dict[str, tuple[str, ...]] = {
             "have to", "need to", "got to", "gotta", "ought to", "are to", "please", "try to", "to",
             "do", "does", "did", "be", "going to", "gonna", "have", "able to", "mind",
             "would you mind", "do you mind", "try", "try and", "attempt to", "bother to", "already",
-            "ever", "anymore", "any more", "at any point", "any longer", "got", "have got", "has got",
+            "ever", "anymore", "any more", "at any point", "any longer",
             "rather", "would rather", "had better", "better"),
     # taking rules back
     "FORGET": (
@@ -210,6 +210,9 @@ ORDINAL_WORDS = {
     "first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6, "seventh": 7, "1st": 1,
     "2nd": 2, "3rd": 3, "4th": 4, "5th": 5,
 }  # fmt: skip
+
+# Sounds of hesitation: never a word of a directive, wherever they fall.
+HESITATIONS = frozenset({"um", "umm", "uh", "uhh", "uhm", "er", "erm", "err", "hmm", "mm", "ah", "eh"})
 
 # Spellings of function words in other Englishes and in speech, read as the standard ones.
 SPELLINGS = {
