@@ -142,9 +142,13 @@ class Reader:
         self.table = self._phrase_table()
         self.longest = max(len(p.split()) for p in self.table)
         self.known_words = {w for phrase in self.table for w in phrase.split()}
-        # a typo is read as a name or a rule word, never as a filler ("change" is no "chance")
+        # a typo is read as a name or a rule word, never as a filler ("change" is no "chance"),
+        # and never as a word that turns a wish around ("quite" is no "quit")
         self.correctable = {
-            w for phrase, (classes, _, _) in self.table.items() if classes for w in phrase.split()
+            w
+            for phrase, (classes, _, _) in self.table.items()
+            if classes and not classes & _POLAR
+            for w in phrase.split()
         } - {w for phrase in wc.FILLERS for w in phrase.split()}
         self.names = frozenset(lexicon.words())
 
@@ -471,6 +475,23 @@ def _without_set_off_fillers(tokens: list[Tagged]) -> list[Tagged]:
         return tokens
     return [t for k, t in enumerate(tokens) if not (t.filler and edge(k - 1) and edge(k + 1))]
 
+
+# Classes whose words turn a reading around: no typo is ever corrected into one of them.
+_POLAR = frozenset(
+    {
+        "NEG",
+        "AVOID",
+        "STOP",
+        "DISLIKE",
+        "POSTNEG",
+        "EXCEPT",
+        "UNLESS",
+        "ONLY",
+        "KEEP_OUT",
+        "FORGET",
+        "INSTEAD",
+    }
+)
 
 _SEPARATORS = frozenset({"COMMA", "SEMI", "BUT", "AND", "REASON"})
 
