@@ -183,3 +183,16 @@ def test_a_builder_that_finds_no_meaning_leaves_its_derivation_out():
     assert [m[0] for m in parser.meanings([frozenset({"A"}), frozenset({"B"})], ["a", "b"], build)] == [
         "d_ac"
     ]
+
+
+def test_no_typo_is_ever_read_as_a_word_that_turns_the_reading_around():
+    meaning = read("kitchen", "I'd quite like something fruity")  # "quite" is one letter from "quit"
+    assert isinstance(meaning, NewOverlays | Proposal)
+    overlays = meaning.overlays if isinstance(meaning, NewOverlays) else meaning.reading.overlays
+    assert [kind for kind, _ in overlays] == ["permit"]
+    from tmo.language import word_classes as wc
+    from tmo.language.reader import _POLAR
+
+    polar = {phrase for c in _POLAR for phrase in wc.CLASSES[c] if " " not in phrase}
+    for task in labelled.TASKS:
+        assert not reader(task).correctable & polar, task

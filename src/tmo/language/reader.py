@@ -144,12 +144,17 @@ class Reader:
         self.known_words = {w for phrase in self.table for w in phrase.split()}
         # a typo is read as a name or a rule word, never as a filler ("change" is no "chance"),
         # and never as a word that turns a wish around ("quite" is no "quit")
-        self.correctable = {
-            w
-            for phrase, (classes, _, _) in self.table.items()
-            if classes and not classes & _POLAR
-            for w in phrase.split()
-        } - {w for phrase in wc.FILLERS for w in phrase.split()}
+        polar = {phrase for name in _POLAR for phrase in wc.CLASSES[name] if " " not in phrase}
+        self.correctable = (
+            {
+                w
+                for phrase, (classes, _, _) in self.table.items()
+                if classes and not classes & _POLAR
+                for w in phrase.split()
+            }
+            - {w for phrase in wc.FILLERS for w in phrase.split()}
+            - polar
+        )
         self.names = frozenset(lexicon.words())
 
     # -- building ---------------------------------------------------------------------------------
