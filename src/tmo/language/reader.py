@@ -165,7 +165,7 @@ class Reader:
         for name, phrases in wc.CLASSES.items():
             for phrase in phrases:
                 classes.setdefault(phrase, set()).add(name)
-        for word, _ in (*wc.NUMBER_WORDS.items(),):
+        for word in wc.NUMBER_WORDS:
             classes.setdefault(word, set()).add("NUMBER")
         for word in wc.ORDINAL_WORDS:
             classes.setdefault(word, set()).add("ORDINAL")
@@ -348,9 +348,8 @@ class Reader:
 
     def _settle(self, text: str, meanings: list[Any], doubts: list[str]):
         resolved = []
-        for meaning in meanings:
-            result = self._resolve_any(meaning)
-            if result is not None and all(_key(result) != _key(r) for r in resolved):
+        for result in meanings:
+            if all(_key(result) != _key(r) for r in resolved):
                 resolved.append(result)
         if not resolved:
             return self.not_understood(text)
@@ -367,12 +366,6 @@ class Reader:
         if doubts and isinstance(result, NewOverlays | Removal | Correction):
             return Proposal(result, " ".join(doubts) + " ")
         return result
-
-    def _resolve_any(self, meaning: Any):
-        return meaning  # already resolved by _Semantics (kept apart for the partial path)
-
-    def _resolve(self, meaning: Any, context: Context):
-        return meaning
 
     def not_understood(self, text: str, reason: str = "") -> NotUnderstood:
         examples = self.lexicon.examples
@@ -578,20 +571,14 @@ class _Semantics:
 
     # each grammar rule's meaning, from its children's
     def _build(self, name: str, kids: list[Any]) -> Any:
-        tagged = [k for k in kids if isinstance(k, Tagged)]
         builder = getattr(self, f"_r_{name}", None)
         if builder is not None:
             return builder(kids)
         if name.startswith("d_"):
             raise TypeError(f"the directive grammar names a meaning {name!r} the reader does not build")
-        if name in wc_lower():  # a word class: its token
+        if name in _CLASS_NAMES or len(kids) == 1:  # a word class's token; a rule of one part
             return kids[0]
-        if name in ("name", "state"):
-            return kids[0]
-        if name in ("start", "directive"):
-            return kids[0]
-        if len(kids) == 1:
-            return kids[0]
+        tagged = [k for k in kids if isinstance(k, Tagged)]
         return tuple(tagged) if tagged else tuple(kids)
 
     # -- pieces --
@@ -638,9 +625,6 @@ class _Semantics:
         if isinstance(token, Tagged) and token.classes & {"I"}:
             return ("subject", "i")
         return ("subject", "it")
-
-    def _r_condition(self, kids):
-        return kids[0]
 
     def _r_d_when(self, kids):
         return _cond_of(kids[-1])
@@ -774,9 +758,6 @@ class _Semantics:
         clause = self._clause("only", kids)
         cond = next(k for k in kids if isinstance(k, Cond))
         return replace(clause, condition=cond.negated(), act="avoid_action")
-
-    def _r_anything_else_but(self, kids):
-        return kids[-1]
 
     def _role(self, who, kids, everything=False):
         clause = self._clause("role", kids, who=who)
@@ -999,7 +980,3 @@ def _with_condition(clause: Clause, cond: Cond) -> Clause:
 
 _CLASS_NAMES_UPPER = frozenset((*wc.CLASSES, "NUMBER", "ORDINAL", "CMD", "UNKNOWN", "NAME", "STATE"))
 _CLASS_NAMES = frozenset(name.lower() for name in _CLASS_NAMES_UPPER)
-
-
-def wc_lower() -> frozenset[str]:
-    return _CLASS_NAMES
