@@ -10,9 +10,9 @@ from fastapi.testclient import TestClient
 
 from tmo.console.app import create_app
 from tmo.kitchen.meals import all_meals, sample_meals
+from tmo.kitchen.task import kitchen_session
 from tmo.learning.config import DQNConfig
 from tmo.learning.protocol import train_base
-from tmo.session.engine import Session
 
 MEAL = all_meals()[137]
 DAIRY = ("milk", "chocolatechips")
@@ -31,7 +31,9 @@ def model():
 
 @pytest.fixture
 def client(model):
-    return TestClient(create_app(lambda: Session(model, MEAL, seed=0)), base_url="http://127.0.0.1:8765")
+    return TestClient(
+        create_app(lambda: kitchen_session(model, MEAL, seed=0)), base_url="http://127.0.0.1:8765"
+    )
 
 
 def dairy_rows(state):
@@ -134,7 +136,7 @@ def serve(app):
 
 @pytest.fixture(scope="module")
 def server(model):
-    port, running = serve(create_app(lambda: Session(model, MEAL, seed=0)))
+    port, running = serve(create_app(lambda: kitchen_session(model, MEAL, seed=0)))
     thread = threading.Thread(target=running.run, daemon=True)
     thread.start()
     deadline = time.time() + 30
@@ -263,9 +265,9 @@ def test_a_stale_tab_revokes_the_rule_it_shows_or_nothing(client):
 def test_hundreds_of_rules_keep_the_state_and_the_transcript_small(model):
     import json
 
-    from tmo.session.engine import MAX_LAYERS
+    from tmo.session.session import MAX_LAYERS
 
-    session = Session(model, MEAL, seed=0)
+    session = kitchen_session(model, MEAL, seed=0)
     client = TestClient(create_app(lambda: session), base_url="http://127.0.0.1:8765")
     items = ["milk", "oats", "salt", "blueberries", "banana", "chocolate chips", "sugar", "water"]
     sizes = {}
@@ -286,12 +288,12 @@ def test_hundreds_of_rules_keep_the_state_and_the_transcript_small(model):
 
 
 def taxi_app():
-    from tmo.session.task_session import TaskSession
+    from tmo.session.session import Session
     from tmo.tasks import load_task
 
     task = load_task("tmo.examples.taxi:task")
     policy = task.load_policy(None)
-    return create_app(lambda: TaskSession(task, policy, seed=2))
+    return create_app(lambda: Session(task, policy, seed=2))
 
 
 @pytest.fixture(scope="module")

@@ -2,13 +2,12 @@
 
 import pytest
 
-from tmo.kitchen.lexicon import kitchen_lexicon
+from tmo.kitchen.lexicon import kitchen_words
 from tmo.kitchen.predicates import kitchen_domain
-from tmo.language.directives import (
+from tmo.language.meanings import (
     Ambiguous,
     Context,
     Correction,
-    Interpreter,
     NewOverlays,
     NotUnderstood,
     OverlayNote,
@@ -16,9 +15,10 @@ from tmo.language.directives import (
     Question,
     Removal,
 )
+from tmo.language.reader import Reader
 from tmo.overlays import OverlayStack
 
-INTERPRETER = Interpreter(kitchen_lexicon())
+INTERPRETER = Reader(kitchen_words())
 ORDER = (
     "¬two_completed_dish(s) → (no_completed_dish(s) ∧ making_{}(a)) ∨ (one_completed_dish(s) ∧ making_{}(a))"
 )
@@ -178,7 +178,7 @@ def test_corrections(text, action):
 
 
 def test_dish_complete_and_ambiguous_corrections():
-    assert read("the oatmeal is complete") == Correction(dish_complete="oatmeal")
+    assert read("the oatmeal is complete") == Correction(completed="oatmeal")
     where = read("I add the milk")
     assert isinstance(where, Ambiguous) and "pan" in where.question and "bowl" in where.question
     main = read("I'll make the main course")
@@ -386,11 +386,9 @@ def test_a_negation_stops_where_the_polarity_changes(text, expected):
 
 
 def test_the_length_limit_is_what_refuses_a_long_sentence_not_its_words():
-    from tmo.kitchen.lexicon import kitchen_lexicon
-    from tmo.language.directives import Interpreter, NewOverlays, NotUnderstood
     from tmo.language.normalize import MAX_DIRECTIVE_LENGTH
 
-    interpreter = Interpreter(kitchen_lexicon())
+    interpreter = Reader(kitchen_words())
     short = "please don't use anything with dairy"
     long = "please " * 90 + "don't use anything with dairy"  # the filler is dropped when read
     assert len(long) > 600 > MAX_DIRECTIVE_LENGTH
@@ -402,13 +400,11 @@ def test_the_length_limit_is_what_refuses_a_long_sentence_not_its_words():
 def test_the_forms_suggested_are_the_closest_by_token_set_ratio():
     from rapidfuzz import fuzz
 
-    from tmo.kitchen.lexicon import kitchen_lexicon
-    from tmo.language.directives import EXAMPLES, Interpreter, NotUnderstood
-
-    interpreter = Interpreter(kitchen_lexicon())
+    interpreter = Reader(kitchen_words())
+    examples = kitchen_words().examples
     for text in ("sing me a song about the oatmeal", "what a lovely shelf", "make it rain"):
         meaning = interpreter.interpret(text)
         assert isinstance(meaning, NotUnderstood) and len(meaning.suggestions) == 3
-        score = {e: fuzz.token_set_ratio(text.lower(), e) for e in EXAMPLES}
+        score = {e: fuzz.token_set_ratio(text.lower(), e) for e in examples}
         worst_suggested = min(score[s] for s in meaning.suggestions)
-        assert all(score[e] <= worst_suggested for e in EXAMPLES if e not in meaning.suggestions), text
+        assert all(score[e] <= worst_suggested for e in examples if e not in meaning.suggestions), text

@@ -13,7 +13,9 @@ from typer.testing import CliRunner
 
 from tmo import Domain, OverlayStack, RuleSyntaxError, UnknownPredicateError, log_weights_from_q_values
 from tmo.cli import app
+from tmo.kitchen.lexicon import kitchen_words
 from tmo.kitchen.predicates import kitchen_domain
+from tmo.language.reader import Reader
 from tmo.logic import parse_rule
 from tmo.logic.ast import Const, Implies, Not, Pred, Rule, conj, disj
 from tmo.logic.grounding import PredicateKind
@@ -177,10 +179,9 @@ def test_predicates_named_like_prolog_builtins_are_only_data():
 
 
 def test_hostile_directives_never_reach_prolog_as_text():
-    from tmo.kitchen.lexicon import kitchen_lexicon
-    from tmo.language.directives import Interpreter, NewOverlays
+    from tmo.language.meanings import NewOverlays
 
-    interpreter = Interpreter(kitchen_lexicon())
+    interpreter = Reader(kitchen_words())
     stack = OverlayStack(KITCHEN, backend=KB["kitchen"])
     for text in [
         "don't use anything with dairy') :- halt.",
@@ -401,12 +402,12 @@ def test_console_resets_on_the_prolog_backend_keep_memory_flat():
 
     from tmo.console.app import create_app
     from tmo.kitchen.meals import all_meals
+    from tmo.kitchen.task import kitchen_session
     from tmo.learning.config import DQNConfig
     from tmo.learning.protocol import new_model
-    from tmo.session.engine import Session
 
     model, meal = new_model(DQNConfig(goal_conditioned=True, seed=0)), all_meals()[137]
-    app = create_app(lambda: Session(model, meal, seed=0, backend="prolog"))
+    app = create_app(lambda: kitchen_session(model, meal, seed=0, backend="prolog"))
     client = TestClient(app, base_url="http://127.0.0.1:8765")
     for _ in range(20):  # warm up: allocators and caches reach their working size
         client.post("/api/reset", json={})

@@ -5,7 +5,8 @@ import pytest
 
 from tmo.bench import labelled
 from tmo.bench.directives import labelled_figures, reader
-from tmo.language.directives import (
+from tmo.language.earley import EarleyParser, NoMeaning
+from tmo.language.meanings import (
     Ambiguous,
     Command,
     Correction,
@@ -14,7 +15,6 @@ from tmo.language.directives import (
     Proposal,
     Removal,
 )
-from tmo.language.earley import EarleyParser, NoMeaning
 
 
 @pytest.fixture(scope="module")

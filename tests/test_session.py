@@ -14,14 +14,15 @@ from typer.testing import CliRunner
 from tmo.cli import app
 from tmo.kitchen.actions import alternative_of
 from tmo.kitchen.meals import all_meals, sample_meals
+from tmo.kitchen.task import kitchen_session
 from tmo.language.explain import describe_rule
 from tmo.learning import checkpoint
 from tmo.learning.config import DQNConfig
 from tmo.learning.protocol import train_base
 from tmo.logic import parse_rule
 from tmo.session import terminal
-from tmo.session.engine import Session, SessionError, rules_in_force
 from tmo.session.journal import Journal, JournalError
+from tmo.session.session import SessionError, rules_in_force
 
 CASE_A = [
     "Let's make the pastry first, and then let's make the oatmeal",
@@ -48,7 +49,7 @@ def model_dir(tmp_path_factory):
 
 def new_session(model_dir, **options):
     model, _ = checkpoint.load(model_dir)
-    return Session(model, MEAL, seed=0, **options)
+    return kitchen_session(model, MEAL, seed=0, **options)
 
 
 def test_a_scripted_case_study_records_every_input_and_action(model_dir):
@@ -219,7 +220,7 @@ def test_resume_after_kill_9_restores_the_overlays_exactly(model_dir, tmp_path):
 
 def test_resume_refuses_a_changed_model(model_dir, tmp_path):
     journal = tmp_path / "j.jsonl"
-    session = terminal.start(Path(model_dir), MEAL, 0, journal)
+    session = terminal.start(None, str(model_dir), 0, journal, preference=MEAL.index)
     session.handle("step")
     session.journal.close()
     header = json.loads(journal.read_text().splitlines()[0])
@@ -234,7 +235,7 @@ def test_session_command_errors_are_clear(model_dir, tmp_path):
     result = runner.invoke(
         app, ["session", "--model", str(model_dir), "--meal", "9999", "--script", os.devnull]
     )
-    assert result.exit_code == 2 and "no meal 9999" in result.output
+    assert result.exit_code == 2 and "no preference 9999" in result.output
     result = runner.invoke(app, ["session", "--resume", str(tmp_path / "nothing.jsonl")])
     assert result.exit_code == 2 and "no session journal" in result.output
 
@@ -268,7 +269,7 @@ def test_an_unsure_reading_is_asked_back_and_applied_only_after_yes(model_dir):
 
 def test_every_ask_back_of_the_labelled_set_is_settled_by_yes_or_no(model_dir):
     from tmo.bench.directive_set import SET
-    from tmo.language.directives import Proposal
+    from tmo.language.meanings import Proposal
 
     asked = 0
     for _, text, label in SET:
@@ -318,7 +319,7 @@ def test_a_scripted_session_settles_an_ask_back_with_yes(model_dir, tmp_path):
 
 
 def test_why_after_the_rule_that_shaped_the_step_was_revoked(model_dir, tmp_path):
-    session = terminal.start(Path(model_dir), MEAL, 0, tmp_path / "j.jsonl")
+    session = terminal.start(None, str(model_dir), 0, tmp_path / "j.jsonl", preference=MEAL.index)
     session.handle("let's make the pastry first, and then the oatmeal")
     session.handle("step")
     session.handle("forget the last rule")
@@ -368,7 +369,7 @@ def test_rule_numbers_are_stable_for_the_life_of_a_rule(model_dir):
 
 
 def journaled(model_dir, path, inputs=("step", "don't use anything with dairy", "step")):
-    session = terminal.start(Path(model_dir), MEAL, 0, path)
+    session = terminal.start(None, str(model_dir), 0, path, preference=MEAL.index)
     for text in inputs:
         session.handle(text)
     session.journal.close()
@@ -403,7 +404,7 @@ def read_journal(path):
 @pytest.mark.parametrize("how", ["deleted", "replaced"])
 def test_a_journal_deleted_or_replaced_mid_session_stops_it_naming_the_file(model_dir, tmp_path, how):
     path = tmp_path / "j.jsonl"
-    session = terminal.start(Path(model_dir), MEAL, 0, path)
+    session = terminal.start(None, str(model_dir), 0, path, preference=MEAL.index)
     session.handle("step")
     path.unlink()
     if how == "replaced":
@@ -419,11 +420,14 @@ def test_a_journal_deleted_or_replaced_mid_session_stops_it_naming_the_file(mode
         (lambda lines: [lines[0], "5"], "line 2: not a journal entry"),
         (lambda lines: [lines[0], "[1]"], "line 2: not a journal entry"),
         (lambda lines: [lines[0], '{"type": "input", "text": 5}'], "line 2: expected an input entry"),
-        (lambda lines: [header_with(lines, meal=99999)], "meal 99999 is not one of the meals"),
-        (lambda lines: [header_with(lines, meal=-1)], "meal -1 is not one of the meals"),
-        (lambda lines: [header_with(lines, meal="3")], "'meal' is '3'; expected a whole number"),
+        (lambda lines: [header_with(lines, preference=99999)], "no preference 99999"),
+        (lambda lines: [header_with(lines, preference=-1)], "no preference -1"),
+        (lambda lines: [header_with(lines, preference="3")], "'preference' is '3'; expected a whole number"),
         (lambda lines: [header_with(lines, seed=True)], "'seed' is True; expected a whole number"),
-        (lambda lines: [header_with(lines, model=None)], "'model' is None; expected text"),
+        (lambda lines: [header_with(lines, model=None)], "a model without its digest, or a digest without"),
+        (lambda lines: [header_with(lines, task="taxi")], "a journal of the task 'taxi', not of 'kitchen'"),
+        (lambda lines: [header_with(lines, task="os:abort")], "a journal of the task 'os:abort'"),
+        (lambda lines: [header_with(lines, task=["kitchen"])], "the header's 'task' is"),
         (lambda lines: [header_with(lines, backend="lisp")], "backend 'lisp' is not compiled or prolog"),
     ],
 )
@@ -502,7 +506,7 @@ def test_a_journal_that_cannot_be_written_is_named(model_dir, tmp_path):
 
 def test_resume_honours_the_journals_backend(model_dir, tmp_path):
     path = tmp_path / "j.jsonl"
-    session = terminal.start(Path(model_dir), MEAL, 0, path, backend="prolog")
+    session = terminal.start(None, str(model_dir), 0, path, backend="prolog", preference=MEAL.index)
     session.handle("don't use anything with dairy")
     session.handle("step")
     session.journal.close()

@@ -69,7 +69,10 @@ def model_dir(tmp_path_factory):
     directory = checkpoint.save(model, tmp_path_factory.mktemp("model") / "m", {})
     loaded = checkpoint.load(directory)
     with pytest.MonkeyPatch.context() as patch:  # one load, not two per script: the scripts are the test
-        patch.setattr(terminal, "load", lambda path: loaded if Path(path) == Path(directory) else None)
+        original = checkpoint.load
+        patch.setattr(
+            checkpoint, "load", lambda path: loaded if Path(path) == Path(directory) else original(path)
+        )
         yield directory
 
 
@@ -86,7 +89,7 @@ def test_random_scripts_never_escape_and_every_journal_resumes_to_the_same_sessi
     screen = Console(file=io.StringIO(), width=100)
     with tempfile.TemporaryDirectory() as scratch:
         journal = Path(scratch) / "j.jsonl"
-        session = terminal.start(Path(model_dir), meal, seed, journal)
+        session = terminal.start(None, str(model_dir), seed, journal, preference=meal.index)
         for text in script:
             # what the person typed is printed as text: no markup crash, no text eaten
             terminal.report(session.handle(text), screen)

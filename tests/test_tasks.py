@@ -12,7 +12,7 @@ from typer.testing import CliRunner
 from tmo.bench import labelled
 from tmo.cli import app
 from tmo.examples.taxi import ACTIONS, TaxiState
-from tmo.language.directives import (
+from tmo.language.meanings import (
     Ambiguous,
     Context,
     Correction,
@@ -24,7 +24,7 @@ from tmo.language.directives import (
 )
 from tmo.language.reader import Reader
 from tmo.language.words import task_lexicon
-from tmo.session import task_terminal
+from tmo.session import terminal as task_terminal
 from tmo.tasks import TaskError, load_task
 
 READER = Reader(task_lexicon(load_task("tmo.examples.taxi:task")))  # what a Taxi session reads with
@@ -144,7 +144,7 @@ def test_a_steered_taxi_session_never_breaks_its_rules_and_resumes_exactly(tmp_p
     why = session.handle("why did you do that?")["reply"]
     assert why.startswith(("I chose", "My policy preferred"))
     session.journal.close()
-    resumed = task_terminal.resume(journal)
+    resumed = task_terminal.resume(journal, spec="tmo.examples.taxi:task")
     assert resumed.transcript() == session.transcript()
     assert resumed.rules() == session.rules() and resumed.obs == session.obs
 
@@ -177,7 +177,7 @@ def test_load_task_names_what_is_wrong():
 
 def test_the_kitchen_is_a_task_too_and_the_default(tmp_path):
     kitchen = load_task("tmo.kitchen.task:task")
-    assert kitchen.own_session and kitchen.domain().n_actions > 50
+    assert kitchen.person is not None and kitchen.goals is not None and kitchen.domain().n_actions > 50
     env = kitchen.make_env()
     observation, _ = env.reset(seed=0)
     assert kitchen.describe(observation) and kitchen.action_phrase("wait") == "wait"

@@ -16,8 +16,9 @@ from typer.testing import CliRunner
 from test_session import MEAL, model_dir, new_session  # noqa: F401 - the module's trained model
 from tmo.cli import app
 from tmo.console.app import create_app
-from tmo.kitchen.lexicon import kitchen_lexicon
-from tmo.language.directives import Interpreter, NewOverlays, Proposal, Question, Removal
+from tmo.kitchen.lexicon import kitchen_lexicon, kitchen_words
+from tmo.language.meanings import NewOverlays, Proposal, Question, Removal
+from tmo.language.reader import Reader
 from tmo.session.journal import JournalError, read
 from tmo.voice import confirm, forms
 from tmo.voice.language_model import arpa
@@ -115,7 +116,7 @@ def test_wavs_are_read_at_any_rate_and_bad_audio_is_named(tmp_path):
 
 
 def test_words_that_may_be_misheard_are_asked_back_before_they_change_anything():
-    interpreter = Interpreter(kitchen_lexicon())
+    interpreter = Reader(kitchen_words())
     reading = interpreter.interpret("never use milk")
     assert isinstance(reading, NewOverlays)
     assert confirm.as_heard(reading, "never use milk", 0.9) is reading
@@ -136,11 +137,11 @@ def test_a_session_journals_what_it_heard_and_asks_again_for_a_misheard_yes(mode
     from tmo.session import terminal
 
     path = tmp_path / "j.jsonl"
-    session = terminal.start(model_dir, MEAL, 0, path, True, "compiled")
+    session = terminal.start(None, str(model_dir), 0, path, "compiled", MEAL.index, True)
     assert session.handle("never use milk", 0.2)["understood"]["kind"] == "proposal"
     assert session.rules() == []
     unsure = session.handle("yes", 0.1)
-    assert unsure["understood"]["kind"] == "not_caught" and "Please say yes or no" in unsure["reply"]
+    assert unsure["understood"]["kind"] == "not_caught" and "please say yes or no" in unsure["reply"]
     assert session.pending is not None and session.rules() == []
     sure = session.handle("yes", 0.95)
     assert sure["understood"]["kind"] == "overlay" and len(session.rules()) == 1

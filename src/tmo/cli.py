@@ -265,6 +265,12 @@ def _check_backend(backend: str) -> None:
             raise typer.Exit(2) from None
 
 
+def _kitchen_default(task: str | None) -> str | None:
+    """For the kitchen (the default task) with no model given: the cached default model, trained
+    with a progress bar the first time, so that a journal names the model it ran."""
+    return str(_default_model()) if task in (None, "tmo.kitchen.task:task", "tmo.kitchen.task") else None
+
+
 def _default_model() -> Path:
     """The cached default base model, trained (with a progress bar) the first time."""
     from rich.progress import Progress
@@ -319,8 +325,16 @@ def session(
     model: Annotated[
         str | None, typer.Option(help="a trained model (default: one trained once and cached)")
     ] = None,
-    meal: Annotated[int, typer.Option(help="the person's meal preference (an id from `tmo meals`)")] = 137,
-    seed: Annotated[int, typer.Option(help="seed of the simulated person's choices")] = 0,
+    meal: Annotated[
+        int | None,
+        typer.Option(
+            "--preference",
+            "--meal",
+            help="the simulated person's preference, for a task with one (the kitchen's meal: an id "
+            "from `tmo meals`; default 137)",
+        ),
+    ] = None,
+    seed: Annotated[int, typer.Option(help="seed of the environment and the simulated person's choices")] = 0,
     script: Annotated[str | None, typer.Option(help="inputs, one per line (directives, step, run)")] = None,
     out: Annotated[str | None, typer.Option(help="write the transcript (JSON) here")] = None,
     journal: Annotated[
@@ -355,8 +369,7 @@ def session(
     import datetime
 
     from tmo.errors import TmoError
-    from tmo.session import task_terminal, terminal
-    from tmo.session.journal import read as read_journal
+    from tmo.session import terminal
 
     try:
         voice = None
@@ -364,13 +377,11 @@ def session(
             from tmo.voice.speak import Voice
 
             voice = Voice(Path(speak_to) if speak_to else None)
-        task = _generic_task(task)
         lines = terminal.read_script(Path(script)) if script else None  # before anything is journaled
-        resumes_task = bool(resume) and Path(resume).is_file() and "task" in read_journal(resume).header
-        generic = bool(task) or resumes_task  # any task but the kitchen, whose session is its own
-        front = task_terminal if generic else terminal
         if resume:
-            active = front.resume(Path(resume), lambda notice: console.print(f"[yellow]{escape(notice)}[/]"))
+            active = terminal.resume(
+                Path(resume), lambda notice: console.print(f"[yellow]{escape(notice)}[/]"), task
+            )
             console.print(f"resumed {escape(resume)}: {len(active.events)} inputs replayed")
         else:
             _check_backend(backend)
@@ -380,25 +391,23 @@ def session(
             if journal:
                 Path(journal).parent.mkdir(parents=True, exist_ok=True)
             journal_path = Path(journal) if journal else None
-            if generic:
-                active = task_terminal.start(task, model, seed, journal_path, backend)
-            else:
-                catalogue = all_meals_or_exit(meal)
-                model_dir = Path(model) if model else _default_model()
-                active = terminal.start(model_dir, catalogue, seed, journal_path, overlays, backend)
+            model = model or _kitchen_default(task)
+            active = terminal.start(task, model, seed, journal_path, backend, meal, overlays)
             if journal:
                 console.print(
-                    f"journal: {escape(journal)} (resume with: tmo session --resume {escape(journal)})"
+                    f"journal: {escape(journal)} (resume with: tmo session --resume {escape(journal)}"
+                    + (f" --task {escape(task)}" if task else "")
+                    + ")"
                 )
         recorded = listen or any(line.strip().startswith("@") for line in lines or ())
-        hearing = _Hearing(active, front, voice) if recorded else None
+        hearing = _Hearing(active, terminal, voice) if recorded else None
         if lines is not None:
             terminal.run_script(active, lines, voice, hearing.file if hearing else None)
         for source in listen or ():
             assert hearing is not None
             hearing.microphone() if source == "mic" else hearing.spoken(hearing.file(source))
         if lines is None and not listen:
-            front.interactive(active, console, voice)
+            terminal.interactive(active, console, voice)
         transcript = active.transcript()
     except (TmoError, OSError) as error:
         console.print(f"[red]{escape(str(error))}[/]", highlight=False)
@@ -415,8 +424,15 @@ def console_command(
     model: Annotated[
         str | None, typer.Option(help="a trained model (default: one trained once and cached)")
     ] = None,
-    meal: Annotated[int, typer.Option(help="the person's meal preference (an id from `tmo meals`)")] = 137,
-    seed: Annotated[int, typer.Option(help="seed of the simulated person's choices")] = 0,
+    meal: Annotated[
+        int | None,
+        typer.Option(
+            "--preference",
+            "--meal",
+            help="the simulated person's preference, for a task with one (the kitchen's meal; default 137)",
+        ),
+    ] = None,
+    seed: Annotated[int, typer.Option(help="seed of the environment and the simulated person's choices")] = 0,
     backend: Annotated[str, typer.Option(help="evaluate overlays with: compiled or prolog")] = "compiled",
     task: Annotated[
         str | None,
@@ -433,64 +449,29 @@ def console_command(
 
     from tmo.console.app import create_app
     from tmo.errors import TmoError
+    from tmo.session.session import Session
 
     _check_backend(backend)
     try:
-        task = _generic_task(task)
         if voice:
             from tmo.voice.listen import recognizer_library
             from tmo.voice.speak import espeak
 
             recognizer_library(), espeak()  # both there, or one line saying which is missing
-    except TmoError as error:
+        from tmo.session import terminal
+
+        first = terminal.start(task, model or _kitchen_default(task), seed, None, backend, meal)
+        chosen_task, policy = first.task, first.model
+        app_ = create_app(
+            lambda: Session(chosen_task, policy, seed=seed, backend=backend, preference=meal),
+            hosts=(host,),
+            voice=voice,
+        )
+    except (TmoError, OSError, ValueError) as error:
         console.print(f"[red]{escape(str(error))}[/]", highlight=False)
         raise typer.Exit(2) from None
-    if task:
-        from tmo.session.task_session import TaskSession
-        from tmo.tasks import load_task
-
-        try:
-            chosen_task = load_task(task)
-            policy = chosen_task.load_policy(model)
-            app_ = create_app(
-                lambda: TaskSession(chosen_task, policy, seed=seed, backend=backend),
-                hosts=(host,),
-                voice=voice,
-            )
-        except (TmoError, OSError, ValueError) as error:
-            console.print(f"[red]{escape(str(error))}[/]", highlight=False)
-            raise typer.Exit(2) from None
-    else:
-        from tmo.learning.checkpoint import load
-        from tmo.session.engine import Session
-
-        chosen = all_meals_or_exit(meal)
-        dqn, _ = load(Path(model) if model else _default_model())
-        app_ = create_app(
-            lambda: Session(dqn, chosen, seed=seed, backend=backend), hosts=(host,), voice=voice
-        )
     console.print(f"tmo console on http://{host}:{port}/")
     uvicorn.run(app_, host=host, port=port, log_level="warning")
-
-
-def _generic_task(spec: str | None) -> str | None:
-    """The task spec if it names a task run by the generic session; None for the kitchen (the
-    default), which brings its own session."""
-    if spec is None:
-        return None
-    from tmo.tasks import load_task
-
-    return None if load_task(spec).own_session else spec
-
-
-def all_meals_or_exit(meal: int):
-    from tmo.kitchen.meals import all_meals
-
-    catalogue = all_meals()
-    if not 0 <= meal < len(catalogue):
-        console.print(f"[red]no meal {meal}: the meals are numbered 0 to {len(catalogue) - 1} (tmo meals)[/]")
-        raise typer.Exit(2)
-    return catalogue[meal]
 
 
 @app.command()

@@ -1,11 +1,16 @@
 """A task: what `tmo session` and `tmo console` need to run a policy on an environment and steer it
-with sentences. The kitchen is one (tmo.kitchen.task:task); tmo.examples.taxi:task is another.
+with sentences. The kitchen is one (tmo.kitchen.task:task); tmo.examples.taxi:task and
+tmo.examples.mountaincar:task are others; every task runs in the same session.
 
     tmo session --task tmo.examples.taxi:task
     tmo console --task my_package.my_module:task
 
-A task names an environment factory, the domain its rules are written in, the phrasebook its
-directives are read with, a policy loader, and how a state is shown to a person.
+A task names an environment factory, the domain its rules are written in, the words its
+directives are read with (a phrasebook, or a lexicon), a policy loader, and how a state is shown
+to a person. A task may also supply parts the session uses when they are there: a simulated
+person who judges the robot's steps (`person`), subgoals the person names and orders (`goals`),
+how the environment takes a step the person named (`take_next`), and what the robot says as it
+acts (`robot_says`).
 """
 
 from __future__ import annotations
@@ -21,6 +26,8 @@ from tmo.domain import Domain
 from tmo.errors import TmoError
 from tmo.language.phrasebook import Phrasebook
 
+Env = Any  # a Gymnasium environment
+
 
 class TaskError(TmoError, ValueError):
     """A task that cannot be found or used."""
@@ -34,24 +41,104 @@ class TaskPolicy(Protocol):
     def values(self, observation: Any) -> np.ndarray: ...
 
 
+class SimulatedPerson(Protocol):
+    """A person the task simulates, who judges each of the robot's steps for one of their
+    preferences, chosen by number (the kitchen's: the meal they want, which the robot does not
+    know). The environment's `step` does the judging and correcting; this says how the session
+    starts it for a preference and what it records of the judgements."""
+
+    preferences: int  # numbered 0 … preferences - 1
+    default: int  # the one a session runs when none is chosen
+
+    def reset_options(self, preference: int) -> dict[str, Any]: ...  # `env.reset` options
+
+    def name(self, preference: int) -> str: ...  # as a person reads it
+
+    def would_judge(self, env: Env, action: int) -> str | None:
+        """How the person would judge `action` taken now instead (None: not asked now)."""
+        ...
+
+    def step_record(self, info: dict[str, Any]) -> dict[str, Any]:
+        """What the session records of a step's judgement, from the step's info."""
+        ...
+
+    def outcome(self, env: Env) -> dict[str, Any]:
+        """How it went so far (errors, completed …), for the transcript."""
+        ...
+
+    def shown(self, env: Env) -> dict[str, Any]:
+        """What a console shows of it: `lines`, a `status`, what to say when it is `over`, and
+        fields of its own."""
+        ...
+
+    def owed(self, env: Env) -> int | None:
+        """The step the person's last correction makes next, if one is owed."""
+        ...
+
+    def possible(self, env: Env) -> Any:
+        """The actions possible now, whatever a correction owes (a boolean mask)."""
+        ...
+
+
+class Goals(Protocol):
+    """Subgoals the person names and orders ("first the oatmeal, then the pastry"); the lexicon's
+    subgoal concepts name them, by key."""
+
+    def set(self, env: Env, subgoals: tuple[str, ...]) -> Any:
+        """The goal is these subgoals, in order (none: no goal); the observation after."""
+        ...
+
+    def complete(self, env: Env, subgoal: str) -> Any:
+        """The person says the subgoal is done; the observation after."""
+        ...
+
+
 @dataclass(frozen=True)
 class Task:
+    """A task for `tmo session` and `tmo console`.
+
+    name          what the task is called (journals record it; a resumed journal must match)
+    make_env      a fresh Gymnasium env; its feasible actions come from `env.action_masks()`
+                  (sb3-contrib's convention) or `info["action_mask"]`, or all are feasible
+    domain        the tmo.Domain the rules are written in: its actions are the env's, in order
+    phrasebook    what the actions, conditions and regions are called (tmo.language.phrasebook);
+                  a region's key is the full name of its `enters_…` predicate
+    load_policy   a model path, or None for the task's default → a TaskPolicy
+    describe      an observation → lines a person reads
+    action_phrase an action's name → a bare verb phrase, as in "I <phrase>" ("north" → "go north")
+    state_of      (env, observation) → what the predicates read, when that is not the observation
+    max_steps     the steps of one episode the session takes at most
+    lexicon       a tmo.language.words.Lexicon (or a function giving one) instead of the
+                  phrasebook's: things, subgoals and roles as well as actions and regions
+    person        a simulated person who judges the steps (SimulatedPerson), or None
+    goals         the subgoals the person names (Goals), or None
+    take_next     (env, action) → None: how the env takes a step the person named ("you add
+                  the milk"), when it takes such steps itself; None: the session takes it next
+    robot_says    an action's name → what the robot says as it takes it ("I add the milk.");
+                  None: "I <action_phrase>."
+    env_for       a policy → an env made for it (a checkpoint that says how it was trained);
+                  None: `make_env()`
+    """
+
     name: str
-    make_env: Callable[[], Any]  # a fresh Gymnasium env
+    make_env: Callable[[], Any]
     domain: Callable[[], Domain]
-    phrasebook: Phrasebook | None  # None only for a task with a session (and interpreter) of its own
-    load_policy: Callable[[str | None], TaskPolicy]  # a model path, or None for the task's default
-    describe: Callable[[Any], Sequence[str]]  # an observation, as lines a person reads
-    action_phrase: Callable[[str], str] = lambda name: name  # "north" -> "go north"
-    state_of: Callable[[Any, Any], Any] | None = None  # (env, observation) -> what predicates read
+    phrasebook: Phrasebook | None  # None when `lexicon` is given
+    load_policy: Callable[[str | None], TaskPolicy]
+    describe: Callable[[Any], Sequence[str]]
+    action_phrase: Callable[[str], str] = lambda name: name
+    state_of: Callable[[Any, Any], Any] | None = None
     max_steps: int = 200
-    # The kitchen brings a session of its own (tmo.session.engine.Session: a simulated person who
-    # judges and corrects, meal preferences, its own interpreter); the CLI and the console run it
-    # with the kitchen's options. Every other task gets tmo.session.task_session.TaskSession.
-    own_session: bool = False
-    # The words for the task's actions, things, conditions, regions, subgoals and roles
-    # (tmo.language.words.Lexicon, or a function giving one); None: read from the phrasebook.
     lexicon: Any = None
+    person: SimulatedPerson | None = None
+    goals: Goals | None = None
+    take_next: Callable[[Any, int], None] | None = None
+    robot_says: Callable[[str], str] | None = None
+    env_for: Callable[[TaskPolicy], Any] | None = None
+
+    def __post_init__(self) -> None:
+        if self.phrasebook is None and self.lexicon is None:
+            raise TaskError(f"the task {self.name!r} needs a phrasebook or a lexicon for its directives")
 
 
 def load_task(spec: str) -> Task:

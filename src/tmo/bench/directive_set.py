@@ -17,7 +17,7 @@ import re
 from collections import defaultdict
 from typing import Any
 
-from tmo.language.directives import (
+from tmo.language.meanings import (
     Ambiguous,
     Context,
     Correction,
@@ -261,7 +261,7 @@ def matches(meaning: Any, label: tuple) -> bool:
         return isinstance(meaning, Removal) and (meaning.which, meaning.position) == (label[1], label[2])
     if kind == "correct":
         if label[1].startswith("done:"):
-            return isinstance(meaning, Correction) and meaning.dish_complete == label[1][5:]
+            return isinstance(meaning, Correction) and meaning.completed == label[1][5:]
         return isinstance(meaning, Correction) and meaning.action == label[1]
     if kind == "question":
         return isinstance(meaning, Question) and (meaning.asks, meaning.subject) == (label[1], label[2])

@@ -20,9 +20,9 @@ from tmo.bench import labelled
 from tmo.bench.directive_set import CONTEXT, SET, score
 from tmo.bench.timing import median, per_call_us, percentile
 from tmo.kitchen import KitchenEnv
-from tmo.kitchen.lexicon import kitchen_lexicon
 from tmo.kitchen.predicates import kitchen_domain
-from tmo.language.directives import Interpreter, NewOverlays, Proposal
+from tmo.language.meanings import NewOverlays, Proposal
+from tmo.language.reader import Reader
 from tmo.overlays import OverlayStack
 from tmo.policies import OverlayPolicy
 
@@ -71,33 +71,25 @@ def run(samples: int = 2000, seed: int = 0) -> dict[str, Any]:
     }
 
 
-def reader(task: str, which: str = "grammar"):
-    """The reader for `task`: the directive grammar's ("grammar"), or the older one a session on it
-    used before ("keywords": the kitchen's interpreter, a phrasebook's)."""
+def reader(task: str):
+    """The directive reader for `task` (kitchen, taxi, mountaincar), with the task's lexicon."""
+    from tmo.language.reader import Reader
+    from tmo.language.words import task_lexicon
     from tmo.tasks import load_task
 
-    if which == "grammar":
-        from tmo.language.reader import Reader
-        from tmo.language.words import task_lexicon
-
-        return Reader(
-            task_lexicon(load_task(f"tmo.{'kitchen.task' if task == 'kitchen' else 'examples.' + task}:task"))
-        )
-    if task == "kitchen":
-        return Interpreter(kitchen_lexicon())
-    from tmo.language.phrasebook import PhrasebookInterpreter
-
-    return PhrasebookInterpreter(load_task(f"tmo.examples.{task}:task").phrasebook)
+    return Reader(
+        task_lexicon(load_task(f"tmo.{'kitchen.task' if task == 'kitchen' else 'examples.' + task}:task"))
+    )
 
 
-def labelled_figures(misread: str | None = None, which: str = "grammar") -> dict[str, Any]:
+def labelled_figures(misread: str | None = None) -> dict[str, Any]:
     """Each split's figures per task; the misreadings of the split `misread` (never the held-out
     one, which no one tunes on)."""
-    from tmo.session.engine import steps_asked
+    from tmo.session.conversation import steps_asked
 
     if misread == "heldout":
         raise labelled.LabelError("the held-out split's misreadings are not shown: it is never tuned on")
-    readers = {task: reader(task, which) for task in labelled.TASKS}
+    readers = {task: reader(task) for task in labelled.TASKS}
     contexts = {task: labelled.context(task) for task in labelled.TASKS}
     for task in labelled.TASKS:  # the grammar is read once per process, not in the timing
         readers[task].interpret("no", contexts[task])
@@ -122,7 +114,7 @@ def labelled_figures(misread: str | None = None, which: str = "grammar") -> dict
     return figures
 
 
-def _accuracy(interpreter: Interpreter) -> dict[str, Any]:
+def _accuracy(interpreter: Reader) -> dict[str, Any]:
     """How the labelled set (tmo.bench.directive_set) is read, and how fast one sentence is."""
     result = score(interpreter)
     counter = iter(range(10**9))

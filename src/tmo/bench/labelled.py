@@ -1,8 +1,10 @@
 """The labelled directive sets of docs/directive-labels.md, and how a reader is scored on them.
 
-Two splits, in src/tmo/bench/sets/: `dev.jsonl`, which the reader may be tuned on, and
-`heldout.jsonl`, written before the reader was changed by someone who never saw it, which it
-must never be tuned on (its misreadings are not printed; only its counts are). Each sentence is
+Three splits, in src/tmo/bench/sets/: `dev.jsonl`, which the reader may be tuned on;
+`probe.jsonl`, written later by someone else who saw neither the reader nor the other splits,
+measured once as it came and tuned on after; and `heldout.jsonl`, written before the reader was
+changed by someone who never saw it, which it must never be tuned on (its misreadings are not
+printed; only its counts are). Each sentence is
 read against three rules in force for its task (the contract's "Rules in force for removals").
 
 Rules are compared by their effect on the task's domain over a sample of states, not by their
@@ -26,7 +28,7 @@ import numpy as np
 
 from tmo.domain import Domain
 from tmo.errors import TmoError
-from tmo.language.directives import (
+from tmo.language.meanings import (
     Ambiguous,
     Context,
     Correction,
@@ -38,7 +40,7 @@ from tmo.language.directives import (
     Removal,
 )
 
-SPLITS = ("dev", "heldout")
+SPLITS = ("dev", "probe", "heldout")
 TASKS = ("kitchen", "taxi", "mountaincar")
 EXPECT_FIELDS = {
     "apply": ("rules",),
@@ -313,7 +315,7 @@ def _acts_as_labelled(entry: Labelled, meaning: Any, same: Callable) -> bool:
         if expect != "correct":
             return False
         if "done" in label:
-            return meaning.dish_complete == label["done"]
+            return meaning.completed == label["done"]
         return meaning.action is not None and _term(meaning.action) == _term(label["action"])
     return False
 
@@ -382,7 +384,7 @@ def _shown(meaning: Any) -> Any:
     if isinstance(meaning, Removal):
         return {"which": meaning.which, "position": meaning.position}
     if isinstance(meaning, Correction):
-        return {"action": meaning.action, "done": meaning.dish_complete}
+        return {"action": meaning.action, "done": meaning.completed}
     if isinstance(meaning, Question):
         return {"asks": meaning.asks, "subject": meaning.subject}
     return getattr(meaning, "reply", str(meaning))[:160]

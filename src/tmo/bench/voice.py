@@ -24,7 +24,7 @@ import numpy as np
 from tmo.bench.directive_set import CONTEXT, SET, matches
 from tmo.experiments.case_studies import CASE_STUDIES
 from tmo.kitchen.lexicon import kitchen_words
-from tmo.language.directives import Correction, NewOverlays, NotUnderstood, Removal
+from tmo.language.meanings import Correction, NewOverlays, NotUnderstood, Removal
 from tmo.language.reader import Reader
 from tmo.voice import confirm, listen
 from tmo.voice.speak import say

@@ -1,6 +1,6 @@
 """`tmo console`: a local web app over the same Session as `tmo session`.
 
-One session is shared by every tab (so two tabs see the same kitchen), and every request that
+One session is shared by every tab (so two tabs see the same world), and every request that
 reads or changes it runs on one worker thread, in turn: the session never sees two requests at
 once, and the Prolog backend keeps one engine (an engine per server thread would hold ~3 MB each).
 Bodies are validated; a directive is at most 500 characters.
@@ -32,10 +32,8 @@ from fastapi.exceptions import RequestValidationError
 from fastapi.responses import HTMLResponse, JSONResponse, Response
 from pydantic import BaseModel, Field
 
-from tmo.kitchen.items import DISHES
-from tmo.kitchen.state import FEATURES, GOAL_FEATURES
 from tmo.language.normalize import MAX_DIRECTIVE_LENGTH
-from tmo.session.engine import NAMES, Session, rule_timeline
+from tmo.session.session import rule_timeline
 
 
 class Directive(BaseModel):
@@ -207,40 +205,12 @@ def create_app(new_session: Callable[[], Any], hosts: tuple[str, ...] = (), voic
 
 def world(session: Any) -> dict[str, Any]:
     """What the page shows of the task's world: a title, a heading and lines for the left panel, a
-    status line and an example directive — and, for the kitchen, its own fields as well."""
-    if isinstance(session, Session):
-        state, goal = session.env.state, session.env.goal
-        kitchen = [f for f, on in zip(FEATURES, state, strict=True) if on and not f.startswith("in_storage")]
-        goal_names = [g for g, on in zip(GOAL_FEATURES, goal, strict=True) if on]
-        done = [d for d in DISHES if state[FEATURES.index(f"done({d})")]]
-        errors = dict(session.env.errors)
-        pending = None if session.env.pending is None else NAMES[session.env.pending]
-        return {
-            "title": f"the person wants: {session.meal} (the robot does not know)",
-            "heading": "Kitchen",
-            "lines": [
-                "goal: " + (", ".join(goal_names) if goal_names else "none yet"),
-                *kitchen,
-                "dishes done: " + (", ".join(done) or "none"),
-                f"corrections so far: {errors['wrong']} wrong, {errors['wrong_support']} wrong support",
-            ],
-            "status": "the meal is done"
-            if session.finished
-            else (f"next: the person's correction, {pending}" if pending else ""),
-            "placeholder": "don't use anything with dairy",
-            "meal": str(session.meal),
-            "goal": goal_names,
-            "kitchen": kitchen,
-            "dishes_done": done,
-            "errors": errors,
-            "pending_correction": pending,
-        }
-    examples = session.task.phrasebook.examples
+    status line and an example directive, and the fields the task's simulated person adds."""
+    shown = session.shown()
+    examples = session.lexicon.examples
     return {
-        "title": f"task: {session.task.name}",
+        **shown,
         "heading": session.task.name.capitalize(),
-        "lines": [*session.describe_state(), f"steps: {session.steps}, reward: {session.total_reward:g}"],
-        "status": "the episode is over" if session.finished else "",
         "placeholder": examples[0] if examples else "",
     }
 

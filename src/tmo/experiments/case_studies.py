@@ -20,8 +20,10 @@ from dataclasses import dataclass
 from typing import Any
 
 from tmo.kitchen.meals import Meal, all_meals
+from tmo.kitchen.task import DQNPolicy
+from tmo.kitchen.task import task as kitchen
 from tmo.learning.dqn import DQN
-from tmo.session.engine import Session, rule_timeline
+from tmo.session.session import Session, rule_timeline
 
 
 def _meal(main: str, side: str, main_first: bool, liquid: str | None) -> Meal:
@@ -93,7 +95,13 @@ def run_case_study(case: CaseStudy, model: DQN, seed: int = 0, backend: str = "c
         ("overlay_move", True, "move"),
     ):
         session = Session(
-            model, case.meal, seed=seed, use_overlays=overlays_on, backend=backend, transfer_mode=mode
+            kitchen,
+            DQNPolicy(model),
+            seed=seed,
+            use_overlays=overlays_on,
+            backend=backend,
+            preference=case.meal.index,
+            transfer_mode=mode,
         )
         for line in case.script(model.config.test_step_cap):
             if session.finished:
@@ -106,7 +114,7 @@ def run_case_study(case: CaseStudy, model: DQN, seed: int = 0, backend: str = "c
             "errors": sum(transcript["errors"].values()),
             "wrong": transcript["errors"]["wrong"],
             "wrong_support": transcript["errors"]["wrong_support"],
-            "wrong_moment": session.env.wrong_moment,  # of the wrong: a step of the meal before it was due
+            "wrong_moment": transcript["wrong_moment"],  # of the wrong: a step of the meal before it was due
             # steps the rules made early where the base's own choice was due, and the rules then in force
             "worse_timed": [
                 {

@@ -7,11 +7,11 @@ use anything …", "you make the …" — and fills their slots from here.
 
 from __future__ import annotations
 
+from dataclasses import dataclass, field
 from functools import cache
 
 from tmo.kitchen.actions import ACTION_TERMS
 from tmo.kitchen.items import GATHERABLE, PASTRIES, SHELVES
-from tmo.language.lexicon import Lexicon
 
 # Natural names of the items, beyond the item's own name and its plural.
 ITEM_NAMES = {
@@ -74,9 +74,61 @@ APPLIANCE_NAMES = {
 }
 
 
-def kitchen_lexicon() -> Lexicon:
+@dataclass(frozen=True)
+class KitchenNames:
+    """What the kitchen's things are called, by kind: the data its lexicon (`kitchen_words`), its
+    corrections and its spoken forms are built from."""
+
+    items: dict[str, tuple[str, ...]]  # canonical item -> the names people use for it
+    dishes: dict[str, tuple[str, ...]]
+    main_names: tuple[str, ...]  # "the main course": whichever main dish the goal has
+    properties: dict[str, tuple[str, ...]]
+    negated_properties: dict[str, tuple[str, ...]]  # "vegan" = not non_vegan
+    shelves: dict[str, tuple[str, ...]]
+    appliances: dict[str, tuple[str, ...]]
+    containers: tuple[str, ...]
+    actions: tuple[str, ...]  # every action term, as printed
+    property_phrases: dict[str, str] = field(default_factory=dict)  # "bread" -> "with bread"
+    # name -> every (category, canonical) it can mean: "pie" is a pastry dish and an item
+    phrases: dict[str, list[tuple[str, str]]] = field(default_factory=dict, init=False)
+
+    def __post_init__(self) -> None:
+        table: dict[str, list[tuple[str, str]]] = {}
+        for category, entries in (
+            ("dish", self.dishes),
+            ("main", {"main": self.main_names}),
+            ("property", self.properties),
+            ("negated_property", self.negated_properties),
+            ("shelf", self.shelves),
+            ("appliance", self.appliances),
+            ("item", self.items),
+        ):
+            for canonical, names in entries.items():
+                for name in names:
+                    meanings = table.setdefault(name, [])
+                    if (category, canonical) not in meanings:
+                        meanings.append((category, canonical))
+        object.__setattr__(self, "phrases", table)
+
+    def words(self) -> set[str]:
+        return {word for phrase in self.phrases for word in phrase.split()}
+
+    def item_name(self, item: str) -> str:
+        """How to write an item: its name, with a compound split ("peanut butter")."""
+        split = [n for n in self.items.get(item, ()) if " " in n and n.replace(" ", "") == item]
+        return split[0] if split else item
+
+    def property_phrase(self, prop: str) -> str:
+        """How to write "something …" of a property: "fruity", "with bread"."""
+        return self.property_phrases.get(prop, prop.replace("_", "-"))
+
+    def has_action(self, term: str) -> bool:
+        return term in self.actions
+
+
+def kitchen_lexicon() -> KitchenNames:
     items = {item: (item, _plural(item), *ITEM_NAMES.get(item, ())) for item in (*GATHERABLE, "water", "pan")}
-    return Lexicon(
+    return KitchenNames(
         items=items,
         dishes=DISH_NAMES,
         main_names=MAIN_NAMES,
@@ -233,8 +285,7 @@ def kitchen_words():
 def _sentence_forms():
     """The kitchen's spoken forms and the words the recognizer hears alone (those its forms were
     tuned with: tmo.voice.forms)."""
-    from tmo.language.directives import GRAMMAR_WORDS
-    from tmo.voice.forms import lexicon_forms
+    from tmo.voice.forms import GRAMMAR_WORDS, lexicon_forms
 
     lexicon = kitchen_lexicon()
     return lexicon_forms(lexicon), GRAMMAR_WORDS | lexicon.words()

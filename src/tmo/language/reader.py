@@ -24,7 +24,8 @@ from typing import Any
 from rapidfuzz import fuzz, process
 
 from tmo.language import word_classes as wc
-from tmo.language.directives import (
+from tmo.language.earley import EarleyParser, NoMeaning
+from tmo.language.meanings import (
     Ambiguous,
     Command,
     Context,
@@ -35,7 +36,6 @@ from tmo.language.directives import (
     Question,
     Removal,
 )
-from tmo.language.earley import EarleyParser, NoMeaning
 from tmo.language.normalize import MAX_DIRECTIVE_LENGTH, normalize, quotable
 from tmo.language.resolve import contradicts, merge
 from tmo.language.words import Concept, Lexicon
@@ -531,7 +531,7 @@ def _key(meaning: Any) -> Any:
 
 
 def _meant(meaning: Any) -> str:
-    from tmo.language.directives import meant
+    from tmo.language.meanings import meant
 
     if isinstance(meaning, Proposal):
         return meant(meaning.reading)

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from tmo.language.directives import (
+from tmo.language.meanings import (
     Ambiguous,
     Context,
     Correction,
@@ -47,7 +47,7 @@ def resolve(lexicon: Lexicon, context: Context, form: Any):
             return _step(lexicon, form)
         if isinstance(form, r.DoneForm):
             subgoal = _pick(form.thing, ("subgoal",))
-            return Correction(dish_complete=subgoal.key)
+            return Correction(completed=subgoal.key)
     except Unreadable:
         return None
     return None

@@ -1,4 +1,11 @@
-"""`tmo session`: the terminal front end of a Session, and its scripted and resumed forms."""
+"""`tmo session`: the terminal front end of the session, for any task, scripted, journaled and
+resumed.
+
+A journal's header says how to rebuild the session: the task's name, the model (and its digest),
+the seed, the backend, whether overlays are on, the simulated person's preference. Resuming
+never imports or calls anything the journal names: the task comes from the command line (or
+the default), and a journal written for another task is refused, naming both.
+"""
 
 from __future__ import annotations
 
@@ -13,66 +20,83 @@ from rich.console import Console
 from rich.markup import escape
 from rich.table import Table
 
-from tmo.kitchen.lexicon import action_phrase
-from tmo.kitchen.meals import Meal, all_meals
-from tmo.learning.checkpoint import WEIGHTS, load
-from tmo.session.engine import NAMES, Session, SessionError
 from tmo.session.journal import Journal, JournalError
+from tmo.session.session import Session, SessionError
+from tmo.tasks import Task, TaskError, load_task
 
+DEFAULT_TASK = "tmo.kitchen.task:task"
 HELP = (
-    "Type a directive (“don't use anything with dairy”), a correction (“you add the milk to the pan”), "
-    "a question (“why not the milk?”), or: step (or just Enter), run, run N, help, quit."
+    "Type a rule (“don't use anything with dairy”, “don't go north”), a correction (“you add the "
+    "milk to the pan”, “go north”), a question (“why did you do that?”, “why not the milk?”, “what "
+    "are the rules?”), “forget the last rule”, or: step (or just Enter), run, run N, help, quit."
 )
+BACKENDS = ("compiled", "prolog")
 
 
-def model_digest(directory: Path) -> str:
-    return hashlib.sha256((directory / WEIGHTS).read_bytes()).hexdigest()
+def model_digest(path: Path) -> str:
+    """A digest of a model: its file's bytes, or every file of its directory, by name."""
+    digest = hashlib.sha256()
+    files = [path] if path.is_file() else sorted(p for p in path.rglob("*") if p.is_file())
+    for file in files:
+        digest.update(str(file.relative_to(path) if file != path else file.name).encode())
+        digest.update(file.read_bytes())
+    return digest.hexdigest()
 
 
 def start(
-    model_dir: Path,
-    meal: Meal,
+    spec: str | None,
+    model: str | None,
     seed: int,
     journal_path: Path | None,
-    use_overlays: bool = True,
     backend: str = "compiled",
+    preference: int | None = None,
+    use_overlays: bool = True,
 ) -> Session:
-    model, _ = load(model_dir)
-    journal = None
+    """A new session of the task `spec` (MODULE:NAME; the kitchen if None), journaled to
+    `journal_path` if given."""
+    task = _task(spec)
+    policy = _policy(task, model)
+    session = Session(
+        task, policy, seed=seed, backend=backend, use_overlays=use_overlays, preference=preference
+    )
     if journal_path is not None:
         header = {
-            "model": str(model_dir.resolve()),
-            "model_sha256": model_digest(model_dir),
-            "meal": meal.index,
+            "task": task.name,
+            "model": str(Path(model).resolve()) if model else None,
+            "model_sha256": model_digest(Path(model)) if model else None,
             "seed": seed,
-            "overlays_on": use_overlays,
             "backend": backend,
+            "overlays_on": use_overlays,
+            "preference": session.preference,
         }
-        journal = Journal(journal_path, header)
-    return Session(model, meal, seed=seed, journal=journal, use_overlays=use_overlays, backend=backend)
+        session.journal = Journal(journal_path, header)
+    return session
 
 
-def resume(journal_path: Path, notify: Callable[[str], None] | None = None) -> Session:
-    """Rebuild the session from its journal's header and replay every input recorded. `notify`
-    hears what resuming had to repair (a cut-off last line dropped)."""
+def resume(
+    journal_path: Path, notify: Callable[[str], None] | None = None, spec: str | None = None
+) -> Session:
+    """Rebuild the session of task `spec` (the kitchen if None) from its journal's header and
+    replay every input recorded. `notify` hears what resuming had to repair (a cut-off last line
+    dropped)."""
     journal, contents = Journal.reopen(journal_path)
-    settings = _header_settings(journal_path, contents.header)
-    model_dir = Path(settings["model"])
+    task = _task(spec)
+    settings = _header_settings(journal_path, contents.header, task, spec or DEFAULT_TASK)
+    model = settings["model"]
+    policy = _policy(task, model)
+    if model is not None and model_digest(Path(model)) != settings["model_sha256"]:
+        raise SessionError(f"cannot resume {journal_path}: the model at {model} has changed since")
     try:
-        model, _ = load(model_dir)
-    except Exception as error:
-        raise SessionError(
-            f"cannot resume {journal_path}: its model {model_dir} cannot be loaded ({error})"
-        ) from None
-    if model_digest(model_dir) != settings["model_sha256"]:
-        raise SessionError(f"cannot resume {journal_path}: the model at {model_dir} has changed since")
-    session = Session(
-        model,
-        all_meals()[settings["meal"]],
-        seed=settings["seed"],
-        use_overlays=settings["overlays_on"],
-        backend=settings["backend"],
-    )
+        session = Session(
+            task,
+            policy,
+            seed=settings["seed"],
+            backend=settings["backend"],
+            use_overlays=settings["overlays_on"],
+            preference=settings["preference"],
+        )
+    except SessionError as error:
+        raise JournalError(f"{journal_path}: {error}") from None
     for text, confidence in zip(contents.inputs, contents.confidences, strict=True):
         session.handle(text, confidence)
     session.journal = journal
@@ -84,23 +108,49 @@ def resume(journal_path: Path, notify: Callable[[str], None] | None = None) -> S
     return session
 
 
-def _header_settings(path: Path, header: dict[str, Any]) -> dict[str, Any]:
-    """The header's settings, each checked: a journal edited by hand or by another version must
-    fail here, naming the field, not somewhere in the replay."""
-    meals = len(all_meals())
-    settings = {
-        "model": header_field(path, header, "model", str),
-        "model_sha256": header_field(path, header, "model_sha256", str),
-        "meal": header_field(path, header, "meal", int),
-        "seed": header_field(path, header, "seed", int),
-        "overlays_on": header_field(path, header, "overlays_on", bool, True),
-        "backend": header_field(path, header, "backend", str, "compiled"),
-    }
-    if not 0 <= settings["meal"] < meals:
+def _task(spec: str | None) -> Task:
+    try:
+        return load_task(spec or DEFAULT_TASK)
+    except TaskError as error:
+        raise SessionError(str(error)) from None
+
+
+def _policy(task: Task, model: str | None):
+    try:
+        return task.load_policy(model)
+    except (OSError, ValueError) as error:
+        where = f" from {model}" if model else ""
+        raise SessionError(f"cannot load the {task.name} policy{where}: {error}") from None
+
+
+def _header_settings(path: Path, header: dict[str, Any], task: Task, spec: str) -> dict[str, Any]:
+    """The header's settings, each checked: a journal edited by hand, by another version or for
+    another task must fail here, naming the field, not somewhere in the replay. The header's
+    task is compared as text, never imported."""
+    named = header.get("task", "kitchen" if "meal" in header else None)  # older kitchen journals
+    if not isinstance(named, str):
+        raise JournalError(f"{path}: the header's 'task' is {named!r}; expected the task's name")
+    if named not in (task.name, spec):
         raise JournalError(
-            f"{path}: the header's meal {settings['meal']} is not one of the meals 0 to {meals - 1}"
+            f"{path} is a journal of the task {named!r}, not of {task.name!r} ({spec}); resume it with "
+            f"--task naming its task"
         )
-    check_seed_and_backend(path, settings)
+    settings = {
+        "model": _optional(path, header, "model", str),
+        "model_sha256": _optional(path, header, "model_sha256", str),
+        "seed": header_field(path, header, "seed", int),
+        "backend": header_field(path, header, "backend", str, "compiled"),
+        "overlays_on": header_field(path, header, "overlays_on", bool, True),
+        "preference": _optional(path, header, "preference" if "preference" in header else "meal", int),
+    }
+    if (settings["model"] is None) != (settings["model_sha256"] is None):
+        raise JournalError(
+            f"{path}: the header names a model without its digest, or a digest without a model"
+        )
+    if settings["seed"] < 0:
+        raise JournalError(f"{path}: the header's seed {settings['seed']} is negative")
+    if settings["backend"] not in BACKENDS:
+        raise JournalError(f"{path}: the header's backend {settings['backend']!r} is not compiled or prolog")
     return settings
 
 
@@ -112,11 +162,8 @@ def header_field(path: Path, header: dict[str, Any], name: str, kind: type, defa
     return value
 
 
-def check_seed_and_backend(path: Path, settings: dict[str, Any]) -> None:
-    if settings["seed"] < 0:
-        raise JournalError(f"{path}: the header's seed {settings['seed']} is negative")
-    if settings["backend"] not in ("compiled", "prolog"):
-        raise JournalError(f"{path}: the header's backend {settings['backend']!r} is not compiled or prolog")
+def _optional(path: Path, header: dict[str, Any], name: str, kind: type) -> Any:
+    return None if header.get(name) is None else header_field(path, header, name, kind)
 
 
 def _kind_name(kind: type | tuple[type, ...]) -> str:
@@ -129,8 +176,8 @@ def run_script(
     on_event: Callable[[dict[str, Any]], None] | None = None,
     hear: Callable[[str], dict[str, Any]] | None = None,
 ) -> dict[str, Any]:
-    """Every line of a script (blank lines and # comments skipped) handled by any session (the
-    kitchen's or a TaskSession); `on_event` hears each event (tmo.voice.speak.Voice speaks it).
+    """Every line of a script (blank lines and # comments skipped) handled by the session;
+    `on_event` hears each event (tmo.voice.speak.Voice speaks it).
     A line "@FILE.wav" is an utterance, heard by `hear` (tmo session --listen)."""
     for raw in lines:
         line = raw.strip()
@@ -149,10 +196,13 @@ def run_script(
 def interactive(
     session: Session, console: Console, on_event: Callable[[dict[str, Any]], None] | None = None
 ) -> None:
-    console.print(f"[bold]Meal:[/] {session.meal}  (the person's preference, which the robot does not know)")
+    console.print(f"[bold]{escape(session.shown()['title'])}[/]")
     converse(session, console, HELP, report, show, on_event)
     t = session.transcript()
-    console.print(f"[bold]Done:[/] {t['steps']} steps, errors {t['errors']}, meal complete: {t['completed']}")
+    done = f"[bold]Done:[/] {t['steps']} steps, reward {t['reward']:g}"
+    if "errors" in t:
+        done += f", errors {t['errors']}, complete: {t['completed']}"
+    console.print(done)
 
 
 def converse(
@@ -216,17 +266,20 @@ def read_script(path: Path) -> list[str]:
 
 def report(event: dict[str, Any], console: Console) -> None:
     for action in event.get("actions", []):
-        mark = "[green]✓[/]" if action["judgement"] == "correct" else "[red]✗[/]"
+        judged = action.get("judgement")
+        mark = "" if judged is None else ("[green]✓[/] " if judged == "correct" else "[red]✗[/] ")
         forced = " (your correction)" if action["forced"] else ""
+        reward = f"  reward {action['reward']:g}" if judged is None else ""
         console.print(
-            f"  {mark} step {action['step']}: [bold]{action['robot_says']}[/]{forced}  [dim]{action['action']}[/]"
+            f"  {mark}step {action['step']}: [bold]{escape(action['robot_says'])}[/]{forced}{reward}"
+            f"  [dim]{escape(action['action'])}[/]"
         )
         if action["changed_by_overlays"]:
             console.print(
-                f"      [dim]my policy wanted to {action_phrase(action['base_action'])}; the rules changed it[/]"
+                f"      [dim]my policy wanted {escape(action['base_action'])}; the rules changed it[/]"
             )
-        if action["correction"]:
-            console.print(f"      [yellow]the person corrects: {action_phrase(action['correction'])}[/]")
+        if action.get("correction"):
+            console.print(f"      [yellow]the person corrects: {escape(action['correction'])}[/]")
     if event.get("reply"):
         console.print(f"[magenta]robot:[/] {escape(event['reply'])}")  # it may quote the person's words
 
@@ -234,15 +287,16 @@ def report(event: dict[str, Any], console: Console) -> None:
 def show(session: Session, console: Console) -> None:
     if session.finished:
         return
-    title = "next decision"
-    if session.env.pending is not None:
-        title = f"next decision — first the correction: {action_phrase(NAMES[session.env.pending])}"
-    table = Table(title=title, title_justify="left")
-    table.add_column("action")
-    table.add_column("my policy", justify="right")
-    table.add_column("with the rules", justify="right")
+    shown = session.shown()
+    if session.person is None:
+        for line in shown["lines"]:
+            console.print(f"  {escape(line)}", highlight=False)
+    title = "next decision" + (f" — {shown['status']}" if shown["status"] else "")
+    table = Table(title=escape(title), title_justify="left")
+    for column, justify in (("action", "left"), ("my policy", "right"), ("with the rules", "right")):
+        table.add_column(column, justify=justify)
     for row in session.candidates():
-        table.add_row(row["said"], f"{row['base']:.2f}", f"{row['shaped']:.2f}")
+        table.add_row(escape(row["said"]), f"{row['base']:.2f}", f"{row['shaped']:.2f}")
     console.print(table)
     if session.groups:
         for rule in session.rules():

@@ -9,7 +9,7 @@ sugar"), so the bar leaves a margin above that; it costs a question for most sen
 
 from __future__ import annotations
 
-from tmo.language.directives import Command, Correction, Interpretation, NewOverlays, Proposal, Removal
+from tmo.language.meanings import Command, Correction, Interpretation, NewOverlays, Proposal, Removal
 from tmo.language.normalize import quotable
 
 MIN_CONFIDENCE = 0.5
@@ -24,10 +24,15 @@ def doubt(heard: str, confidence: float) -> str:
 
 
 def as_heard(meaning: Interpretation, heard: str, confidence: float | None) -> Interpretation:
-    """`meaning`, or a question back when it would change something and the words may be wrong."""
+    """`meaning`, or a question back when it would change something and the words may be wrong.
+    A heard run of steps or a new episode is always asked back: one misheard word would
+    otherwise run the whole episode."""
+    if confidence is None:
+        return meaning
+    if isinstance(meaning, Command) and meaning.command != "step":
+        return Proposal(meaning, f"I heard “{quotable(heard)}” (confidence {confidence:.2f}). ")
     if not unsure(confidence):
         return meaning
-    assert confidence is not None
     if isinstance(meaning, NewOverlays | Removal | Correction | Command):
         return Proposal(meaning, doubt(heard, confidence))
     if isinstance(meaning, Proposal):
@@ -36,5 +41,5 @@ def as_heard(meaning: Interpretation, heard: str, confidence: float | None) -> I
 
 
 def not_caught(heard: str, confidence: float) -> str:
-    """The reply to a yes or no that may have been misheard: the question stays open."""
-    return f"{doubt(heard, confidence)}Please say yes or no."
+    """The reply to words that may have been misheard while a question is open: it stays open."""
+    return f"{doubt(heard, confidence)}My question stands: please say yes or no."

@@ -18,10 +18,78 @@ from __future__ import annotations
 import itertools
 import re
 
-from tmo.language import negation
-from tmo.language.directives import _DONE, _FORGET, _GATHER, _LET_GO, _MAKE, _POUR, _REMOVE, _WANT
-from tmo.language.lexicon import Lexicon
-from tmo.language.phrasebook import EXCEPTIONS, KEEP_OUT, NEGATIONS, RESTRICTIONS, Phrasebook
+from tmo.language.phrasebook import Phrasebook
+
+# The words the spoken forms are made of: the cues of negation (before and after what they
+# negate), contrast and softening, the verbs of the kitchen's forms, and the function words a
+# recognizer hears alone (GRAMMAR_WORDS).
+NEGATING = frozenset(
+    {
+        "not", "no", "never", "without", "avoid", "avoiding", "skip", "hate", "hates", "dislike", "dislikes",
+        "cannot", "nothing", "none", "nor", "neither", "stop", "exclude", "excluding", "except", "minus",
+        "allergic", "against", "ditch", "lose", "drop", "omit", "refuse", "forbid", "forbidden", "ban", "banned",
+    }
+)  # fmt: skip
+NEGATING_PHRASES = (
+    ("leave", "out"), ("cut", "out"), ("hold", "the"), ("keep", "away"), ("steer", "clear"), ("rather", "not"),
+    ("get", "rid"), ("instead", "of"), ("do", "without"), ("go", "easy"), ("leave", "off"), ("am", "off"),
+    ("are", "off"), ("is", "off"),
+)  # fmt: skip
+NEGATING_AFTER = frozenset({"free", "intolerant", "intolerance", "allergy", "allergies", "less"})
+SOFTENERS = frozenset({"too", "so", "very", "much", "overly"})
+CONTRAST = frozenset({"but", "though", "although", "however", "yet", "whereas", "|"})
+GRAMMAR_WORDS = {
+    "let", "us", "make", "cook", "prepare", "have", "first", "then", "after", "before", "and", "but",
+    "something", "anything", "nothing", "with", "without", "from", "shelf", "ingredients", "ingredient",
+    "use", "using", "want", "avoid", "no", "not", "do", "does", "did", "you", "i", "me", "will", "yourself",
+    "myself", "help", "handle", "tell", "how", "show", "rest", "everything", "forget", "remove", "delete",
+    "cancel", "undo", "drop", "revoke", "scratch", "never", "mind", "rule", "rules", "last", "previous",
+    "latest", "that", "this", "all", "every", "gather", "get", "grab", "fetch", "bring", "add", "pour", "put",
+    "into", "in", "to", "turn", "switch", "on", "mix", "stir", "reduce", "lower", "heat", "serve", "take",
+    "out", "complete", "done", "ready", "finished", "why", "what", "which", "list", "are", "is", "doing",
+    "plan", "strategy", "explain", "the", "a", "an", "any", "of", "it", "only", "keep", "instead", "for", "just", "mine", "dish",
+    # everyday function words: they carry no rule of their own
+    "we", "our", "my", "your", "they", "them", "he", "she", "am", "be", "been", "being", "was", "were", "would",
+    "could", "should", "can", "shall", "may", "might", "must", "need", "has", "had", "having", "going",
+    "gonna", "wanna", "like", "love", "rather", "prefer", "really", "very", "too", "so", "much", "bit",
+    "little", "today", "morning", "breakfast", "meal", "food", "stuff", "things", "thing", "some", "more", "less",
+    "at", "as", "or", "if", "by", "up", "off", "again", "also", "either", "there", "here", "these", "those",
+    "eat", "eating", "cooking", "making", "made", "give", "giving", "touch", "include", "including",
+    "mood", "fancy", "craving", "feel", "feeling", "sure", "think", "know", "okay", "ok", "yes", "yeah", "thanks",
+    "|", ",", "same", "time", "way", "kind", "sort", "type", "whatever", "anymore", "now", "go",
+    "start", "come", "comes", "contain", "contains", "containing", "try", "wait", "great", "good",
+    "nice", "fine", "please", "thank", "order", "course", "second", "third", "number", "about", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten", "fourth", "fifth", "sixth",
+    # negation and contrast cues
+    *NEGATING, *NEGATING_AFTER, *SOFTENERS, *CONTRAST, *(w for p in NEGATING_PHRASES for w in p),
+}  # fmt: skip
+_FORGET = {"forget", "undo", "revoke"}  # take a rule back, whatever follows
+_REMOVE = {
+    "remove",
+    "delete",
+    "cancel",
+    "drop",
+    "scratch",
+    "ditch",
+    "lose",
+    "lift",
+    "withdraw",
+}  # … a rule, if one is named
+_LET_GO = (
+    "not worry about",
+    "no need to worry about",
+    "do not care about",
+    "never mind about",
+    "stop worrying about",
+)
+_MAKE = {"make", "cook", "prepare", "have", "do", "start", "finish", "handle", "eat"}
+_WANT = {"like", "want", "fancy", "love", "crave", "craving", "prefer"}  # a dish wanted, not handed over
+_GATHER = {"gather", "get", "grab", "fetch", "bring"}
+_POUR = {"add", "pour", "put"}
+_DONE = {"complete", "done", "ready", "finished"}
+NEGATIONS = ("do not", "never", "stop", "no", "not", "must not", "cannot", "should not", "will not")
+RESTRICTIONS = ("you may only", "you can only", "may only", "can only", "only")
+EXCEPTIONS = ("anywhere but", "anywhere except", "except", "unless", "other than", "but")
+KEEP_OUT = ("stay out of", "keep out of", "stay away from", "never enter", "do not enter", "avoid")
 
 # Words a session takes besides directives.
 SESSION_FORMS = (
@@ -257,14 +325,12 @@ AFTER_ANY = ("please", "for me", "today", "this morning", "then", "now", "thanks
 def _cue_forms() -> list[str]:
     """Forms made of the interpreter's own cue words (tmo.language.directives and .negation), so
     that every way it knows to say no, take back or hand over can be heard."""
-    cues = sorted(negation.BEFORE - {"none", "nor", "neither"}) + [
-        " ".join(p) for p in negation.BEFORE_PHRASES
-    ]
+    cues = sorted(NEGATING - {"none", "nor", "neither"}) + [" ".join(p) for p in NEGATING_PHRASES]
     forms = [f"{cue} {{thing}}" for cue in cues] + [
         f"i {cue} {{thing}}" for cue in ("hate", "dislike", "avoid")
     ]
-    forms += [f"{{item}} {after}" for after in sorted(negation.AFTER)]
-    forms += [f"{{property}} {after}" for after in sorted(negation.AFTER)]
+    forms += [f"{{item}} {after}" for after in sorted(NEGATING_AFTER)]
+    forms += [f"{{property}} {after}" for after in sorted(NEGATING_AFTER)]
     forms += [f"i {verb} {{thing}}" for verb in sorted(_WANT)]
     forms += [f"i'd {verb} {{thing}}" for verb in ("like", "love", "prefer")]
     for verb in sorted(_FORGET | _REMOVE):
@@ -309,7 +375,7 @@ def _names(table: dict[str, tuple[str, ...]]) -> list[str]:
     return sorted({_spoken(name) for names in table.values() for name in names})
 
 
-def lexicon_forms(lexicon: Lexicon) -> list[tuple[str, float]]:
+def lexicon_forms(lexicon) -> list[tuple[str, float]]:
     """The kitchen interpreter's sentence forms, with the lexicon's names in their slots."""
     slots = {
         "item": _names(lexicon.items),
