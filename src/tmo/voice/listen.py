@@ -6,17 +6,22 @@ What is heard is text, and goes to the session like typed text; with it goes the
 confidence (the posterior probability of the words it heard), which the session uses to ask
 back instead of applying a rule it may have misheard (tmo.voice.confirm). pocketsphinx and
 sounddevice are the `voice` extra; nothing else in tmo needs them.
+
+Before any of it, a recording's header is checked field by field (tmo.voice.wav), and whether it
+holds speech at all (tmo.voice.activity): silence, near-silence, noise and tones are heard as
+nothing — no words, confidence 0 — without reaching the recognizer. What does reach it is heard
+the same way whatever was heard before: the feature state starts afresh for each utterance, and
+exact zeros (digital silence around the words, on which the decoder's choice between equal paths
+depended on what it had decoded before) get a fixed dither of ±1 LSB.
 """
 
 from __future__ import annotations
 
 import hashlib
-import io
 import math
 import os
 import re
 import tempfile
-import wave
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
@@ -25,10 +30,12 @@ from typing import Any
 import numpy as np
 
 from tmo.errors import TmoError
+from tmo.voice.activity import activity
 from tmo.voice.language_model import arpa
+from tmo.voice.wav import MAX_FILE_BYTES, MAX_SECONDS, WavError, parse_header
 
 RATE = 16000  # what the bundled acoustic model was trained on
-MAX_SECONDS = 30.0  # one utterance; longer audio is refused, not cut
+DITHER_SEED = 0  # the same dither for every utterance: the same WAV is always heard the same way
 # pocketsphinx's options beyond its defaults: wider search beams (its defaults prune paths that
 # would win: on the labelled set, 77% of intended readings with them, 82% without; ~2x the time).
 DECODER: dict[str, Any] = {"beam": 1e-60, "wbeam": 1e-40, "lpbeam": 1e-60, "lponlybeam": 1e-50}
@@ -43,13 +50,17 @@ class Heard:
     text: str  # the words heard, lower case; "" when nothing was
     confidence: float  # the posterior probability of those words, 0 to 1
     seconds: float  # how long the utterance was
+    speech: bool = True  # False: no speech in it (silence, noise, a tone), and it was not decoded
+    why: str = ""  # when there was no speech, what there was instead
 
     def record(self) -> dict[str, Any]:
-        return {
+        record = {
             "heard": self.text,
             "confidence": round(self.confidence, 4),
             "seconds": round(self.seconds, 2),
+            "speech": self.speech,
         }
+        return record if self.speech else {**record, "no_speech": self.why}
 
 
 def recognizer_library() -> Any:
@@ -64,40 +75,46 @@ def recognizer_library() -> Any:
 
 
 def read_wav(source: str | Path | bytes) -> np.ndarray:
-    """A WAV file (a path, or its bytes) as 16 kHz mono 16-bit samples: any rate, mono or
-    stereo, 8/16/32-bit PCM. Anything else is refused with what it is."""
+    """A WAV file (a path, or its bytes) as 16 kHz mono 16-bit samples: 8 to 48 kHz, mono or
+    stereo, 8- or 16-bit PCM (tmo.voice.wav checks the header). Anything else is refused with
+    what it is."""
     name = "the audio" if isinstance(source, bytes) else str(source)
+    data = source if isinstance(source, bytes) else _file_bytes(Path(source))
     try:
-        with wave.open(io.BytesIO(source) if isinstance(source, bytes) else str(source), "rb") as w:
-            rate, channels, width, count = (
-                w.getframerate(),
-                w.getnchannels(),
-                w.getsampwidth(),
-                w.getnframes(),
+        header = parse_header(data, name)
+    except WavError as error:
+        raise ListenError(str(error)) from None
+    raw = data[header.data_offset : header.data_offset + header.data_bytes]
+    if header.bits == 8:
+        samples = (np.frombuffer(raw, dtype=np.uint8).astype(np.float64) - 128.0) * 256.0
+    else:
+        samples = np.frombuffer(raw, dtype="<i2").astype(np.float64)
+    return to_rate(samples.reshape(-1, header.channels).mean(axis=1), header.rate)
+
+
+def _file_bytes(path: Path) -> bytes:
+    try:
+        size = path.stat().st_size
+        if size > MAX_FILE_BYTES:
+            raise ListenError(
+                f"{path} is {size} bytes; a recording of at most {MAX_SECONDS:.0f} s is at most {MAX_FILE_BYTES}"
             )
-            if count / max(rate, 1) > MAX_SECONDS:
-                raise ListenError(
-                    f"{name} is {count / rate:.0f} s long; one utterance is at most {MAX_SECONDS:.0f} s"
-                )
-            raw = w.readframes(count)
+        return path.read_bytes()
     except FileNotFoundError:
-        raise ListenError(f"no audio file at {name}") from None
-    except (wave.Error, EOFError) as error:
-        raise ListenError(f"{name} is not a PCM WAV file ({error})") from None
-    kinds = {1: np.uint8, 2: np.int16, 4: np.int32}
-    if width not in kinds or rate <= 0:
-        raise ListenError(f"{name}: {8 * width}-bit samples at {rate} Hz cannot be read; use 16-bit PCM")
-    samples = np.frombuffer(raw[: len(raw) - len(raw) % (width * channels)], dtype=kinds[width]).astype(
-        np.float64
-    )
-    if width == 1:
-        samples = (samples - 128.0) * 256.0
-    elif width == 4:
-        samples /= 65536.0
-    samples = samples.reshape(-1, channels).mean(axis=1)
-    if samples.size == 0:
-        raise ListenError(f"{name} holds no sound")
-    return to_rate(samples, rate)
+        raise ListenError(f"no audio file at {path}") from None
+    except IsADirectoryError:
+        raise ListenError(f"{path} is a folder, not an audio file") from None
+
+
+def dithered(samples: np.ndarray) -> np.ndarray:
+    """`samples` with every exact zero replaced by -1, 0 or +1 from a fixed seed: digital silence
+    becomes the quietest noise, the same for every utterance of the same length."""
+    pcm = np.array(samples, dtype=np.int16)
+    zeros = pcm == 0
+    if zeros.any():
+        noise = np.random.default_rng(DITHER_SEED).integers(-1, 2, size=len(pcm), dtype=np.int16)
+        pcm[zeros] = noise[zeros]
+    return pcm
 
 
 def to_rate(samples: np.ndarray, rate: int) -> np.ndarray:
@@ -112,6 +129,28 @@ def to_rate(samples: np.ndarray, rate: int) -> np.ndarray:
 
 def spoken_words(sentence: str) -> list[str]:
     return re.sub(r"[^a-z' ]", " ", sentence.lower()).split()
+
+
+def sources(interpreter: Any) -> tuple[list[tuple[str, float]], set[str]]:
+    """The weighted sentences and the vocabulary a recognizer for `interpreter` is built from:
+    the kitchen's lexicon's forms, a task lexicon's, or a phrasebook's."""
+    from tmo.language.words import Lexicon as TaskLexicon
+    from tmo.voice import forms
+
+    lexicon = getattr(interpreter, "lexicon", None)
+    if isinstance(lexicon, TaskLexicon):  # the directive reader
+        if lexicon.sentence_forms is not None:
+            sentences, vocabulary = lexicon.sentence_forms()
+            return list(sentences), set(vocabulary)
+        made = forms.task_lexicon_forms(lexicon)
+        # the words of its forms and names, not every word the reader knows: a wider floor
+        # of single words makes the recognizer hear more of them where there are none
+        return list(made), {w for sentence, _ in made for w in sentence.split()} | set(lexicon.words())
+    if hasattr(interpreter, "lexicon"):
+        return list(forms.lexicon_forms(interpreter.lexicon)), set(interpreter.known_words)
+    if hasattr(interpreter, "book"):
+        return list(forms.phrasebook_forms(interpreter.book)), set(interpreter.known)
+    raise ListenError(f"no sentence forms are known for a {type(interpreter).__name__}")
 
 
 class Recognizer:
@@ -141,26 +180,19 @@ class Recognizer:
     @classmethod
     def for_interpreter(cls, interpreter: Any) -> Recognizer:
         """The recognizer for a session's interpreter: the kitchen's (a lexicon) or a phrasebook's."""
-        from tmo.language.words import Lexicon as TaskLexicon
-        from tmo.voice import forms
-
-        lexicon = getattr(interpreter, "lexicon", None)
-        if isinstance(lexicon, TaskLexicon):  # the directive reader
-            if lexicon.sentence_forms is not None:
-                return cls(*lexicon.sentence_forms())
-            made = forms.task_lexicon_forms(lexicon)
-            # the words of its forms and names, not every word the reader knows: a wider floor
-            # of single words makes the recognizer hear more of them where there are none
-            return cls(made, {w for sentence, _ in made for w in sentence.split()} | lexicon.words())
-        if hasattr(interpreter, "lexicon"):
-            return cls(forms.lexicon_forms(interpreter.lexicon), interpreter.known_words)
-        if hasattr(interpreter, "book"):
-            return cls(forms.phrasebook_forms(interpreter.book), interpreter.known)
-        raise ListenError(f"no sentence forms are known for a {type(interpreter).__name__}")
+        return cls(*sources(interpreter))
 
     def transcribe(self, samples: np.ndarray) -> Heard:
-        """One utterance, 16 kHz mono 16-bit samples."""
+        """One utterance, 16 kHz mono 16-bit samples; without speech in it, nothing is heard."""
         pcm = np.ascontiguousarray(samples, dtype=np.int16)
+        found = activity(pcm)
+        if not found.speech:
+            return Heard("", 0.0, len(pcm) / RATE, speech=False, why=found.why)
+        return self.decode(pcm)
+
+    def decode(self, samples: np.ndarray) -> Heard:
+        """What the recognizer hears in `samples`, speech or not (transcribe checks first)."""
+        pcm = dithered(samples)
         # Feature extraction adapts as it hears (cepstral mean normalisation): it starts afresh,
         # so what is heard does not depend on what was heard before.
         self.decoder.reinit_feat()
@@ -224,16 +256,17 @@ def microphone_frames() -> Iterator[bytes]:  # pragma: no cover - needs a sound 
 
 
 NOTHING_HEARD = "I did not hear any words; please say it again."
+NO_SPEECH = "I heard no speech, only {why}; please say it again."
 
 
 def hear(session: Any, heard: Heard) -> dict[str, Any]:
     """What was heard, to a session: the words go in as its input, with their confidence; an
-    utterance with no words in it changes nothing and is not journaled."""
+    utterance with no words in it (or no speech at all) changes nothing and is not journaled."""
     if not heard.text:
         return {
             "input": "",
             "heard": heard.record(),
-            "understood": {"kind": "not_heard"},
-            "reply": NOTHING_HEARD,
+            "understood": {"kind": "not_heard" if heard.speech else "no_speech"},
+            "reply": NOTHING_HEARD if heard.speech else NO_SPEECH.format(why=heard.why),
         }
     return session.handle(heard.text, heard.confidence)
