@@ -1,6 +1,9 @@
 """The reproduction: the quick protocol end to end, determinism, and the pieces it is made of."""
 
 import json
+import os
+import re
+import sys
 
 import pytest
 from typer.testing import CliRunner
@@ -102,6 +105,30 @@ def test_a_failing_job_is_reported_with_its_name_and_traceback(where, ray_execut
     with pytest.raises(JobFailed, match="fig3 with no protocol") as failure:
         executor.run([broken])
     assert "Traceback" in failure.value.trace and "AttributeError" in failure.value.trace
+
+
+@pytest.mark.parametrize("where", ["local", "ray"])
+@pytest.mark.parametrize(
+    ("fn", "args", "says"),
+    [
+        (os._exit, (3,), "ended without a result|a worker process died"),
+        (sys.exit, ("bye",), "SystemExit: bye"),
+    ],
+    ids=["os._exit", "sys.exit"],
+)
+def test_a_job_whose_worker_dies_ends_the_run_with_a_failure_naming_it(where, fn, args, says, ray_executor):
+    """A job that kills its worker process (os._exit, as a segfault or the out-of-memory killer
+    would) surfaced from Ray as WorkerCrashedError and from the pool as BrokenProcessPool."""
+    from tmo.experiments.executors import RayExecutor
+
+    # on the test's Ray instance, without Ray's retries of a lost worker (each takes seconds)
+    executor = LocalExecutor(1) if where == "local" else RayExecutor(retries=0)
+    with pytest.raises(JobFailed, match="job the crashing job failed") as failure:
+        executor.run([Job("the crashing job", fn, args, 1)])
+    assert failure.value.name == "the crashing job" and re.search(says, failure.value.trace)
+    if where == "ray":
+        assert fn is sys.exit or "after 0 retries (WorkerCrashedError" in failure.value.trace
+    assert executor.run([Job("a job after it", len, ("abc",), 1)]) == [3]  # the executor still works
 
 
 def test_seeds_widen_the_protocol():
