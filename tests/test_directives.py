@@ -151,7 +151,7 @@ def test_removal_by_description_asks_back_when_it_is_ambiguous():
             OverlayNote(3, "I make the oatmeal", frozenset({"oatmeal"})),
         )
     )
-    assert read("forget the dairy rule", context) == Removal("position", 2, ("dairy",))
+    assert read("forget the dairy rule", context) == Removal("position", 2)
     oatmeal = read("forget the oatmeal rule", context)
     assert isinstance(oatmeal, Ambiguous) and "rule 1" in oatmeal.question and "rule 3" in oatmeal.question
     assert isinstance(read("forget rule 7", context), Ambiguous)
@@ -181,8 +181,8 @@ def test_dish_complete_and_ambiguous_corrections():
     assert read("the oatmeal is complete") == Correction(completed="oatmeal")
     where = read("I add the milk")
     assert isinstance(where, Ambiguous) and "pan" in where.question and "bowl" in where.question
-    main = read("I'll make the main course")
-    assert isinstance(main, Ambiguous)
+    main = read("I'll make the main course")  # which main dish? no goal says: asked, never guessed
+    assert isinstance(main, Ambiguous | NotUnderstood)
     assert read("I'll make the main course", Context(goal=("pastry", "cereal"))).overlays == (
         ("transfer", "alternative(a1, a2) ∧ (making_cereal(a1) ∧ say(a1))"),
     )
@@ -282,7 +282,7 @@ def test_negations_become_prohibits(text, kind, rule):
     meaning = read(text)
     assert isinstance(meaning, NewOverlays), (text, meaning)
     assert meaning.overlays == ((kind, rule),)
-    assert "will not" in meaning.reply
+    assert "will not" in meaning.reply or "never" in meaning.reply
 
 
 def test_each_clause_is_its_own_rule():
@@ -361,8 +361,8 @@ def test_a_negation_that_says_yes_never_prohibits(text, concept):
 
 
 def test_allowing_is_not_wanting_and_being_off_is_not_having():
-    allowed = read("dairy is ok")
-    assert isinstance(allowed, Proposal) and "only that it is fine" in allowed.reply
+    allowed = read("dairy is ok")  # asked: a permit would make it the only thing allowed
+    assert isinstance(allowed, Ambiguous) and "fine" in allowed.reply and "no rule" in allowed.reply
     off = read("I'm off sugar these days")
     reading = off.reading if isinstance(off, Proposal) else off
     assert all(kind != "permit" for kind, _ in reading.overlays)

@@ -13,6 +13,7 @@ from typer.testing import CliRunner
 
 from tmo.cli import app
 from tmo.kitchen.actions import alternative_of
+from tmo.kitchen.lexicon import rule_phrase
 from tmo.kitchen.meals import all_meals, sample_meals
 from tmo.kitchen.task import kitchen_session
 from tmo.language.explain import describe_rule
@@ -208,7 +209,7 @@ def test_resume_after_kill_9_restores_the_overlays_exactly(model_dir, tmp_path):
     process.wait()
     assert len(journal.read_text().splitlines()) == 1 + len(given)
 
-    resumed = terminal.resume(journal)
+    resumed = terminal.resume(journal, spec="tmo.kitchen.task:task")
     straight = terminal.run_script(new_session(model_dir), given)
     assert [str(e.overlay) for e in resumed.stack] == [
         r for o in rules_in_force(straight, len(straight["events"]) - 1) for r in o["rules"]
@@ -220,14 +221,14 @@ def test_resume_after_kill_9_restores_the_overlays_exactly(model_dir, tmp_path):
 
 def test_resume_refuses_a_changed_model(model_dir, tmp_path):
     journal = tmp_path / "j.jsonl"
-    session = terminal.start(None, str(model_dir), 0, journal, preference=MEAL.index)
+    session = terminal.start("tmo.kitchen.task:task", str(model_dir), 0, journal, preference=MEAL.index)
     session.handle("step")
     session.journal.close()
     header = json.loads(journal.read_text().splitlines()[0])
     header["model_sha256"] = "0" * 64
     journal.write_text("\n".join([json.dumps(header), *journal.read_text().splitlines()[1:]]) + "\n")
     with pytest.raises(SessionError, match="has changed"):
-        terminal.resume(journal)
+        terminal.resume(journal, spec="tmo.kitchen.task:task")
 
 
 def test_session_command_errors_are_clear(model_dir, tmp_path):
@@ -242,12 +243,13 @@ def test_session_command_errors_are_clear(model_dir, tmp_path):
 
 def test_rules_in_english():
     text = describe_rule(
-        "prohibit", parse_rule("one_completed_dish(s) -> dairy(a) | uses_milk(a)"), ("oatmeal", "pastry")
+        "prohibit", parse_rule("one_completed_dish(s) -> dairy(a) | uses_milk(a)"), rule_phrase
     )
     assert text == "while one dish is done, I never do either anything dairy or steps with the milk"
     transfer = describe_rule(
-        "transfer", parse_rule("alternative(a1, a2) & making_oatmeal(a1) & say(a1)"), ("oatmeal",)
+        "transfer", parse_rule("alternative(a1, a2) & making_oatmeal(a1) & say(a1)"), rule_phrase
     )
+    assert describe_rule("prohibit", parse_rule("north(a)")) == "I never do anything north"
     assert transfer == "I take the alternative of each step that is steps of the oatmeal and telling you how"
 
 
@@ -319,14 +321,16 @@ def test_a_scripted_session_settles_an_ask_back_with_yes(model_dir, tmp_path):
 
 
 def test_why_after_the_rule_that_shaped_the_step_was_revoked(model_dir, tmp_path):
-    session = terminal.start(None, str(model_dir), 0, tmp_path / "j.jsonl", preference=MEAL.index)
+    session = terminal.start(
+        "tmo.kitchen.task:task", str(model_dir), 0, tmp_path / "j.jsonl", preference=MEAL.index
+    )
     session.handle("let's make the pastry first, and then the oatmeal")
     session.handle("step")
     session.handle("forget the last rule")
     reply = session.handle("why did you do that?")["reply"]  # the trace, not the live stack, answers
     assert reply.startswith(("I chose", "My policy preferred"))
     session.journal.close()
-    resumed = terminal.resume(tmp_path / "j.jsonl")
+    resumed = terminal.resume(tmp_path / "j.jsonl", spec="tmo.kitchen.task:task")
     assert [e.overlay.rule for e in resumed.stack] == [e.overlay.rule for e in session.stack]
 
 
@@ -369,7 +373,7 @@ def test_rule_numbers_are_stable_for_the_life_of_a_rule(model_dir):
 
 
 def journaled(model_dir, path, inputs=("step", "don't use anything with dairy", "step")):
-    session = terminal.start(None, str(model_dir), 0, path, preference=MEAL.index)
+    session = terminal.start("tmo.kitchen.task:task", str(model_dir), 0, path, preference=MEAL.index)
     for text in inputs:
         session.handle(text)
     session.journal.close()
@@ -381,13 +385,13 @@ def test_a_complete_last_entry_without_its_newline_is_kept_and_a_cut_off_one_is_
     straight = journaled(model_dir, path).transcript()
     path.write_bytes(path.read_bytes()[:-1])  # the newline of the last entry never reached the disk
     notices = []
-    resumed = terminal.resume(path, notices.append)
+    resumed = terminal.resume(path, notices.append, spec="tmo.kitchen.task:task")
     assert resumed.transcript() == straight and notices == []
     resumed.handle("run 2")  # appended on a line of its own: the file is whole again
     resumed.journal.close()
     assert read_journal(path).inputs[-2:] == ["step", "run 2"] and path.read_bytes().endswith(b"\n")
     path.write_bytes(path.read_bytes() + b'{"type": "input", "text": "forget')
-    again = terminal.resume(path, notices.append)
+    again = terminal.resume(path, notices.append, spec="tmo.kitchen.task:task")
     assert len(again.events) == 4 and len(notices) == 1 and "cut off" in notices[0] and "forget" in notices[0]
     again.journal.close()
     assert path.read_bytes().endswith(b'"run 2"}\n')  # the cut-off tail is gone from disk too
@@ -404,7 +408,7 @@ def read_journal(path):
 @pytest.mark.parametrize("how", ["deleted", "replaced"])
 def test_a_journal_deleted_or_replaced_mid_session_stops_it_naming_the_file(model_dir, tmp_path, how):
     path = tmp_path / "j.jsonl"
-    session = terminal.start(None, str(model_dir), 0, path, preference=MEAL.index)
+    session = terminal.start("tmo.kitchen.task:task", str(model_dir), 0, path, preference=MEAL.index)
     session.handle("step")
     path.unlink()
     if how == "replaced":
@@ -436,7 +440,7 @@ def test_a_damaged_journal_is_refused_naming_what_is_wrong(model_dir, tmp_path, 
     journaled(model_dir, path, ["step"])
     path.write_text("\n".join(change(path.read_text().splitlines())) + "\n")
     with pytest.raises(JournalError, match=message):
-        terminal.resume(path)
+        terminal.resume(path, spec="tmo.kitchen.task:task")
     result = CliRunner().invoke(app, ["session", "--resume", str(path)])
     assert result.exit_code == 2 and "Traceback" not in result.output
 
@@ -452,7 +456,7 @@ def test_invalid_utf8_in_a_journal_or_script_names_the_file_and_line(model_dir, 
     journaled(model_dir, path, ["step"])
     path.write_bytes(path.read_bytes() + b'{"type": "input", "text": "caf\xe9"}\n')
     with pytest.raises(JournalError, match="line 3: not UTF-8"):
-        terminal.resume(path)
+        terminal.resume(path, spec="tmo.kitchen.task:task")
     script = tmp_path / "script.txt"
     script.write_bytes(b"step\nno caf\xe9\n")
     result = CliRunner().invoke(
@@ -478,12 +482,12 @@ def test_invalid_utf8_typed_on_stdin_is_refused_and_the_session_goes_on(model_di
 def test_a_line_the_session_cannot_take_is_answered_and_never_journaled(model_dir, tmp_path, text):
     path = tmp_path / "j.jsonl"
     session = journaled(model_dir, path, ["step"])
-    resumed = terminal.resume(path)
+    resumed = terminal.resume(path, spec="tmo.kitchen.task:task")
     event = resumed.handle(text)
     assert event["refused"] and event["reply"] and len(resumed.events) == 1
     resumed.journal.close()
     assert read_journal(path).inputs == ["step"]
-    assert terminal.resume(path).transcript() == session.transcript()
+    assert terminal.resume(path, spec="tmo.kitchen.task:task").transcript() == session.transcript()
 
 
 def test_a_journal_that_cannot_be_written_is_named(model_dir, tmp_path):
@@ -496,7 +500,7 @@ def test_a_journal_that_cannot_be_written_is_named(model_dir, tmp_path):
             pytest.skip("no way to make a file unwritable here (chattr failed and we are root)")
     try:
         with pytest.raises(JournalError, match=f"cannot write the journal {path}"):
-            terminal.resume(path)
+            terminal.resume(path, spec="tmo.kitchen.task:task")
         result = CliRunner().invoke(app, ["session", "--resume", str(path)])
         assert result.exit_code == 2 and "cannot write the journal" in result.output
     finally:
@@ -506,11 +510,13 @@ def test_a_journal_that_cannot_be_written_is_named(model_dir, tmp_path):
 
 def test_resume_honours_the_journals_backend(model_dir, tmp_path):
     path = tmp_path / "j.jsonl"
-    session = terminal.start(None, str(model_dir), 0, path, backend="prolog", preference=MEAL.index)
+    session = terminal.start(
+        "tmo.kitchen.task:task", str(model_dir), 0, path, backend="prolog", preference=MEAL.index
+    )
     session.handle("don't use anything with dairy")
     session.handle("step")
     session.journal.close()
-    resumed = terminal.resume(path)
+    resumed = terminal.resume(path, spec="tmo.kitchen.task:task")
     assert resumed.stack.backend == "prolog" and resumed.transcript() == session.transcript()
 
 

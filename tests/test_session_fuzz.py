@@ -89,13 +89,15 @@ def test_random_scripts_never_escape_and_every_journal_resumes_to_the_same_sessi
     screen = Console(file=io.StringIO(), width=100)
     with tempfile.TemporaryDirectory() as scratch:
         journal = Path(scratch) / "j.jsonl"
-        session = terminal.start(None, str(model_dir), seed, journal, preference=meal.index)
+        session = terminal.start(
+            "tmo.kitchen.task:task", str(model_dir), seed, journal, preference=meal.index
+        )
         for text in script:
             # what the person typed is printed as text: no markup crash, no text eaten
             terminal.report(session.handle(text), screen)
         terminal.show(session, screen)
         session.journal.close()
-        resumed = terminal.resume(journal)
+        resumed = terminal.resume(journal, spec="tmo.kitchen.task:task")
         resumed.journal.close()
         assert resumed.transcript() == session.transcript()
         assert [e.overlay.rule for e in resumed.stack] == [e.overlay.rule for e in session.stack]

@@ -137,7 +137,7 @@ def test_a_session_journals_what_it_heard_and_asks_again_for_a_misheard_yes(mode
     from tmo.session import terminal
 
     path = tmp_path / "j.jsonl"
-    session = terminal.start(None, str(model_dir), 0, path, "compiled", MEAL.index, True)
+    session = terminal.start("tmo.kitchen.task:task", str(model_dir), 0, path, "compiled", MEAL.index, True)
     assert session.handle("never use milk", 0.2)["understood"]["kind"] == "proposal"
     assert session.rules() == []
     unsure = session.handle("yes", 0.1)
@@ -156,7 +156,7 @@ def test_a_session_journals_what_it_heard_and_asks_again_for_a_misheard_yes(mode
     assert session.handle("no", 0.9)["understood"]["kind"] == "declined"
     contents = read(path)
     assert contents.confidences == [0.2, 0.1, 0.95, 0.8, 0.1, 0.9, 0.1, 0.9]
-    resumed = terminal.resume(path)
+    resumed = terminal.resume(path, spec="tmo.kitchen.task:task")
     assert resumed.transcript()["events"] == session.transcript()["events"]
     with pytest.raises(ValueError, match="from 0 to 1"):
         session.handle("step", float("nan"))

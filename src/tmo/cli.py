@@ -265,6 +265,9 @@ def _check_backend(backend: str) -> None:
             raise typer.Exit(2) from None
 
 
+DEFAULT_TASK = "tmo.kitchen.task:task"
+
+
 def _kitchen_default(task: str | None) -> str | None:
     """For the kitchen (the default task) with no model given: the cached default model, trained
     with a progress bar the first time, so that a journal names the model it ran."""
@@ -380,7 +383,9 @@ def session(
         lines = terminal.read_script(Path(script)) if script else None  # before anything is journaled
         if resume:
             active = terminal.resume(
-                Path(resume), lambda notice: console.print(f"[yellow]{escape(notice)}[/]"), task
+                Path(resume),
+                lambda notice: console.print(f"[yellow]{escape(notice)}[/]"),
+                spec=task or DEFAULT_TASK,
             )
             console.print(f"resumed {escape(resume)}: {len(active.events)} inputs replayed")
         else:
@@ -392,7 +397,7 @@ def session(
                 Path(journal).parent.mkdir(parents=True, exist_ok=True)
             journal_path = Path(journal) if journal else None
             model = model or _kitchen_default(task)
-            active = terminal.start(task, model, seed, journal_path, backend, meal, overlays)
+            active = terminal.start(task or DEFAULT_TASK, model, seed, journal_path, backend, meal, overlays)
             if journal:
                 console.print(
                     f"journal: {escape(journal)} (resume with: tmo session --resume {escape(journal)}"
@@ -460,7 +465,9 @@ def console_command(
             recognizer_library(), espeak()  # both there, or one line saying which is missing
         from tmo.session import terminal
 
-        first = terminal.start(task, model or _kitchen_default(task), seed, None, backend, meal)
+        first = terminal.start(
+            task or DEFAULT_TASK, model or _kitchen_default(task), seed, None, backend, meal
+        )
         chosen_task, policy = first.task, first.model
         app_ = create_app(
             lambda: Session(chosen_task, policy, seed=seed, backend=backend, preference=meal),

@@ -20,7 +20,7 @@ ITEM_NAMES = {
     "cocopuffs": ("coco puffs", "cocoa puffs", "chocolate puffs", "puffs"),
     "jellypastry": ("jelly pastry", "jelly pastries", "jelly"),
     "measuringcup": ("measuring cup", "cup"),
-    "mixingspoon": ("mixing spoon", "serving spoon", "stirring spoon"),
+    "mixingspoon": ("mixing spoon", "serving spoon", "stirring spoon", "spoon"),  # "the spoon": which?
     "eatingspoon": ("eating spoon", "spoon"),
     "roll": ("bread roll",),
     "blueberry": ("blueberries",),
@@ -240,6 +240,8 @@ def kitchen_words():
         )
     for shelf, names in old.shelves.items():
         shelf_names = tuple(f"{n} {word}" for n in names for word in ("shelf", "shelves"))
+        if "middle" in shelf:  # "the middle shelves": all three of them, or the one in the middle?
+            shelf_names += ("middle shelves",)
         said = f"anything from the {shelf.replace('_', ' ')} shelf"
         concepts.append(Concept(f"{shelf}_shelf", "thing", shelf_names, said, avoid=f"from_{shelf}_shelf(a)"))
     for appliance, names in old.appliances.items():
@@ -250,7 +252,8 @@ def kitchen_words():
         concepts.append(
             Concept(dish, "subgoal", names, f"the {dish}", avoid=f"making_{dish}(a)", want=f"making_{dish}(a)", holds=f"{dish}_done(s)")
         )  # fmt: skip
-    concepts.append(Concept("main", "subgoal", old.main_names, "the main dish"))
+    mains = tuple(d for d in old.dishes if d != "pastry")
+    concepts.append(Concept("main", "subgoal", old.main_names, "the main dish", among=mains))
     concepts.append(
         Concept(
             "berries",
@@ -263,6 +266,10 @@ def kitchen_words():
     concepts.append(
         Concept("first_dish", "thing", ("first dish", "one dish", "one of the dishes", "first course"),
                 "the first dish", holds="¬no_completed_dish(s)")
+    )  # fmt: skip
+    concepts.append(
+        Concept("no_dish", "thing", ("no dish", "neither dish", "none of the dishes", "no dishes"),
+                "no dish", holds="no_completed_dish(s)")
     )  # fmt: skip
     concepts.append(
         Concept("both_dishes", "thing", ("both dishes", "both", "two dishes", "everything"), "both dishes",
@@ -279,6 +286,8 @@ def kitchen_words():
         examples=_EXAMPLES,
         episodic=False,
         sentence_forms=_sentence_forms,
+        class_words={"SOMETHING": ("food", "meal", "breakfast", "dish", "ingredients", "ingredient")},
+        spellings={"micro": "microwave", "nuke": "microwave"},
     )
 
 
@@ -337,8 +346,35 @@ def _command(verb: str, things, who: str, particle: str) -> str | None:
         if places:
             return f"pour({first}, {places[0]}, {who})"
         options = [c for c in lexicon.containers if lexicon.has_action(f"pour({first}, {c}, {who})")]
-        if len(options) == 1:
-            return f"pour({first}, {options[0]}, {who})"
+        if options:
+            return tuple(f"pour({first}, {c}, {who})" for c in options)
         if not options and lexicon.has_action(f"put_in_microwave({first}, {who})"):
             return f"put_in_microwave({first}, {who})"
     return None
+
+
+_STATE_PHRASES = {
+    "no_completed_dish": "no dish is done yet",
+    "one_completed_dish": "one dish is done",
+    "two_completed_dish": "both dishes are done",
+    "¬two_completed_dish": "the meal is not done",
+}
+
+
+def rule_phrase(name: str) -> str | None:
+    """How a person says one of the kitchen's predicates in a rule written as logic
+    (tmo.language.explain.describe_rule): "steps of the oatmeal", "anything from the top shelf"."""
+    if name in _STATE_PHRASES:
+        return _STATE_PHRASES[name]
+    if name.startswith("making_"):
+        what = name.removeprefix("making_")
+        return (
+            f"steps of the {what}"
+            if what in DISH_NAMES
+            else f"steps toward something {what.replace('_', '-')}"
+        )
+    if name.startswith("uses_"):
+        return f"steps with the {name.removeprefix('uses_')}"
+    if name.startswith("from_") and name.endswith("_shelf"):
+        return f"anything from the {name[5:-6].replace('_', ' ')} shelf"
+    return {"do": "what I do myself", "say": "telling you how"}.get(name)

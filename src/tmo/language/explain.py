@@ -10,20 +10,20 @@ import numpy as np
 from tmo.logic.ast import And, Const, Formula, Implies, Not, Or, Pred, Rule
 from tmo.overlays import Shaped
 
-STATE_PHRASES = {
-    "no_completed_dish": "no dish is done yet",
-    "one_completed_dish": "one dish is done",
-    "two_completed_dish": "both dishes are done",
-}
+PredicatePhrase = Callable[[str], str | None]  # a predicate's name -> how a person says it, or None
 
 
-def describe_rule(kind: str, rule: Rule, dish_names: Sequence[str] = ()) -> str:
-    """A rule in English, for overlays that came as rules rather than as sentences."""
-    when = f"while {_phrase(rule.pre, dish_names)}, " if rule.pre is not None else ""
+def describe_rule(kind: str, rule: Rule, phrase: PredicatePhrase | None = None) -> str:
+    """A rule in English, for overlays that came as rules rather than as sentences; `phrase`
+    says a task's predicates in its own words (a task's lexicon module may give one)."""
+    said = phrase or (lambda _name: None)
+    when = f"while {_phrase(rule.pre, said)}, " if rule.pre is not None else ""
     if kind == "transfer":
-        return f"{when}I take the alternative of each step that is {_phrase(_without_relation(rule.post), dish_names)}"
+        return (
+            f"{when}I take the alternative of each step that is {_phrase(_without_relation(rule.post), said)}"
+        )
     verb = "I only do" if kind == "permit" else "I never do"
-    return f"{when}{verb} {_phrase(rule.post, dish_names)}"
+    return f"{when}{verb} {_phrase(rule.post, said)}"
 
 
 def _without_relation(formula: Formula) -> Formula:
@@ -33,41 +33,20 @@ def _without_relation(formula: Formula) -> Formula:
     return formula
 
 
-def _phrase(formula: Formula, dishes: Sequence[str]) -> str:
+def _phrase(formula: Formula, said: PredicatePhrase) -> str:
     if isinstance(formula, Const):
         return "anything" if formula.value else "nothing"
     if isinstance(formula, Not):
-        inner = formula.child
-        if isinstance(inner, Pred) and inner.name == "two_completed_dish":
-            return "the meal is not done"
-        return f"not {_phrase(inner, dishes)}"
+        if isinstance(formula.child, Pred) and said(f"¬{formula.child.name}"):
+            return str(said(f"¬{formula.child.name}"))
+        return f"not {_phrase(formula.child, said)}"
     if isinstance(formula, And):
-        return " and ".join(_phrase(c, dishes) for c in formula.children)
+        return " and ".join(_phrase(c, said) for c in formula.children)
     if isinstance(formula, Or):
-        return "either " + " or ".join(_phrase(c, dishes) for c in formula.children)
+        return "either " + " or ".join(_phrase(c, said) for c in formula.children)
     if isinstance(formula, Implies):
-        return f"if {_phrase(formula.antecedent, dishes)} then {_phrase(formula.consequent, dishes)}"
-    return _predicate(formula, dishes)
-
-
-def _predicate(pred: Pred, dishes: Sequence[str]) -> str:
-    name = pred.name
-    if name in STATE_PHRASES:
-        return STATE_PHRASES[name]
-    if name.startswith("making_"):
-        what = name.removeprefix("making_")
-        return (
-            f"steps of the {what}" if what in dishes else f"steps toward something {what.replace('_', '-')}"
-        )
-    if name.startswith("uses_"):
-        return f"steps with the {name.removeprefix('uses_')}"
-    if name.startswith("from_") and name.endswith("_shelf"):
-        return f"anything from the {name[5:-6].replace('_', ' ')} shelf"
-    if name == "do":
-        return "what I do myself"
-    if name == "say":
-        return "telling you how"
-    return f"anything {name.replace('_', '-')}"
+        return f"if {_phrase(formula.antecedent, said)} then {_phrase(formula.consequent, said)}"
+    return said(formula.name) or f"anything {formula.name.replace('_', '-')}"
 
 
 # -- decisions -------------------------------------------------------------------------------
@@ -112,7 +91,7 @@ def why_not(
     numbered: Callable[[int], int],
 ) -> str:
     """Why the robot is not doing anything about `subject` (the actions `candidates`; `subject` as a
-    person names it, article and all: "the milk", "“go north”")."""
+    person names it, article and all: "the passenger", "“go north”")."""
     if not candidates:
         return f"I have no action with {subject}."
     chosen = int(np.argmax(shaped.probs))

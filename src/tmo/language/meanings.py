@@ -13,9 +13,11 @@ from dataclasses import dataclass, field
 class NewOverlays:
     overlays: tuple[tuple[str, str], ...]  # (kind, rule), rules written with the domain's predicates
     description: str  # the robot's reading, in plain English
-    goal: tuple[str, ...] | None = None  # the dish types, in order, when the directive sets a goal
-    keywords: frozenset[str] = frozenset()  # what the overlay is about, for "forget the dairy rule"
-    permits: frozenset[str] = frozenset()  # what its permits favour (a property, a dish): the polarity check
+    goal: tuple[str, ...] | None = None  # the subgoals, in order, when the directive sets a goal
+    keywords: frozenset[str] = frozenset()  # what the overlay is about, for "forget the north rule"
+    permits: frozenset[str] = (
+        frozenset()
+    )  # what its permits favour (a property, a subgoal): the polarity check
     avoids: frozenset[str] = frozenset()  # what its prohibits leave out, by the same names
     doubt: str = ""  # why the reader would rather ask first, if it would
     kind: str = field(default="overlay", init=False)
@@ -88,7 +90,7 @@ class Removal:
 
 @dataclass(frozen=True)
 class Correction:
-    action: str | None = None  # an action term, e.g. "pour(milk, pan, do)"
+    action: str | None = None  # an action term, e.g. "north" or "pick(box, rack)"
     completed: str | None = None  # a subgoal the person says is done
     kind: str = field(default="correction", init=False)
 
@@ -123,7 +125,7 @@ class Command:
 @dataclass(frozen=True)
 class Question:
     asks: str  # "why", "why_not", "rules", "strategy"
-    subject: str | None = None  # an item or dish, for "why not the milk?"
+    subject: str | None = None  # a concept's key, for "why not go north?"
     kind: str = field(default="question", init=False)
 
     @property
@@ -173,4 +175,4 @@ class OverlayNote:
 @dataclass(frozen=True)
 class Context:
     overlays: tuple[OverlayNote, ...] = ()
-    goal: tuple[str, ...] = ()  # the dish types of the current goal
+    goal: tuple[str, ...] = ()  # the subgoals of the current goal

@@ -86,7 +86,7 @@ def normalize(
         and words[-1] in TRAILING_FILLER | BREAKS
         and words[-2] not in ("is", "are", "be", "was")
     ):
-        words.pop()  # "…, ok?" is filler; "dairy is ok" is not
+        words.pop()  # "…, ok?" is filler; "north is ok" is not
     words = [w for i, w in enumerate(words) if not (w in BREAKS and i and words[i - 1] in BREAKS)]
     if len(words) == 1 and words[0] in BREAKS:
         words = []

@@ -16,7 +16,7 @@ is only ever matched against phrases, and rules are assembled from the lexicon's
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, fields, is_dataclass, replace
 from functools import cache
 from importlib.resources import files
 from typing import Any
@@ -70,7 +70,8 @@ class Ref:
     position: int
     text: str
     concepts: tuple[Concept, ...]
-    verb: str = ""  # a verb before it inside the target ("anything containing milk")
+    verb: str = ""  # a verb before it inside the target ("anything containing sugar")
+    some: bool = False  # named as "something …": never one of a negation's list
 
 
 @dataclass(frozen=True)
@@ -97,7 +98,8 @@ class Clause:
     condition: Cond | None = None
     always: bool = False
     where: Ref | None = None
-    implicit: bool = False  # a role read from a bare imperative ("make the cereal for me")
+    implicit: bool = False  # a role read from a bare imperative ("do the first part for me")
+    bare: bool = False  # a name alone, no verb or wish word ("the top row")
 
 
 @dataclass(frozen=True)
@@ -156,6 +158,7 @@ class Reader:
             - polar
         )
         self.names = frozenset(lexicon.words())
+        self.spellings = {**wc.SPELLINGS, **lexicon.spellings}
 
     # -- building ---------------------------------------------------------------------------------
 
@@ -173,6 +176,11 @@ class Reader:
             classes.setdefault(phrase, set()).add("CMD")
         for phrase in self.lexicon.agent:
             classes.setdefault(phrase, set()).add("YOU")
+        for name, phrases in self.lexicon.class_words.items():
+            if name not in wc.CLASSES:
+                raise ValueError(f"the lexicon's class_words name no word class {name!r}")
+            for phrase in phrases:
+                classes.setdefault(phrase, set()).add(name)
         concepts: dict[str, tuple[Concept, ...]] = dict(self.lexicon.phrases)
         for phrase, named in concepts.items():
             kinds = {"STATE" if c.kind == "condition" else "NAME" for c in named}
@@ -225,7 +233,7 @@ class Reader:
 
     def tag(self, text: str) -> tuple[list[Tagged], tuple]:
         normalized = normalize(
-            _spelled(text), self.known_words, preferred=self.names, targets=self.correctable
+            _spelled(text, self.spellings), self.known_words, preferred=self.names, targets=self.correctable
         )
         # hesitations go first, so that "push um right" is "push right"; the pause stays marked
         words, paused = [], set()
@@ -385,9 +393,9 @@ _CLITICS = (
 )
 
 
-def _spelled(text: str) -> str:
+def _spelled(text: str, spellings: dict[str, str]) -> str:
     """Other Englishes' and speech's spellings of function words as the standard ones, and a
-    clitic "'s" as "is" ("the stove's on")."""
+    clitic "'s" as "is" ("the engine's on")."""
     from tmo.language.normalize import CONTRACTIONS
 
     out = []
@@ -398,8 +406,8 @@ def _spelled(text: str) -> str:
         if low in CONTRACTIONS or not low:
             out.append(raw)
             continue
-        if low in wc.SPELLINGS:
-            out.append(wc.SPELLINGS[low] + tail)
+        if low in spellings:
+            out.append(spellings[low] + tail)
             continue
         if low.endswith("'s") and len(low) > 2:
             out.append(f"{core[:-2]} is{tail}")
@@ -495,20 +503,25 @@ _SEPARATORS = frozenset({"COMMA", "SEMI", "BUT", "AND", "REASON"})
 
 
 def _instructs(piece: Sequence[Tagged]) -> bool:
-    """Whether a clause the grammar could not read may change the rest. Only a statement about
-    oneself or the world ("I'm wrecked", "it's all expired") with no name and no rule word is a
-    comment; anything else with a word it does not know may be a condition it cannot read."""
+    """Whether a clause the grammar could not read may change the rest. A statement about
+    oneself or the world ("I'm wrecked", "it's all expired", "doctor's orders", "my stomach's not
+    great") with no name, no state and no rule word of its own is a comment: a negation in it
+    negates no name, so it changes no rule. Anything else may be a condition it cannot read."""
+    statement = (
+        len(piece) >= 2 and bool(piece[1].classes & {"BE", "CAN"}) and not piece[0].classes & _INSTRUCTING
+    )
+    if statement and not any(t.classes & (_INSTRUCTING - {"NEG"}) for t in piece):
+        return False  # "my stomach is not great": a "not" with no name after it is about the speaker
     if any(t.classes & _INSTRUCTING for t in piece):
         return True
     if not any("UNKNOWN" in t.classes for t in piece):
         return False
-    statement = len(piece) >= 2 and piece[0].classes & {"I", "SOMETHING"} and piece[1].classes & {"BE", "CAN"}
     return not statement
 
 
 def _simplest(readings: list[Any]) -> list[Any]:
     """Of several readings of rules, those with the fewest rules and conditions: a sentence read
-    as one ordered pair of dishes is not also two separate starts."""
+    as one ordered pair of subgoals is not also two separate starts."""
 
     def size(r):
         inner = r.reading if isinstance(r, Proposal) else r
@@ -516,10 +529,71 @@ def _simplest(readings: list[Any]) -> list[Any]:
             return (0, 0)
         return (len(inner.overlays), sum(rule.count("→") for _, rule in inner.overlays))
 
+    def polarity(r):
+        inner = r.reading if isinstance(r, Proposal) else r
+        return inner.avoids if isinstance(inner, NewOverlays) else None
+
     if len(readings) < 2:
         return readings
     smallest = min(size(r) for r in readings)
-    return [r for r in readings if size(r) == smallest]
+    kept = [r for r in readings if size(r) == smallest]
+    # never by size alone between readings that leave out different things ("nothing sweet,
+    # something fruity" is not "nothing sweet or fruity"): those are asked
+    kept_polarities = {polarity(r) for r in kept} - {None}
+    dropped = {polarity(r) for r in readings if all(r is not k for k in kept)} - {None}
+    if kept_polarities and dropped - kept_polarities:
+        return readings
+    return kept
+
+
+MAX_VARIANTS = 8
+
+
+def _leaves(kids: Any) -> list[Any]:
+    """The tokens under a node's children, however deep."""
+    out: list[Any] = []
+    for k in kids if isinstance(kids, list | tuple) else (kids,):
+        out.extend(_leaves(k) if isinstance(k, list | tuple) else [k])
+    return out
+
+
+def _lexical_variants(form: Any) -> list[Any]:
+    """The form once for each concept a word names where it names two of one kind ("the spoon":
+    the eating spoon or the mixing spoon): each is read, and different readings are asked about."""
+    variants = [form]
+    for ref in _refs(form):
+        kinds = [c.kind for c in ref.concepts]
+        doubled = {k for k in kinds if kinds.count(k) > 1}
+        if not doubled:
+            continue
+        choices = [
+            replace(ref, concepts=tuple(c for c in ref.concepts if c.kind not in doubled or c is chosen))
+            for chosen in ref.concepts
+            if chosen.kind in doubled
+        ]
+        variants = [_swap(v, ref, choice) for v in variants for choice in choices][:MAX_VARIANTS]
+    return variants
+
+
+def _refs(node: Any) -> list[Ref]:
+    if isinstance(node, Ref):
+        return [node]
+    if isinstance(node, tuple):
+        return [r for item in node for r in _refs(item)]
+    if is_dataclass(node) and not isinstance(node, type):
+        return [r for f in fields(node) for r in _refs(getattr(node, f.name))]
+    return []
+
+
+def _swap(node: Any, old: Ref, new: Ref) -> Any:
+    if node is old:
+        return new
+    if isinstance(node, tuple):
+        return tuple(_swap(item, old, new) for item in node)
+    if is_dataclass(node) and not isinstance(node, type) and not isinstance(node, Ref):
+        changed = {f.name: _swap(getattr(node, f.name), old, new) for f in fields(node)}
+        return replace(node, **{k: v for k, v in changed.items() if v is not getattr(node, k)})
+    return node
 
 
 def _key(meaning: Any) -> Any:
@@ -558,9 +632,10 @@ class _Semantics:
     def resolved(self, forms: list[Any]) -> list[Any]:
         out: list[Any] = []
         for form in forms:
-            resolved = self.resolve(form)
-            if resolved is not None:
-                out.append(resolved)
+            for variant in _lexical_variants(form):
+                resolved = self.resolve(variant)
+                if resolved is not None:
+                    out.append(resolved)
         return out
 
     def build(self, name: str, kids: list[Any]) -> Any:
@@ -596,11 +671,12 @@ class _Semantics:
             ),
             "",
         )
+        some = any(isinstance(k, Tagged) and k.text == "something" for k in kids)
         for k in kids:
             if isinstance(k, Ref):
-                return replace(k, verb=verb)
+                return replace(k, verb=verb, some=some)
             if isinstance(k, Tagged) and k.concepts:
-                return Ref(0, k.text, k.concepts, verb)
+                return Ref(0, k.text, k.concepts, verb, some)
             if isinstance(k, Every):
                 return k
         raise _NoReading
@@ -663,6 +739,12 @@ class _Semantics:
     def _r_d_is_off(self, kids):
         return self._r_d_is_on(kids).negated()
 
+    def _r_d_not_holds(self, kids):
+        return self._r_d_holds(kids).negated()
+
+    def _r_d_not_done(self, kids):
+        return self._r_done_phrase(kids).negated()
+
     def _r_done_phrase(self, kids):
         ref = _ref(kids[0])
         concept = next((c for c in ref.concepts if c.holds and c.kind in ("subgoal", "thing")), None)
@@ -679,6 +761,8 @@ class _Semantics:
         subject = next((k[1] for k in kids if isinstance(k, tuple) and k[:1] == ("subject",)), None)
         if subject == "you" and act in ("want",):
             raise _NoReading  # "you want …" is not a wish of the person's
+        if act == "avoid" and any(isinstance(t, Ref) and t.some for t in targets[1:]):
+            raise _NoReading  # "nothing sweet, something fruity": the second is wanted, not left out
         return Clause(act, targets, joiner, exceptions, where=place, **extra)
 
     def _r_d_avoid(self, kids):
@@ -690,7 +774,7 @@ class _Semantics:
     _r_d_avoid_but = _r_d_avoid
 
     def _r_d_avoid_second(self, kids):
-        """ "water instead of milk": the milk is left out; the water asks for nothing."""
+        """ "east instead of north": north is left out; east asks for nothing."""
         groups = [k for k in kids if isinstance(k, tuple) and len(k) == 2 and isinstance(k[0], tuple)]
         return Clause("avoid", groups[-1][0], groups[-1][1])
 
@@ -710,7 +794,7 @@ class _Semantics:
         return self._clause("opposites", kids)
 
     def _r_d_want_without(self, kids):
-        """ "oatmeal without milk": the dish, and not the thing."""
+        """ "<a subgoal> without <a thing>": the subgoal, and not the thing."""
         groups = [k for k in kids if isinstance(k, tuple) and len(k) == 2 and isinstance(k[0], tuple)]
         if len(groups) != 2:
             raise _NoReading
@@ -749,7 +833,9 @@ class _Semantics:
         return clause
 
     def _r_d_want_plain(self, kids):
-        return self._clause("want_plain", kids)
+        verbs = {"USE", "MAKE", "WANT", "MOVE"}
+        bare = not any(isinstance(k, Tagged) and k.classes & verbs for k in _leaves(kids))
+        return replace(self._clause("want_plain", kids), bare=bare)
 
     def _r_d_only(self, kids):
         return self._clause("only", kids)
@@ -768,7 +854,7 @@ class _Semantics:
     def _r_d_role_by_subject(self, kids):
         subject = next((k[1] for k in kids if isinstance(k, tuple) and k[:1] == ("subject",)), None)
         if subject not in (None, "you", "i"):
-            raise _NoReading  # "let's make the cereal" is a wish, not a role
+            raise _NoReading  # "let's do the first part" is a wish, not a role
         return replace(self._role("say" if subject == "i" else "do", kids), implicit=subject is None)
 
     def _r_d_role_do(self, kids):
@@ -808,16 +894,16 @@ class _Semantics:
     def _r_d_conditioned(self, kids):
         cond = next(k for k in kids if isinstance(k, Cond))
         clause = next(k for k in kids if isinstance(k, Clause))
-        if clause.act == "only":
-            raise _NoReading  # "only A when C" restricts A to C (d_only_where), it permits nothing
+        if clause.act == "only" and not isinstance(kids[0], Cond):
+            raise _NoReading  # "only A when C" restricts A to C (d_only_where); "when C, only A" is read here
         if clause.implicit:
-            raise _NoReading  # "make the oatmeal after the pastry" orders the dishes; it hands nothing over
+            raise _NoReading  # "do A after B" orders the subgoals; it hands nothing over
         if clause.act in ("sequence", "start", "not_first") or (
             clause.act in ("want", "want_plain")
             and clause.targets
             and all(_only_subgoal(t) for t in clause.targets)
         ):
-            raise _NoReading  # "the oatmeal before the pastry" is an order, not a start under a condition
+            raise _NoReading  # "A before B" is an order of subgoals, not a start under a condition
         return _with_condition(clause, cond)
 
     def _r_d_unless(self, kids):
@@ -830,9 +916,16 @@ class _Semantics:
         return replace(clause, always=True)
 
     def _r_clauses(self, kids):
-        items = []
+        items, after_or = [], False
         for k in kids:
-            items.extend(k.items if isinstance(k, Clauses) else [k] if isinstance(k, Clause) else [])
+            if isinstance(k, Tagged):
+                after_or = after_or or "OR" in k.classes
+                continue
+            new = k.items if isinstance(k, Clauses) else [k] if isinstance(k, Clause) else []
+            if after_or and new and new[0].bare and items and items[-1].act == "avoid":
+                raise _NoReading  # "don't go north or south": one list left out, not a wish for south
+            items.extend(new)
+            after_or = False
         return Clauses(tuple(items))
 
     # -- removals, questions, commands, corrections --
@@ -864,6 +957,30 @@ class _Semantics:
         return RemoveForm("ordinal", number)
 
     def _r_d_about(self, kids):
+        groups = [k for k in kids if isinstance(k, tuple) and len(k) == 2 and isinstance(k[0], tuple)]
+        return RemoveForm("about", about=groups[0][0])
+
+    def _r_d_tell_me_what(self, kids):
+        """ "tell me what to do", "show me how to do it": the person does the steps, told how;
+        never "list everything", which asks for the rules."""
+        every = next((k for k in _leaves(kids) if isinstance(k, Every)), None)
+        if every is None or not every.text.startswith(("what to", "how to")):
+            raise _NoReading
+        return self._r_d_role_say_all(kids)
+
+    def _r_d_removal_said_why(self, kids):
+        """ "the top row is fine now, forget that rule": the rule taken back is the one about
+        what the first clause names."""
+        form = next((k for k in kids if isinstance(k, RemoveForm)), None)
+        clause = next((k for k in kids if isinstance(k, Clause)), None)
+        if form is None or clause is None or clause.act not in ("allowed", "avoid", "want", "want_plain"):
+            raise _NoReading
+        if form.how in ("last", "bare", "rule_only") and clause.targets:
+            return RemoveForm("about", about=clause.targets)
+        return form
+
+    def _r_d_allowed_again(self, kids):
+        """ "you can go north again", "the top row is fine again": the rule about it is lifted."""
         groups = [k for k in kids if isinstance(k, tuple) and len(k) == 2 and isinstance(k[0], tuple)]
         return RemoveForm("about", about=groups[0][0])
 

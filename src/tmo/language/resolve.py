@@ -58,7 +58,7 @@ def resolve(lexicon: Lexicon, context: Context, form: Any):
 
 def _clauses(lexicon: Lexicon, context: Context, clauses) -> Any:
     readings, doubts, roles = [], [], []
-    if len(clauses) > 1:  # "fruit's fine, but no bananas": what is only allowed adds no rule
+    if len(clauses) > 1:  # "moving is fine, but not north": what is only allowed adds no rule
         clauses = [c for c in clauses if c.act != "allowed"] or clauses
     for clause in clauses:
         if clause.act == "role":
@@ -139,7 +139,7 @@ def _avoid(lexicon: Lexicon, clause, enter: bool = False) -> NewOverlays:
             _pick(t, ("thing", "subgoal", "action")).said for t in clause.exceptions
         )
     rule = _conditioned(post, clause.condition)
-    # "I do not use the milk", "I do not make the pastry"; "I never go north", "I never move into …"
+    # "I do not use the salt"; "I never go north", "I never move into …"
     steps = all(_pick(t, kinds).kind in ("action", "region") for t in clause.targets)
     description = ("I never " if steps else "I do not ") + " or ".join(dict.fromkeys(said))
     avoided = frozenset(_pick(t, kinds).key for t in clause.targets)
@@ -163,7 +163,7 @@ def _want(lexicon: Lexicon, context: Context, clause) -> NewOverlays:
     standing = clause.always or clause.condition is not None or clause.act == "only"
     if clause.act != "only" and subgoals and len(subgoals) == len(clause.targets) and lexicon.order:
         if len(subgoals) != 1:
-            raise Unreadable("two dishes with no order")
+            raise Unreadable("two subgoals with no order")
         concept = _subgoal(lexicon, context, subgoals[0])
         rule = _conditioned(lexicon.order.start.format(concept.key), clause.condition)
         return NewOverlays(
@@ -228,7 +228,7 @@ def _order(lexicon: Lexicon, context: Context, clause) -> NewOverlays:
     if clause.act == "sequence":
         first, second = concepts
         if first.key == second.key:
-            raise Unreadable("the same dish twice")
+            raise Unreadable("the same subgoal twice")
         return NewOverlays(
             (
                 (
@@ -367,9 +367,14 @@ def _step(lexicon: Lexicon, form) -> Correction:
         next((c.key for c in ref.concepts if c.kind == "thing"), ref.concepts[0].key) for ref in form.things
     ]
     term = lexicon.command(verb, keys, form.who, form.particle)
-    if term is None or (lexicon.actions and term not in lexicon.actions):
+    terms = (term,) if isinstance(term, str) else tuple(term or ())
+    terms = tuple(t for t in terms if not lexicon.actions or t in lexicon.actions)
+    if not terms:
         raise Unreadable("no such action")
-    return Correction(action=term)
+    if len(terms) > 1:  # "I put the box away": in which bay?
+        options = tuple(f"“{t}”" for t in terms)
+        return Ambiguous(f"Which do you mean: {' or '.join(options)}? Please say it with where.", options)
+    return Correction(action=terms[0])
 
 
 # -- helpers ----------------------------------------------------------------------------------------
@@ -400,11 +405,11 @@ def _every(target) -> bool:
 
 def _subgoal(lexicon: Lexicon, context: Context, target) -> Concept:
     concept = _pick(target, ("subgoal",))
-    if concept.key == "main":
-        main = [d for d in context.goal if lexicon.concept(d, "subgoal") and d != "pastry"]
-        if not main:
-            raise Unreadable("which main dish")
-        concept = lexicon.concept(main[0], "subgoal")
+    if concept.among:  # "the main course": whichever of its subgoals the goal has
+        named = [key for key in context.goal if key in concept.among and lexicon.concept(key, "subgoal")]
+        if not named:
+            raise Unreadable(f"which of {', '.join(concept.among)}")
+        concept = lexicon.concept(named[0], "subgoal")
     return concept
 
 

@@ -4,18 +4,18 @@ conditions, subgoals and roles, and what each stands for in rules.
 A task's lexicon is a list of `Concept`s. Each concept says how people name it and what it is in
 the rule language, by use:
 
-| field | a rule that … | example (kitchen, taxi) |
+| field | a rule that … | example (taxi, mountain car) |
 |---|---|---|
-| `avoid` | leaves it out (an action formula over `a`) | `uses_banana(a)`, `north(a)` |
-| `want` | asks for it (an action formula), or None if wanting it is no rule | `making_fruity(a)` |
-| `holds` | is conditioned on it (a state formula over `s`) | `stove_on(s)`, `in_top_row(s)` |
+| `avoid` | leaves it out (an action formula over `a`) | `north(a)`, `pushing(a)` |
+| `want` | asks for it (an action formula), or None if wanting it is no rule | `east(a)` |
+| `holds` | is conditioned on it (a state formula over `s`) | `in_top_row(s)`, `in_valley(s)` |
 | `enters` | keeps out of it (a state–action formula) | `enters_top_row(s, a)` |
 | `act` | takes it as the next step (an action term) | `north` |
 
 `kind` says which part of speech the concept is in a sentence: `action` (a verb phrase: "go
-north"), `thing` (a noun: "the milk", "anything fruity", "the top shelf"), `subgoal` (a part of
-the task with an order: the kitchen's dishes), `region` (a place one can enter: "the top row"),
-`condition` (a state: "in the top row", "near the flag", "the stove is on").
+north"), `thing` (a noun: "the salt", "anything sweet", "the blue box"), `subgoal` (a part of
+the task with an order: the stops of a round, the legs of a trip), `region` (a place one can
+enter: "the top row"), `condition` (a state: "in the top row", "near the flag", "the engine is on").
 
 Subgoals and roles are optional parts of a lexicon: `order` holds the rule templates that put
 subgoals in order ({0}, {1}: the subgoals' `want` predicates' names), `roles` the predicates
@@ -36,13 +36,14 @@ class Concept:
     key: str
     kind: str
     names: tuple[str, ...]
-    said: str  # how the robot names it in a reading: "the banana", "anything fruity", "go north"
+    said: str  # how the robot names it in a reading: "the salt", "anything sweet", "go north"
     avoid: str | None = None
     want: str | None = None
     holds: str | None = None
     enters: str | None = None
     act: str | None = None
     negated: bool = False  # "vegan": its names mean *not* `avoid` ("something vegan" prohibits it)
+    among: tuple[str, ...] = ()  # a subgoal named by role: whichever of these the goal has
 
     def __post_init__(self) -> None:
         if self.kind not in KINDS:
@@ -55,7 +56,7 @@ class Concept:
 class Order:
     """Rule templates over subgoals; {0}, {1} are subgoal keys."""
 
-    start: str  # "let's have cereal": begin with it
+    start: str  # "let's start with A": begin with it
     sequence: str  # "first X, then Y"
     not_first: str  # "don't make X first"
 
@@ -74,15 +75,19 @@ class Lexicon:
     concepts: tuple[Concept, ...]
     order: Order | None = None
     roles: Roles | None = None
-    # Corrections a task reads beyond its action concepts ("you add the milk to the pan"): a verb
+    # Corrections a task reads beyond its action concepts ("you put the box in bay two"): a verb
     # class ("gather", "pour", …), the things named in order, and who does it ("do"/"say") → an
-    # action term, or None.
-    command: Callable[[str, Sequence[str], str, str], str | None] | None = None
+    # action term, the terms it could be (asked which), or None.
+    command: Callable[[str, Sequence[str], str, str], str | Sequence[str] | None] | None = None
     verbs: Mapping[str, tuple[str, ...]] = field(default_factory=dict)  # verb class -> phrases, for `command`
     actions: tuple[str, ...] = ()  # every action term, as printed
     examples: tuple[str, ...] = ()  # sentences it reads, offered when one is not understood
-    episodic: bool = True  # "next episode" starts another (the kitchen's meals are chosen on start)
+    episodic: bool = True  # "next episode" starts another (False: a session runs one)
     agent: tuple[str, ...] = ()  # what people call the one that acts ("the car"): read as "you"
+    # The task's own words for the reader's closed classes (tmo.language.word_classes), beyond
+    # the general ones: {"SOMETHING": ("parcel", "load")}; and its own spellings ({"fwd": "forward"}).
+    class_words: Mapping[str, tuple[str, ...]] = field(default_factory=dict)
+    spellings: Mapping[str, str] = field(default_factory=dict)
     # What a recognizer should expect where the task has forms of its own: the sentences with
     # their weights (tmo.voice.forms) and the words heard one by one; None: built from the
     # lexicon's actions, conditions and regions.

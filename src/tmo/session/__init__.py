@@ -1,1 +1,1 @@
-"""Sessions: a robot working through a meal while a person steers it with directives."""
+"""Sessions: a robot working through a task while a person steers it with directives."""

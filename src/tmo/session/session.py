@@ -1,7 +1,7 @@
 """The session, for every task (tmo.tasks.Task): the policy acts in the task's environment, the
 person's sentences become overlays through the task's lexicon, and everything is journaled and
-explained. Where the task supplies them, a simulated person judges every step (the kitchen's
-corrects the wrong ones), the person names subgoals and their order, and the environment takes a
+explained. Where the task supplies them, a simulated person judges every step (and may correct
+the wrong ones), the person names subgoals and their order, and the environment takes a
 step the person named as it takes its own corrections.
 
 The session is deterministic given its task, policy, preference and seed, so a journal of
@@ -62,9 +62,9 @@ class Session(Conversation):
         preference: int | None = None,
         transfer_mode: str = "replace",
     ):
-        """`preference`: which of the simulated person's preferences (the kitchen's meal), for a
+        """`preference`: which of the simulated person's preferences (what they want), for a
         task with a person; their default if None. `transfer_mode`: how the person's transfers
-        ("you make the oatmeal") act — "replace" (the default: the robot takes the step it
+        ("you do that part") act — "replace" (the default: the robot takes the step it
         preferred, in the form asked for; docs/learning.md) or "move" (the paper's text)."""
         self.task, self.model, self.seed, self.journal = task, policy, seed, journal
         self.use_overlays = use_overlays
@@ -180,8 +180,8 @@ class Session(Conversation):
         return Context(notes, self.goal)
 
     def _correct(self, meaning: Correction) -> str:
-        """ "the oatmeal is complete": the person marks a subgoal done; "go north", "you add the
-        milk to the pan": the next step is that action (if it can be taken now), rules or not."""
+        """ "<a subgoal> is complete": the person marks it done; "go north", "you <do a step>": the
+        next step is that action (if it can be taken now), rules or not."""
         if meaning.completed:
             if self.task.goals is None:
                 return "This task has no parts to mark as done."
@@ -378,7 +378,7 @@ class Session(Conversation):
 
     def _actions_named(self, key: str) -> list[int]:
         """The actions a why-not asks about: where the lexicon's concept holds ("why not push?":
-        both pushes; "why not the milk?": every step with the milk)."""
+        both pushes; "why not <a thing>?": every step with it)."""
         concept = next((c for c in self.lexicon.concepts if c.key == key and (c.avoid or c.enters)), None)
         if concept is None:
             return [i for i, n in enumerate(self.names) if key and key == n]

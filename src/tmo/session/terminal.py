@@ -24,11 +24,9 @@ from tmo.session.journal import Journal, JournalError
 from tmo.session.session import Session, SessionError
 from tmo.tasks import Task, TaskError, load_task
 
-DEFAULT_TASK = "tmo.kitchen.task:task"
 HELP = (
-    "Type a rule (“don't use anything with dairy”, “don't go north”), a correction (“you add the "
-    "milk to the pan”, “go north”), a question (“why did you do that?”, “why not the milk?”, “what "
-    "are the rules?”), “forget the last rule”, or: step (or just Enter), run, run N, help, quit."
+    "Type a rule, a correction or a question ({examples}), “why did you do that?”, “what are the "
+    "rules?”, “forget the last rule”, or: step (or just Enter), run, run N, help, quit."
 )
 BACKENDS = ("compiled", "prolog")
 
@@ -44,7 +42,7 @@ def model_digest(path: Path) -> str:
 
 
 def start(
-    spec: str | None,
+    spec: str,
     model: str | None,
     seed: int,
     journal_path: Path | None,
@@ -52,8 +50,7 @@ def start(
     preference: int | None = None,
     use_overlays: bool = True,
 ) -> Session:
-    """A new session of the task `spec` (MODULE:NAME; the kitchen if None), journaled to
-    `journal_path` if given."""
+    """A new session of the task `spec` (MODULE:NAME), journaled to `journal_path` if given."""
     task = _task(spec)
     policy = _policy(task, model)
     session = Session(
@@ -73,15 +70,13 @@ def start(
     return session
 
 
-def resume(
-    journal_path: Path, notify: Callable[[str], None] | None = None, spec: str | None = None
-) -> Session:
-    """Rebuild the session of task `spec` (the kitchen if None) from its journal's header and
+def resume(journal_path: Path, notify: Callable[[str], None] | None = None, *, spec: str) -> Session:
+    """Rebuild the session of task `spec` (MODULE:NAME) from its journal's header and
     replay every input recorded. `notify` hears what resuming had to repair (a cut-off last line
     dropped)."""
     journal, contents = Journal.reopen(journal_path)
     task = _task(spec)
-    settings = _header_settings(journal_path, contents.header, task, spec or DEFAULT_TASK)
+    settings = _header_settings(journal_path, contents.header, task, spec)
     model = settings["model"]
     policy = _policy(task, model)
     if model is not None and model_digest(Path(model)) != settings["model_sha256"]:
@@ -108,9 +103,9 @@ def resume(
     return session
 
 
-def _task(spec: str | None) -> Task:
+def _task(spec: str) -> Task:
     try:
-        return load_task(spec or DEFAULT_TASK)
+        return load_task(spec)
     except TaskError as error:
         raise SessionError(str(error)) from None
 
@@ -127,7 +122,7 @@ def _header_settings(path: Path, header: dict[str, Any], task: Task, spec: str) 
     """The header's settings, each checked: a journal edited by hand, by another version or for
     another task must fail here, naming the field, not somewhere in the replay. The header's
     task is compared as text, never imported."""
-    named = header.get("task", "kitchen" if "meal" in header else None)  # older kitchen journals
+    named = header.get("task")
     if not isinstance(named, str):
         raise JournalError(f"{path}: the header's 'task' is {named!r}; expected the task's name")
     if named not in (task.name, spec):
@@ -141,7 +136,7 @@ def _header_settings(path: Path, header: dict[str, Any], task: Task, spec: str) 
         "seed": header_field(path, header, "seed", int),
         "backend": header_field(path, header, "backend", str, "compiled"),
         "overlays_on": header_field(path, header, "overlays_on", bool, True),
-        "preference": _optional(path, header, "preference" if "preference" in header else "meal", int),
+        "preference": _optional(path, header, "preference", int),
     }
     if (settings["model"] is None) != (settings["model_sha256"] is None):
         raise JournalError(
@@ -197,7 +192,8 @@ def interactive(
     session: Session, console: Console, on_event: Callable[[dict[str, Any]], None] | None = None
 ) -> None:
     console.print(f"[bold]{escape(session.shown()['title'])}[/]")
-    converse(session, console, HELP, report, show, on_event)
+    examples = "; ".join(f"“{e}”" for e in session.lexicon.examples[:3])
+    converse(session, console, HELP.format(examples=examples), report, show, on_event)
     t = session.transcript()
     done = f"[bold]Done:[/] {t['steps']} steps, reward {t['reward']:g}"
     if "errors" in t:
