@@ -360,6 +360,15 @@ def session(
     speak_to: Annotated[
         str | None, typer.Option(help="write every say step and reply as WAV files into this directory")
     ] = None,
+    rules: Annotated[
+        str | None,
+        typer.Option(
+            help="start with the rules of this file (saved with --save-rules or SteeredPolicy.save)"
+        ),
+    ] = None,
+    save_rules: Annotated[
+        str | None, typer.Option(help="at the end, save the rules in force to this file")
+    ] = None,
     listen: Annotated[
         list[str] | None,
         typer.Option(
@@ -397,7 +406,16 @@ def session(
                 Path(journal).parent.mkdir(parents=True, exist_ok=True)
             journal_path = Path(journal) if journal else None
             model = model or _kitchen_default(task)
-            active = terminal.start(task or DEFAULT_TASK, model, seed, journal_path, backend, meal, overlays)
+            active = terminal.start(
+                task or DEFAULT_TASK,
+                model,
+                seed,
+                journal_path,
+                backend,
+                meal,
+                overlays,
+                Path(rules) if rules else None,
+            )
             if journal:
                 console.print(
                     f"journal: {escape(journal)} (resume with: tmo session --resume {escape(journal)}"
@@ -420,6 +438,8 @@ def session(
     if out:
         terminal.save_transcript(transcript, Path(out))
         console.print(f"transcript: {escape(out)}")
+    if save_rules:
+        console.print(f"rules: {escape(str(active.save_rules(Path(save_rules))))}")
 
 
 @app.command("console")
@@ -448,12 +468,14 @@ def console_command(
     voice: Annotated[
         bool, typer.Option("--voice", help="a record button and spoken replies (pocketsphinx, espeak-ng)")
     ] = False,
+    rules: Annotated[str | None, typer.Option(help="start every session with the rules of this file")] = None,
 ) -> None:
     """A web console over a session: the policy and its overlays, live; steer it by typing or speaking."""
     import uvicorn
 
     from tmo.console.app import create_app
     from tmo.errors import TmoError
+    from tmo.overlays.saved import read_rules
     from tmo.session.session import Session
 
     _check_backend(backend)
@@ -465,12 +487,21 @@ def console_command(
             recognizer_library(), espeak()  # both there, or one line saying which is missing
         from tmo.session import terminal
 
+        rules_path = Path(rules) if rules else None
         first = terminal.start(
-            task or DEFAULT_TASK, model or _kitchen_default(task), seed, None, backend, meal
+            task or DEFAULT_TASK, model or _kitchen_default(task), seed, None, backend, meal, rules=rules_path
         )
         chosen_task, policy = first.task, first.model
+        saved = read_rules(rules_path) if rules_path else None
+
+        def new_session() -> Session:
+            session = Session(chosen_task, policy, seed=seed, backend=backend, preference=meal)
+            if saved is not None:
+                session.load_rules(saved)
+            return session
+
         app_ = create_app(
-            lambda: Session(chosen_task, policy, seed=seed, backend=backend, preference=meal),
+            new_session,
             hosts=(host,),
             voice=voice,
         )

@@ -156,3 +156,119 @@ def load_task(spec: str) -> Task:
     if not isinstance(task, Task):
         raise TaskError(f"{spec} is a {type(task).__name__}, not a tmo.tasks.Task")
     return task
+
+
+def from_sb3(
+    env: str | Callable[[], Any],
+    model: Any,
+    *,
+    name: str | None = None,
+    domain: Domain | Callable[[], Domain] | None = None,
+    action_names: Sequence[str] | None = None,
+    phrasebook: Phrasebook | None = None,
+    lexicon: Any = None,
+    describe: Callable[[Any], Sequence[str]] | None = None,
+    state_of: Callable[[Any, Any], Any] | None = None,
+    algorithm: Any = None,
+    max_steps: int = 200,
+) -> Task:
+    """A Task from a trained stable-baselines3 model, in one call.
+
+    `env`: a Gymnasium id ("CartPole-v1") or a function making the env. `model`: the SB3 model,
+    or the path of its zip (loaded with `algorithm` — DQN, PPO, "A2C", … — or the algorithm its
+    zip names). `domain`: the rules' domain; by default the env's actions (named `action_names`,
+    or the env's own action meanings, or action_0 …), each with an action predicate of its own
+    name, so that "don't push_left" has a rule to be. `phrasebook` / `lexicon`: the words for
+    them; by default each action's name, with "_" read as a space. `describe`: an observation as
+    lines (by default its numbers, rounded)."""
+    import gymnasium
+
+    make_env = (lambda: gymnasium.make(env)) if isinstance(env, str) else env
+    loaded = _sb3_model(model, algorithm)
+    if domain is None:
+        domain = _actions_domain(make_env(), action_names)
+    domain_of = domain if callable(domain) else (lambda: domain)
+    if phrasebook is None and lexicon is None:
+        phrasebook = Phrasebook({str(a): (str(a).replace("_", " "),) for a in domain_of().actions}, {})
+
+    def load_policy(path: str | None) -> TaskPolicy:
+        from tmo.overlays import OverlayStack
+        from tmo.policies.sb3 import SteeredPolicy
+
+        chosen = loaded if path is None else _sb3_model(path, algorithm or type(loaded))
+        return _SB3Policy(SteeredPolicy(chosen, OverlayStack(domain_of())))
+
+    return Task(
+        name=name or (env if isinstance(env, str) else domain_of().name),
+        make_env=make_env,
+        domain=domain_of,
+        phrasebook=phrasebook,
+        lexicon=lexicon,
+        load_policy=load_policy,
+        describe=describe or _numbers,
+        action_phrase=lambda action: action.replace("_", " "),
+        state_of=state_of,
+        max_steps=max_steps,
+    )
+
+
+class _SB3Policy:
+    """An SB3 model's base output for a session (the session's stack shapes it)."""
+
+    def __init__(self, steered: Any):
+        self.steered, self.output = steered, steered.output
+
+    def values(self, observation: Any) -> np.ndarray:
+        return self.steered.values(observation)
+
+
+def _sb3_model(model: Any, algorithm: Any) -> Any:
+    if not isinstance(model, str | bytes) and not hasattr(model, "__fspath__"):
+        return model
+    import stable_baselines3
+    from stable_baselines3.common.save_util import load_from_zip_file
+
+    if algorithm is None:
+        algorithm = _algorithm_of(model, load_from_zip_file)
+    if isinstance(algorithm, str):
+        found = getattr(stable_baselines3, algorithm.upper(), None)
+        if found is None:
+            import sb3_contrib
+
+            found = {"MASKABLEPPO": sb3_contrib.MaskablePPO, "QRDQN": sb3_contrib.QRDQN}.get(
+                algorithm.upper()
+            )
+        if found is None:
+            raise TaskError(f"stable-baselines3 has no algorithm {algorithm!r}")
+        algorithm = found
+    return algorithm.load(model, device="cpu")
+
+
+def _algorithm_of(path: Any, load_from_zip_file: Callable) -> str:
+    """Which algorithm saved an SB3 zip, from its policy class and its hyperparameters."""
+    data, _, _ = load_from_zip_file(path, device="cpu", load_data=True)
+    data = data or {}
+    policy = str(data.get("policy_class", ""))
+    if "QRDQN" in policy:
+        return "QRDQN"
+    if "dqn" in policy.lower():
+        return "DQN"
+    if "Maskable" in policy:
+        return "MaskablePPO"
+    if "clip_range" in data:
+        return "PPO"
+    if "ent_coef" in data:
+        return "A2C"
+    raise TaskError(f"cannot tell which algorithm saved {path}: give algorithm=DQN, PPO, …")
+
+
+def _actions_domain(env: Any, names: Sequence[str] | None) -> Domain:
+    domain = Domain.from_env(env, names)
+    for action in domain.actions:
+        domain.add_action_predicate(str(action), [str(action)], doc=f"the action {action}")
+    return domain
+
+
+def _numbers(observation: Any) -> list[str]:
+    values = np.asarray(observation, dtype=float).ravel()
+    return ["observation: " + ", ".join(f"{v:.3g}" for v in values[:16]) + (" …" if values.size > 16 else "")]

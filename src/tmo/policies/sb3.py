@@ -12,7 +12,17 @@ their action logits.
 
 `predict` has SB3's signature and contract — one observation or a VecEnv's batch, `state` and
 `episode_start` passed through (these models are not recurrent), `(actions, state)` returned —
-and a batch goes through the stack's batch path. What the stack's predicates read is the
+and a batch goes through the stack's batch path. `deterministic=False` samples the shaped
+distribution (`exploration="shaped"`, the default: for a DQN that is a softmax over Q-values at
+the policy's temperature, *not* SB3's ε-greedy); `exploration="model"` explores as the model
+itself does — a DQN ε-greedily with its own `exploration_rate` (a random action among those
+the rules leave possible, else the shaped distribution's best), any other model by sampling its
+shaped distribution. A Task's policy (an object with `output` and `values(observation)`,
+tmo.tasks.TaskPolicy) can be steered the same way.
+
+`save(path)` writes the model as SB3 does (`path.zip`) and the rules beside it
+(`path.rules.json`, tmo.overlays.saved); `SteeredPolicy.load(path, domain, model_class)` reads
+both back. What the stack's predicates read is the
 observation, or `state_of(observation)`, or what `overlay_states=` gives. Masks may be Boolean
 or 0/1 integers (Gymnasium's int8); with `env=`, the env's own `action_masks()` are used whenever
 `predict` is not given masks. Importing this module imports torch; the rest of the core does not.
@@ -21,6 +31,7 @@ or 0/1 integers (Gymnasium's int8); with `env=`, the env's own `action_masks()` 
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -43,14 +54,27 @@ class SteeredPolicy:
         env: Any = None,
         state_of: Callable[[Any], Any] | None = None,
         seed: int | None = None,
+        exploration: str = "shaped",
     ):
         """`env`: a Gymnasium env or VecEnv whose `action_masks()` to use when `predict` gets no
         masks. `state_of(observation)`: what the predicates read for one observation (default:
-        the observation itself). `seed`: of the sampling when `deterministic=False`."""
-        import torch  # noqa: F401  (SB3 models are torch modules)
-
+        the observation itself). `seed`: of the sampling when `deterministic=False`.
+        `exploration`: "shaped" or "model" (see the module's doc)."""
+        if exploration not in ("shaped", "model"):
+            raise ValueError(f"exploration is 'shaped' or 'model', got {exploration!r}")
         self.model = model
         self.stack = stack
+        self.exploration = exploration
+        self.env = env
+        self.state_of = state_of
+        self.rng = np.random.default_rng(seed)
+        if _is_task_policy(model):  # a Task's policy: its values are the base output
+            self.n_actions, self.start = stack.domain.n_actions, 0
+            self.output, self._net = model.output, None
+            self.policy = OverlayPolicy(stack, self.output, temperature)
+            return
+        import torch  # noqa: F401  (SB3 models are torch modules)
+
         space = getattr(model, "action_space", None)
         if space is None or not hasattr(space, "n"):
             raise TypeError(
@@ -76,9 +100,6 @@ class SteeredPolicy:
                 f"cannot steer {type(model).__name__}: it has neither a Q-network nor a distribution"
             )
         self.policy = OverlayPolicy(stack, self.output, temperature)
-        self.env = env
-        self.state_of = state_of
-        self.rng = np.random.default_rng(seed)
 
     # -- the base policy's output -------------------------------------------------------
 
@@ -88,6 +109,9 @@ class SteeredPolicy:
         return values if vectorized else values[0]
 
     def _values(self, observation: Any) -> tuple[np.ndarray, bool]:
+        if _is_task_policy(self.model):
+            values = np.asarray(self.model.values(observation), dtype=np.float64)
+            return values.reshape(-1, self.n_actions), values.ndim == 2
         import torch
 
         policy = self.model.policy
@@ -161,10 +185,18 @@ class SteeredPolicy:
             probs = self.policy.distributions(states, values, masks).probs
         if deterministic:
             chosen = probs.argmax(axis=1)
+        elif self.exploration == "model" and hasattr(self.model, "exploration_rate"):
+            chosen = np.array([self._epsilon_greedy(row) for row in probs])
         else:
             chosen = np.array([self.rng.choice(self.n_actions, p=row) for row in probs])
         actions = chosen.astype(np.int64) + self.start
         return (actions if vectorized else actions[0]), state
+
+    def _epsilon_greedy(self, probs: np.ndarray) -> int:
+        """A DQN's own exploration, within what the rules leave possible."""
+        if self.rng.random() < float(self.model.exploration_rate):
+            return int(self.rng.choice(np.flatnonzero(probs > 0)))
+        return int(probs.argmax())
 
     def _state(self, observation: Any) -> Any:
         return observation if self.state_of is None else self.state_of(observation)
@@ -176,6 +208,37 @@ class SteeredPolicy:
         if masks is None:
             return None
         return checked_mask(np.asarray(masks).reshape(rows, self.n_actions), (rows, self.n_actions))
+
+    # -- saving ------------------------------------------------------------------------------
+
+    def save(self, path: str | Path, says: dict[int, str] | None = None) -> tuple[Path, Path]:
+        """The model as SB3 saves it (`path.zip`) and the rules beside it (`path.rules.json`)."""
+        from tmo.overlays.saved import save_rules
+
+        base = Path(path).with_suffix("") if Path(path).suffix == ".zip" else Path(path)
+        self.model.save(str(base))
+        return base.with_suffix(".zip"), save_rules(self.stack, rules_path(base), says)
+
+    @classmethod
+    def load(
+        cls, path: str | Path, domain: Any, model_class: Any, *, backend: str = "compiled", **options: Any
+    ) -> SteeredPolicy:
+        """A policy saved by `save`: `model_class.load(path.zip)` (DQN, PPO, …) steered by the rules
+        of `path.rules.json`, checked against `domain`. `options` as the constructor takes them."""
+        from tmo.overlays.saved import load_rules
+
+        base = Path(path).with_suffix("") if Path(path).suffix == ".zip" else Path(path)
+        stack, _ = load_rules(rules_path(base), domain, backend=backend)
+        return cls(model_class.load(str(base.with_suffix(".zip")), device="cpu"), stack, **options)
+
+
+def rules_path(base: str | Path) -> Path:
+    """Where `SteeredPolicy.save(base)` puts the rules."""
+    return Path(f"{Path(base)}.rules.json")
+
+
+def _is_task_policy(model: Any) -> bool:
+    return hasattr(model, "values") and hasattr(model, "output") and not hasattr(model, "policy")
 
 
 def _env_masks(env: Any) -> np.ndarray | None:

@@ -170,6 +170,47 @@ class Session(Conversation):
             self._set_goal(earlier[-1] if earlier else ())
         return removed
 
+    # -- rules that persist (tmo.overlays.saved) ---------------------------------------------------
+
+    def load_rules(self, data: dict[str, Any], source: str = "saved rules") -> list[RuleGroup]:
+        """Rules saved before (`read_rules`'s contents), added as the person's: one numbered rule
+        per group of the file, with its reading. Checked against the task's domain first, and
+        compiled all before any is added, so nothing is half-loaded."""
+        from tmo.overlays import OverlayStack
+        from tmo.overlays.saved import RulesFileError, check_domain
+
+        check_domain(data, self.domain, source)
+        trial = OverlayStack(self.domain, transfer_mode=self.stack.transfer_mode)
+        for item in data["rules"]:
+            try:
+                trial.add(item["kind"], item["rule"], item.get("transfer_mode"))
+            except (TmoError, ValueError) as error:
+                raise RulesFileError(f"{source}: rule {item['number']} ({item['rule']!r}): {error}") from None
+        grouped: dict[int, list[dict[str, Any]]] = {}
+        for item in sorted(data["rules"], key=lambda r: r["number"]):
+            grouped.setdefault(item.get("group", item["number"]), []).append(item)
+        added = []
+        for number, items in sorted(grouped.items()):
+            said = next((i["says"] for i in items if "says" in i), None) or "; ".join(
+                f"{i['kind']}: {i['rule']}" for i in items
+            )
+            self._next_number = max(self._next_number, number)
+            meaning = NewOverlays(
+                tuple((i["kind"], i["rule"]) for i in items),
+                said,
+                keywords=frozenset(w for w in said.lower().split() if len(w) > 2),
+            )
+            added.append(self._add(meaning, f"({source}, rule {number})"))
+        return added
+
+    def save_rules(self, path: Any) -> Any:
+        """The rules in force to a rules file, with their numbers and readings."""
+        from tmo.overlays.saved import save_rules
+
+        says = {oid: g.description for g in self.groups for oid in g.ids}
+        groups = {oid: g.number for g in self.groups for oid in g.ids}
+        return save_rules(self.stack, path, says, groups)
+
     def _set_goal(self, subgoals: tuple[str, ...]) -> None:
         self.goal = tuple(subgoals)
         if self.task.goals is not None:
@@ -286,8 +327,17 @@ class Session(Conversation):
         return {"input": command, "actions": actions, "reply": reply}
 
     def _active_rules(self, shaped: Shaped) -> list[int]:
-        active = set(shaped.active)
-        return [g.number for g in self.groups if active & set(g.ids)]
+        """The rules that changed this decision's distribution: a rule whose precondition held but
+        whose effect changed nothing (a prohibit of what was already impossible) did not act."""
+        if shaped.trace is None:
+            acted = set(shaped.active)
+        else:
+            acted = {
+                step.overlay_id
+                for step in shaped.trace.active_steps
+                if step.before is not None and np.abs(step.after - step.before).max(initial=0.0) > 1e-12
+            }
+        return [g.number for g in self.groups if acted & set(g.ids)]
 
     # -- what the person sees and asks ---------------------------------------------------------
 

@@ -49,13 +49,24 @@ def start(
     backend: str = "compiled",
     preference: int | None = None,
     use_overlays: bool = True,
+    rules: Path | None = None,
 ) -> Session:
-    """A new session of the task `spec` (MODULE:NAME), journaled to `journal_path` if given."""
+    """A new session of the task `spec` (MODULE:NAME), journaled to `journal_path` if given,
+    with the rules of the file `rules` (tmo.overlays.saved) in force from the start."""
+    from tmo.overlays.saved import RulesFileError, read_rules
+
     task = _task(spec)
     policy = _policy(task, model)
     session = Session(
         task, policy, seed=seed, backend=backend, use_overlays=use_overlays, preference=preference
     )
+    saved = None
+    if rules is not None:
+        try:
+            saved = read_rules(rules)
+            session.load_rules(saved, "saved rules")
+        except RulesFileError as error:
+            raise SessionError(str(error)) from None
     if journal_path is not None:
         header = {
             "task": task.name,
@@ -66,6 +77,8 @@ def start(
             "overlays_on": use_overlays,
             "preference": session.preference,
         }
+        if saved is not None:  # the rules themselves, not their file: it may change or go
+            header["rules"] = saved
         session.journal = Journal(journal_path, header)
     return session
 
@@ -92,6 +105,14 @@ def resume(journal_path: Path, notify: Callable[[str], None] | None = None, *, s
         )
     except SessionError as error:
         raise JournalError(f"{journal_path}: {error}") from None
+    if "rules" in contents.header:
+        from tmo.overlays.saved import RulesFileError, checked_rules
+
+        try:
+            saved = checked_rules(contents.header["rules"], f"{journal_path}'s header")
+            session.load_rules(saved, "saved rules")
+        except RulesFileError as error:
+            raise JournalError(f"{journal_path}: the header's rules: {error}") from None
     for text, confidence in zip(contents.inputs, contents.confidences, strict=True):
         session.handle(text, confidence)
     session.journal = journal
