@@ -214,3 +214,31 @@ def _script(tmp_path):
     script = tmp_path / "script.txt"
     script.write_text("step\ndon't push right\n")
     return script
+
+
+def test_the_callback_logs_what_the_rules_do_while_a_model_trains(tmp_path):
+    from stable_baselines3.common.evaluation import evaluate_policy
+    from stable_baselines3.common.logger import configure
+
+    from tmo.policies.sb3 import SteeredPolicy
+    from tmo.policies.sb3_callback import OverlayActivityCallback
+
+    env = gymnasium.make("CartPole-v1")
+    model = sb3.PPO("MlpPolicy", env, n_steps=64, batch_size=32, n_epochs=1, seed=0, device="cpu", verbose=0)
+    model.set_logger(configure(str(tmp_path), ["csv"]))
+    stack = OverlayStack(cartpole_domain())
+    stack.add("prohibit", "leaning_right(s) -> push_left(a)")  # acts on about half the states
+    stack.add("prohibit", "push_left(a) & push_right(a)")  # no action is both: never acts
+    callback = OverlayActivityCallback(SteeredPolicy(model, stack))
+    model.learn(256, callback=callback)
+    assert len(callback.history) == 4
+    for rollout in callback.history:
+        assert 0 < rollout["changed_share"] <= 1 and rollout["rule_1_acted"] == rollout["changed_share"]
+        assert "rule_2_acted" not in rollout and rollout["entropy_shaped"] < rollout["entropy_base"]
+    assert 0.1 < np.mean([r["changed_share"] for r in callback.history]) < 0.9
+    logged = (tmp_path / "progress.csv").read_text().splitlines()[0].split(",")
+    assert {"overlays/changed_share", "overlays/rule_1_acted", "overlays/entropy_shaped"} <= set(logged)
+    evaluating = SteeredPolicy(model, stack, record=True)
+    evaluate_policy(evaluating, env, n_eval_episodes=2)
+    summary = evaluating.activity.summary()
+    assert summary["changed_share"] > 0 and evaluating.activity.decisions > 10

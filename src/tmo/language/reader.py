@@ -100,6 +100,7 @@ class Clause:
     where: Ref | None = None
     implicit: bool = False  # a role read from a bare imperative ("do the first part for me")
     bare: bool = False  # a name alone, no verb or wish word ("the top row")
+    remark: bool = False  # "(it) is too sweet": a reason beside a rule, no rule of its own
 
 
 @dataclass(frozen=True)
@@ -186,12 +187,19 @@ class Reader:
             kinds = {"STATE" if c.kind == "condition" else "NAME" for c in named}
             classes.setdefault(phrase, set()).update(kinds)
         table = {}
+        task_words = self.lexicon.words()
         for phrase in {*classes, *wc.IGNORED, *wc.FILLERS}:
-            table[phrase] = (
-                frozenset(classes.get(phrase, ())),
-                concepts.get(phrase, ()),
-                phrase in wc.FILLERS or phrase in wc.IGNORED,
-            )
+            droppable = phrase in wc.FILLERS or phrase in wc.IGNORED
+            if (
+                phrase in wc.FILLERS
+                and phrase not in wc.IGNORED
+                and not classes.get(phrase)
+                and phrase in task_words
+            ):
+                # "right" is a filler ("right, …") but a direction where the task's names use it
+                # ("push right"): an unknown word there, never silently dropped
+                continue
+            table[phrase] = (frozenset(classes.get(phrase, ())), concepts.get(phrase, ()), droppable)
         return table
 
     @property
@@ -803,7 +811,9 @@ class _Semantics:
         )
 
     def _r_d_hedged(self, kids):
-        return self._clause("hedged", kids)
+        leaves = [k for k in _leaves(kids) if isinstance(k, Tagged)]
+        remark = any("BE" in k.classes for k in leaves) and not any("NEG" in k.classes for k in leaves)
+        return replace(self._clause("hedged", kids), remark=remark)
 
     def _r_d_allowed(self, kids):
         return self._clause("allowed", kids)
@@ -926,6 +936,8 @@ class _Semantics:
                 raise _NoReading  # "don't go north or south": one list left out, not a wish for south
             items.extend(new)
             after_or = False
+        if len(items) > 1 and any(c.remark for c in items):  # "no chocolate, it's too sweet"
+            items = [c for c in items if not c.remark] or items
         return Clauses(tuple(items))
 
     # -- removals, questions, commands, corrections --

@@ -39,6 +39,7 @@ import numpy as np
 from tmo.errors import PolicyInputError
 from tmo.overlays import OverlayStack, Shaped
 from tmo.overlays.masks import checked_mask
+from tmo.policies.activity import Activity
 from tmo.policies.policy import OverlayPolicy
 
 
@@ -55,11 +56,13 @@ class SteeredPolicy:
         state_of: Callable[[Any], Any] | None = None,
         seed: int | None = None,
         exploration: str = "shaped",
+        record: bool = False,
     ):
         """`env`: a Gymnasium env or VecEnv whose `action_masks()` to use when `predict` gets no
         masks. `state_of(observation)`: what the predicates read for one observation (default:
         the observation itself). `seed`: of the sampling when `deterministic=False`.
-        `exploration`: "shaped" or "model" (see the module's doc)."""
+        `exploration`: "shaped" or "model" (see the module's doc). `record`: keep what the
+        overlays do over every `predict` in `activity` (tmo.policies.activity), for an evaluation."""
         if exploration not in ("shaped", "model"):
             raise ValueError(f"exploration is 'shaped' or 'model', got {exploration!r}")
         self.model = model
@@ -68,6 +71,7 @@ class SteeredPolicy:
         self.env = env
         self.state_of = state_of
         self.rng = np.random.default_rng(seed)
+        self.activity = Activity() if record else None
         if _is_task_policy(model):  # a Task's policy: its values are the base output
             self.n_actions, self.start = stack.domain.n_actions, 0
             self.output, self._net = model.output, None
@@ -177,7 +181,12 @@ class SteeredPolicy:
             states = list(overlay_states) if vectorized else [overlay_states]
         if len(states) != rows:
             raise PolicyInputError(f"{len(states)} overlay states for {rows} observations")
-        if rows == 1:
+        if self.activity is not None:  # one traced decision per row, to see which rules acted
+            shaped = self._traced(states, values, masks)
+            for one in shaped:
+                self.activity.add(one)
+            probs = np.stack([one.probs for one in shaped])
+        elif rows == 1:
             probs = self.policy.distribution(states[0], values[0], None if masks is None else masks[0]).probs[
                 None
             ]
@@ -191,6 +200,19 @@ class SteeredPolicy:
             chosen = np.array([self.rng.choice(self.n_actions, p=row) for row in probs])
         actions = chosen.astype(np.int64) + self.start
         return (actions if vectorized else actions[0]), state
+
+    def decisions(self, observation: Any, action_masks: np.ndarray | None = None) -> list[Shaped]:
+        """The shaped decision, with its trace, for each observation of a batch (or the one)."""
+        values, vectorized = self._values(observation)
+        observations = list(observation) if vectorized else [observation]
+        masks = self._masks(action_masks, values.shape[0])
+        return self._traced([self._state(o) for o in observations], values, masks)
+
+    def _traced(self, states: Sequence[Any], values: np.ndarray, masks: np.ndarray | None) -> list[Shaped]:
+        return [
+            self.policy.distribution(state, row, None if masks is None else masks[i], trace=True)
+            for i, (state, row) in enumerate(zip(states, values, strict=True))
+        ]
 
     def _epsilon_greedy(self, probs: np.ndarray) -> int:
         """A DQN's own exploration, within what the rules leave possible."""

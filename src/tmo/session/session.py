@@ -25,6 +25,7 @@ from tmo.logic.printer import format_rule
 from tmo.overlays import OverlayStack, Shaped
 from tmo.overlays.masks import checked_mask
 from tmo.policies import OverlayPolicy
+from tmo.policies.activity import acted
 from tmo.session.conversation import Conversation
 from tmo.session.journal import Journal
 from tmo.tasks import Task, TaskPolicy
@@ -329,15 +330,8 @@ class Session(Conversation):
     def _active_rules(self, shaped: Shaped) -> list[int]:
         """The rules that changed this decision's distribution: a rule whose precondition held but
         whose effect changed nothing (a prohibit of what was already impossible) did not act."""
-        if shaped.trace is None:
-            acted = set(shaped.active)
-        else:
-            acted = {
-                step.overlay_id
-                for step in shaped.trace.active_steps
-                if step.before is not None and np.abs(step.after - step.before).max(initial=0.0) > 1e-12
-            }
-        return [g.number for g in self.groups if acted & set(g.ids)]
+        changed = acted(shaped) if shaped.trace is not None else set(shaped.active)
+        return [g.number for g in self.groups if changed & set(g.ids)]
 
     # -- what the person sees and asks ---------------------------------------------------------
 
