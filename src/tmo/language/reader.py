@@ -285,7 +285,7 @@ class Reader:
         out = _without_set_off_fillers(out)
         while out and out[-1].classes <= {"COMMA", "SEMI"}:
             out.pop()
-        while out and out[0].classes <= {"COMMA", "SEMI", "AND", "BUT"}:
+        while out and (out[0].classes <= {"COMMA", "SEMI", "AND", "BUT"} or out[0].text == "so"):
             out.pop(0)
         return out, normalized.corrections
 
@@ -322,8 +322,11 @@ class Reader:
         """A sentence that does not parse whole: its clauses one by one. What some clauses mean is
         proposed, naming the clause that could not be read; nothing is applied."""
         pieces, current = [], []
-        for token in tokens:
-            if token.classes <= _SEPARATORS:  # never "while", "except", "only": they modify a clause
+        for k, token in enumerate(tokens):
+            # never "while", "except", "only": they modify a clause; "so" ends one ("I'm coeliac
+            # so nothing with gluten"), but not after a negation ("not so sweet")
+            reason = "REASON" in token.classes and not (k and "NEG" in tokens[k - 1].classes)
+            if token.classes <= _SEPARATORS or reason:
                 if current:
                     pieces.append(current)
                 current = []
@@ -437,6 +440,13 @@ _INSTRUCTING = frozenset(
 )  # fmt: skip
 
 
+_NAMING = frozenset({"NAME", "STATE", "CMD", "EVERYTHING"})
+# words that change a rule without naming anything: a clause with one may be its condition
+_MODIFYING = frozenset(
+    {"COND", "UNTIL", "UNLESS", "EXCEPT", "ONLY", "FORGET", "INSTEAD", "ALWAYS", "AFTER", "BEFORE"}
+)
+
+
 def _unfilled(tokens: list[Tagged]) -> list[Tagged]:
     """Without the words that may be fillers; a pause before one passes to the word after it."""
     out, pause = [], False
@@ -520,6 +530,10 @@ def _instructs(piece: Sequence[Tagged]) -> bool:
     )
     if statement and not any(t.classes & (_INSTRUCTING - {"NEG"}) for t in piece):
         return False  # "my stomach is not great": a "not" with no name after it is about the speaker
+    if piece[0].classes & {"I", "SOMETHING", "US"} and not any(
+        t.classes & (_NAMING | _MODIFYING) for t in piece
+    ):
+        return False  # "I had two yesterday", "it goes all gluey", "I need those": no name, no rule
     if any(t.classes & _INSTRUCTING for t in piece):
         return True
     if not any("UNKNOWN" in t.classes for t in piece):
@@ -990,6 +1004,15 @@ class _Semantics:
         if form.how in ("last", "bare", "rule_only") and clause.targets:
             return RemoveForm("about", about=clause.targets)
         return form
+
+    def _r_d_two_removals(self, kids):
+        """ "never mind, undo that", "you can go north again, drop that rule": one removal said
+        twice; the one that names its rule says which."""
+        forms = [k for k in kids if isinstance(k, RemoveForm)]
+        named = [f for f in forms if f.how not in ("bare", "rule_only", "last")]
+        if len(named) > 1:
+            raise _NoReading  # two different rules: said as two sentences, each asked on its own
+        return named[0] if named else forms[-1]
 
     def _r_d_allowed_again(self, kids):
         """ "you can go north again", "the top row is fine again": the rule about it is lifted."""
