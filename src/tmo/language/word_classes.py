@@ -251,7 +251,7 @@ SPELLINGS = {
     "ain't": "is not", "aint": "is not", "teh": "the", "hafta": "have to", "kinda": "kind of",
     "outta": "out of", "lotta": "lot of", "cuz": "because", "cos": "because", "coz": "because",
     "fav": "favourite", "cud": "could", "wud": "would", "shud": "should", "cld": "could", "wld": "would",
-    "its": "it is", "pls": "please", "plz": "please",
+    "pls": "please", "plz": "please",
     "u": "you", "ur": "your", "r": "are", "n": "and", "w/": "with", "w/o": "without", "thru": "through",
     "til": "until", "till": "until", "dont": "do not", "doesnt": "does not", "cant": "cannot",
     "youre": "you are", "youve": "you have", "ive": "i have", "thats": "that is", "isnt": "is not",
