@@ -1,4 +1,5 @@
-"""What the overlays did over many decisions: how often they changed the distribution, which rule
+"""What the overlays did over many decisions: how often they changed the distribution (and its
+likeliest action: `overruled`), which rule
 acted how often, and the entropy of the base and the shaped distributions. A SteeredPolicy keeps
 one when asked (`record=True`); the SB3 callback (tmo.policies.sb3_callback) logs one per rollout.
 
@@ -40,6 +41,7 @@ def acted(shaped: Shaped) -> set[int]:
 class Activity:
     decisions: int = 0
     changed: int = 0  # decisions whose distribution the rules changed
+    overruled: int = 0  # decisions whose likeliest action the rules changed
     by_rule: Counter = field(default_factory=Counter)  # overlay id -> decisions it changed
     entropy_base: float = 0.0  # sums, over the decisions
     entropy_shaped: float = 0.0
@@ -48,6 +50,7 @@ class Activity:
         self.decisions += 1
         base, final = shaped.base_probs, shaped.probs
         self.changed += bool(0.5 * np.abs(final - base).sum() > CHANGE)
+        self.overruled += int(np.argmax(final)) != int(np.argmax(base))
         self.by_rule.update(acted(shaped))
         self.entropy_base += entropy(base)
         self.entropy_shaped += entropy(final)
@@ -59,6 +62,7 @@ class Activity:
         n = self.decisions
         out = {
             "changed_share": self.changed / n,
+            "overruled_share": self.overruled / n,
             "entropy_base": self.entropy_base / n,
             "entropy_shaped": self.entropy_shaped / n,
         }
@@ -66,6 +70,6 @@ class Activity:
         return out
 
     def reset(self) -> None:
-        self.decisions = self.changed = 0
+        self.decisions = self.changed = self.overruled = 0
         self.by_rule.clear()
         self.entropy_base = self.entropy_shaped = 0.0
