@@ -242,3 +242,16 @@ def test_the_callback_logs_what_the_rules_do_while_a_model_trains(tmp_path):
     evaluate_policy(evaluating, env, n_eval_episodes=2)
     summary = evaluating.activity.summary()
     assert summary["changed_share"] > 0 and evaluating.activity.decisions > 10
+
+
+def test_an_action_phrase_given_with_its_subject_is_said_once():
+    import dataclasses
+
+    task = dataclasses.replace(
+        from_sb3("CartPole-v1", _FixedPolicy(), action_names=NAMES),
+        action_phrase=lambda n: f"I {n.replace('_', ' ')}.",
+    )
+    session = Session(task, _FixedPolicy(), seed=0)
+    said = session.handle("step")["actions"][0]["robot_says"]
+    assert said == "I push right." and "why not" not in said
+    assert "I I" not in session.handle("why did you do that?")["reply"]

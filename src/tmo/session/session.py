@@ -82,7 +82,9 @@ class Session(Conversation):
         self.preference = preference
         self.domain = task.domain()
         self.names = tuple(str(a) for a in self.domain.actions)
-        self.said = tuple(task.action_phrase(n) for n in self.names)  # how explanations name actions
+        # how explanations name actions: a bare verb phrase ("push left"), even where a task gave
+        # "I push left" — the session says "I …" itself
+        self.said = tuple(_bare(task.action_phrase(n)) for n in self.names)
         self.lexicon = task_lexicon(task)
         self.interpreter = Reader(self.lexicon)
         self.stack = OverlayStack(self.domain, backend=backend, transfer_mode=transfer_mode)
@@ -484,6 +486,11 @@ class Session(Conversation):
         if self.person is not None:
             record.update(preference=self.preference, **self.person.outcome(self.env))
         return record
+
+
+def _bare(phrase: str) -> str:
+    words = phrase.strip().rstrip(".").split()
+    return " ".join(words[1:]) if len(words) > 1 and words[0] in ("I", "i") else " ".join(words)
 
 
 def decision_rows(
