@@ -153,6 +153,22 @@ def sources(interpreter: Any) -> tuple[list[tuple[str, float]], set[str]]:
     raise ListenError(f"no sentence forms are known for a {type(interpreter).__name__}")
 
 
+def _model_file(sentences: list[tuple[str, float]], vocabulary: list[str]) -> Path:
+    """The ARPA file of the language model of `sentences`, estimated once per distinct input
+    (and version of tmo.voice.language_model): estimating it takes seconds (8 s for Taxi's
+    470,000 sentences)."""
+    from tmo.voice import language_model
+
+    digest = hashlib.sha256(Path(language_model.__file__).read_bytes())
+    digest.update(repr((sentences, vocabulary)).encode())
+    path = Path(tempfile.gettempdir()) / f"tmo-voice-{os.getuid()}-{digest.hexdigest()[:16]}.arpa"
+    if not path.exists():
+        partial = path.with_suffix(f".{os.getpid()}.tmp")
+        partial.write_text(arpa(sentences, vocabulary), encoding="utf-8")
+        partial.replace(path)
+    return path
+
+
 class Recognizer:
     """pocketsphinx, with a trigram model of `sentences` and every word of `vocabulary` (words
     the acoustic model's dictionary cannot pronounce are left out, and listed in `unheard`)."""
@@ -160,22 +176,14 @@ class Recognizer:
     def __init__(self, sentences: Iterable[tuple[str, float]], vocabulary: Iterable[str] = ()):
         ps = recognizer_library()
         probe = ps.Decoder(samprate=RATE, lm=None)
-        known = lambda word: probe.lookup_word(word) is not None  # noqa: E731
         said = [(s, w) for s, w in ((" ".join(spoken_words(x)), w) for x, w in sentences) if s]
         words = {w for s, _ in said for w in s.split()} | {w for v in vocabulary for w in spoken_words(v)}
-        self.unheard = sorted(w for w in words if not known(w))
-        heard = [(s, w) for s, w in said if all(known(x) for x in s.split())]
+        known = {w for w in words if probe.lookup_word(w) is not None}
+        self.unheard = sorted(words - known)
+        heard = [(s, w) for s, w in said if known.issuperset(s.split())]
         if not heard:
             raise ListenError("none of the task's sentences can be pronounced by the recognizer's dictionary")
-        text = arpa(heard, sorted(w for w in words if known(w)))
-        # The model is written once per distinct text: estimating and loading it takes seconds.
-        digest = hashlib.sha256(text.encode()).hexdigest()[:16]
-        path = Path(tempfile.gettempdir()) / f"tmo-voice-{os.getuid()}-{digest}.arpa"
-        if not path.exists():
-            partial = path.with_suffix(f".{os.getpid()}.tmp")
-            partial.write_text(text, encoding="utf-8")
-            partial.replace(path)
-        self.decoder = ps.Decoder(samprate=RATE, lm=str(path), **DECODER)
+        self.decoder = ps.Decoder(samprate=RATE, lm=str(_model_file(heard, sorted(known))), **DECODER)
 
     @classmethod
     def for_interpreter(cls, interpreter: Any) -> Recognizer:
