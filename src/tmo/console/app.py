@@ -11,11 +11,19 @@ that changes anything must be JSON and, if it says where it comes from (Origin),
 very server (a foreign page's form or fetch fails); no page may frame the console; bodies over
 16 KiB are refused; a 4xx answer is a short message, never an echo of what was sent.
 
+What a foreign page or host cannot do is checked in tmo.console.guard; how long a connection
+may take to send its request, in tmo.console.serving.
+
 With voice on (`tmo console --voice`; the voice extra), the page has a record button: the browser
 records with MediaRecorder, turns the recording into a 16 kHz WAV and posts it to /api/listen
 (audio/wav, at most 1 MiB — also never a simple cross-site request), where the session's
-recognizer hears it as `tmo session --listen` does. A switch speaks each reply: /api/speech/N is
-espeak-ng's WAV of what event N says (only the session's own words, never the request's).
+recognizer hears it as `tmo session --listen` does. The WAV's header is checked before anything
+else is done with it (tmo.voice.wav: 8–48 kHz, 1–2 channels, 8/16-bit, at most 30 s, a data
+length that matches); the recognizer runs in a process of its own (tmo.voice.hearing), so a
+recording being heard holds up no other request; each client has at most one recording in hand
+and the console at most MAX_UPLOADS (tmo.console.limits: a 429 beyond). A switch speaks each
+reply: /api/speech/N is espeak-ng's WAV of what event N says (only the session's own words, never
+the request's; at most tmo.voice.speak.MAX_SPOKEN characters of them).
 """
 
 from __future__ import annotations
@@ -25,13 +33,15 @@ from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
 from importlib.resources import files
 from typing import Any
-from urllib.parse import urlsplit
 
 from fastapi import FastAPI, HTTPException, Request
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import HTMLResponse, JSONResponse, Response
 from pydantic import BaseModel, Field
+from starlette.requests import ClientDisconnect
 
+from tmo.console.guard import LOOPBACK, MAX_AUDIO, refusal
+from tmo.console.limits import MAX_SPEAKING, MAX_UPLOADS, Slots
 from tmo.language.normalize import MAX_DIRECTIVE_LENGTH
 from tmo.session.session import rule_timeline
 
@@ -44,13 +54,6 @@ class Run(BaseModel):
     steps: int = Field(default=60, ge=1, le=200)
 
 
-LOOPBACK = ("127.0.0.1", "localhost", "::1")
-MAX_BODY = 16 * 1024
-MAX_AUDIO = 1024 * 1024  # 30 s of 16 kHz 16-bit speech
-WAV_TYPES = ("audio/wav", "audio/wave", "audio/x-wav")
-CHANGING = ("POST", "PUT", "PATCH", "DELETE")
-
-
 def create_app(new_session: Callable[[], Any], hosts: tuple[str, ...] = (), voice: bool = False) -> FastAPI:
     """`hosts`: names the server answers to beyond the loopback ones (the address it is bound to);
     `voice`: the record button and spoken replies (the recognizer is built on first use)."""
@@ -59,10 +62,10 @@ def create_app(new_session: Callable[[], Any], hosts: tuple[str, ...] = (), voic
 
     @app.middleware("http")
     async def guard(request: Request, call_next):
-        refusal = _refusal(request, allowed)
+        refused = refusal(request, allowed)
         response = (
-            JSONResponse({"detail": refusal[1]}, status_code=refusal[0])
-            if refusal
+            JSONResponse({"detail": refused[1]}, status_code=refused[0])
+            if refused
             else await call_next(request)
         )
         response.headers["X-Frame-Options"] = "DENY"
@@ -82,7 +85,9 @@ def create_app(new_session: Callable[[], Any], hosts: tuple[str, ...] = (), voic
     async def serial(work: Callable[[], Any]) -> Any:
         return await asyncio.get_running_loop().run_in_executor(worker, work)
 
-    holder: dict[str, Any] = {"session": new_session(), "replies": [], "recognizer": None}
+    holder: dict[str, Any] = {"session": new_session(), "replies": [], "hearing": None}
+    uploads, speaking = Slots("recording", MAX_UPLOADS), Slots("spoken reply", MAX_SPEAKING)
+    starting = asyncio.Lock()
 
     def view() -> dict[str, Any]:
         session = holder["session"]
@@ -114,29 +119,31 @@ def create_app(new_session: Callable[[], Any], hosts: tuple[str, ...] = (), voic
             holder["replies"].append({"input": line, "reply": reply})
         return {"event": event, "index": len(session.events) - 1, "state": view()}
 
-    def hear(audio: bytes) -> dict[str, Any]:
+    def answer(heard: Any) -> dict[str, Any]:
         from tmo.voice import listen
 
-        if holder["recognizer"] is None:
-            holder["recognizer"] = listen.Recognizer.for_interpreter(holder["session"].interpreter)
-        try:
-            heard = holder["recognizer"].transcribe_wav(audio)
-        except listen.ListenError as error:
-            raise HTTPException(422, str(error)) from None
-        if not heard.text:
+        if not heard.text:  # no words, or no speech: nothing reaches the session
             return {"event": listen.hear(holder["session"], heard), "index": None, "state": view()}
         return act(heard.text, heard.confidence)
 
-    def speech(index: int) -> bytes:
-        from tmo.voice.speak import SpeechError, spoken_wav
+    async def hearing() -> Any:
+        """The recognizer's process, made on first use from the session's sentences."""
+        async with starting:
+            if holder["hearing"] is None:
+                from tmo.voice.hearing import HearingProcess
+                from tmo.voice.listen import sources
+
+                made = await serial(lambda: sources(holder["session"].interpreter))
+                holder["hearing"] = HearingProcess(*made)
+        return holder["hearing"]
+
+    def spoken_text(index: int) -> str:
+        from tmo.voice.speak import spoken_text
 
         events = holder["session"].events
         if not 0 <= index < len(events):
             raise HTTPException(404, f"there is no event {index}")
-        try:
-            return spoken_wav(events[index])
-        except SpeechError as error:
-            raise HTTPException(503, str(error)) from None
+        return spoken_text(events[index])
 
     @app.get("/", response_class=HTMLResponse)
     def page() -> str:
@@ -181,20 +188,34 @@ def create_app(new_session: Callable[[], Any], hosts: tuple[str, ...] = (), voic
 
     @app.post("/api/listen")
     async def listen_to(request: Request) -> dict[str, Any]:
+        from tmo.voice.listen import ListenError
+        from tmo.voice.wav import WavError, parse_header
+
         if not voice:
             raise HTTPException(404, "voice is off; start the console with --voice")
-        audio = bytearray()
-        async for chunk in request.stream():  # a body without a length is bounded here too
-            audio += chunk
-            if len(audio) > MAX_AUDIO:
-                raise HTTPException(413, f"the recording is larger than {MAX_AUDIO} bytes")
-        return await serial(lambda: hear(bytes(audio)))
+        with uploads.taken(_client(request)):
+            audio = await _recording(request)
+            try:
+                parse_header(audio, "the recording")  # before any work is done with it
+                heard = await asyncio.to_thread((await hearing()).hear, audio)
+            except (WavError, ListenError) as error:
+                from tmo.voice.hearing import HearingStopped
+
+                raise HTTPException(503 if isinstance(error, HearingStopped) else 422, str(error)) from None
+            return await serial(lambda: answer(heard))
 
     @app.get("/api/speech/{index}")
-    async def spoken(index: int) -> Response:
+    async def spoken(index: int, request: Request) -> Response:
+        from tmo.voice.speak import SpeechError, wav_of
+
         if not voice:
             raise HTTPException(404, "voice is off; start the console with --voice")
-        return Response(await serial(lambda: speech(index)), media_type="audio/wav")
+        with speaking.taken(_client(request)):
+            text = await serial(lambda: spoken_text(index))
+            try:
+                return Response(await asyncio.to_thread(wav_of, text), media_type="audio/wav")
+            except SpeechError as error:
+                raise HTTPException(503, str(error)) from None
 
     @app.get("/api/health")
     def health() -> dict[str, str]:
@@ -215,27 +236,19 @@ def world(session: Any) -> dict[str, Any]:
     }
 
 
-def _refusal(request: Request, allowed: set[str]) -> tuple[int, str] | None:
-    """Why a request is refused before it reaches the session, or None."""
-    host = request.headers.get("host", "")
-    name = urlsplit(f"//{host}").hostname or ""
-    if name.lower() not in allowed:
-        return 421, "this console answers only to its own address"
-    if request.method not in CHANGING:
-        return None
-    origin = request.headers.get("origin")
-    if origin is not None and urlsplit(origin).netloc.lower() != host.lower():
-        return 403, "requests from other sites are refused"
-    kind = (request.headers.get("content-type") or "").split(";")[0].strip().lower()
-    recording = request.url.path == "/api/listen"
-    if recording and kind not in WAV_TYPES:  # like JSON, never a type a foreign form can send
-        return 415, "send a WAV recording (content-type: audio/wav)"
-    if not recording and request.method != "DELETE" and kind != "application/json":
-        return (
-            415,
-            "send JSON (content-type: application/json)",
-        )  # a foreign DELETE needs a preflight we never grant
-    length, limit = request.headers.get("content-length"), MAX_AUDIO if recording else MAX_BODY
-    if length is not None and (not length.isdigit() or int(length) > limit):
-        return 413, f"the request body is larger than {limit} bytes"
-    return None
+def _client(request: Request) -> str:
+    return request.client.host if request.client else "unknown"
+
+
+async def _recording(request: Request) -> bytes:
+    """The request's body, at most MAX_AUDIO bytes, counted as it comes (a body without a
+    length is bounded too); a client that hangs up mid-way gets nothing heard."""
+    audio = bytearray()
+    try:
+        async for chunk in request.stream():
+            audio += chunk
+            if len(audio) > MAX_AUDIO:
+                raise HTTPException(413, f"the recording is larger than {MAX_AUDIO} bytes")
+    except ClientDisconnect:
+        raise HTTPException(400, "the recording was not sent whole") from None
+    return bytes(audio)

@@ -3,7 +3,9 @@ speaker (`tmo session --speak`) or to WAV files beside the transcript (`--speak-
 index `speech.json` of what each file says).
 
 The text goes to espeak-ng on its standard input, never as an argument, so nothing a person
-typed (a reply may quote them) can be read as an option; SSML is off (no `-m`).
+typed (a reply may quote them) can be read as an option; SSML is off (no `-m`). What is spoken
+at once is at most MAX_SPOKEN characters (~25 s at 150 words a minute, a WAV of ~1 MB): a longer
+text is cut at a word and ends with SPOKEN_REST (a 2,430-character reply had become a 9.3 MB WAV).
 """
 
 from __future__ import annotations
@@ -18,6 +20,8 @@ from tmo.errors import TmoError
 
 VOICE = "en-us"
 WORDS_PER_MINUTE = 150
+MAX_SPOKEN = 400  # characters spoken at once
+SPOKEN_REST = " … and more: the rest is on the screen."
 
 
 class SpeechError(TmoError, RuntimeError):
@@ -66,6 +70,7 @@ class Voice:
 
     def __call__(self, event: dict[str, Any]) -> None:
         for kind, text in spoken_parts(event):
+            text = capped(text)
             wav = None
             if self.directory is not None:
                 wav = self.directory / f"{len(self.index) + 1:04d}-{kind}.wav"
@@ -75,11 +80,29 @@ class Voice:
             (self.directory / "speech.json").write_text(json.dumps(self.index, indent=1, ensure_ascii=False))
 
 
+def capped(text: str, limit: int = MAX_SPOKEN) -> str:
+    """`text`, or its first words up to `limit` characters and SPOKEN_REST."""
+    if len(text) <= limit:
+        return text
+    cut = text[: limit - len(SPOKEN_REST)]
+    words = cut.rsplit(None, 1)[0] if " " in cut.strip() else cut
+    return words.rstrip(" ,;:.") + SPOKEN_REST
+
+
+def spoken_text(event: dict[str, Any]) -> str:
+    """What an event says (its say steps, then its reply), at most MAX_SPOKEN characters."""
+    return capped(" ".join(part for _kind, part in spoken_parts(event)) or "OK.")
+
+
 def spoken_wav(event: dict[str, Any]) -> bytes:
-    """What an event says (its say steps, then its reply), as one WAV."""
+    """What an event says, as one WAV."""
+    return wav_of(spoken_text(event))
+
+
+def wav_of(text: str) -> bytes:
+    """`text` spoken by espeak-ng, as a WAV's bytes."""
     import tempfile
 
-    text = " ".join(part for _kind, part in spoken_parts(event)) or "OK."
     with tempfile.TemporaryDirectory(prefix="tmo-speech-") as directory:
         wav = Path(directory) / "speech.wav"
         say(text, wav)
