@@ -220,3 +220,43 @@ def test_a_speech_wav_is_heard_the_same_way_before_and_after_other_decodes(said,
             recognizer.decode(pcm(rng.normal(0, 3000, RATE)))
             assert recognizer.transcribe(x) == first[text], (text, other)
     assert first["forget the last rule"].text == "forget the last rule"
+
+
+@needs_recognizer
+def test_tmo_session_listening_to_silence_noise_and_tones_takes_no_step_and_journals_nothing(tmp_path):
+    import io
+    import json
+    import wave
+
+    from typer.testing import CliRunner
+
+    from test_wav import wav
+    from tmo.cli import app
+
+    sounds = no_speech()
+    files = []
+    for name in ("2.0 s of digital silence", "white noise", "a 440 Hz tone", "beeps"):
+        buffer = io.BytesIO()
+        with wave.open(buffer, "wb") as w:
+            w.setnchannels(1)
+            w.setsampwidth(2)
+            w.setframerate(RATE)
+            w.writeframes(sounds[name].tobytes())
+        files.append(tmp_path / f"{len(files)}.wav")
+        files[-1].write_bytes(buffer.getvalue())
+    out = tmp_path / "t.json"
+    listen = [arg for f in files for arg in ("--listen", str(f))]
+    command = ["session", "--task", "tmo.examples.taxi:task", *listen, "--out", str(out)]
+    result = CliRunner().invoke(app, command)
+    assert result.exit_code == 0, result.output
+    said = " ".join(result.output.split())  # as rich wraps it
+    assert said.count("I heard no speech, only") == len(files)
+    assert "only a tone" in said and "only noise" in said
+    transcript = json.loads(out.read_text())
+    assert transcript["events"] == [] and transcript["rules"] == []
+    (tmp_path / "lie.wav").write_bytes(wav(rate=0))
+    lying = CliRunner().invoke(
+        app, ["session", "--task", "tmo.examples.taxi:task", "--listen", str(tmp_path / "lie.wav")]
+    )
+    assert lying.exit_code == 2
+    assert "sampled at 0 Hz; a recording is sampled at 8000 to 48000 Hz" in " ".join(lying.output.split())
