@@ -9,6 +9,7 @@ import uvicorn
 from fastapi.testclient import TestClient
 
 from tmo.console.app import create_app
+from tmo.console.serving import uvicorn_settings
 from tmo.kitchen.meals import all_meals, sample_meals
 from tmo.kitchen.task import kitchen_session
 from tmo.learning.config import DQNConfig
@@ -130,7 +131,7 @@ def serve(app):
     with socket.socket() as probe:
         probe.bind(("127.0.0.1", 0))
         port = probe.getsockname()[1]
-    config = uvicorn.Config(app, host="127.0.0.1", port=port, log_level="warning")
+    config = uvicorn.Config(app, host="127.0.0.1", port=port, log_level="warning", **uvicorn_settings())
     return port, uvicorn.Server(config)
 
 
