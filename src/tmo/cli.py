@@ -316,9 +316,12 @@ class _Hearing:
 
     def _answer(self, event: dict[str, Any]) -> dict[str, Any]:
         confidence = event.get("heard", {}).get("confidence", 0.0)
-        console.print(
-            f"[cyan]heard:[/] “{escape(event['input'])}” (confidence {confidence:.2f})", highlight=False
-        )
+        if event.get("understood", {}).get("kind") == "no_speech":
+            console.print("[cyan]heard:[/] no speech", highlight=False)
+        else:
+            console.print(
+                f"[cyan]heard:[/] “{escape(event['input'])}” (confidence {confidence:.2f})", highlight=False
+            )
         self.front.report(event, console)
         return event
 
@@ -474,6 +477,7 @@ def console_command(
     import uvicorn
 
     from tmo.console.app import create_app
+    from tmo.console.serving import uvicorn_settings
     from tmo.errors import TmoError
     from tmo.overlays.saved import read_rules
     from tmo.session.session import Session
@@ -509,7 +513,7 @@ def console_command(
         console.print(f"[red]{escape(str(error))}[/]", highlight=False)
         raise typer.Exit(2) from None
     console.print(f"tmo console on http://{host}:{port}/")
-    uvicorn.run(app_, host=host, port=port, log_level="warning")
+    uvicorn.run(app_, host=host, port=port, log_level="warning", **uvicorn_settings())
 
 
 @app.command()

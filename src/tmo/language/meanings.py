@@ -40,6 +40,20 @@ class Proposal:
         return f"{self.doubt}Do you mean: {meant(self.reading)}? (yes/no)"
 
 
+@dataclass(frozen=True)
+class Suggestion(Proposal):
+    """A rule the robot proposes from the person's corrections (tmo.suggestions): asked in words,
+    applied after a yes as if the person had said it; a no refuses it for the session."""
+
+    question: str = ""  # "You moved me away from the salt twice. Shall I stop using the salt?"
+    spec: str = ""  # the candidate, "kind: rule"
+    kind: str = field(default="suggestion", init=False)
+
+    @property
+    def reply(self) -> str:
+        return f"{self.question} (yes/no)"
+
+
 def meant(reading: NewOverlays | Removal | Correction | Command) -> str:
     """What a reading would do, as the end of "Do you mean: …?"."""
     if isinstance(reading, Command):

@@ -98,8 +98,10 @@ class Conversation:
             self.pending = pending
             return {"understood": {"kind": "not_caught"}, "reply": confirm.not_caught(text, confidence)}
         if pending is not None and answer in NO:
+            self._declined(pending)
             return {"understood": {"kind": "declined"}, "reply": "OK, I leave that rule out."}
         if pending is not None and answer in YES:
+            self._confirmed(pending)
             meaning: Any = pending.reading  # asked back and confirmed
         else:  # anything else is a new directive (an edit of the one asked about, say)
             meaning = confirm.as_heard(self.interpreter.interpret(text, self._context()), text, confidence)
@@ -152,6 +154,12 @@ class Conversation:
 
     def _correct(self, meaning: Correction) -> str:
         raise TypeError(f"a {type(self).__name__} takes no corrections")
+
+    def _declined(self, pending: Proposal) -> None:
+        """A question asked back was answered no (a session may remember what it proposed)."""
+
+    def _confirmed(self, pending: Proposal) -> None:
+        """A question asked back was answered yes, before its reading is applied."""
 
     def _next_episode(self) -> str:
         return "This task has no episodes to start again: its session runs one."

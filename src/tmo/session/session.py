@@ -18,7 +18,16 @@ import numpy as np
 
 from tmo.errors import TmoError
 from tmo.language.explain import why, why_not
-from tmo.language.meanings import Context, Correction, NewOverlays, OverlayNote, Proposal, Question, Removal
+from tmo.language.meanings import (
+    Context,
+    Correction,
+    NewOverlays,
+    OverlayNote,
+    Proposal,
+    Question,
+    Removal,
+    Suggestion,
+)
 from tmo.language.reader import Reader
 from tmo.language.words import task_lexicon
 from tmo.logic.printer import format_rule
@@ -28,6 +37,7 @@ from tmo.policies import OverlayPolicy
 from tmo.policies.activity import acted
 from tmo.session.conversation import Conversation
 from tmo.session.journal import Journal
+from tmo.suggestions import Candidate, Suggester
 from tmo.tasks import Task, TaskPolicy
 
 MAX_LAYERS = 12  # the rules' layers a decision view shows (the latest; the rest are counted)
@@ -62,11 +72,15 @@ class Session(Conversation):
         use_overlays: bool = True,
         preference: int | None = None,
         transfer_mode: str = "replace",
+        suggest: bool = False,
+        min_evidence: int = 2,
     ):
         """`preference`: which of the simulated person's preferences (what they want), for a
         task with a person; their default if None. `transfer_mode`: how the person's transfers
         ("you do that part") act — "replace" (the default: the robot takes the step it
-        preferred, in the form asked for; docs/learning.md) or "move" (the paper's text)."""
+        preferred, in the form asked for; docs/learning.md) or "move" (the paper's text).
+        `suggest`: propose rules from the person's corrections (tmo.suggestions), asked in words
+        once a candidate explains `min_evidence` corrections and overrules no accepted step."""
         self.task, self.model, self.seed, self.journal = task, policy, seed, journal
         self.use_overlays = use_overlays
         self.person = task.person
@@ -99,6 +113,9 @@ class Session(Conversation):
         self.events: list[dict[str, Any]] = []
         self.steps, self.total_reward, self.episode = 0, 0.0, 1
         self.pending: Proposal | None = None  # a reading asked back, waiting for yes or no
+        self.suggester = Suggester(self.domain, min_evidence) if suggest else None
+        self.refused: set[str] = set()  # suggestions the person said no to
+        self._asked: Candidate | None = None
         self._reset(seed)
 
     def _reset(self, seed: int) -> None:
@@ -240,6 +257,9 @@ class Session(Conversation):
         feasible = self.feasible()
         if feasible is not None and not feasible[index]:
             return f"I cannot {self.said[index]} right now."
+        if self.suggester is not None and not self.finished:  # what the robot would have done instead
+            _, would, _ = self.decide()
+            self.suggester.correction(self._state(), would, index)
         if self.task.take_next is not None:
             self.task.take_next(self.env, index)
         else:
@@ -303,7 +323,7 @@ class Session(Conversation):
                 if self.person is not None and base != action and not forced
                 else None
             )
-            before = self.task.describe(self.obs)
+            before, state = self.task.describe(self.obs), self._state()
             self.obs, reward, terminated, truncated, self.info = self.env.step(action)
             self.steps += 1
             self.total_reward += float(reward)
@@ -326,8 +346,42 @@ class Session(Conversation):
             if self.person is not None:
                 record.update(self.person.step_record(self.info), base_would_be=base_would_be)
             actions.append(record)
+            if self._learn(state, performed, record) is not None:
+                break  # a question for the person: the run waits for the answer
         reply = "The episode is over." if self.finished and not actions else ""
+        if isinstance(self.pending, Suggestion) and actions:
+            reply = self.pending.reply
         return {"input": command, "actions": actions, "reply": reply}
+
+    # -- rules proposed from corrections (tmo.suggestions) ----------------------------------------
+
+    def _learn(self, state: Any, performed: int, record: dict[str, Any]) -> Suggestion | None:
+        """Record a step as a correction (the person's, owed next) or as accepted; ask about the
+        best candidate rule once it has the evidence — never while another question is open."""
+        if self.suggester is None:
+            return None
+        correction = record.get("correction")
+        if correction is not None:
+            self.suggester.correction(state, performed, self.domain.index(correction))
+        elif record.get("judgement", "correct") == "correct":
+            self.suggester.accepted(state, performed)
+        if self.pending is not None:
+            return None
+        in_force = [spec for g in self.groups for spec in g.rules]
+        candidate = self.suggester.best(in_force, self.refused)
+        if candidate is None:
+            return None
+        self.pending, self._asked = suggestion(candidate, self.lexicon, self.domain), candidate
+        return self.pending
+
+    def _declined(self, pending: Proposal) -> None:
+        if isinstance(pending, Suggestion):
+            self.refused.add(pending.spec)
+            self.suggester.settle(self._asked)
+
+    def _confirmed(self, pending: Proposal) -> None:
+        if isinstance(pending, Suggestion):
+            self.suggester.settle(self._asked)
 
     def _active_rules(self, shaped: Shaped) -> list[int]:
         """The rules that changed this decision's distribution: a rule whose precondition held but
@@ -486,6 +540,50 @@ class Session(Conversation):
         if self.person is not None:
             record.update(preference=self.preference, **self.person.outcome(self.env))
         return record
+
+
+TIMES = {2: "twice", 3: "three times", 4: "four times", 5: "five times"}
+
+
+def suggestion(candidate: Candidate, lexicon: Any, domain: Any) -> Suggestion:
+    """The candidate as a question in the task's words, and the reading a yes applies."""
+    said = _said(lexicon, f"{candidate.property}(a)", _doc(domain, candidate.property, state=False))
+    times = TIMES.get(candidate.explains, f"{candidate.explains} times")
+    when = ""
+    if candidate.condition is not None:  # a state in the domain's own words ("the engine is on")
+        name = candidate.condition.lstrip("¬")
+        state = _doc(domain, name)
+        when = f" when {state}" if not candidate.condition.startswith("¬") else f" unless {state}"
+    if candidate.kind == "prohibit":
+        question = f"You moved me away from {said} {times}. Shall I stop using {said}{when}?"
+        description = f"I do not use {said}{when}"
+    elif candidate.kind == "permit":
+        question = f"You moved me to {said} {times}. Shall I only use {said}{when}?"
+        description = f"I only use {said}{when}"
+    else:
+        question = f"You did {said} yourself {times}. Shall I tell you how, rather than do it{when}?"
+        description = f"I tell you how to do the steps of {said}{when}"
+    reading = NewOverlays(
+        ((candidate.kind, candidate.rule),),
+        description,
+        keywords=frozenset({candidate.property, *said.split()}),
+    )
+    return Suggestion(reading, "", question=question, spec=candidate.spec)
+
+
+def _said(lexicon: Any, formula: str, fallback: str) -> str:
+    for concept in lexicon.concepts:
+        if formula in (concept.avoid, concept.want):
+            return concept.said
+    return fallback
+
+
+def _doc(domain: Any, name: str, state: bool = True) -> str:
+    """A predicate in words: a state by its doc ("the engine is on"), an action property with no
+    word of the task's for it by its name, quoted."""
+    predicate = domain.predicate(name)
+    doc = getattr(predicate, "doc", "") if predicate is not None else ""
+    return doc.rstrip(".") if state and doc else f"“{name.replace('_', ' ')}” steps"
 
 
 def _bare(phrase: str) -> str:

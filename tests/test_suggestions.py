@@ -1,0 +1,101 @@
+"""Rules the robot proposes from the person's corrections: the suggester over a domain's
+predicates, and the session that asks in words, applies a yes like a spoken rule and keeps a no."""
+
+import pytest
+
+from garden import garden_domain, garden_state
+from test_session import MEAL, model_dir  # noqa: F401 - the module's trained model
+from tmo.kitchen.task import kitchen_session
+from tmo.learning import checkpoint
+from tmo.suggestions import Suggester
+
+DOMAIN = garden_domain()
+ix = DOMAIN.index
+DRY, RAIN = garden_state(raining=0.0), garden_state(raining=1.0)
+
+
+def test_a_property_the_rejected_actions_share_becomes_a_prohibit():
+    s = Suggester(DOMAIN)
+    s.accepted(DRY, ix("prune(fern, robot)"))
+    s.correction(DRY, ix("water(rose, robot)"), ix("prune(rose, robot)"))
+    assert s.best() is None  # one correction is not evidence enough
+    s.correction(DRY, ix("water(fern, robot)"), ix("wait"))  # not a thirsty plant: watering it is
+    best = s.best()
+    assert best.spec == "prohibit: watering(a)" and best.explains == 2 and best.changes == 0
+
+
+def test_an_accepted_action_it_would_change_keeps_it_unproposed_or_conditioned():
+    s = Suggester(DOMAIN)
+    s.accepted(DRY, ix("water(fern, robot)"))  # watering was fine when dry ...
+    s.correction(RAIN, ix("water(rose, robot)"), ix("wait"))  # ... not in the rain
+    s.correction(RAIN, ix("water(fern, robot)"), ix("charge"))
+    unconditioned = next(c for c in s.candidates() if c.spec == "prohibit: watering(a)")
+    assert unconditioned.changes == 1
+    assert s.best().spec == "prohibit: raining(s) → watering(a)"
+
+
+def test_the_wanted_twin_becomes_a_transfer_and_a_shared_wanted_property_a_permit():
+    s = Suggester(DOMAIN)
+    s.correction(DRY, ix("water(rose, robot)"), ix("water(rose, person)"))
+    s.correction(DRY, ix("prune(rose, robot)"), ix("prune(rose, person)"))
+    s.accepted(DRY, ix("water(fern, robot)"))
+    best = s.best()
+    assert best.kind == "transfer" and best.rule == "same_task(a1, a2) ∧ by_person(a1) ∧ flower(a1)"
+    t = Suggester(DOMAIN)
+    t.correction(DRY, ix("wait"), ix("water(tomato, robot)"))
+    t.correction(DRY, ix("charge"), ix("prune(tomato, robot)"))
+    assert t.best().spec == "permit: edible(a)"
+
+
+def test_nothing_that_repeats_or_contradicts_a_rule_in_force_or_was_refused():
+    s = Suggester(DOMAIN)
+    s.correction(DRY, ix("water(rose, robot)"), ix("wait"))
+    s.correction(DRY, ix("water(fern, robot)"), ix("wait"))
+    assert s.best().spec == "prohibit: watering(a)"  # before "permit: waiting(a)", which allows nothing else
+    assert s.best(in_force=["prohibit: watering(a)"]).spec != "prohibit: watering(a)"
+    assert all("watering" not in c.rule for c in s.candidates(in_force=["permit: watering(a)"]))
+    assert s.best(refused={"prohibit: watering(a)"}).spec != "prohibit: watering(a)"
+    with pytest.raises(ValueError, match="min_evidence"):
+        Suggester(DOMAIN, min_evidence=0)
+
+
+def test_the_session_asks_in_words_applies_a_yes_and_keeps_a_no(model_dir):  # noqa: F811
+    model, _ = checkpoint.load(model_dir)
+    session = kitchen_session(model, MEAL, seed=0, suggest=True)
+    session.handle("first let's make oatmeal, then a pastry")
+    asked = None
+    for _ in range(60):
+        event = session.handle("step")
+        if session.pending is not None:
+            asked = event
+            break
+        if session.finished:
+            break
+    assert asked is not None, "the simulated person's corrections gave no suggestion"
+    question = asked["reply"]
+    assert question.startswith("You ") and question.endswith("? (yes/no)")
+    assert "twice" in question or " times" in question
+    spec = session.pending.spec
+    session.handle("no")
+    assert spec in session.refused and session.pending is None and len(session.rules()) == 1
+    for _ in range(60):  # the next question, if any, is another rule
+        session.handle("step")
+        if session.pending is not None or session.finished:
+            break
+    if session.pending is not None:
+        assert session.pending.spec != spec
+        applied = session.handle("yes")
+        assert applied["understood"]["kind"] == "overlay" and len(session.rules()) == 2
+        assert session.handle("forget the last rule")["understood"]["rules_removed"]  # revocable
+
+
+def test_a_suggestion_waits_while_another_question_is_open(model_dir):  # noqa: F811
+    model, _ = checkpoint.load(model_dir)
+    session = kitchen_session(model, MEAL, seed=0, suggest=True)
+    assert session.handle("not too sweet please")["understood"]["kind"] == "proposal"
+    asked = session.pending
+    for _ in range(40):
+        session.handle("step")
+        if session.finished:
+            break
+    assert session.pending is asked  # the question asked back stays the one open
