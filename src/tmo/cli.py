@@ -372,6 +372,12 @@ def session(
     save_rules: Annotated[
         str | None, typer.Option(help="at the end, save the rules in force to this file")
     ] = None,
+    suggest: Annotated[
+        bool,
+        typer.Option(
+            "--suggest/--no-suggest", help="propose rules from the person's corrections, asked in words"
+        ),
+    ] = True,
     listen: Annotated[
         list[str] | None,
         typer.Option(
@@ -418,6 +424,7 @@ def session(
                 meal,
                 overlays,
                 Path(rules) if rules else None,
+                suggest,
             )
             if journal:
                 console.print(
@@ -472,6 +479,12 @@ def console_command(
         bool, typer.Option("--voice", help="a record button and spoken replies (pocketsphinx, espeak-ng)")
     ] = False,
     rules: Annotated[str | None, typer.Option(help="start every session with the rules of this file")] = None,
+    suggest: Annotated[
+        bool,
+        typer.Option(
+            "--suggest/--no-suggest", help="propose rules from the person's corrections, asked in words"
+        ),
+    ] = True,
 ) -> None:
     """A web console over a session: the policy and its overlays, live; steer it by typing or speaking."""
     import uvicorn
@@ -499,7 +512,9 @@ def console_command(
         saved = read_rules(rules_path) if rules_path else None
 
         def new_session() -> Session:
-            session = Session(chosen_task, policy, seed=seed, backend=backend, preference=meal)
+            session = Session(
+                chosen_task, policy, seed=seed, backend=backend, preference=meal, suggest=suggest
+            )
             if saved is not None:
                 session.load_rules(saved)
             return session

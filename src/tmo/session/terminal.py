@@ -50,6 +50,7 @@ def start(
     preference: int | None = None,
     use_overlays: bool = True,
     rules: Path | None = None,
+    suggest: bool = False,
 ) -> Session:
     """A new session of the task `spec` (MODULE:NAME), journaled to `journal_path` if given,
     with the rules of the file `rules` (tmo.overlays.saved) in force from the start."""
@@ -58,7 +59,13 @@ def start(
     task = _task(spec)
     policy = _policy(task, model)
     session = Session(
-        task, policy, seed=seed, backend=backend, use_overlays=use_overlays, preference=preference
+        task,
+        policy,
+        seed=seed,
+        backend=backend,
+        use_overlays=use_overlays,
+        preference=preference,
+        suggest=suggest,
     )
     saved = None
     if rules is not None:
@@ -76,6 +83,7 @@ def start(
             "backend": backend,
             "overlays_on": use_overlays,
             "preference": session.preference,
+            "suggest": suggest,
         }
         if saved is not None:  # the rules themselves, not their file: it may change or go
             header["rules"] = saved
@@ -102,6 +110,7 @@ def resume(journal_path: Path, notify: Callable[[str], None] | None = None, *, s
             backend=settings["backend"],
             use_overlays=settings["overlays_on"],
             preference=settings["preference"],
+            suggest=settings["suggest"],
         )
     except SessionError as error:
         raise JournalError(f"{journal_path}: {error}") from None
@@ -158,6 +167,7 @@ def _header_settings(path: Path, header: dict[str, Any], task: Task, spec: str) 
         "backend": header_field(path, header, "backend", str, "compiled"),
         "overlays_on": header_field(path, header, "overlays_on", bool, True),
         "preference": _optional(path, header, "preference", int),
+        "suggest": header_field(path, header, "suggest", bool, False),
     }
     if (settings["model"] is None) != (settings["model_sha256"] is None):
         raise JournalError(
