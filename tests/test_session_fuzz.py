@@ -1,5 +1,6 @@
-"""Random session scripts — directives, removals, questions, answers, steps, odd unicode — through a
-journal: no exception escapes, the terminal renders every reply, and every journal resumes to
+"""Random session scripts — directives, removals, questions, answers, steps, odd unicode, typed or
+heard with any confidence — through a journal: words heard unsure never step, add or remove a
+rule; no exception escapes, the terminal renders every reply, and every journal resumes to
 exactly the session that wrote it."""
 
 import io
@@ -58,7 +59,10 @@ line = st.one_of(
     ODD,
     st.integers(-3, 12).map(lambda n: f"forget rule {n}"),
 )
-scripts = st.lists(line, min_size=1, max_size=12)
+# typed (None) or heard, with the recognizer's confidence: the edges of the bar, and anything
+heard = st.one_of(st.none(), st.sampled_from([0.0, 0.3, 0.49, 0.5, 0.99, 1.0]), st.floats(0, 1))
+
+scripts = st.lists(st.tuples(line, heard), min_size=1, max_size=12)
 MEALS = [m for m in all_meals() if m.index in (0, 137, 301, 519)]
 
 
@@ -92,9 +96,12 @@ def test_random_scripts_never_escape_and_every_journal_resumes_to_the_same_sessi
         session = terminal.start(
             "tmo.kitchen.task:task", str(model_dir), seed, journal, preference=meal.index
         )
-        for text in script:
+        for text, confidence in script:
             # what the person typed is printed as text: no markup crash, no text eaten
-            terminal.report(session.handle(text), screen)
+            event = session.handle(text, confidence)
+            terminal.report(event, screen)
+            if confidence is not None and confidence < 0.5:  # words that may be misheard change nothing
+                assert not event.get("actions") and not event.get("rule_changes"), (text, confidence, event)
         terminal.show(session, screen)
         session.journal.close()
         resumed = terminal.resume(journal, spec="tmo.kitchen.task:task")
