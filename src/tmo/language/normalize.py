@@ -69,9 +69,11 @@ def normalize(
     fuzzy_cutoff: float = 80.0,
     preferred: frozenset[str] = frozenset(),
     targets: set[str] | None = None,
+    inflections: dict[str, str] | None = None,
 ) -> Tokens:
-    """Lowercase, expand contractions, drop punctuation and filler, correct typos of known words
-    (into one of `targets`, if given: the known words a typo may be read as)."""
+    """Lowercase, expand contractions, drop punctuation and filler, read an inflected form of a
+    known word as the word (`inflections`: "pushed" → "push", certain), correct typos of known
+    words (into one of `targets`, if given: the known words a typo may be read as)."""
     cleaned = text.lower().replace("’", "'").replace("`", "'").replace(";", " | ").replace(",", " , ")
     question = "?" in cleaned
     cleaned = cleaned.replace("thank you", " ")
@@ -93,6 +95,9 @@ def normalize(
     vocabulary = sorted(known_words if targets is None else targets)
     corrected, corrections = [], []
     for word in words:
+        if inflections and word not in known_words and word in inflections:
+            corrected.append(inflections[word])  # a form of the word, not a typo: nothing to ask
+            continue
         fixed = _correct(word, known_words, vocabulary, fuzzy_cutoff, preferred)
         if fixed != word:
             certain = len(word) >= 5 and Levenshtein.distance(word, fixed) == 1
@@ -114,6 +119,37 @@ def _correct(
     best = matches[0][1]
     closest = [m[0] for m in matches if m[1] == best]
     return next((m for m in closest if m in preferred), closest[0])
+
+
+IRREGULAR = {
+    "went": "go", "gone": "go", "drove": "drive", "driven": "drive", "took": "take", "taken": "take",
+    "gave": "give", "given": "give", "made": "make", "ran": "run", "got": "get", "gotten": "get",
+    "brought": "bring", "kept": "keep", "told": "tell", "put": "put", "did": "do", "done": "do",
+}  # fmt: skip
+
+
+def inflections(words: set[str]) -> dict[str, str]:
+    """Each word's plural, third person, -ing and -ed forms → the word ("rows" → "row", "pushing"
+    → "push", "dropped" → "drop", "goes" → "go"), and the common irregular past forms — only
+    for forms that are not themselves words of the vocabulary."""
+    forms: dict[str, str] = {}
+    for word in words:
+        if not word.isalpha() or len(word) < 2:
+            continue
+        stem = word[:-1] if word.endswith("e") and len(word) > 2 else word
+        double = (
+            word + word[-1] if len(word) >= 3 and word[-1] not in "aeiouwxy" and word[-2] in "aeiou" else word
+        )
+        variants = {word + "s", word + "es", stem + "ing", stem + "ed", double + "ing", double + "ed"}
+        if word.endswith("y") and len(word) > 2:
+            variants |= {word[:-1] + "ies", word[:-1] + "ied"}
+        for variant in variants:
+            if variant not in words:
+                forms.setdefault(variant, word)
+    for past, base in IRREGULAR.items():
+        if base in words and past not in words:
+            forms[past] = base
+    return forms
 
 
 def quotable(text: str, limit: int = 120) -> str:

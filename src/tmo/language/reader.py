@@ -36,7 +36,7 @@ from tmo.language.meanings import (
     Question,
     Removal,
 )
-from tmo.language.normalize import MAX_DIRECTIVE_LENGTH, normalize, quotable
+from tmo.language.normalize import MAX_DIRECTIVE_LENGTH, inflections, normalize, quotable
 from tmo.language.resolve import contradicts, merge
 from tmo.language.words import Concept, Lexicon
 
@@ -160,6 +160,7 @@ class Reader:
         )
         self.names = frozenset(lexicon.words())
         self.spellings = {**wc.SPELLINGS, **lexicon.spellings}
+        self.inflections = inflections(self.known_words)
 
     # -- building ---------------------------------------------------------------------------------
 
@@ -241,7 +242,11 @@ class Reader:
 
     def tag(self, text: str) -> tuple[list[Tagged], tuple]:
         normalized = normalize(
-            _spelled(text, self.spellings), self.known_words, preferred=self.names, targets=self.correctable
+            _spelled(text, self.spellings),
+            self.known_words,
+            preferred=self.names,
+            targets=self.correctable,
+            inflections=self.inflections,
         )
         # hesitations go first, so that "push um right" is "push right"; the pause stays marked
         words, paused = [], set()
