@@ -29,14 +29,16 @@ the request's; at most tmo.voice.speak.MAX_SPOKEN characters of them).
 from __future__ import annotations
 
 import asyncio
+import json
 from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
 from importlib.resources import files
 from typing import Any
 
+import numpy as np
 from fastapi import FastAPI, HTTPException, Request
 from fastapi.exceptions import RequestValidationError
-from fastapi.responses import HTMLResponse, JSONResponse, Response
+from fastapi.responses import HTMLResponse, JSONResponse, Response, StreamingResponse
 from pydantic import BaseModel, Field
 from starlette.requests import ClientDisconnect
 
@@ -44,6 +46,9 @@ from tmo.console.guard import LOOPBACK, MAX_AUDIO, refusal
 from tmo.console.limits import MAX_SPEAKING, MAX_UPLOADS, Slots
 from tmo.language.normalize import MAX_DIRECTIVE_LENGTH
 from tmo.session.session import rule_timeline
+
+STREAM_TICK = 0.2  # seconds between looks at whether the state changed, for /api/stream
+MAX_STREAMS = 16  # live views open at once (each a tab)
 
 
 class Directive(BaseModel):
@@ -85,8 +90,9 @@ def create_app(new_session: Callable[[], Any], hosts: tuple[str, ...] = (), voic
     async def serial(work: Callable[[], Any]) -> Any:
         return await asyncio.get_running_loop().run_in_executor(worker, work)
 
-    holder: dict[str, Any] = {"session": new_session(), "replies": [], "hearing": None}
+    holder: dict[str, Any] = {"session": new_session(), "replies": [], "hearing": None, "version": 0}
     uploads, speaking = Slots("recording", MAX_UPLOADS), Slots("spoken reply", MAX_SPEAKING)
+    streams = Slots("live view", MAX_STREAMS, per_client=MAX_STREAMS // 2)
     starting = asyncio.Lock()
 
     def view() -> dict[str, Any]:
@@ -114,6 +120,7 @@ def create_app(new_session: Callable[[], Any], hosts: tuple[str, ...] = (), voic
     def act(line: str, confidence: float | None = None) -> dict[str, Any]:
         session = holder["session"]
         event = session.handle(line, confidence)
+        holder["version"] += 1  # every open page hears of it (/api/stream)
         reply = event.get("reply") or ""
         if reply:
             holder["replies"].append({"input": line, "reply": reply})
@@ -153,6 +160,45 @@ def create_app(new_session: Callable[[], Any], hosts: tuple[str, ...] = (), voic
     async def state() -> dict[str, Any]:
         return await serial(view)
 
+    @app.get("/api/stream")
+    async def stream(request: Request) -> StreamingResponse:
+        """Server-sent events: the state now, then again whenever an input changes it (from any
+        tab); a comment every 15 s keeps the connection open through proxies."""
+
+        slot = streams.taken(_client(request))  # a 429 beyond MAX_STREAMS open views
+        slot.__enter__()
+
+        async def changes():
+            seen, quiet = -1, 0.0
+            try:
+                while not await request.is_disconnected():
+                    if holder["version"] != seen:
+                        seen = holder["version"]
+                        yield f"data: {json.dumps(await serial(view))}\n\n"
+                        quiet = 0.0
+                        continue
+                    await asyncio.sleep(STREAM_TICK)
+                    quiet += STREAM_TICK
+                    if quiet >= 15.0:
+                        yield ": still here\n\n"
+                        quiet = 0.0
+            finally:  # the view closed (or the server stops): its slot is free again
+                slot.__exit__(None, None, None)
+
+        return StreamingResponse(
+            changes(), media_type="text/event-stream", headers={"Cache-Control": "no-store"}
+        )
+
+    def picture() -> bytes:
+        frame = picture_of(holder["session"])
+        if frame is None:
+            raise HTTPException(404, "this task's environment draws no picture (render_mode='rgb_array')")
+        return png(frame)
+
+    @app.get("/api/picture.png")
+    async def picture_png() -> Response:
+        return Response(await serial(picture), media_type="image/png", headers={"Cache-Control": "no-store"})
+
     @app.post("/api/directive")
     async def directive(body: Directive) -> dict[str, Any]:
         if not body.text.strip():
@@ -171,6 +217,7 @@ def create_app(new_session: Callable[[], Any], hosts: tuple[str, ...] = (), voic
         holder["session"] = None  # the old session (and its knowledge base) goes before the new one comes
         holder["session"] = new_session()
         holder["replies"] = []
+        holder["version"] += 1
         return view()
 
     @app.post("/api/reset")
@@ -225,15 +272,42 @@ def create_app(new_session: Callable[[], Any], hosts: tuple[str, ...] = (), voic
 
 
 def world(session: Any) -> dict[str, Any]:
-    """What the page shows of the task's world: a title, a heading and lines for the left panel, a
-    status line and an example directive, and the fields the task's simulated person adds."""
+    """What the page shows of the task's world: a title, a heading and lines for the left panel (a
+    text grid stays a grid), a status line, an example directive, whether the env draws a
+    picture, and the fields the task's simulated person adds."""
     shown = session.shown()
     examples = session.lexicon.examples
     return {
         **shown,
         "heading": session.task.name.capitalize(),
         "placeholder": examples[0] if examples else "",
+        "picture": getattr(session.env, "render_mode", None) == "rgb_array",
+        "steps": session.steps,
     }
+
+
+def picture_of(session: Any) -> Any:
+    """The env's own picture (an RGB array), if it draws one."""
+    if getattr(session.env, "render_mode", None) != "rgb_array":
+        return None
+    frame = session.env.render()
+    return None if frame is None else np.asarray(frame)
+
+
+def png(frame: Any) -> bytes:
+    """An (H, W, 3) or (H, W, 4) array of 0–255 (or 0–1 floats) as PNG bytes."""
+    import io
+
+    from matplotlib import image
+
+    array = np.asarray(frame)
+    if array.ndim != 3 or array.shape[2] not in (3, 4):
+        raise HTTPException(500, f"the environment's picture is not an RGB image (shape {array.shape})")
+    if array.dtype != np.uint8:
+        array = np.clip(array * (255 if array.max(initial=0) <= 1 else 1), 0, 255).astype(np.uint8)
+    out = io.BytesIO()
+    image.imsave(out, array, format="png")
+    return out.getvalue()
 
 
 def _client(request: Request) -> str:
