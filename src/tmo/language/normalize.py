@@ -41,11 +41,10 @@ LEADING_FILLER = {
     "well",
     "and",
     "oh",
-    "right",
     "then",
 }
 ANYWHERE_FILLER = {"please", "pls", "kindly", "just", "actually", "maybe"}
-TRAILING_FILLER = {"please", "thanks", "now", "ok", "okay", "robot"}
+TRAILING_FILLER = {"please", "thanks", "ok", "okay", "robot"}  # a final "now" may end a phrase: "for now"
 NUMBER_WORDS = {
     "one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8, "nine": 9, "ten": 10,
     "first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6,
@@ -76,7 +75,9 @@ def normalize(
     words (into one of `targets`, if given: the known words a typo may be read as)."""
     cleaned = text.lower().replace("’", "'").replace("`", "'").replace(";", " | ").replace(",", " , ")
     question = "?" in cleaned
-    cleaned = cleaned.replace("thank you", " ")
+    for thanks in ("thank you so much", "thank you very much", "thanks so much", "thanks a lot",
+                   "thanks a million", "thanks very much", "many thanks", "thank you"):  # fmt: skip
+        cleaned = cleaned.replace(thanks, " ")
     words = []
     for raw in re.findall(r"[a-z0-9']+|[|,]", cleaned):
         words.extend(CONTRACTIONS.get(raw, raw.replace("'", "")).split())

@@ -288,7 +288,10 @@ class Reader:
             if not (t.classes == {"CAN"} and (k + 1 == len(out) or out[k + 1].classes <= {"COMMA", "SEMI"}))
         ]
         out = _without_set_off_fillers(out)
-        while out and out[-1].classes <= {"COMMA", "SEMI"}:
+        while out and (
+            out[-1].classes <= {"COMMA", "SEMI", "AND"}  # "…, as well"
+            or (out[-1].text == "too" and len(out) > 1 and out[-2].concepts)  # "no milk too": also
+        ):
             out.pop()
         while out and (out[0].classes <= {"COMMA", "SEMI", "AND", "BUT"} or out[0].text == "so"):
             out.pop(0)
