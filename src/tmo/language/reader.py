@@ -290,7 +290,7 @@ class Reader:
         out = _without_set_off_fillers(out)
         while out and (
             out[-1].classes <= {"COMMA", "SEMI", "AND"}  # "…, as well"
-            or (out[-1].text == "too" and len(out) > 1 and out[-2].concepts)  # "no milk too": also
+            or (out[-1].text == "too" and len(out) > 1 and out[-2].concepts)  # "no salt too": also
         ):
             out.pop()
         while out and (out[0].classes <= {"COMMA", "SEMI", "AND", "BUT"} or out[0].text == "so"):
