@@ -166,7 +166,8 @@ PHRASEBOOK_CONDITIONS = {
         "got someone", "someone in the back", "somebody in the back", "a passenger in", "got a fare",
         "a fare", "have a fare", "the passenger is with you", "the passenger is in the taxi",
         "picked up", "picked them up", "picked someone up", "picked the passenger up", "got em",
-        "got them", "passenger on board", "have someone",
+        "got them", "passenger on board", "have someone", "a passenger in the taxi", "someone in the taxi",
+        "a passenger in the car", "someone in the car", "a passenger aboard", "a fare on board",
     ),
 }  # fmt: skip
 PHRASEBOOK_REGIONS = {

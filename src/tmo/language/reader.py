@@ -719,8 +719,10 @@ class _Semantics:
         return Every(kids[0].text)
 
     def _r_place(self, kids):
-        ref = _ref(kids[0])
-        return ("place", ref)
+        """ "… in my coffee", "… away from my food": where the thing is left out of; the rule
+        leaves it out of everything (the place is said, not a condition)."""
+        token = kids[0]
+        return ("place", _ref(token) if isinstance(token, Ref) or getattr(token, "concepts", ()) else None)
 
     def _r_subject(self, kids):
         token = kids[0]

@@ -60,7 +60,8 @@ CLASSES: dict[str, tuple[str, ...]] = {
     "INSTEAD": ("instead of", "rather than", "in place of"),
     # conditions
     "COND": ("if", "when", "whenever", "while", "whilst", "as long as", "once", "as soon as", "any time",
-             "every time", "each time", "anytime", "where", "in case"),
+             "every time", "each time", "anytime", "where", "in case", "provided", "provided that",
+             "providing", "so long as", "assuming", "supposing", "any time that", "the moment"),
     "UNTIL": ("until", "till", "til", "up until"),
     "AFTER": ("after", "come after", "comes after", "go after", "goes after", "coming after", "after you have", "when you have finished", "once you have done"),
     "BEFORE": ("before", "come before", "comes before", "go before", "goes before", "ahead of"),
@@ -204,7 +205,7 @@ IGNORED = frozenset(
         "pretty", "properly", "seriously", "simply", "specifically", "still", "strictly", "super", "surely",
         "terribly", "totally", "truly", "virtually", "practically", "immediately", "asap", "tomorrow",
         "soon", "anyhow", "somehow", "finally", "lastly", "overall", "calmly", "carefully", "gently", "high in", "rich in", "full of", "packed with",
-        "loaded with", "another", "that way", "this way", "i have told you", "you have got", "i gave you",
+        "loaded with", "another", "that way", "this way", "i have told you", "i gave you", "on board",
         "i have given you", "i told you",
     }
 )  # fmt: skip
