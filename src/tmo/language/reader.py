@@ -472,6 +472,8 @@ def _without_stutters(tokens: list[Tagged]) -> list[Tagged]:
     don't": a "no" before a comma or another negation is an interjection. ("never not go north"
     is two negations, and stays so.)"""
     out = list(tokens)
+    if len(out) > 2 and out[0].text == out[1].text == "no":  # "no no go north": rejecting, not negating
+        out = [replace(out[2], pause=True), *out[3:]]
     for n in (3, 2, 1):
         k = 0
         while k + 2 * n <= len(out):

@@ -143,12 +143,15 @@ CLASSES: dict[str, tuple[str, ...]] = {
     "NUMBER": (),  # digits and number words, tagged by value
     "ORDINAL": (),
     # questions
-    "WHY": ("why", "how come", "what for", "for what reason", "why on earth"),
+    "WHERE_TO": ("where are you headed", "where are you going", "where are you off to", "where to next",
+                 "where are you heading", "where are we going", "where are we headed"),
+    "WHY": ("why", "how come", "what for", "for what reason", "why on earth", "what made you", "what was that for",
+            "explain that", "explain yourself", "explain why", "what is the reason", "whats the reason"),
     "WHAT": ("what", "which", "what is", "what are", "whats", "tell me", "list", "show", "show me",
              "explain", "remind me", "describe", "say"),
     "DOING": ("doing", "plan", "strategy", "up to", "thinking", "next", "planning", "going to do",
               "trying to do", "working on", "about to do", "game plan", "where are you going with this",
-              "where are you heading", "up to now", "the plan", "your plan", "planning to do", "where are you headed", "where are you going", "where are you off to", "where to next", "heading"),
+              "where are you heading", "up to now", "the plan", "your plan", "planning to do", "heading"),
     # commands
     "STEP": ("step", "go", "next step", "one step", "one more step", "go on", "continue", "carry on",
              "do the next step", "take a step", "another step", "next", "move on", "proceed", "steps",
@@ -234,7 +237,7 @@ FILLERS = frozenset(
         "i want you to", "i need you to", "it would be great if you could", "it would be nice if you could",
         "i would prefer it if you", "i would prefer you", "i would rather you", "how about you", "what if you",
         "do me a favour and", "do me a favor and", "if that is alright with you", "if that is ok with you",
-        "is that clear", "got it", "you hear me", "understood", "please and", "possibly", "darling", "honey", "sweetheart", "folks", "guys", "nah", "naw", "wrong way", "the other way", "other way",
+        "is that clear", "got it", "you hear me", "understood", "please and", "possibly", "instead", "darling", "honey", "sweetheart", "folks", "guys", "nah", "naw", "wrong way", "the other way", "other way",
         "that is wrong", "that is not right", "not that way", "that is the wrong way", "hang on a sec",
         "hold on a sec", "on second thought", "on second thoughts", "scratch that no",
     }

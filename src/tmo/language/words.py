@@ -136,7 +136,12 @@ def from_phrasebook(book, task: str, action_names: Sequence[str] = ()) -> Lexico
         )  # fmt: skip
         gerunds = tuple(_gerund(p) for p in phrases if _gerund(p) != p)
         if gerunds:
-            concepts.append(Concept(key, "action", gerunds, phrases[0], avoid=f"{key}(a)", want=f"{key}(a)"))
+            concepts.append(
+                Concept(
+                    key, "action", gerunds, phrases[0], avoid=f"{key}(a)", want=f"{key}(a)",
+                    act=key if key in action_names else None,
+                )
+            )  # fmt: skip
     for key, phrases in book.conditions.items():
         concepts.append(Concept(key, "condition", tuple(phrases), phrases[0], holds=f"{key}(s)"))
     for key, phrases in book.regions.items():
