@@ -34,7 +34,7 @@ CLASSES: dict[str, tuple[str, ...]] = {
     "OUT": ("out", "away", "out of it", "away from it", "off", "alone"),
     "POSTNEG": ("free", "allergy", "allergies", "intolerant", "intolerance", "less", "off the menu",
                 "out of the question", "a no go", "a no", "banned", "forbidden", "off limits", "not allowed",
-                "a no no"),
+                "a no no", "gross", "disgusting", "horrible", "awful", "nasty", "vile", "the worst", "not nice"),
     "DISLIKE": (
         "hate", "hates", "dislike", "dislikes", "detest", "loathe", "cannot stand", "can not stand",
         "allergic to", "allergic", "intolerant to", "intolerant of", "sick of", "tired of", "not a fan of",
@@ -103,7 +103,8 @@ CLASSES: dict[str, tuple[str, ...]] = {
                    "what to do next", "how to do it", "how to do everything"),
     "US": ("let us", "we will", "we should", "we are having", "shall we", "could we", "can we",
            "we can", "we are going to", "we will have", "we are", "lets", "let us have", "let us go for",
-           "let us do", "we want", "we would like", "go for", "let us go with", "go with"),
+           "let us do", "we want", "we would like", "go for", "let us go with", "go with", "can i have",
+           "could i have", "can i get", "could i get", "may i have", "can we have", "could we have"),
     "ALWAYS": ("always", "all the time", "at all times", "from now on", "every single time",
                "constantly", "each time", "keep on", "make sure you", "make sure to", "going forward",
                "from here on", "from here on out", "from this point on", "from now", "for the rest of the trip",
