@@ -122,10 +122,12 @@ PHRASEBOOK_ACTIONS = {
 PHRASEBOOK_CONDITIONS = {
     "moving_left": (
         "moving left", "rolling left", "going left", "heading left", "moving backwards", "going backwards",
+        "move left", "roll left", "the car moves left", "it moves left",
         "rolling backwards", "moving to the left", "going to the left", "heading to the left",
     ),
     "moving_right": (
         "moving right", "rolling right", "going right", "heading right", "moving forwards", "going forwards",
+        "move right", "roll right", "the car moves right", "it moves right",
         "rolling forwards", "moving to the right", "going to the right", "heading to the right",
     ),
     "fast": ("fast", "going fast", "moving fast", "at speed", "at full speed", "quick", "going quickly",

@@ -209,7 +209,7 @@ IGNORED = frozenset(
         "pretty", "properly", "seriously", "simply", "specifically", "still", "strictly", "super", "surely",
         "terribly", "totally", "truly", "virtually", "practically", "immediately", "asap", "tomorrow",
         "soon", "anyhow", "somehow", "finally", "lastly", "overall", "calmly", "carefully", "gently", "high in", "rich in", "full of", "packed with",
-        "loaded with", "another", "that way", "this way", "i have told you", "i gave you", "on board",
+        "loaded with", "another", "that way", "this way", "either way", "in either direction", "any way", "i have told you", "i gave you", "on board",
         "i have given you", "i told you",
     }
 )  # fmt: skip
