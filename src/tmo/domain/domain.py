@@ -174,20 +174,17 @@ class Domain:
     def add_relation_by_key(
         self, name: str, key: Callable[[ActionTerm], Hashable], *, doc: str = ""
     ) -> Predicate:
-        """c(a1, a2) true when two different actions have the same key, in O(A) calls.
+        """c(a1, a2) true when two different actions have the same key, in O(A) calls and O(A)
+        memory: kept as one group id per action, never as an A×A matrix, and evaluated by groups
+        (docs/overlays.md, "How it stays fast").
 
         For "the same action but for its support type", key an action by the action with that
         argument blanked out.
         """
-        keys = [key(a) for a in self.actions]
-        groups: dict[Hashable, list[int]] = {}
-        for i, k in enumerate(keys):
-            groups.setdefault(k, []).append(i)
-        matrix = np.zeros((self.n_actions, self.n_actions))
-        for members in groups.values():
-            matrix[np.ix_(members, members)] = 1.0
-        np.fill_diagonal(matrix, 0.0)
-        return self.add_relation(name, matrix=matrix, doc=doc)
+        ids: dict[Hashable, int] = {}
+        groups = np.array([ids.setdefault(key(a), len(ids)) for a in self.actions], dtype=np.intp)
+        groups.setflags(write=False)
+        return self._add(Predicate(name, PredicateKind.RELATION, doc, groups=groups))
 
     def alias(self, alias: str, name: str) -> None:
         """Let rules say `alias` for the predicate `name` (e.g. the paper's two spellings of one)."""

@@ -1,8 +1,10 @@
 """Grounded predicates: a name, a kind, and the classifier that gives its degrees in [0, 1].
 
 Action and relational predicates are evaluated once, when they are added to a domain, into a
-vector or matrix. State and state-action predicates are evaluated per state; a batch classifier
-can be given so that a batch of states costs one call.
+vector or matrix — or, for a relation given by a key, into groups: one group id per action, two
+different actions related when their ids are equal (O(A), never the A×A matrix). State and
+state-action predicates are evaluated per state; a batch classifier can be given so that a batch
+of states costs one call.
 """
 
 from __future__ import annotations
@@ -25,7 +27,8 @@ class Predicate:
     name: str
     kind: PredicateKind
     doc: str = ""
-    values: np.ndarray | None = None  # ACTION: (A,), RELATION: (A, A), read-only
+    values: np.ndarray | None = None  # ACTION: (A,), RELATION: (A, A), read-only; None when keyed
+    groups: np.ndarray | None = None  # a RELATION by key: (A,) group ids, read-only
     fn: Callable[[Any], Any] | None = None  # STATE: state -> degree; STATE_ACTION: state -> (A,)
     batch_fn: Callable[[Sequence[Any]], Any] | None = None
     n_actions: int = 0
@@ -36,6 +39,36 @@ class Predicate:
     def __post_init__(self) -> None:
         self.at = self._state_degree if self.kind is PredicateKind.STATE else self._state_action_vector
         self._vector_shape = (self.n_actions,)
+
+    @property
+    def keyed(self) -> bool:
+        """A relation given by a key: kept as groups, never as a matrix."""
+        return self.groups is not None
+
+    def matrix(self) -> np.ndarray:
+        """A relation's A×A matrix [a1, a2]; for a keyed relation built on demand (A² memory:
+        for small domains, tests and the Prolog backend; the engine never asks for it)."""
+        if self.values is not None or self.groups is None:
+            return self.values
+        related = self.groups[:, None] == self.groups[None, :]
+        np.fill_diagonal(related, False)
+        return related.astype(float)
+
+    def related_pairs(self) -> np.ndarray:
+        """The (i, j) index pairs with a positive degree, shape (N, 2), i ≠ j for a keyed one;
+        O(N) for a keyed relation (no matrix)."""
+        if self.groups is None:
+            return np.argwhere(self.values > 0)
+        order = np.argsort(self.groups, kind="stable")
+        _, starts, sizes = np.unique(self.groups[order], return_index=True, return_counts=True)
+        pairs = [
+            (int(i), int(j))
+            for start, size in zip(starts[sizes > 1], sizes[sizes > 1], strict=True)
+            for i in order[start : start + size]
+            for j in order[start : start + size]
+            if i != j
+        ]
+        return np.array(sorted(pairs), dtype=int).reshape(-1, 2)
 
     def over(self, states: Sequence[Any]) -> np.ndarray:
         n = len(states)

@@ -36,6 +36,8 @@ def noisy_kitchen(p: float, rng: np.random.Generator) -> Domain:
             reading = np.where(rng.random(exact.n_actions) < p, predicate.values, 1.0 - predicate.values)
             degrees = np.where(reading > 0.5, p, 1.0 - p)
             domain.add_action_predicate(name, lambda a, d=degrees: d[index[str(a)]])
+        elif predicate.kind is PredicateKind.RELATION and predicate.keyed:
+            domain.add_relation_by_key(name, lambda a, g=predicate.groups: int(g[index[str(a)]]))
         elif predicate.kind is PredicateKind.RELATION:
             domain.add_relation(name, matrix=predicate.values)
         else:

@@ -5,6 +5,10 @@
 computed here, once: a postcondition made of action predicates is a constant array and costs
 nothing per decision.
 
+A relational postcondition whose relations are all given by key is held factored instead
+(pairs.py: a small table over classes of actions, O(A)); `pairs(state)` gives it, and `post(state)`
+builds its matrix only when asked (small domains, tests, references).
+
 Axes: a rule's postcondition has rank 1 (over a1) or 2 (over a1, a2). For one state a value has
 that rank's shape, broadcastable: (A,) or (A, 1)/(1, A)/(A, A). Over a batch of B states a leading
 axis of length B comes first, and numpy's broadcasting from the right lines everything up.
@@ -14,7 +18,6 @@ from __future__ import annotations
 
 import difflib
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -25,37 +28,18 @@ from tmo.logic.ast import (
     SOURCE,
     STATE,
     TARGET,
-    And,
-    Const,
-    Formula,
-    Implies,
-    Not,
     Pred,
     Rule,
     check_size,
     predicates_of,
     variables_of,
 )
-from tmo.logic.fuzzy import f_and, f_implies, f_not, f_or
-from tmo.logic.grounding import GroundedPredicate, Grounding, PredicateKind
+from tmo.logic.expr import Expr, compile_formula
+from tmo.logic.grounding import Grounding, PredicateKind
+from tmo.logic.pairs import PairDegrees, PairForm, keyed_relations
 from tmo.logic.printer import format_formula
 
 _VARIABLE_HELP = "variables are s (the state), a or a1 (the action being shaped), a2 (a transfer's source)"
-
-
-@dataclass(slots=True)
-class _Expr:
-    """A compiled subformula: a constant, or evaluators for one state and for a batch."""
-
-    const: Any  # float or ndarray when the subformula does not depend on the state, else None
-    one: Callable[[Any], Any] | None
-    many: Callable[[Sequence[Any]], np.ndarray] | None
-    state_leaves: tuple[GroundedPredicate, ...] = ()
-    has_state_action: bool = False
-
-    @staticmethod
-    def constant(value: Any) -> _Expr:
-        return _Expr(value, None, None)
 
 
 class CompiledRule:
@@ -67,8 +51,9 @@ class CompiledRule:
         check_size(rule)  # first: every check after it walks the tree by recursion
         self.rank = 2 if rule.relational else 1
         _check_variables(rule)
-        pre = _compile(rule.pre, grounding, 0) if rule.pre is not None else _Expr.constant(1.0)
-        post = _compile(rule.post, grounding, self.rank)
+        for pred in predicates_of(rule.pre) + predicates_of(rule.post):
+            _grounded(pred, grounding)  # unknown names, arities and argument kinds, in order
+        pre = _compile(rule.pre, grounding, 0) if rule.pre is not None else Expr.constant(1.0)
         self._full_shape = (self.n_actions,) * self.rank
 
         self.pre_const: float | None = None if pre.const is None else float(pre.const)
@@ -79,9 +64,23 @@ class CompiledRule:
             value = self.pre_const
             self.pre = lambda _state: value
 
+        # A relational postcondition over relations by key: factored, never a matrix.
+        self.factored: PairForm | None = None
+        if self.rank == 2:
+            relations = keyed_relations(rule.post, grounding)
+            if relations is not None:
+                form = PairForm(rule.post, grounding, relations)
+                self.factored = form if form.fits else None
         self.post_const: np.ndarray | None = None
+        if self.factored is not None:
+            self._post_varies = self.factored.depends_on_state
+            self._post_leaves = self.factored.state_leaves
+            self._post_keyable = self.factored.keyable
+            return
+        post = _compile(rule.post, grounding, self.rank)
         if post.const is not None:
             self.post_const = _frozen(np.broadcast_to(np.asarray(post.const, dtype=float), self._full_shape))
+        self._post_varies = post.const is None
         self._post = post
         self._post_leaves = post.state_leaves
         self._post_keyable = not post.has_state_action
@@ -92,7 +91,7 @@ class CompiledRule:
 
     @property
     def post_depends_on_state(self) -> bool:
-        return self.post_const is None
+        return self._post_varies
 
     def pre_many(self, states: Sequence[Any]) -> np.ndarray:
         """l_pre for each of B states: shape (B,)."""
@@ -101,19 +100,29 @@ class CompiledRule:
         return np.asarray(self._pre_many(states), dtype=float).reshape(len(states))
 
     def post(self, state: Any) -> np.ndarray:
-        """l_post for one state: (A,), or (A, A) indexed [target a1, source a2]."""
+        """l_post for one state: (A,), or (A, A) indexed [target a1, source a2] (for a factored
+        rule built from its table: A² memory, for small domains; the engine reads `pairs`)."""
         if self.post_const is not None:
             return self.post_const
+        if self.factored is not None:
+            return self.factored.at(state).dense()
         value = self._post.one(state)
         if type(value) is np.ndarray and value.shape == self._full_shape:
             return value  # the common case; broadcast_to alone costs more than a product
         return np.broadcast_to(value, self._full_shape)
+
+    def pairs(self, state: Any) -> PairDegrees | np.ndarray:
+        """A relational l_post for one state as the engine reads it: factored (PairDegrees) when
+        every relation it reads is given by key, else the (A, A) matrix."""
+        return self.factored.at(state) if self.factored is not None else self.post(state)
 
     def post_many(self, states: Sequence[Any]) -> np.ndarray:
         """l_post for each of B states: (B, A) or (B, A, A)."""
         shape = (len(states), *self._full_shape)
         if self.post_const is not None:
             return np.broadcast_to(self.post_const, shape)
+        if self.factored is not None:
+            return np.stack([self.post(s) for s in states]) if states else np.zeros(shape)
         return np.broadcast_to(self._post.many(states), shape)
 
     def post_key(self, state: Any) -> tuple[float, ...] | None:
@@ -144,78 +153,12 @@ def _check_variables(rule: Rule) -> None:
             )
 
 
-def _compile(node: Formula, grounding: Grounding, rank: int) -> _Expr:
-    if isinstance(node, Const):
-        return _Expr.constant(1.0 if node.value else 0.0)
-    if isinstance(node, Pred):
-        return _leaf(node, grounding, rank)
-    if isinstance(node, Not):
-        return _unary(f_not, _compile(node.child, grounding, rank))
-    if isinstance(node, Implies):
-        left = _compile(node.antecedent, grounding, rank)
-        right = _compile(node.consequent, grounding, rank)
-        return _combine(f_implies, [left, right], ordered=True)
-    op = f_and if isinstance(node, And) else f_or
-    return _combine(op, [_compile(child, grounding, rank) for child in node.children])
+def _compile(node, grounding: Grounding, rank: int) -> Expr:
+    return compile_formula(node, lambda pred: _leaf(pred, grounding, rank))
 
 
-def _unary(op: Callable, inner: _Expr) -> _Expr:
-    if inner.const is not None:
-        return _Expr.constant(op(inner.const))
-    one, many = inner.one, inner.many
-    return _Expr(
-        None, lambda s: op(one(s)), lambda ss: op(many(ss)), inner.state_leaves, inner.has_state_action
-    )
-
-
-def _combine(op: Callable, parts: list[_Expr], ordered: bool = False) -> _Expr:
-    """Fold an associative connective; constant operands are folded at compile time."""
-    if not ordered:
-        consts = [p.const for p in parts if p.const is not None]
-        varying = [p for p in parts if p.const is None]
-        if consts:
-            folded = consts[0]
-            for value in consts[1:]:
-                folded = op(folded, value)
-            if not varying:
-                return _Expr.constant(folded)
-            parts = [*varying, _Expr.constant(folded)]
-    elif all(p.const is not None for p in parts):
-        return _Expr.constant(op(parts[0].const, parts[1].const))
-
-    ones = [p.one if p.const is None else _constant_fn(p.const) for p in parts]
-    manys = [p.many if p.const is None else _constant_fn(p.const) for p in parts]
-
-    if len(parts) == 2 and parts[0].const is None and parts[1].const is not None:
-        # one varying operand and the folded constants, as in `slow(s, a) ∧ by_carry(a)`: one
-        # call per decision instead of a loop over evaluators
-        varying_one, folded_value = parts[0].one, parts[1].const
-
-        def one(state: Any) -> Any:
-            return op(varying_one(state), folded_value)
-    else:
-
-        def one(state: Any) -> Any:
-            value = ones[0](state)
-            for f in ones[1:]:
-                value = op(value, f(state))
-            return value
-
-    def many(states: Sequence[Any]) -> np.ndarray:
-        value = manys[0](states)
-        for f in manys[1:]:
-            value = op(value, f(states))
-        return value
-
-    leaves = tuple(dict.fromkeys(leaf for p in parts for leaf in p.state_leaves))
-    return _Expr(None, one, many, leaves, any(p.has_state_action for p in parts))
-
-
-def _constant_fn(value: Any) -> Callable[[Any], Any]:
-    return lambda _states: value
-
-
-def _leaf(pred: Pred, grounding: Grounding, rank: int) -> _Expr:
+def _grounded(pred: Pred, grounding: Grounding):
+    """The predicate a rule names, checked: it exists, and takes these arguments."""
     grounded = grounding.predicate(pred.name)
     if grounded is None:
         names = grounding.predicate_names()
@@ -235,21 +178,29 @@ def _leaf(pred: Pred, grounding: Grounding, rank: int) -> _Expr:
         )
     if kind is PredicateKind.STATE:
         _expect(pred, kind, 0, (STATE,))
-        return _Expr(
-            None, grounded.at, lambda ss: grounded.over(ss).reshape((-1,) + (1,) * rank), (grounded,)
-        )
-    if kind is PredicateKind.ACTION:
+    elif kind in (PredicateKind.ACTION, PredicateKind.RELATION):
         _expect(pred, kind, 0, ACTION_VARIABLES)
-        return _Expr.constant(_place(grounded.values, pred.args[0], rank))
-    if kind is PredicateKind.RELATION:
-        _expect(pred, kind, 0, ACTION_VARIABLES)
+        if kind is PredicateKind.RELATION:
+            _expect(pred, kind, 1, ACTION_VARIABLES)
+    else:
+        _expect(pred, kind, 0, (STATE,))
         _expect(pred, kind, 1, ACTION_VARIABLES)
-        return _Expr.constant(_relation(grounded.values, pred.args, rank))
-    _expect(pred, kind, 0, (STATE,))
-    _expect(pred, kind, 1, ACTION_VARIABLES)
+    return grounded
+
+
+def _leaf(pred: Pred, grounding: Grounding, rank: int) -> Expr:
+    grounded = _grounded(pred, grounding)
+    kind = grounded.kind
+    if kind is PredicateKind.STATE:
+        return Expr(None, grounded.at, lambda ss: grounded.over(ss).reshape((-1,) + (1,) * rank), (grounded,))
+    if kind is PredicateKind.ACTION:
+        return Expr.constant(_place(grounded.values, pred.args[0], rank))
+    if kind is PredicateKind.RELATION:
+        matrix = grounded.values if getattr(grounded, "groups", None) is None else grounded.matrix()
+        return Expr.constant(_relation(matrix, pred.args, rank))
     one_shape = _shape_for(pred.args[1], rank)
     many_shape = tuple(grounding.n_actions if d == -1 else d for d in one_shape)
-    return _Expr(
+    return Expr(
         None,
         grounded.at if rank == 1 else lambda s: grounded.at(s).reshape(one_shape),  # (A,) already
         lambda ss: grounded.over(ss).reshape((len(ss), *many_shape)),

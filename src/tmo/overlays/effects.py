@@ -10,6 +10,7 @@ and a transfer's sum of two terms is a logaddexp.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -40,7 +41,7 @@ class ScaleEffect:
         return log_weights + self.log_scale
 
 
-@dataclass(frozen=True, slots=True)
+@dataclass(frozen=True)
 class TransferEffect:
     """π̂(a_i) ← keep(a_i) π̂(a_i) + gain(a_i) π̂(source(a_i)) for every target a_i at once (the
     larger of the two terms instead of their sum when `larger`: TransferMode.REPLACE)."""
@@ -50,9 +51,23 @@ class TransferEffect:
     keep: np.ndarray  # (A,)
     gain: np.ndarray  # (A,), 0 where an action receives nothing
     targets: np.ndarray  # int indices of the actions that receive something
-    unique_sources: bool  # no source feeds two targets
     larger: bool = False
-    chain: np.ndarray | None = None  # the targets that are also sources, None if there are none
+    unique: bool | None = None  # no source feeds two targets, when known beforehand
+
+    @cached_property
+    def unique_sources(self) -> bool:
+        """No source feeds two targets (the batch's common case)."""
+        return self.unique if self.unique is not None else bool(self._fed.max(initial=0) <= 1)
+
+    @cached_property
+    def chain(self) -> np.ndarray | None:
+        """The targets that are also sources, None if there are none."""
+        chained = self.targets[self._fed[self.targets] > 0]
+        return chained if chained.size else None
+
+    @cached_property
+    def _fed(self) -> np.ndarray:
+        return np.bincount(self.source[self.targets], minlength=self.source.shape[0])
 
     def apply(self, weights: np.ndarray) -> np.ndarray:
         """One state's weights, shape (A,); batches go through transfer_in_place."""
@@ -76,40 +91,65 @@ def prohibit_effect(post: np.ndarray) -> ScaleEffect:
 
 
 def transfer_effect(
-    post: np.ndarray, mode: TransferMode, feasible: np.ndarray | None = None
+    n: int,
+    targets: np.ndarray,
+    sources: np.ndarray,
+    degrees: np.ndarray,
+    mode: TransferMode,
+    unique: bool = False,
 ) -> TransferEffect:
-    """From an (A, A) l_post matrix indexed [target a_i, source a_j]."""
-    degrees = np.array(post, dtype=float)
-    n = degrees.shape[0]
-    np.fill_diagonal(degrees, 0.0)  # line 12: a_j ranges over A \ a_i
-    if feasible is not None:
-        # No probability moves onto an action that cannot be taken, and none is drawn from one:
-        # line 12's a_j ranges over the feasible actions, so that an infeasible best source (which
-        # holds nothing) never hides a feasible one that satisfies l_post less.
-        degrees[~feasible, :] = 0.0
-        degrees[:, ~feasible] = 0.0
-    source = degrees.argmax(axis=1)  # line 12: the a_j that most satisfies l_post, lowest index on ties
-    best = degrees[np.arange(n), source]  # line 12: l*_post
-    targets = np.flatnonzero(best > 0.0)
-    unique = np.unique(source[targets]).size == targets.size
-    chained = np.intersect1d(targets, source[targets])
-    chain = chained if chained.size else None
+    """Line 13 for every target at once, from line 12's choice (tmo.overlays.sources): the
+    targets in index order, the source a_j* each draws on and l* > 0; the other actions receive
+    nothing. `unique`: no source feeds two targets (then what a source is claimed for is its one
+    target's l*, and the sums and maxima below are that l* itself)."""
+    source = np.zeros(n, dtype=np.intp)
+    source[targets] = sources
+    best = np.zeros(n)
+    best[targets] = degrees
     if mode is TransferMode.COPY:
         keep, gain = 1.0 - best, best  # line 13 as printed
+    elif unique:  # one target per source: claimed = l*, 1 − min(l*, 1) = 1 − l*, l* / max(l*, 1) = l*
+        keep = np.ones(n)
+        keep[sources] = 1.0 - degrees
+        return TransferEffect(source, best, keep, best, targets, mode is TransferMode.REPLACE, unique=True)
     elif mode is TransferMode.REPLACE:
         # The target takes the larger of its own and its source's; a source keeps what its
         # most demanding target leaves it.
         claimed = np.zeros(n)
-        np.maximum.at(claimed, source[targets], best[targets])
+        np.maximum.at(claimed, sources, degrees)
         keep, gain = 1.0 - claimed, best
-        return TransferEffect(source, best, keep, gain, targets, unique, larger=True, chain=chain)
+        return TransferEffect(source, best, keep, gain, targets, larger=True)
     else:
         # The source gives up what its targets receive. A source asked for more than all it has
         # (several targets drawing on it) gives all of it, shared in proportion to the claims.
-        claimed = np.bincount(source, weights=best, minlength=n)
+        claimed = np.bincount(sources, weights=degrees, minlength=n)
         keep = 1.0 - np.minimum(claimed, 1.0)
-        gain = best / np.maximum(claimed, 1.0)[source]
-    return TransferEffect(source, best, keep, gain, targets, unique, chain=chain)
+        gain = np.zeros(n)
+        gain[targets] = degrees / np.maximum(claimed[sources], 1.0)
+    return TransferEffect(source, best, keep, gain, targets)
+
+
+def transfer_rows(
+    weights: np.ndarray, source: np.ndarray, best: np.ndarray, mode: TransferMode
+) -> np.ndarray:
+    """Line 13 on R states at once, each with its own line-12 choice: `weights`, `source` and
+    `best` are (R, A), C-ordered; the arithmetic of TransferEffect.apply, row by row."""
+    rows, n = best.shape
+    flat_source = (source + (np.arange(rows) * n)[:, None]).reshape(-1)
+    drawn = weights.reshape(-1).take(flat_source).reshape(rows, n)
+    if mode is TransferMode.COPY:
+        return weights * (1.0 - best) + drawn * best  # line 13 as printed
+    flat_best = best.reshape(-1)
+    if mode is TransferMode.REPLACE:
+        claimed = np.zeros(rows * n)
+        np.maximum.at(claimed, flat_source, flat_best)
+        keep = 1.0 - claimed.reshape(rows, n)
+        return np.maximum(weights * keep, drawn * best)
+    # l* = 0 off the targets: the sums over all actions are the sums over the targets
+    claimed = np.bincount(flat_source, weights=flat_best, minlength=rows * n)
+    keep = 1.0 - np.minimum(claimed, 1.0).reshape(rows, n)
+    gain = best / np.maximum(claimed, 1.0).take(flat_source).reshape(rows, n)
+    return weights * keep + drawn * gain
 
 
 def transfer_in_place(
@@ -117,22 +157,34 @@ def transfer_in_place(
     mode: TransferMode,
     weights: np.ndarray,
     rows: np.ndarray,
-    feasible: np.ndarray | None,
+    feasible_by_action: np.ndarray | None,
 ) -> None:
-    """A constant transfer applied to the `rows` of a (B, A) batch, in place, each row's targets
-    restricted to its feasible actions. Only the target and source columns are touched; they are
-    handled as rows of the transposed (A, B) view, contiguous when `weights` is action-major."""
+    """A constant transfer applied to the `rows` of a (B, A) batch, in place. In each row a
+    target moves only when it and its source are feasible there (`feasible_by_action`: the
+    masks, (A, B)); the caller has given the rows where a target could draw on another source
+    the one-row treatment. Only the target and source columns are touched; they are handled as
+    rows of the transposed (A, B) view, contiguous when `weights` is action-major."""
     targets = effect.targets
     if targets.size == 0:
         return
+    moving = rows[None, :]  # (T, B)
+    if feasible_by_action is not None:
+        sources = effect.source[targets]
+        moving = feasible_by_action[targets] & feasible_by_action[sources] & moving
+    _transfer(effect, mode, weights.T, moving)
+
+
+def _transfer(effect: TransferEffect, mode: TransferMode, by_action: np.ndarray, moving: np.ndarray) -> None:
+    """Line 13 in place on `by_action`, (A,) or (A, B), for the targets where `moving`, (T,) or
+    (T, B), is true."""
+    targets = effect.targets
     sources = effect.source[targets]
-    degrees = effect.best[targets][:, None]  # (T, 1)
-    by_action = weights.T  # (A, B)
-    moving = rows[None, :] if feasible is None else feasible.T[targets] & rows[None, :]  # (T, B)
+    across = (1,) * (by_action.ndim - 1)  # the states' axis, if any
+    degrees = effect.best[targets].reshape(-1, *across)  # (T,) or (T, 1)
     drawn = by_action[sources]  # read before anything is written
     if mode is TransferMode.REPLACE:
-        best = moving * degrees  # (T, B)
-        claimed = np.zeros((by_action.shape[0], best.shape[1]))
+        best = moving * degrees
+        claimed = np.zeros(by_action.shape[:1] + best.shape[1:])
         np.maximum.at(claimed, sources, best)
         offered = np.maximum(by_action[targets] * (1.0 - claimed[targets]), drawn * best)
         by_action *= 1.0 - claimed  # every source keeps what its most demanding target leaves
@@ -145,7 +197,7 @@ def transfer_in_place(
     # Move: π̂(a_i) ← keep(a_i)·π̂(a_i) + gain(a_i)·π̂(source(a_i)), as in one state — never
     # "add the inflow, subtract the outflow", which loses an action's small inflow to rounding
     # when it also gives all it has away (1 + 1e-17 − 1 = 0).
-    gain = moving * degrees  # (T, B)
+    gain = moving * degrees
     if effect.unique_sources and effect.chain is None:  # the common case: one source per target
         inflow = drawn * gain
         by_action[sources] *= 1.0 - gain
@@ -153,14 +205,14 @@ def transfer_in_place(
         return
     # Sources shared by several targets give at most all they have, split by the claims.
     shared, column = np.unique(sources, return_inverse=True)
-    claimed = np.zeros((shared.size, gain.shape[1]))
+    claimed = np.zeros((shared.size, *gain.shape[1:]))
     np.add.at(claimed, column, gain)
-    keep = 1.0 - np.minimum(claimed, 1.0)  # (S, B)
+    keep = 1.0 - np.minimum(claimed, 1.0)  # (S,) or (S, B)
     inflow = drawn * (gain / np.maximum(claimed, 1.0)[column])
     giving = np.searchsorted(shared, targets)  # a target that is also a source keeps its keep
     giving = np.where(
         (giving < shared.size) & (shared[np.minimum(giving, shared.size - 1)] == targets), giving, -1
     )
-    own = by_action[targets] * np.where(giving[:, None] >= 0, keep[giving], 1.0)
+    own = by_action[targets] * np.where(giving.reshape(-1, *across) >= 0, keep[giving], 1.0)
     by_action[shared] *= keep
     by_action[targets] = own + inflow

@@ -18,12 +18,16 @@ from tmo.overlays.effects import (
     prohibit_effect,
     transfer_effect,
     transfer_in_place,
+    transfer_rows,
 )
 from tmo.overlays.kinds import OverlayKind, TransferMode
+from tmo.overlays.sources import Sources, restricted, restricted_rows, sources_for
 
 Effect = ScaleEffect | TransferEffect
 
 _CACHE_SIZE = 256  # effects kept per overlay, for state-dependent posts and recurring masks
+_CACHE_BYTES = 16 << 20  # and at most about this much memory for them
+_ROWS_AT_ONCE = 1 << 20  # (rows × actions) re-chosen at once in a batch
 
 
 class Overlay:
@@ -45,62 +49,98 @@ class Overlay:
                 "mentions a2, which only a transfer rule may relate"
             )
         self.pre = compiled.pre  # l_pre(s): bound here, it runs on every decision
-        self._cache: OrderedDict[tuple, Effect] = OrderedDict()  # by post_key
+        entry_bytes = 48 * compiled.n_actions  # an effect's arrays (a transfer's: five of A)
+        self._cache_size = max(4, min(_CACHE_SIZE, _CACHE_BYTES // entry_bytes))
+        self._cache: OrderedDict[tuple, Any] = OrderedDict()  # by post_key
         self._masked: OrderedDict[tuple, Effect] = OrderedDict()  # by post_key and feasible mask
-        self._constant: Effect | None = (
-            None if compiled.post_const is None else self._effect_of(compiled.post_const)
-        )
+        self._constant: Effect | None = None
+        self._sources: Sources | None = None  # a constant transfer's line-12 finder
+        if not compiled.post_depends_on_state:
+            if self.kind is OverlayKind.TRANSFER:
+                self._sources, self._constant = self._transfer_of(None)
+            else:
+                self._constant = self._effect_of(compiled.post_const)
 
     @property
     def rule(self) -> Rule:
         return self.compiled.rule
 
-    def effect(self, state: Any, feasible: np.ndarray | None = None) -> Effect:
-        """The effect of l_post in `state`; a transfer never moves probability onto infeasible actions."""
-        effect = self._constant
-        key = ()
-        if effect is None:
-            key = self.compiled.post_key(state)
-            effect = self._cache.get(key) if key is not None else None
-            if effect is None:
-                effect = self._effect_of(self.compiled.post(state))
-                if key is not None:
-                    self._remember(self._cache, key, effect)
-        if feasible is None or type(effect) is not TransferEffect:
-            return effect
-        return self._restricted(effect, key, state, feasible)
+    def effect(self, state: Any, feasible: np.ndarray | None = None, remember: bool = True) -> Effect:
+        """The effect of l_post in `state`; a transfer never moves probability onto infeasible
+        actions. `remember=False`: a caller that keeps the effect itself (the stack's plans)."""
+        if self._constant is not None:
+            if feasible is None or self._sources is None:
+                return self._constant
+            return self._restricted(self._sources, self._constant, () if remember else None, feasible)
+        key = self.compiled.post_key(state)
+        found = self._cache.get(key) if key is not None else None
+        if found is None:
+            found = self._transfer_of(state) if self.kind is OverlayKind.TRANSFER else None
+            if found is None:
+                found = self._effect_of(self.compiled.post(state))
+            if key is not None:
+                self._remember(self._cache, key, found)
+        if self.kind is not OverlayKind.TRANSFER:
+            return found
+        sources, effect = found
+        return effect if feasible is None else self._restricted(sources, effect, key, feasible)
+
+    def _transfer_of(self, state: Any) -> tuple[Sources, TransferEffect]:
+        """Line 12 over all actions (the finder keeps what a mask needs), and line 13's effect."""
+        found = sources_for(self.compiled.pairs(state))
+        n = self.compiled.n_actions
+        effect = transfer_effect(
+            n, found.targets, found.target_source, found.target_best, self.mode, found.unique
+        )
+        return found, effect
 
     def _restricted(
-        self, effect: TransferEffect, key: tuple | None, state: Any, feasible: np.ndarray
-    ) -> Effect:
-        """The transfer with its targets restricted to feasible actions; masks recur, so cache."""
+        self, sources: Sources, effect: TransferEffect, key: tuple | None, feasible: np.ndarray
+    ) -> TransferEffect:
+        """The transfer with its sources chosen among the feasible actions; masks recur, so cache."""
         masked_key = None if key is None else (key, feasible.tobytes())
-        restricted = self._masked.get(masked_key) if masked_key is not None else None
-        if restricted is None:
-            if feasible[effect.targets].all() and feasible[effect.source[effect.targets]].all():
-                restricted = effect
+        found = self._masked.get(masked_key) if masked_key is not None else None
+        if found is None:
+            choice = restricted(sources, feasible)
+            if choice is None:
+                found = effect
             else:
-                restricted = transfer_effect(self.compiled.post(state), self.mode, feasible)
+                targets, sources, degrees, unique = choice
+                n = effect.source.shape[0]
+                found = transfer_effect(n, targets, sources, degrees, self.mode, unique)
             if masked_key is not None:
-                self._remember(self._masked, masked_key, restricted)
-        return restricted
+                self._remember(self._masked, masked_key, found)
+        return found
 
     def apply_many(
-        self, weights: np.ndarray, states: Any, rows: np.ndarray, feasible: np.ndarray | None
+        self,
+        weights: np.ndarray,
+        states: Any,
+        rows: np.ndarray,
+        feasible: np.ndarray | None,
+        feasible_by_action: np.ndarray | None = None,
     ) -> np.ndarray:
-        """Apply to the rows of a (B, A) batch of weights where `rows` (B,) is true, in place."""
+        """Apply to the rows of a (B, A) batch of weights where `rows` (B,) is true, in place;
+        `feasible_by_action` is `feasible.T` made contiguous (computed here if not given)."""
         effect = self._constant
         if type(effect) is ScaleEffect:
             np.multiply(weights, effect.scale, out=weights, where=rows[:, None])
         elif type(effect) is TransferEffect:
-            if feasible is not None:  # rows where a target's source cannot be taken choose anew
-                sources = effect.source[effect.targets]
-                redo = rows & (feasible[:, effect.targets] & ~feasible[:, sources]).any(axis=1)
-                if redo.any():
-                    rows = rows & ~redo
-                    for b in np.flatnonzero(redo):
-                        weights[b] = self.effect(None, feasible[b]).apply(weights[b])
-            transfer_in_place(effect, self.mode, weights, rows, feasible)
+            if feasible is not None:
+                if feasible_by_action is None:
+                    feasible_by_action = np.ascontiguousarray(feasible.T)
+                # rows where a target that can be taken could draw on another source than the
+                # one its mask rules out choose anew; elsewhere such a target receives nothing
+                found = self._sources
+                others = np.flatnonzero(found.others)
+                if others.size:
+                    open_targets = feasible_by_action[found.targets[others]]
+                    closed_sources = ~feasible_by_action[found.target_source[others]]
+                    redo = rows & (open_targets & closed_sources).any(axis=0)
+                    if redo.any():
+                        rows = rows & ~redo
+                        self._rechoose_rows(weights, np.flatnonzero(redo), feasible)
+            transfer_in_place(effect, self.mode, weights, rows, feasible_by_action)
         elif self.kind is not OverlayKind.TRANSFER:
             scale = self._effect_of(self.compiled.post_many(states)).scale
             np.multiply(weights, scale, out=weights, where=rows[:, None])
@@ -110,17 +150,24 @@ class Overlay:
                 weights[b] = self.effect(states[b], row_feasible).apply(weights[b])
         return weights
 
+    def _rechoose_rows(self, weights: np.ndarray, rows: np.ndarray, feasible: np.ndarray) -> None:
+        """A constant transfer on states whose masks rule out some target's source: line 12 again
+        under each mask, all the rows at once (in chunks), then line 13 row by row."""
+        step = max(1, _ROWS_AT_ONCE // weights.shape[1])
+        for start in range(0, rows.size, step):
+            chunk = rows[start : start + step]
+            source, best = restricted_rows(self._sources, feasible[chunk])
+            shaped = transfer_rows(np.ascontiguousarray(weights[chunk]), source, best, self.mode)
+            weights[chunk] = shaped
+
     def _effect_of(self, post: np.ndarray) -> Effect:
         if self.kind is OverlayKind.PERMIT:
             return permit_effect(post)
-        if self.kind is OverlayKind.PROHIBIT:
-            return prohibit_effect(post)
-        return transfer_effect(post, self.mode)
+        return prohibit_effect(post)
 
-    @staticmethod
-    def _remember(cache: OrderedDict, key: tuple, effect: Effect) -> None:
+    def _remember(self, cache: OrderedDict, key: tuple, effect: Any) -> None:
         cache[key] = effect
-        if len(cache) > _CACHE_SIZE:
+        if len(cache) > self._cache_size:
             cache.popitem(last=False)
 
     def __str__(self) -> str:

@@ -13,6 +13,7 @@ from tmo.errors import ConflictError, OverlayError, PolicyInputError
 from tmo.logic.ast import Rule
 from tmo.logic.parser import parse_overlay_spec, parse_rule
 from tmo.overlays.algorithm1 import compose, normalize, shape
+from tmo.overlays.effects import ScaleEffect
 from tmo.overlays.kinds import ConflictPolicy, OverlayKind, TransferMode
 from tmo.overlays.masks import checked_mask
 from tmo.overlays.overlay import Overlay
@@ -95,6 +96,8 @@ class OverlayStack:
         self._sorted: list[tuple[int, Overlay]] = []  # line 5: transfers first, else in order added
         self._next_id = 1
         self._shape = (domain.n_actions,)
+        # plans kept: up to _PLAN_CACHE, and about _PLAN_BYTES of composed effects (six arrays of A)
+        self._plan_limit = max(16, min(_PLAN_CACHE, _PLAN_BYTES // (48 * domain.n_actions)))
         self.backend = backend if isinstance(backend, str) else type(backend).__name__
         self._compile = _compiler(domain, backend)
         self._resort()
@@ -177,7 +180,9 @@ class OverlayStack:
     def _resort(self) -> None:
         self._sorted = _in_order(self._entries)
         self._has_transfer = any(e.kind is OverlayKind.TRANSFER for e in self._entries)
-        self._plans: dict[tuple, list | None] = {}
+        self._plans: dict[tuple, tuple | None] = {}  # by active overlays and mask
+        self._bases: dict[tuple, tuple | None] = {}  # by active overlays
+        self._products: dict[tuple, ScaleEffect | None] = {}  # by active constant permits/prohibits
 
     # -- one decision -------------------------------------------------------------------
 
@@ -200,20 +205,7 @@ class OverlayStack:
         if trace:
             shaped, active = shape(state, weights, self._sorted, self.tau, feasible, steps)
         else:
-            active, plan = self._plan(state, feasible)
-            shaped = weights
-            if plan is None:  # a transfer's postcondition depends on the state: Algorithm 1 step by
-                # step, over the overlays found active (their preconditions are not read again: a
-                # second reading, from a noisy classifier say, cannot disagree with the first)
-                for oid, overlay in self._sorted:
-                    if oid in active:
-                        shaped = overlay.effect(state, feasible).apply(shaped)
-            else:
-                effects, varying = plan
-                for effect in effects:
-                    shaped = effect.apply(shaped)
-                for post, permit in varying:  # permits and prohibits read in this state: they commute
-                    shaped = shaped * post(state) if permit else shaped * (1.0 - post(state))
+            shaped, active = self._planned(state, weights, feasible)
         total = shaped.sum()
         dropped: tuple[int, ...] = ()
         if total > _UNDERFLOW:
@@ -228,6 +220,27 @@ class OverlayStack:
             record = Trace(normalize(log_weights), tuple(steps), dropped, probs)
         return Shaped(probs, log_weights, active if type(active) is tuple else tuple(active), dropped, record)
 
+    def _planned(
+        self, state: Any, weights: np.ndarray, feasible: np.ndarray | None
+    ) -> tuple[np.ndarray, tuple[int, ...]]:
+        """Lines 6–17 for one state by its plan (see `_plan`): the unnormalized π̂ and the ids
+        of the overlays that acted."""
+        active, plan = self._plan(state, feasible)
+        shaped = weights
+        if plan is None:  # a transfer's postcondition depends on the state: Algorithm 1 step by
+            # step, over the overlays found active (their preconditions are not read again: a
+            # second reading, from a noisy classifier say, cannot disagree with the first)
+            for oid, overlay in self._sorted:
+                if oid in active:
+                    shaped = overlay.effect(state, feasible).apply(shaped)
+            return shaped, active
+        effects, varying = plan
+        for effect in effects:
+            shaped = effect.apply(shaped)
+        for post, permit in varying:  # permits and prohibits read in this state: they commute
+            shaped = shaped * post(state) if permit else shaped * (1.0 - post(state))
+        return shaped, active
+
     def _plan(self, state: Any, feasible: np.ndarray | None) -> tuple[tuple[int, ...], tuple | None]:
         """The active overlays and their plan, cached per set of active overlays (and mask, when
         a transfer is among them): the composed effects of those whose postconditions are
@@ -240,19 +253,45 @@ class OverlayStack:
         key = (active, feasible.tobytes() if self._has_transfer and feasible is not None else None)
         plan = self._plans.get(key, _UNSEEN)
         if plan is _UNSEEN:
+            base = self._base(active, state)
+            plan = None
+            if base is not None:
+                transfers, scale, reads = base
+                effects = [o.effect(state, feasible, remember=False) for o in transfers]
+                plan = (compose([*effects, *scale]), reads)
+            self._plans[key] = plan
+            if len(self._plans) > self._plan_limit:
+                self._plans.pop(next(iter(self._plans)))
+        return active, plan
+
+    def _base(self, active: tuple[int, ...], state: Any) -> tuple | None:
+        """What a plan holds whatever the mask, per set of active overlays: the active transfers
+        (each chooses its sources under the mask), the product of the constant permits' and
+        prohibits' scales, and those read in each state. None when an active transfer's
+        postcondition depends on the state."""
+        base = self._bases.get(active, _UNSEEN)
+        if base is _UNSEEN:
             chosen = [overlay for oid, overlay in self._sorted if oid in active]
             varying = [o for o in chosen if o.compiled.post_depends_on_state]
             if any(o.kind is OverlayKind.TRANSFER for o in varying):
-                plan = None
+                base = None
             else:
-                constant = [o.effect(state, feasible) for o in chosen if not o.compiled.post_depends_on_state]
+                transfers = [o for o in chosen if o.kind is OverlayKind.TRANSFER]
+                scaling = tuple(
+                    oid
+                    for oid, o in self._sorted
+                    if oid in active
+                    and o.kind is not OverlayKind.TRANSFER
+                    and not o.compiled.post_depends_on_state
+                )
+                product = self._product(scaling)
                 # l_post and whether it scales π̂ by l_post (line 15) or by 1 − l_post (line 10)
                 reads = tuple((o.compiled.post, o.kind is OverlayKind.PERMIT) for o in varying)
-                plan = (compose(constant), reads)
-            self._plans[key] = plan
-            if len(self._plans) > _PLAN_CACHE:
-                self._plans.pop(next(iter(self._plans)))
-        return active, plan
+                base = (transfers, [] if product is None else [product], reads)
+            self._bases[active] = base
+            if len(self._bases) > self._plan_limit:
+                self._bases.pop(next(iter(self._bases)))
+        return base
 
     def _exact(self, state: Any, log_weights: np.ndarray, feasible: np.ndarray | None, trace: bool):
         steps: list[Step] | None = [] if trace else None
@@ -299,9 +338,18 @@ class OverlayStack:
                 _check_base(log_weights[row])
             except PolicyInputError as error:
                 raise PolicyInputError(f"row {row}: {error}") from None
-        shifted = np.subtract(log_weights, top, order="F")
-        weights = clipped_exp(shifted, log_weights > -np.inf)
-        return self.apply_batch_weights(states, weights, feasible, lambda b: log_weights[b])
+
+        buffers = Buffers()
+
+        def block(part: slice, out: np.ndarray | None) -> BatchShaped:
+            rows = log_weights[part]
+            shifted = np.subtract(rows, top[part], out=buffers.get(rows.shape))
+            weights = clipped_exp(shifted, rows > -np.inf)
+            return self.apply_batch_weights(
+                rows_of(states, part), weights, _part(feasible, part), lambda b: rows[b], out
+            )
+
+        return in_blocks(len(states), self.domain.n_actions, block)
 
     def apply_batch_weights(
         self,
@@ -309,29 +357,38 @@ class OverlayStack:
         weights: np.ndarray,
         feasible: np.ndarray | None,
         exact_log_weights: Callable[[int], np.ndarray],
+        out: np.ndarray | None = None,
     ) -> BatchShaped:
         """The batch core: `weights` (B, A) ∝ π(·|s), modified in place; states whose weights
-        vanish (underflow or conflict) are redone one by one from `exact_log_weights(b)`.
-        Action-major (Fortran) `weights` make a transfer's column reads and writes contiguous."""
+        vanish (underflow or conflict) are redone one by one from `exact_log_weights(b)`. The
+        probabilities go to `out` (B, A) when given.
+        Action-major (Fortran) `weights` make a transfer's column reads and writes contiguous;
+        row-major ones (few states of many actions, see `batch_order`) are shaped state by state,
+        each by its plan, as one decision is."""
+        if not weights.flags.f_contiguous:
+            return self._one_by_one(states, weights, feasible, exact_log_weights, out)
         n = len(states)
         active = np.zeros((n, len(self._sorted)), dtype=bool)
         constant_scales: list[int] = []  # columns of permits/prohibits with a constant l_post
+        by_action = None  # the masks action-major, for the transfers' column reads
         for column, (_, overlay) in enumerate(self._sorted):  # transfers first (line 5)
             rows = overlay.compiled.pre_many(states) > self.tau
             active[:, column] = rows
             if overlay.kind is not OverlayKind.TRANSFER and not overlay.compiled.post_depends_on_state:
                 constant_scales.append(column)
             elif rows.any():
-                overlay.apply_many(weights, states, rows, feasible)
+                if by_action is None and feasible is not None and overlay.kind is OverlayKind.TRANSFER:
+                    by_action = np.ascontiguousarray(feasible.T)
+                overlay.apply_many(weights, states, rows, feasible, by_action)
         if constant_scales:
             self._scale_by_pattern(weights, active, constant_scales)
         total = weights.sum(axis=1, keepdims=True)
         ids = tuple(oid for oid, _ in self._sorted)
         vanished = ~(total[:, 0] > _UNDERFLOW)
         if not vanished.any():
-            return BatchShaped(weights / total, ids, active, {})
+            return BatchShaped(np.divide(weights, total, out=out), ids, active, {})
         # Rare: underflow or a conflict in some states; those rows take the one-state path.
-        probs = weights / np.where(vanished[:, None], 1.0, total)
+        probs = np.divide(weights, np.where(vanished[:, None], 1.0, total), out=out)
         dropped: dict[int, tuple[int, ...]] = {}
         for b in np.flatnonzero(vanished):
             row_feasible = None if feasible is None else feasible[b]
@@ -340,6 +397,35 @@ class OverlayStack:
             if one.dropped:
                 dropped[int(b)] = one.dropped
             active[b] = [oid in one.active for oid in ids]
+        return BatchShaped(probs, ids, active, dropped)
+
+    def _one_by_one(
+        self,
+        states: Sequence[Any],
+        weights: np.ndarray,
+        feasible: np.ndarray | None,
+        exact_log_weights: Callable[[int], np.ndarray],
+        out: np.ndarray | None,
+    ) -> BatchShaped:
+        """A block of few states over many actions, state by state by the plans of single
+        decisions (their arrays stay in cache, where a block's columns would not)."""
+        ids = tuple(oid for oid, _ in self._sorted)
+        column = {oid: k for k, oid in enumerate(ids)}
+        probs = np.empty(weights.shape) if out is None else out
+        active = np.zeros((len(states), len(ids)), dtype=bool)
+        dropped: dict[int, tuple[int, ...]] = {}
+        for b, state in enumerate(states):
+            row_feasible = None if feasible is None else feasible[b]
+            shaped, acted = self._planned(state, weights[b], row_feasible)
+            total = shaped.sum()
+            if total > _UNDERFLOW:
+                np.divide(shaped, total, out=probs[b])
+            else:  # underflow or a conflict: the one-state path, exactly
+                one = self.apply(state, exact_log_weights(b), row_feasible)
+                probs[b], acted = one.probs, one.active
+                if one.dropped:
+                    dropped[b] = one.dropped
+            active[b, [column[oid] for oid in acted]] = True
         return BatchShaped(probs, ids, active, dropped)
 
     def _check_batch(self, states: Sequence[Any], values: np.ndarray, feasible: np.ndarray | None) -> None:
@@ -358,18 +444,34 @@ class OverlayStack:
     def _scale_by_pattern(self, weights: np.ndarray, active: np.ndarray, columns: list[int]) -> None:
         """All constant permits and prohibits at once, in place. They commute, so a state needs
         only the product of the scales of those active in it; states share few such patterns."""
-        overlays = [self._sorted[c][1] for c in columns]
-        if len(columns) > 62:  # too many for a bit pattern in an int64: one by one
-            for column, overlay in zip(columns, overlays, strict=True):
-                overlay.apply_many(weights, None, active[:, column], None)
-            return
-        codes = active[:, columns] @ (1 << np.arange(len(columns), dtype=np.int64))
-        patterns, which = np.unique(codes, return_inverse=True)
-        table = np.ones((patterns.size, weights.shape[1]))
-        for bit, overlay in enumerate(overlays):
-            on = (patterns >> bit) & 1 == 1
-            table[on] *= overlay.effect(None).scale
-        weights *= table.T[:, which].T  # gathered action-major, like `weights`
+        patterns, which = np.unique(np.packbits(active[:, columns], axis=1), axis=0, return_inverse=True)
+        table = np.ones((patterns.shape[0], weights.shape[1]))
+        bits = np.unpackbits(patterns, axis=1, count=len(columns)).astype(bool)
+        for row, on in enumerate(bits):
+            product = self._product(
+                tuple(self._sorted[c][0] for c, used in zip(columns, on, strict=True) if used)
+            )
+            if product is not None:
+                table[row] = product.scale
+        which = which.reshape(-1)
+        if weights.flags.f_contiguous:
+            weights *= table.T[:, which].T  # gathered action-major, like `weights`
+        else:
+            weights *= table[which]
+
+    def _product(self, ids: tuple[int, ...]) -> ScaleEffect | None:
+        """The product of the scales of the constant permits and prohibits `ids` (in application
+        order), one effect, kept per set (None for no overlay); the single and batch paths share it."""
+        product = self._products.get(ids, _UNSEEN)
+        if product is _UNSEEN:
+            chosen = set(ids)
+            scales = [overlay.effect(None) for oid, overlay in self._sorted if oid in chosen]
+            composed = compose(scales)
+            product = composed[0] if composed else None
+            self._products[ids] = product
+            if len(self._products) > self._plan_limit:
+                self._products.pop(next(iter(self._products)))
+        return product
 
     def __repr__(self) -> str:
         return f"OverlayStack({len(self)} overlays, τ={self.tau}, transfers {self.transfer_mode.value})"
@@ -377,6 +479,7 @@ class OverlayStack:
 
 _UNSEEN = object()  # a plan-cache miss (None is a remembered "no plan")
 _PLAN_CACHE = 1024  # composed effects kept per stack (sets of active overlays × masks)
+_PLAN_BYTES = 32 << 20  # and about this much memory for them
 
 
 def _compiler(domain: Any, backend: str | Any):
@@ -406,6 +509,63 @@ def clipped_exp(shifted: np.ndarray, possible: np.ndarray | bool, clip: bool = T
     weights = np.exp(shifted, out=shifted)
     weights *= possible
     return weights
+
+
+# A batch is shaped in blocks of about this many (state, action) entries: a block's arrays stay
+# in the processor's cache, where one that spans the whole batch is bound by memory bandwidth.
+BLOCK_ENTRIES = 1 << 18
+
+
+def in_blocks(
+    rows: int, width: int, shape_block: Callable[[slice, np.ndarray | None], BatchShaped]
+) -> BatchShaped:
+    """`shape_block(rows, out)` on consecutive blocks of rows, each writing its probabilities
+    into its rows of one (rows, width) array, put back together as one batch."""
+    step = max(1, BLOCK_ENTRIES // max(1, width))
+    if rows <= step:
+        return shape_block(slice(0, rows), None)
+    probs = np.empty((rows, width))
+    actives, dropped, ids = [], {}, ()
+    for start in range(0, rows, step):
+        part = slice(start, min(start + step, rows))
+        shaped = shape_block(part, probs[part])
+        actives.append(shaped.active)
+        dropped.update({start + row: left_out for row, left_out in shaped.dropped.items()})
+        ids = shaped.overlay_ids
+    return BatchShaped(probs, ids, np.concatenate(actives), dropped)
+
+
+class Buffers:
+    """Scratch arrays for the blocks of one batch, one per shape, in each block's memory order
+    (see `batch_order`): the blocks of a batch reuse one instead of allocating their own."""
+
+    def __init__(self) -> None:
+        self._arrays: dict[tuple[int, int], np.ndarray] = {}
+
+    def get(self, shape: tuple[int, int]) -> np.ndarray:
+        array = self._arrays.get(shape)
+        if array is None:
+            array = self._arrays[shape] = np.empty(shape, order=batch_order(*shape))
+        return array
+
+
+def batch_order(rows: int, actions: int) -> str:
+    """The memory order of a block's weights: action-major ("F") when it holds many states, so
+    that a transfer reads and writes whole columns; row-major ("C") for a few states of many
+    actions, which a transfer then takes one by one."""
+    return "F" if 16 * rows >= actions else "C"
+
+
+def rows_of(states: Sequence[Any], part: slice) -> Sequence[Any]:
+    """The states of a block of rows (a list, array or any sequence)."""
+    try:
+        return states[part]
+    except TypeError:
+        return [states[i] for i in range(*part.indices(len(states)))]
+
+
+def _part(feasible: np.ndarray | None, part: slice) -> np.ndarray | None:
+    return None if feasible is None else feasible[part]
 
 
 def _in_order(entries: Sequence[Entry]) -> list[tuple[int, Overlay]]:

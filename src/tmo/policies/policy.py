@@ -9,7 +9,15 @@ from typing import Any
 
 import numpy as np
 
-from tmo.overlays.stack import BatchShaped, OverlayStack, Shaped, clipped_exp
+from tmo.overlays.stack import (
+    BatchShaped,
+    Buffers,
+    OverlayStack,
+    Shaped,
+    clipped_exp,
+    in_blocks,
+    rows_of,
+)
 from tmo.policies.distributions import (
     checked_mask,
     checked_values,
@@ -64,23 +72,31 @@ class OverlayPolicy:
         if feasible is not None:
             feasible = checked_mask(feasible, q.shape)
         self.stack._check_batch(states, q, feasible)
-        possible = True if feasible is None else feasible
         # One pass for the lowest Q: NaN and ±inf show in it or in the row maxima, and it tells
         # whether any weight can fall below e^-700, for which the exp must be clipped.
         lowest, top = q.min(), q.max(axis=1, keepdims=True)
         highest = top.max()
         if not (math.isfinite(lowest) and math.isfinite(highest)):
             checked_values(q, "Q-values")  # raises, naming the entry
-        shifted = np.subtract(q, top, order="F")
-        if self.temperature != 1.0:
-            shifted /= self.temperature
-        weights = clipped_exp(shifted, possible, clip=(highest - lowest) / self.temperature > 700.0)
-        return self.stack.apply_batch_weights(
-            states,
-            weights,
-            feasible,
-            lambda b: self.log_weights(q[b], None if feasible is None else feasible[b]),
-        )
+        clip = (highest - lowest) / self.temperature > 700.0
+
+        buffers = Buffers()
+
+        def block(part: slice, out: np.ndarray | None) -> BatchShaped:  # rows that stay in cache
+            rows, allowed = q[part], None if feasible is None else feasible[part]
+            shifted = np.subtract(rows, top[part], out=buffers.get(rows.shape))
+            if self.temperature != 1.0:
+                shifted /= self.temperature
+            weights = clipped_exp(shifted, True if allowed is None else allowed, clip=clip)
+            return self.stack.apply_batch_weights(
+                rows_of(states, part),
+                weights,
+                allowed,
+                lambda b: self.log_weights(rows[b], None if allowed is None else allowed[b]),
+                out,
+            )
+
+        return in_blocks(len(states), q.shape[1], block)
 
     def act(
         self,

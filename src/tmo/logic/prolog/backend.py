@@ -223,9 +223,10 @@ class KnowledgeBase:
             if predicate.kind is PredicateKind.ACTION:
                 for i in np.flatnonzero(predicate.values):
                     facts.append((name, [int(i)], float(predicate.values[i])))
-            elif predicate.kind is PredicateKind.RELATION:
-                for i, j in np.argwhere(predicate.values > 0):
-                    facts.append((name, [int(i), int(j)], float(predicate.values[i, j])))
+            elif predicate.kind is PredicateKind.RELATION:  # by key: its pairs, from its groups
+                for i, j in predicate.related_pairs():
+                    degree = 1.0 if predicate.keyed else float(predicate.values[i, j])
+                    facts.append((name, [int(i), int(j)], degree))
         self._facts(facts)
         if clauses is not None:
             self.consult(clauses)
@@ -346,6 +347,10 @@ class PrologRule:
         with self.kb.engine.frame():
             self.kb.sync(state)
             return self._query_post()
+
+    def pairs(self, state: Any) -> np.ndarray:
+        """A relational l_post as the engine reads it: Prolog answers with the (A, A) matrix."""
+        return self.post(state)
 
     def post_many(self, states: Sequence[Any]) -> np.ndarray:
         return (
