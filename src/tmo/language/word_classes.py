@@ -16,6 +16,8 @@ CLASSES: dict[str, tuple[str, ...]] = {
     "NEG": (
         "not", "no", "never", "none", "nothing", "without", "nor", "neither", "no more", "not any",
         "none of", "no longer", "not ever", "zero", "w/o", "minus", "sans", "not with",
+        "under no circumstances", "not allowed to", "never ever", "not supposed to", "not meant to",
+        "do not even think about", "i forbid you to", "forbidden to", "do not you dare", "do not dare",
     ),
     "AVOID": (
         "avoid", "avoiding", "skip", "skipping", "omit", "exclude", "leave out", "leave off", "cut out",
