@@ -112,3 +112,11 @@ CASES = 3000  # `tmo bench exact --cases 20000` runs more (docs/benchmarks.md)
 def test_single_and_batch_paths_match_algorithm_1_in_exact_arithmetic():
     failures = [r for r in (check(random_case(seed)) for seed in range(CASES)) if r["problems"]]
     assert failures == [], failures[:3]
+
+
+def test_transfers_over_relations_by_key_match_algorithm_1_in_exact_arithmetic():
+    """The same reference for transfers whose relations are given by key (read by groups)."""
+    cases = [random_case(seed, keyed=True) for seed in range(CASES // 3)]
+    assert any(e.overlay.compiled.factored is not None for c in cases for e in c.stack.entries)
+    failures = [r for r in map(check, cases) if r["problems"]]
+    assert failures == [], failures[:3]

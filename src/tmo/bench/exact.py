@@ -39,7 +39,9 @@ class Case:
     feasible: np.ndarray  # (B, A)
 
 
-def random_case(seed: int) -> Case:
+def random_case(seed: int, keyed: bool = False) -> Case:
+    """A random case; `keyed`: its transfers relate actions by two relations given by key (small
+    and large groups, read by groups: tmo.overlays.sources) instead of by matrices."""
     rng = np.random.default_rng(seed)
     n = int(rng.integers(1, 13))
     domain = Domain(f"case{seed}", [f"act{i}" for i in range(n)])
@@ -52,13 +54,17 @@ def random_case(seed: int) -> Case:
     for k in range(2):
         domain.add_state_predicate(f"s{k}", lambda state, k=k: state[f"s{k}"])
         domain.add_state_action_predicate(f"q{k}", lambda state, k=k: state[f"q{k}"])
+    if keyed:
+        groups = np.random.default_rng([seed, 1]).integers(0, [[max(1, n // 2)], [2]], (2, n))
+        for k in range(2):
+            domain.add_relation_by_key(f"k{k}", lambda a, g=groups[k]: int(g[int(str(a)[3:])]))
     stack = OverlayStack(
         domain,
         tau=float(rng.choice([0.0, 0.0, 0.3, 0.999])),
         transfer_mode=str(rng.choice(["move", "copy", "replace"])),
         conflicts=str(rng.choice(["drop-newest", "drop-oldest", "raise"])),
     )
-    specs = [_spec(rng) for _ in range(int(rng.integers(1, 7)))]
+    specs = [_spec(rng, keyed) for _ in range(int(rng.integers(1, 7)))]
     for kind, rule in specs:
         stack.add(kind, rule)
     batch = int(rng.integers(1, 5))
@@ -81,10 +87,20 @@ def _degrees(rng: np.random.Generator, size: int) -> np.ndarray:
     return np.where(rng.random(size) < 0.6, special, soft)
 
 
-def _spec(rng: np.random.Generator) -> tuple[str, str]:
+KEYED_TRANSFERS = (
+    "k0(a1, a2) & p0(a1)",
+    "k1(a1, a2) & ~p1(a2) | k0(a1, a2) & q0(s, a1)",
+    "(k0(a1, a2) | p2(a1) & p1(a2)) & s1(s)",
+    "~k1(a1, a2) & k0(a2, a1) & q1(s, a2)",
+)
+
+
+def _spec(rng: np.random.Generator, keyed: bool = False) -> tuple[str, str]:
     kind = str(rng.choice(KINDS))
     pre = str(rng.choice(["", "s0(s) -> ", "~s1(s) -> ", "s0(s) & s1(s) -> "]))
-    if kind == "transfer":
+    if kind == "transfer" and keyed:
+        post = str(rng.choice(KEYED_TRANSFERS))
+    elif kind == "transfer":
         post = str(rng.choice(["r0(a1, a2)", "r1(a1, a2)", "r0(a1, a2) & p0(a1)", "r1(a1, a2) & ~p1(a2)"]))
     else:
         post = str(rng.choice(["p0(a)", "p1(a)", "p2(a) | p0(a)", "q0(s, a)", "~q1(s, a) & p1(a)"]))
@@ -220,11 +236,17 @@ def check(case: Case) -> dict[str, Any]:
     return {"seed": case.seed, "deviation": deviation, "problems": problems}
 
 
-def run(cases: int = 20_000, first_seed: int = 0) -> dict[str, Any]:
-    results = [check(random_case(seed)) for seed in range(first_seed, first_seed + cases)]
+def run(cases: int = 20_000, first_seed: int = 0, keyed_cases: int | None = None) -> dict[str, Any]:
+    """`cases` random cases, and `keyed_cases` (a quarter as many unless given) whose transfers
+    read relations by key."""
+    keyed_cases = cases // 4 if keyed_cases is None else keyed_cases
+    seeds = range(first_seed, first_seed + cases)
+    results = [check(random_case(seed)) for seed in seeds]
+    results += [check(random_case(seed, keyed=True)) for seed in seeds[:keyed_cases]]
     mismatches = [r for r in results if r["problems"]]
     return {
         "cases": cases,
+        "keyed_cases": keyed_cases,
         "first_seed": first_seed,
         "mismatches": len(mismatches),
         "max_deviation": max(r["deviation"] for r in results),
