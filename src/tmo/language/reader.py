@@ -282,7 +282,7 @@ class Reader:
                 pause = False
             i += n
         out = _without_stutters(out)
-        out = _clauses_spoken(out)
+        out = _run_together(out)
         out = [  # "… anymore", "… if you can": an auxiliary that ends a clause says nothing
             t
             for k, t in enumerate(out)
@@ -471,13 +471,13 @@ def _unfilled(tokens: list[Tagged]) -> list[Tagged]:
 _COMMA = Tagged(frozenset({"COMMA"}), ",")
 
 
-def _clauses_spoken(tokens: list[Tagged]) -> list[Tagged]:
-    """Speech runs clauses together: "no milk no sugar" is "no milk, no sugar" — a "no" right
+def _run_together(tokens: list[Tagged]) -> list[Tagged]:
+    """Speech runs clauses together: "no salt no sugar" is "no salt, no sugar" — a "no" right
     after a name begins a clause of its own."""
     out: list[Tagged] = []
     for k, token in enumerate(tokens):
         if out and token.text == "no" and out[-1].concepts and k + 1 < len(tokens) and tokens[k + 1].concepts:
-            out.append(_COMMA)  # not "banana no", which says no to the banana
+            out.append(_COMMA)  # not "salt no", which says no to the salt
         out.append(token)
     return out
 
