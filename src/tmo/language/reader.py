@@ -492,9 +492,9 @@ def _without_stutters(tokens: list[Tagged]) -> list[Tagged]:
     for n in (3, 2, 1):
         k = 0
         while k + 2 * n <= len(out):
-            if [t.text for t in out[k : k + n]] == [t.text for t in out[k + n : k + 2 * n]] and not any(
-                t.concepts for t in out[k : k + n]
-            ):
+            if [t.text for t in out[k : k + n]] == [t.text for t in out[k + n : k + 2 * n]] and (
+                not any(t.concepts for t in out[k : k + n]) or n == 1 and " " in out[k].text
+            ):  # "push right push right": a phrase said twice is said once
                 del out[k : k + n]
             else:
                 k += 1
