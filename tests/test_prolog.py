@@ -493,3 +493,37 @@ def test_deep_or_wide_rules_are_refused_at_the_documented_limits_on_both_backend
     with pytest.raises(RuleTooLargeError, match=f"more than the {MAX_SIZE}"):
         stack.add("prohibit", " | ".join(["raining(s)"] * MAX_SIZE) + " -> watering(a)")
     assert len(stack) == 2  # nothing half-added
+
+
+def test_a_decision_reads_each_state_predicate_once_per_state_on_the_prolog_backend():
+    """Every precondition and state-dependent postcondition is a query, and each query needs the
+    state's facts: the degrees are computed once per state within a decision (or a batch) and
+    reused, not once per query."""
+    reads = {"count": 0}
+
+    def night(state):
+        reads["count"] += 1
+        return state["night"]
+
+    domain = Domain("lamps", ["on(a)", "on(b)", "off(a)", "off(b)", "wait"])
+    domain.add_state_predicate("night", night)
+    domain.add_action_predicate("switching", lambda a: a.functor in ("on", "off"))
+    domain.add_relation_by_key("same_lamp", lambda a: a.args[0] if a.args else "none")
+    stack = OverlayStack(domain, backend="prolog")
+    stack.add("transfer", "night(s) -> same_lamp(a1, a2) & ~switching(a2)")
+    stack.add("permit", "night(s) -> switching(a) | night(s)")
+    stack.add("prohibit", "night(s) & night(s) -> ~switching(a) & night(s)")
+    compiled = OverlayStack(domain)
+    for spec in [(e.kind.value, e.overlay.rule) for e in stack.entries]:
+        compiled.add(*spec)
+    log_weights = np.log(np.array([0.1, 0.2, 0.3, 0.15, 0.25]))
+    for night_now in (1.0, 0.0, 0.5):
+        reads["count"] = 0
+        shaped = stack.apply({"night": night_now}, log_weights)
+        assert reads["count"] == 1  # three preconditions and two state-dependent posts: one read
+        np.testing.assert_allclose(shaped.probs, compiled.apply({"night": night_now}, log_weights).probs)
+    states = [{"night": v} for v in (1.0, 0.0, 0.5, 1.0)]
+    reads["count"] = 0
+    batch = stack.apply_batch(states, np.stack([log_weights] * 4))
+    assert reads["count"] == 4  # once per state of the batch
+    np.testing.assert_allclose(batch.probs, compiled.apply_batch(states, np.stack([log_weights] * 4)).probs)

@@ -250,3 +250,59 @@ def test_a_batch_in_blocks_and_state_by_state_gives_what_one_block_gives(seed, m
             np.testing.assert_allclose(blocked.probs, whole.probs, rtol=1e-9, atol=1e-12)
             assert blocked.dropped == whole.dropped
             np.testing.assert_array_equal(blocked.active, whole.active)
+
+
+def dense_twin(domain: Domain) -> Domain:
+    """The same domain with every relation given as its matrix."""
+    twin = Domain(f"{domain.name}-dense", domain.actions)
+    for name, predicate in domain.predicates.items():
+        kind = predicate.kind.value
+        if kind == "action":
+            twin.add_action_predicate(name, lambda a, v=predicate.values: v[domain.index(a)])
+        elif kind == "relation":
+            twin.add_relation(name, matrix=predicate.matrix())
+        elif kind == "state":
+            twin.add_state_predicate(name, predicate.fn)
+        else:
+            twin.add_state_action_predicate(name, predicate.fn)
+    for alias in domain.predicate_names():
+        if domain.predicate(alias).name != alias:
+            twin.alias(alias, domain.predicate(alias).name)
+    return twin
+
+
+@pytest.mark.parametrize("support", ["copy", "move", "mask", "replace"])
+def test_the_kitchen_meals_shape_the_same_by_groups_as_by_the_matrix(support):
+    """The paper's support overlay in each form (the printed copy, the text's move, the authors'
+    mask — a prohibit of the undesired twins — and replace) over the kitchen's `alternative`, by
+    key and as its matrix, along a meal's states and their masks."""
+    from tmo.kitchen import KitchenEnv
+    from tmo.kitchen.meals import all_meals
+    from tmo.kitchen.predicates import kitchen_domain
+    from tmo.learning.generation import meal_stack
+
+    keyed_domain = kitchen_domain()
+    twin = dense_twin(keyed_domain)
+    env = KitchenEnv(goal_conditioned=True)
+    rng = np.random.default_rng(3)
+    for meal_index in (7, 137, 301):
+        meal = all_meals()[meal_index]
+        keyed, dense = meal_stack(meal, support, domain=keyed_domain), meal_stack(meal, support, domain=twin)
+        observation, info = env.reset(seed=meal_index, options={"meal": meal_index})
+        states, masks = [], []
+        for _ in range(25):
+            states.append(observation)
+            masks.append(info["action_mask"].astype(bool))
+            observation, _, terminated, _, info = env.step(int(rng.choice(np.flatnonzero(masks[-1]))))
+            if terminated:
+                break
+        masks = np.array(masks)
+        log_weights = np.where(masks, rng.normal(0, 1, masks.shape), -np.inf)
+        for state, mask, lw in zip(states, masks, log_weights, strict=True):
+            np.testing.assert_array_equal(
+                keyed.apply(state, lw, mask).probs, dense.apply(state, lw, mask).probs
+            )
+        np.testing.assert_array_equal(
+            keyed.apply_batch(states, log_weights, masks).probs,
+            dense.apply_batch(states, log_weights, masks).probs,
+        )

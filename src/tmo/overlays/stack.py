@@ -100,6 +100,9 @@ class OverlayStack:
         self._plan_limit = max(16, min(_PLAN_CACHE, _PLAN_BYTES // (48 * domain.n_actions)))
         self.backend = backend if isinstance(backend, str) else type(backend).__name__
         self._compile = _compiler(domain, backend)
+        # A backend that reads each state once per decision (Prolog: tmo.logic.prolog.backend)
+        # says when a decision begins and ends; it answers state by state, batches too.
+        self._decision = getattr(getattr(self._compile, "__self__", None), "decision", None)
         self._resort()
 
     # -- the list O of Algorithm 1 ------------------------------------------------------
@@ -190,6 +193,12 @@ class OverlayStack:
         self, state: Any, log_weights: np.ndarray, feasible: np.ndarray | None = None, trace: bool = False
     ) -> Shaped:
         """π̂(·|s) from the base policy's log-weights (−inf for infeasible actions)."""
+        if self._decision is not None:
+            with self._decision():
+                return self._apply(state, log_weights, feasible, trace)
+        return self._apply(state, log_weights, feasible, trace)
+
+    def _apply(self, state: Any, log_weights: np.ndarray, feasible: np.ndarray | None, trace: bool) -> Shaped:
         if log_weights.shape != self._shape:
             raise PolicyInputError(
                 f"log-weights have shape {log_weights.shape}, but the domain {self.domain.name!r} has "
@@ -365,6 +374,9 @@ class OverlayStack:
         Action-major (Fortran) `weights` make a transfer's column reads and writes contiguous;
         row-major ones (few states of many actions, see `batch_order`) are shaped state by state,
         each by its plan, as one decision is."""
+        if self._decision is not None:
+            with self._decision():
+                return self._one_by_one(states, weights, feasible, exact_log_weights, out)
         if not weights.flags.f_contiguous:
             return self._one_by_one(states, weights, feasible, exact_log_weights, out)
         n = len(states)

@@ -13,6 +13,7 @@ call from several threads at once: every call into Prolog is serialized by one l
 from __future__ import annotations
 
 import atexit
+import ctypes
 import itertools
 import subprocess
 import sys
@@ -45,8 +46,6 @@ class _Engine:
     def __init__(self) -> None:
         _probe()
         try:
-            import ctypes
-
             import pyswip
             import pyswip.core as core
             import pyswip.easy as easy
@@ -132,22 +131,37 @@ class _Engine:
     def call(self, goal) -> bool:
         with _LOCK:
             self.attach()
-            query = self.easy.Query(goal)
+            query = self._open(goal)
             try:
-                return bool(query.nextSolution())
+                return bool(self._core.PL_next_solution(query))
             finally:
-                query.closeQuery()
+                self._core.PL_close_query(query)
 
     def solve(self, goal, variable) -> Any:
         with _LOCK:
             self.attach()
-            query = self.easy.Query(goal)
+            query = self._open(goal)
             try:
-                if not query.nextSolution():
+                if not self._core.PL_next_solution(query):
                     raise PrologError("a query that always succeeds failed")
                 return variable.value
             finally:
-                query.closeQuery()
+                self._core.PL_close_query(query)
+
+    def _open(self, goal):
+        """Open a query of `goal` (a term built by a functor). pyswip's own Query reads the whole
+        goal back into Python first — every fact of a state, every term of a rule — which cost
+        more than the query itself: here the goal's arguments are only referenced."""
+        core = self._core
+        functor = core.functor_t()
+        if not core.PL_get_functor(goal.handle, ctypes.byref(functor)):
+            raise PrologError("a goal must be a compound term")
+        arity = core.PL_functor_arity(functor.value)
+        arguments = core.PL_new_term_refs(arity)
+        for i in range(arity):
+            core.PL_get_arg(i + 1, goal.handle, arguments + i)
+        flags = core.PL_Q_NODEBUG | core.PL_Q_CATCH_EXCEPTION
+        return core.PL_open_query(None, flags, core.PL_pred(functor.value, None), arguments)
 
 
 INSTALL = "install SWI-Prolog (Debian: apt-get install swi-prolog-nox) or use --backend compiled"
@@ -208,6 +222,14 @@ class KnowledgeBase:
         self.module = self.engine.new_module()
         self.declared: dict[str, PredicateKind] = dict(declare or {})
         self._state_key: tuple | None = None
+        self._memo: dict[int, tuple[Any, tuple]] | None = None  # within a decision: by state
+        self._state_predicates = [
+            predicate
+            for name in domain.predicate_names()
+            if (predicate := domain.predicate(name)) is not None
+            and predicate.name == name  # an alias: the same facts
+            and predicate.kind in (PredicateKind.STATE, PredicateKind.STATE_ACTION)
+        ]
         self._remember_all = self.engine.functor("remember_all", 4)
         with self.engine.frame():
             self.engine.call(self.engine.functor("open_kb", 1)(self.module))
@@ -258,17 +280,38 @@ class KnowledgeBase:
             if not self.engine.call(f("add_clauses", 2)(self.module, str(path.resolve()))):
                 raise PrologError(f"SWI-Prolog could not load {path}")
 
+    @contextmanager
+    def decision(self) -> Iterator[None]:
+        """Within it (one decision, or one batch), each state's degrees are computed once and
+        reused by every query about that state: a state is read, never changed, while the
+        overlays shape its decision."""
+        outermost = self._memo is None
+        if outermost:
+            self._memo = {}
+        try:
+            yield
+        finally:
+            if outermost:
+                self._memo = None
+
     def state_degrees(self, state: Any) -> tuple:
+        """The degrees of every state and state-action predicate in `state` (once per state
+        within a decision; see `decision`)."""
+        memo = self._memo
+        if memo is not None:
+            found = memo.get(id(state))
+            if found is not None and found[0] is state:
+                return found[1]
         out = []
-        for name in self.domain.predicate_names():
-            predicate = self.domain.predicate(name)
-            if predicate is None or predicate.name != name:
-                continue
+        for predicate in self._state_predicates:
             if predicate.kind is PredicateKind.STATE:
-                out.append((name, float(predicate.at(state))))
-            elif predicate.kind is PredicateKind.STATE_ACTION:
-                out.append((name, tuple(float(v) for v in predicate.at(state))))
-        return tuple(out)
+                out.append((predicate.name, float(predicate.at(state))))
+            else:
+                out.append((predicate.name, tuple(predicate.at(state).tolist())))
+        degrees = tuple(out)
+        if memo is not None:
+            memo[id(state)] = (state, degrees)  # the state held, so that its id is not reused
+        return degrees
 
     def sync(self, state: Any) -> tuple:
         """Make the knowledge base hold this state's facts; returns them (a key for caching)."""
