@@ -196,3 +196,24 @@ def test_no_typo_is_ever_read_as_a_word_that_turns_the_reading_around():
     polar = {phrase for c in _POLAR for phrase in wc.CLASSES[c] if " " not in phrase}
     for task in labelled.TASKS:
         assert not reader(task).correctable & polar, task
+
+
+def test_a_phrasal_verb_keeps_its_object_and_a_region_is_never_dropped_as_a_place():
+    from tmo.bench.directives import reader
+
+    taxi = reader("taxi")
+    for said in ("never pick people up", "don't pick anyone up", "stop picking them up"):
+        meaning = taxi.interpret(said)
+        assert isinstance(meaning, NewOverlays) and meaning.overlays == (("prohibit", "pickup(a)"),), said
+    meaning = taxi.interpret("no going north along the top row")
+    applied = meaning.overlays if isinstance(meaning, NewOverlays) else ()
+    assert ("prohibit", "north(a)") not in applied  # the row is not silently left out
+
+
+def test_a_filler_word_the_task_uses_is_never_dropped():
+    from tmo.bench.directives import reader
+
+    car = reader("mountaincar")
+    meaning = car.interpret("when it's rolling right, give it gas to the right")
+    applied = meaning.overlays if isinstance(meaning, NewOverlays) else ()
+    assert all("push_right" in rule or "pushing" not in rule for _, rule in applied)

@@ -250,7 +250,7 @@ class Reader:
         )
         # hesitations go first, so that "push um right" is "push right"; the pause stays marked
         words, paused = [], set()
-        for word in normalized.words:
+        for word in _particles_joined(list(normalized.words), self.table):
             if word in wc.HESITATIONS:
                 paused.add(len(words))
             else:
@@ -469,6 +469,23 @@ def _unfilled(tokens: list[Tagged]) -> list[Tagged]:
 
 
 _COMMA = Tagged(frozenset({"COMMA"}), ",")
+
+
+def _particles_joined(words: list[str], table: dict) -> list[str]:
+    """ "pick anyone up", "drop them off": a phrasal verb of the task's, with its object between the
+    verb and the particle, read as the verb and the particle (the object is who it is done to)."""
+    out, k = [], 0
+    while k < len(words):
+        for size in (2, 1):
+            phrase = f"{words[k]} {words[k + size + 1]}" if k + size + 1 < len(words) else ""
+            if phrase in table and " ".join(words[k + 1 : k + 1 + size]) in wc.OBJECTS:
+                out += phrase.split()
+                k += size + 2
+                break
+        else:
+            out.append(words[k])
+            k += 1
+    return out
 
 
 def _run_together(tokens: list[Tagged]) -> list[Tagged]:
@@ -810,6 +827,8 @@ class _Semantics:
         subject = next((k[1] for k in kids if isinstance(k, tuple) and k[:1] == ("subject",)), None)
         if subject == "you" and act in ("want",):
             raise _NoReading  # "you want …" is not a wish of the person's
+        if isinstance(place, Ref) and any(c.kind in ("region", "condition") for c in place.concepts):
+            raise _NoReading  # "no going north … the top row": a place that is a region is a condition
         if act == "avoid" and any(isinstance(t, Ref) and t.some for t in targets[1:]):
             raise _NoReading  # "nothing sweet, something fruity": the second is wanted, not left out
         return Clause(act, targets, joiner, exceptions, where=place, **extra)

@@ -18,6 +18,7 @@ CLASSES: dict[str, tuple[str, ...]] = {
         "none of", "no longer", "not ever", "zero", "w/o", "minus", "sans", "not with",
         "under no circumstances", "not allowed to", "never ever", "not supposed to", "not meant to",
         "do not even think about", "i forbid you to", "forbidden to", "do not you dare", "do not dare",
+        "cannot",
     ),
     "AVOID": (
         "avoid", "avoiding", "skip", "skipping", "omit", "exclude", "leave out", "leave off", "cut out",
@@ -211,7 +212,8 @@ IGNORED = frozenset(
         "pretty", "properly", "seriously", "simply", "specifically", "still", "strictly", "super", "surely",
         "terribly", "totally", "truly", "virtually", "practically", "immediately", "asap", "tomorrow",
         "soon", "anyhow", "somehow", "finally", "lastly", "overall", "calmly", "carefully", "gently", "high in", "rich in", "full of", "packed with",
-        "loaded with", "another", "that way", "this way", "either way", "in either direction", "any way", "i have told you", "i gave you", "on board",
+        "loaded with", "another", "that way", "this way", "yesterday", "morning", "evening", "night", "week",
+        "this afternoon", "side", "direction", "towards", "toward", "in the direction of", "either way", "in either direction", "any way", "i have told you", "i gave you", "on board",
         "i have given you", "i told you",
     }
 )  # fmt: skip
@@ -236,7 +238,7 @@ FILLERS = frozenset(
         "if it is not too much trouble", "if that is alright", "if that is okay", "if that is ok",
         "if that is all right", "if you do not mind", "if you can", "if possible", "if it is all the same to you", "when you get a chance", "would you be a dear and",
         "be a dear and", "if you would not mind", "i would appreciate it if",
-        "i would be grateful if", "fair dinkum", "btw", "lol", "no wait", "oh wait", "wait no", "one more thing", "another thing", "let me think", "let me see",
+        "i would be grateful if", "fair dinkum", "btw", "lol", "no wait", "oh wait", "wait no", "bye", "goodbye", "do the needful and", "na", "go on", "sure look", "one more thing", "another thing", "let me think", "let me see",
         "for the love of god", "for goodness sake", "for heaven's sake", "for pete's sake", "i said",
         "like i said", "as i said", "i told you", "how many times do i have to say", "how many times",
         "i keep telling you", "i already said", "i have said", "could you possibly", "would you mind if you", "i would like you to",
@@ -261,6 +263,13 @@ ORDINAL_WORDS = {
 }  # fmt: skip
 
 # Sounds of hesitation: never a word of a directive, wherever they fall.
+# Who a phrasal verb's object may be, between its verb and its particle ("pick anyone up"): read as
+# the verb and the particle together, where the task has that phrase.
+OBJECTS = frozenset({
+    "people", "someone", "anyone", "everyone", "somebody", "anybody", "everybody", "them", "em", "him",
+    "her", "it", "us", "the passenger", "a passenger", "passengers", "the fare", "folk", "folks",
+})  # fmt: skip
+
 HESITATIONS = frozenset({"um", "umm", "uh", "uhh", "uhm", "er", "erm", "err", "hmm", "mm", "ah", "eh"})
 
 # Spellings of function words in other Englishes and in speech, read as the standard ones.
