@@ -510,7 +510,7 @@ def _without_stutters(tokens: list[Tagged]) -> list[Tagged]:
         k = 0
         while k + 2 * n <= len(out):
             if [t.text for t in out[k : k + n]] == [t.text for t in out[k + n : k + 2 * n]] and (
-                not any(t.concepts for t in out[k : k + n]) or n == 1 and " " in out[k].text
+                not any(t.concepts for t in out[k : k + n]) or (n == 1 and " " in out[k].text)
             ):  # "push right push right": a phrase said twice is said once
                 del out[k : k + n]
             else:
