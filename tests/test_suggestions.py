@@ -3,11 +3,12 @@ predicates, and the session that asks in words, applies a yes like a spoken rule
 
 import pytest
 
-from garden import garden_domain, garden_state
 from test_session import MEAL, model_dir  # noqa: F401 - the module's trained model
 from tmo.kitchen.task import kitchen_session
 from tmo.learning import checkpoint
 from tmo.suggestions import Suggester
+
+from garden import garden_domain, garden_state
 
 DOMAIN = garden_domain()
 ix = DOMAIN.index
