@@ -151,7 +151,8 @@ def test_maskable_ppo_obeys_the_rules_through_the_wrapper_with_no_other_change()
         if terminated or truncated:
             observation, info = env.reset()
     assert NORTH not in taken and len(set(taken)) >= 3
-    assert info["overlays"]["trace"] is not None and info["overlays"]["active"]
+    assert "trace" not in info["overlays"] and info["overlays"]["active"]  # traced when asked
+    assert env.trace() is not None and env.trace().active_steps
     steered = SteeredPolicy(model, stack)  # MaskablePPO's logits, steered like any policy's
     assert steered.predict(observation, deterministic=True)[0] != NORTH
 

@@ -180,7 +180,14 @@ class OverlayStack:
     def __iter__(self) -> Iterator[Entry]:
         return iter(tuple(self._entries))
 
+    @property
+    def version(self) -> int:
+        """Grows whenever an overlay is added or removed: what the stack gave for a state stands
+        while its version does."""
+        return self._version
+
     def _resort(self) -> None:
+        self._version = getattr(self, "_version", -1) + 1
         self._sorted = _in_order(self._entries)
         self._has_transfer = any(e.kind is OverlayKind.TRANSFER for e in self._entries)
         self._plans: dict[tuple, tuple | None] = {}  # by active overlays and mask
