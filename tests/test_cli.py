@@ -87,3 +87,24 @@ def test_bench_exact_reports_no_mismatch_and_fails_on_one(monkeypatch):
     monkeypatch.setattr(exact, "TOLERANCE", -1.0)  # every case now "deviates": the command must fail
     failing = runner.invoke(app, ["bench", "exact", "--cases", "3"])
     assert failing.exit_code == 1 and "3 mismatches" in failing.output
+
+
+def test_bench_scale_times_every_cell_against_the_floor(tmp_path):
+    """The scale benchmark's shape, on small sizes (its figures are in docs/benchmarks.md)."""
+    from tmo.bench.scale import plot, run, scale_domain, scale_stack, table
+
+    domain = scale_domain(1_000)
+    assert domain.predicate("alternative").keyed  # groups, no matrix
+    assert scale_stack(domain, 4).entries[0].overlay.compiled.factored is not None
+    result = run(sizes=(10, 100), counts=(1, 4), runs=2)
+    assert {(c["actions"], c["overlays"], c["masks"]) for c in result["cells"]} == {
+        (n, k, m) for n in (10, 100) for k in (1, 4) for m in ("recurring", "new")
+    }
+    for cell in result["cells"]:
+        assert len(cell["decision_us_runs"]) == 2 and cell["decision_us"] > 0 and cell["floor_us"] > 0
+        assert cell["batch_us_per_state"] > 0 and cell["single_us_per_state"] > 0
+    assert set(result["build"]) == {"10", "100"} and result["build_one_transfer"]["actions"] == 100
+    assert table(result).count("\n| 10 |") == 5  # four cells and a build
+    plot(result, str(tmp_path / "scale.png"))
+    assert (tmp_path / "scale.png").stat().st_size > 1000
+    assert runner.invoke(app, ["bench", "scale", "--help"]).exit_code == 0

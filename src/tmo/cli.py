@@ -702,5 +702,21 @@ def bench_overlays(
     )
 
 
+@bench_app.command("scale")
+def bench_scale(
+    as_json: Annotated[bool, typer.Option("--json", help="print one JSON object")] = False,
+    runs: Annotated[int, typer.Option(help="runs of every cell; medians are reported", min=1)] = 3,
+    plot: Annotated[str | None, typer.Option(help="write the plot to this PNG file")] = None,
+) -> None:
+    """A decision's cost against the floor: 10–10,000 actions × 1–64 overlays, recurring and new masks."""
+    from tmo.bench.scale import plot as draw
+    from tmo.bench.scale import run, table
+
+    result = run(runs=runs)
+    if plot:
+        draw(result, plot)
+    typer.echo(json.dumps(result) if as_json else table(result))
+
+
 if __name__ == "__main__":
     app()
