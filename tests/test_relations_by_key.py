@@ -135,6 +135,15 @@ def test_keyed_and_dense_relations_give_the_same_distributions_on_every_path(see
                 np.testing.assert_array_equal(step.sources, twin_step.sources)
         np.testing.assert_array_equal(keyed.apply(state, lw, mask).probs, dense.apply(state, lw, mask).probs)
         np.testing.assert_array_equal(keyed.apply(state, lw).probs, dense.apply(state, lw).probs)
+    # transfers that a mask only calls pairs off keep one plan for every mask: the same, bit for
+    # bit, as choosing their sources anew under each mask
+    anew = OverlayStack(domain, transfer_mode=keyed.transfer_mode)
+    for kind, rule, own_mode in specs:
+        anew.add(kind, rule, transfer_mode=own_mode)
+    for entry in anew.entries:
+        entry.overlay.pairs = None
+    for state, mask, lw in zip(states, masks, log_weights, strict=True):
+        np.testing.assert_array_equal(keyed.apply(state, lw, mask).probs, anew.apply(state, lw, mask).probs)
     got = keyed.apply_batch(states, log_weights, masks)
     want = dense.apply_batch(states, log_weights, masks)
     np.testing.assert_array_equal(got.probs, want.probs)
@@ -288,6 +297,10 @@ def test_the_kitchen_meals_shape_the_same_by_groups_as_by_the_matrix(support):
     for meal_index in (7, 137, 301):
         meal = all_meals()[meal_index]
         keyed, dense = meal_stack(meal, support, domain=keyed_domain), meal_stack(meal, support, domain=twin)
+        anew = meal_stack(meal, support, domain=keyed_domain)  # sources chosen anew under each mask
+        for entry in anew.entries:
+            entry.overlay.pairs = None
+        assert support == "mask" or keyed.entries[2].overlay.pairs is not None
         observation, info = env.reset(seed=meal_index, options={"meal": meal_index})
         states, masks = [], []
         for _ in range(25):
@@ -299,9 +312,9 @@ def test_the_kitchen_meals_shape_the_same_by_groups_as_by_the_matrix(support):
         masks = np.array(masks)
         log_weights = np.where(masks, rng.normal(0, 1, masks.shape), -np.inf)
         for state, mask, lw in zip(states, masks, log_weights, strict=True):
-            np.testing.assert_array_equal(
-                keyed.apply(state, lw, mask).probs, dense.apply(state, lw, mask).probs
-            )
+            shaped = keyed.apply(state, lw, mask).probs
+            np.testing.assert_array_equal(shaped, dense.apply(state, lw, mask).probs)
+            np.testing.assert_array_equal(shaped, anew.apply(state, lw, mask).probs)
         np.testing.assert_array_equal(
             keyed.apply_batch(states, log_weights, masks).probs,
             dense.apply_batch(states, log_weights, masks).probs,

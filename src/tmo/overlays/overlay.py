@@ -55,9 +55,17 @@ class Overlay:
         self._masked: OrderedDict[tuple, Effect] = OrderedDict()  # by post_key and feasible mask
         self._constant: Effect | None = None
         self._sources: Sources | None = None  # a constant transfer's line-12 finder
+        # A constant transfer in which each source feeds one target, no target is a source and
+        # no target has a candidate besides its source: a mask can only call pairs off (a pair
+        # one of whose actions it rules out moves nothing), so its effect needs no mask —
+        # `pairs` are its (targets, sources), for the stack to restore the pairs a mask calls off.
+        self.pairs: tuple[np.ndarray, np.ndarray] | None = None
         if not compiled.post_depends_on_state:
             if self.kind is OverlayKind.TRANSFER:
                 self._sources, self._constant = self._transfer_of(None)
+                found, effect = self._sources, self._constant
+                if effect.unique_sources and effect.chain is None and not found.any_others:
+                    self.pairs = (found.targets, found.target_source)
             else:
                 self._constant = self._effect_of(compiled.post_const)
 

@@ -250,9 +250,11 @@ class OverlayStack:
                 if oid in active:
                     shaped = overlay.effect(state, feasible).apply(shaped)
             return shaped, active
-        effects, varying = plan
-        for effect in effects:
-            shaped = effect.apply(shaped)
+        effects, varying, restores = plan
+        for effect, restore in zip(effects, restores, strict=True):
+            before, shaped = shaped, effect.apply(shaped)
+            if restore is not None and feasible is not None:
+                _restore_pairs(shaped, before, feasible, *restore)
         for post, permit in varying:  # permits and prohibits read in this state: they commute
             shaped = shaped * post(state) if permit else shaped * (1.0 - post(state))
         return shaped, active
@@ -266,19 +268,40 @@ class OverlayStack:
         holds for it, and that too is remembered."""
         tau = self.tau
         active = tuple([oid for oid, overlay in self._sorted if overlay.pre(state) > tau])
-        key = (active, feasible.tobytes() if self._has_transfer and feasible is not None else None)
-        plan = self._plans.get(key, _UNSEEN)
+        plan = self._plans.get((active, _ANY_MASK), _UNSEEN)  # a plan that holds under any mask
         if plan is _UNSEEN:
-            base = self._base(active, state)
-            plan = None
-            if base is not None:
-                transfers, scale, reads = base
-                effects = [o.effect(state, feasible, remember=False) for o in transfers]
-                plan = (compose([*effects, *scale]), reads)
-            self._plans[key] = plan
-            if len(self._plans) > self._plan_limit:
-                self._plans.pop(next(iter(self._plans)))
-        return active, plan
+            key = (active, None if feasible is None else feasible.tobytes())
+            plan = self._plans.get(key, _UNSEEN)
+            if plan is _UNSEEN:
+                base = self._base(active, state)
+                plan = None if base is None else self._plan_of(base, state, feasible)
+                if plan is not None and plan[3]:  # whatever the mask
+                    key = (active, _ANY_MASK)
+                self._plans[key] = plan
+                if len(self._plans) > self._plan_limit:
+                    self._plans.pop(next(iter(self._plans)))
+        return active, plan[:3] if plan is not None else None
+
+    @staticmethod
+    def _plan_of(base: tuple, state: Any, feasible: np.ndarray | None) -> tuple:
+        """The plan for a set of active overlays and a mask: (effects, reads, restores, whether
+        it holds under any mask). Transfers that a mask can only call pairs off (Overlay.pairs)
+        keep their effect over all actions, and each decision restores the pairs its mask calls
+        off; the others are chosen anew under the mask."""
+        transfers, scale, reads = base
+        any_mask = all(o.pairs is not None for o in transfers)
+        if any_mask or feasible is None:
+            effects = [o.effect(state) for o in transfers]
+        else:
+            effects = [o.effect(state, feasible, remember=False) for o in transfers]
+        composed = compose([*effects, *scale])
+        restores: list[tuple | None] = [None] * len(composed)
+        if any_mask:
+            for k, overlay in enumerate(transfers):
+                # what a pair called off keeps: its scales when they were folded into this effect
+                folded = scale[0].scale if scale and k == len(transfers) - 1 else None
+                restores[k] = (*overlay.pairs, folded)
+        return composed, reads, restores, any_mask
 
     def _base(self, active: tuple[int, ...], state: Any) -> tuple | None:
         """What a plan holds whatever the mask, per set of active overlays: the active transfers
@@ -497,6 +520,7 @@ class OverlayStack:
 
 
 _UNSEEN = object()  # a plan-cache miss (None is a remembered "no plan")
+_ANY_MASK = "any mask"  # the key of a plan that holds under every mask
 _PLAN_CACHE = 1024  # composed effects kept per stack (sets of active overlays × masks)
 _PLAN_BYTES = 32 << 20  # and about this much memory for them
 
@@ -511,6 +535,24 @@ def _compiler(domain: Any, backend: str | Any):
 
         return KnowledgeBase(domain).compile
     raise OverlayError(f"unknown backend {backend!r}; use 'compiled' or 'prolog'")
+
+
+def _restore_pairs(
+    shaped: np.ndarray,
+    before: np.ndarray,
+    feasible: np.ndarray,
+    targets: np.ndarray,
+    sources: np.ndarray,
+    folded: np.ndarray | None,
+) -> None:
+    """A transfer applied over all actions, with the pairs the mask calls off (a target or its
+    source infeasible) given back what they had: in such a pair nothing moves (line 12 over the
+    feasible actions finds the target no source), each keeps its own weight, times the scales
+    folded into the effect, if any."""
+    off = np.flatnonzero(~(feasible[targets] & feasible[sources]))
+    if off.size:
+        for actions in (targets[off], sources[off]):
+            shaped[actions] = before[actions] if folded is None else before[actions] * folded[actions]
 
 
 # Below this total the weights have lost precision to underflow; the exact log path takes over.
