@@ -96,7 +96,7 @@ def test_a_shield_agent_substitutes_and_forbids():
     assert refine.refine(wanted, mask) == other and "refine:" in refine.describe()[0]
 
 
-@pytest.mark.parametrize("support", ["replace", "mask", "transfer"])
+@pytest.mark.parametrize("support", ["copy", "move", "mask", "replace"])
 def test_generated_overlays_and_shields_never_block_the_meal(support):
     env = KitchenEnv(goal_conditioned=True)
     for meal in all_meals()[::7]:
@@ -126,7 +126,7 @@ def test_the_support_replacement_keeps_the_base_choice_in_the_desired_form():
     obs, info = env.reset(seed=0, options={"meal": meal})
     mask = info["action_mask"].astype(bool)
     stack = OverlayStack(kitchen_domain())
-    kind, rule = meal_overlays(meal)[2]
+    kind, rule = meal_overlays(meal, "replace")[2]
     stack.add(kind, rule, transfer_mode="replace")
     rng = np.random.default_rng(0)
     for _ in range(50):  # whatever the base prefers, the overlay robot takes it, in the wanted form
@@ -155,6 +155,51 @@ def test_the_support_mask_removes_exactly_the_undesired_twins():
     assert not kept & removed  # no twin: gathering and waiting stay whatever their support type
     with pytest.raises(ValueError, match="unknown support form"):
         meal_overlays(meal, "swap")
+
+
+def test_the_four_support_forms_act_as_documented_on_one_pair():
+    """Where the base prefers the undesired twin of a due step: copy ties the pair (line 13 as
+    printed), move gives the pair's mass to the desired twin, mask removes the undesired one,
+    replace puts the desired one in its place; the mask is the headline's form."""
+    from tmo.learning.generation import HEADLINE_FORM, SUPPORT_FORMS
+
+    meal = next(m for m in all_meals() if m.main == "cereal" and m.main_first and m.main_support == "do")
+    env = KitchenEnv()
+    obs, info = env.reset(seed=0, options={"meal": meal})
+    while True:  # to the first step of the cereal that has a twin
+        due = [t for t in env.person.valid_next(env.done) if alternative_of(t) is not None]
+        if due:
+            break
+        obs, _, _, _, info = env.step(env.person.valid_next(env.done)[0])
+    wanted = due[0]
+    unwanted = alternative_of(wanted)
+    mask = info["action_mask"].astype(bool)
+    q = np.where(mask, 0.0, -np.inf)
+    q[unwanted], q[wanted] = 2.0, 1.0
+    shaped = {form: meal_stack(meal, form).apply(obs, q, mask) for form in SUPPORT_FORMS}
+    probs = {form: s.probs for form, s in shaped.items()}
+    assert probs["copy"][wanted] == pytest.approx(probs["copy"][unwanted]) and probs["copy"][wanted] > 0
+    for form in ("move", "mask", "replace"):
+        assert probs[form][unwanted] == 0 and shaped[form].greedy() == wanted, form
+    # the desired twin's weight relative to an untouched action: π(w) + π(u), π(u), π(w)
+    other = next(i for i in np.flatnonzero(mask) if alternative_of(i) is None and probs["mask"][i] > 0)
+    ratio = {form: probs[form][wanted] / probs[form][other] for form in SUPPORT_FORMS}
+    assert ratio["move"] == pytest.approx(np.e**1 + np.e**2)
+    assert ratio["replace"] == pytest.approx(np.e**2) and ratio["copy"] == pytest.approx(np.e**2)
+    assert ratio["mask"] == pytest.approx(np.e**1)
+    assert HEADLINE_FORM == "mask" and SUPPORT_FORMS == ("copy", "move", "mask", "replace")
+    assert [k for k, _ in meal_overlays(meal)] == ["permit", "permit", "prohibit"]
+
+
+def test_the_shields_as_the_paper_lists_them_have_no_liquid_alternative():
+    oatmeal = next(m for m in all_meals() if m.main_dish == "oatmeal" and m.liquid == "water")
+    with_liquid, paper = meal_shields(oatmeal), meal_shields(oatmeal, liquid=False)
+    assert [s.category for s in with_liquid.alternatives].count("liquid") == 1
+    assert "liquid" not in [s.category for s in paper.alternatives]
+    assert len(paper.alternatives) == len(with_liquid.alternatives) - 1 and len(paper.forbid) == 1
+    assert (
+        make_agent("shield-paper", new_model(DQNConfig()), oatmeal).shields.alternatives == paper.alternatives
+    )
 
 
 def test_overlays_need_fewer_rules_than_shields_and_both_print():
@@ -275,6 +320,8 @@ def test_summaries_give_a_95_percent_interval():
 def test_make_agent_names_the_agents():
     model = new_model(DQNConfig())
     assert make_agent("base", model).name == "base"
+    assert make_agent("overlay", model, MEAL).name == "overlay-mask"  # the headline form
+    assert make_agent("overlay-transfer", model, MEAL).name == "overlay-move"
     with pytest.raises(ValueError, match="unknown agent"):
         make_agent("magic", model, MEAL)
 
@@ -295,7 +342,7 @@ def test_train_and_evaluate_commands(tmp_path):
         0 < trained["max_abs_q"] <= trained["q_bound"] == 100 and trained["train_corrections_per_meal"] >= 0
     )
     assert len(trained["curve"]) == 2 and trained["config"] == "ours"
-    for agent in ("base", "overlay", "overlay-transfer", "shield"):
+    for agent in ("base", "overlay", "overlay-copy", "overlay-transfer", "overlay-replace", "shield-paper"):
         result = runner.invoke(
             app, ["evaluate", "--model", str(out), "--agent", agent, "--meals", "3", "--json"]
         )

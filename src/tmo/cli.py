@@ -182,7 +182,12 @@ def train(
 @app.command()
 def evaluate(
     model: Annotated[str, typer.Option(help="directory of a trained model")],
-    agent: Annotated[str, typer.Option(help="base, overlay, overlay-transfer or shield")] = "base",
+    agent: Annotated[
+        str,
+        typer.Option(
+            help="base; overlay-copy, overlay-move, overlay-mask (= overlay) or overlay-replace; shield or shield-paper"
+        ),
+    ] = "base",
     meals: Annotated[int, typer.Option(help="number of new test meals")] = 50,
     seed: Annotated[int, typer.Option(help="seed of the test meal sample")] = 0,
     retrain_episodes: Annotated[
@@ -196,11 +201,11 @@ def evaluate(
 
     from tmo.kitchen.meals import all_meals
     from tmo.learning.checkpoint import CheckpointError, load
-    from tmo.learning.protocol import AGENTS, retrain, summarize
+    from tmo.learning.protocol import AGENT_NAMES, retrain, summarize
     from tmo.learning.protocol import evaluate as run_evaluation
 
-    if agent not in AGENTS:
-        console.print(f"[red]unknown agent {escape(agent)!r}; the agents are {', '.join(AGENTS)}[/]")
+    if agent not in AGENT_NAMES:
+        console.print(f"[red]unknown agent {escape(agent)!r}; the agents are {', '.join(AGENT_NAMES)}[/]")
         raise typer.Exit(2)
     if retrain_episodes < 0:
         console.print(f"[red]--retrain must be 0 or more episodes, got {retrain_episodes}[/]")

@@ -25,13 +25,24 @@ from tmo.kitchen.state import FEATURES, GOAL_FEATURES, MEMORY_FEATURES
 from tmo.learning.agents import BaseAgent, OverlayAgent, ShieldAgent
 from tmo.learning.config import DQNConfig
 from tmo.learning.dqn import DQN, EpisodeRecord, exploration, run_episodes
-from tmo.learning.generation import meal_shields, meal_stack
+from tmo.learning.generation import HEADLINE_FORM, meal_shields, meal_stack
 
-# The overlay agents differ in the form of the generated support overlay (tmo.learning.generation):
-# "overlay" the printed transfer applied as a replacement, "overlay-transfer" the same rule moving
-# probability (the paper's text), "overlay-mask" a prohibit of the undesired twins (the authors' code).
-OVERLAY_AGENTS = {"overlay": "replace", "overlay-transfer": "transfer", "overlay-mask": "mask"}
-AGENTS = ("base", *OVERLAY_AGENTS, "shield")
+# The overlay agents differ only in the form of the generated support overlay
+# (tmo.learning.generation): Algorithm 1's line 13 as printed, the paper's text, the authors'
+# simulation code's mask (the headline), and our replacement (beyond the paper). The shield agents
+# differ in the liquid alternative: the known implementation's set has it, the paper's list not.
+OVERLAY_AGENTS = {
+    "overlay-copy": "copy",
+    "overlay-move": "move",
+    "overlay-mask": "mask",
+    "overlay-replace": "replace",
+}
+SHIELD_AGENTS = {"shield": True, "shield-paper": False}  # agent → with the liquid alternative
+AGENTS = ("base", *OVERLAY_AGENTS, *SHIELD_AGENTS)
+HEADLINE_OVERLAY = next(a for a, form in OVERLAY_AGENTS.items() if form == HEADLINE_FORM)
+# Older and shorter names: "overlay" is the headline form, "overlay-transfer" the text's move.
+AGENT_ALIASES = {"overlay": HEADLINE_OVERLAY, "overlay-transfer": "overlay-move"}
+AGENT_NAMES = (*AGENTS, *AGENT_ALIASES)
 
 
 class DivergenceWarning(UserWarning):
@@ -59,17 +70,19 @@ def kitchen_env(config: DQNConfig, testing: bool) -> KitchenEnv:
 
 def make_agent(kind: str, model: DQN, meal: Meal | None = None, backend: str = "compiled"):
     """An agent for one meal: overlays and shields are generated for the meal it will serve."""
+    if kind not in AGENT_NAMES:
+        raise ValueError(f"unknown agent {kind!r}; the agents are {', '.join(AGENT_NAMES)}")
+    kind = AGENT_ALIASES.get(kind, kind)
     if kind == "base":
         return BaseAgent(model)
     if meal is None:
         raise ValueError(f"a {kind} agent is made for a meal")
     if kind in OVERLAY_AGENTS:
         agent = OverlayAgent(model, meal_stack(meal, OVERLAY_AGENTS[kind], backend))
-        agent.name = kind
-        return agent
-    if kind == "shield":
-        return ShieldAgent(model, meal_shields(meal))
-    raise ValueError(f"unknown agent {kind!r}; the agents are {', '.join(AGENTS)}")
+    else:
+        agent = ShieldAgent(model, meal_shields(meal, liquid=SHIELD_AGENTS[kind]))
+    agent.name = kind
+    return agent
 
 
 def train_base(
