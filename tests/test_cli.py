@@ -97,14 +97,15 @@ def test_bench_scale_times_every_cell_against_the_floor(tmp_path):
     assert domain.predicate("alternative").keyed  # groups, no matrix
     assert scale_stack(domain, 4).entries[0].overlay.compiled.factored is not None
     result = run(sizes=(10, 100), counts=(1, 4), runs=2)
-    assert {(c["actions"], c["overlays"], c["masks"]) for c in result["cells"]} == {
-        (n, k, m) for n in (10, 100) for k in (1, 4) for m in ("recurring", "new")
-    }
+    assert {(c["actions"], c["ways"], c["overlays"], c["masks"]) for c in result["cells"]} == {
+        (n, 2, k, m) for n in (10, 100) for k in (1, 4) for m in ("recurring", "new")
+    } | {(n, 3, 1, m) for n in (9, 99) for m in ("recurring", "new")}
     for cell in result["cells"]:
         assert len(cell["decision_us_runs"]) == 2 and cell["decision_us"] > 0 and cell["floor_us"] > 0
         assert cell["batch_us_per_state"] > 0 and cell["single_us_per_state"] > 0
     assert set(result["build"]) == {"10", "100"} and result["build_one_transfer"]["actions"] == 100
     assert table(result).count("\n| 10 |") == 5  # four cells and a build
+    assert table(result).count("\n| 99 | 3 |") == 2
     plot(result, str(tmp_path / "scale.png"))
     assert (tmp_path / "scale.png").stat().st_size > 1000
     assert runner.invoke(app, ["bench", "scale", "--help"]).exit_code == 0

@@ -15,6 +15,11 @@ in alternating rounds. Masks are *recurring* (8 masks, each action feasible with
 or *new* (a fresh random mask for every decision: at 10 actions a mask repeats by chance, there
 being only 1,024). The batch path runs `OverlayPolicy.distributions` on B states (B·A ≈ 2^20,
 16–4,096 states) with the same pattern of masks, beside single calls on the same B states.
+
+With two ways per item a mask can only call pairs off (tmo.overlays.stack keeps one plan for
+every mask). The cells with three ways (do, say, show; the one-transfer stack) give each target
+two candidate sources: a mask that rules out the one it draws on makes it choose again among the
+feasible ones (tmo.overlays.sources), per decision.
 """
 
 from __future__ import annotations
@@ -42,15 +47,20 @@ POOL = 8  # states (and recurring masks) each cell cycles through
 TRANSFER = "c0(s) -> alternative(a1, a2) & say(a1)"
 
 
-def scale_domain(n_actions: int, seed: int = 0) -> Domain:
-    """The benchmark's domain: n_actions (even) actions, built in O(A) time and memory."""
-    if n_actions < 2 or n_actions % 2:
-        raise ValueError(f"the scale domain has an even number of actions, at least 2; got {n_actions}")
+WAYS = ("do", "say", "show")
+
+
+def scale_domain(n_actions: int, seed: int = 0, ways: int = 2) -> Domain:
+    """The benchmark's domain: n_actions actions (a multiple of `ways`), each item done `ways`
+    ways (do, say, and with three, show), built in O(A) time and memory. With three ways a
+    target `say` has two candidate sources, and a mask that rules one out makes it choose again."""
+    if n_actions < ways or n_actions % ways:
+        raise ValueError(f"the scale domain has a multiple of {ways} actions; got {n_actions}")
     rng = np.random.default_rng(seed)
-    domain = Domain("scale", [f"act({i // 2}, {'say' if i % 2 else 'do'})" for i in range(n_actions)])
+    domain = Domain("scale", [f"act({i // ways}, {WAYS[i % ways]})" for i in range(n_actions)])
 
     def index(action) -> int:
-        return 2 * int(action.args[0]) + (action.args[1] == "say")
+        return ways * int(action.args[0]) + WAYS.index(action.args[1])
 
     domain.add_action_predicate("say", lambda a: a.args[1] == "say")
     domain.add_relation_by_key("alternative", lambda a: a.args[0])
@@ -124,12 +134,14 @@ def _calls(n: int) -> int:
     return 3_000 if n <= 100 else (1_500 if n <= 1_000 else 600)
 
 
-def run_cell(n: int, count: int, pattern: str, seed: int = 0, calls: int | None = None) -> dict[str, Any]:
+def run_cell(
+    n: int, count: int, pattern: str, seed: int = 0, calls: int | None = None, ways: int = 2
+) -> dict[str, Any]:
     """One cell: a decision and the floor, timed in alternating rounds; the batch beside single
     calls on the same states."""
     calls = calls or _calls(n)
     rng = np.random.default_rng([seed, n, count, PATTERNS.index(pattern)])
-    domain = scale_domain(n, seed)
+    domain = scale_domain(n, seed, ways)
     policy = OverlayPolicy(scale_stack(domain, count), "q_values")
     states = _states(rng)
     qs = rng.normal(0.0, 2.0, (64, n))
@@ -153,6 +165,7 @@ def run_cell(n: int, count: int, pattern: str, seed: int = 0, calls: int | None 
     batch, single = _batch_against_single(policy, rng, states, qs, n, pattern)
     return {
         "actions": n,
+        "ways": ways,
         "overlays": count,
         "masks": pattern,
         "decision_us": round(decision_us, 2),
@@ -198,11 +211,15 @@ def run(
 ) -> dict[str, Any]:
     """Every cell `runs` times (the cells in turn, so that a slow phase of the machine falls on
     all of them), and the median of each figure over the runs."""
-    keys = [(n, count, pattern) for n in sizes for count in counts for pattern in patterns]
+    keys = [(n, count, pattern, 2) for n in sizes for count in counts for pattern in patterns]
+    # the same with three ways per item: a target has two candidate sources, and a mask that rules
+    # out the one it draws on makes it choose again (the general path of tmo.overlays.sources)
+    keys += [(3 * (n // 3), counts[0], pattern, 3) for n in sizes for pattern in patterns]
     samples: dict[tuple, list[dict[str, Any]]] = {key: [] for key in keys}
     for run_index in range(runs):
-        for key in keys:
-            samples[key].append(run_cell(*key, seed=seed + run_index))
+        for n, count, pattern, ways in keys:
+            cell = run_cell(n, count, pattern, seed=seed + run_index, ways=ways)
+            samples[n, count, pattern, ways].append(cell)
     cells = []
     for key in keys:
         runs_of = samples[key]
@@ -242,7 +259,7 @@ def plot(result: dict[str, Any], path: str) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    cells = result["cells"]
+    cells = [c for c in result["cells"] if c["ways"] == 2]
     sizes = sorted({c["actions"] for c in cells})
     counts = sorted({c["overlays"] for c in cells})
 
@@ -285,13 +302,14 @@ def plot(result: dict[str, Any], path: str) -> None:
 def table(result: dict[str, Any]) -> str:
     """The cells as a Markdown table (docs/benchmarks.md), then the builds."""
     lines = [
-        "| actions | overlays | masks | µs / decision | floor µs | × floor | batch µs / state | single µs / state | batch speed-up |",
-        "|---|---|---|---|---|---|---|---|---|",
+        "| actions | ways | overlays | masks | µs / decision | floor µs | × floor | batch µs / state | single µs / state | batch speed-up |",
+        "|---|---|---|---|---|---|---|---|---|---|",
     ]
     for c in result["cells"]:
         lines.append(
-            f"| {c['actions']:,} | {c['overlays']} | {c['masks']} | {c['decision_us']} | {c['floor_us']} | "
-            f"{c['ratio_to_floor']} | {c['batch_us_per_state']} | {c['single_us_per_state']} | {c['batch_speedup']} |"
+            f"| {c['actions']:,} | {c['ways']} | {c['overlays']} | {c['masks']} | {c['decision_us']} | "
+            f"{c['floor_us']} | {c['ratio_to_floor']} | {c['batch_us_per_state']} | "
+            f"{c['single_us_per_state']} | {c['batch_speedup']} |"
         )
     lines += ["", "| actions | build s (domain + 64 overlays) | peak MB |", "|---|---|---|"]
     for n, build in result["build"].items():

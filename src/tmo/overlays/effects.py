@@ -129,29 +129,6 @@ def transfer_effect(
     return TransferEffect(source, best, keep, gain, targets)
 
 
-def transfer_rows(
-    weights: np.ndarray, source: np.ndarray, best: np.ndarray, mode: TransferMode
-) -> np.ndarray:
-    """Line 13 on R states at once, each with its own line-12 choice: `weights`, `source` and
-    `best` are (R, A), C-ordered; the arithmetic of TransferEffect.apply, row by row."""
-    rows, n = best.shape
-    flat_source = (source + (np.arange(rows) * n)[:, None]).reshape(-1)
-    drawn = weights.reshape(-1).take(flat_source).reshape(rows, n)
-    if mode is TransferMode.COPY:
-        return weights * (1.0 - best) + drawn * best  # line 13 as printed
-    flat_best = best.reshape(-1)
-    if mode is TransferMode.REPLACE:
-        claimed = np.zeros(rows * n)
-        np.maximum.at(claimed, flat_source, flat_best)
-        keep = 1.0 - claimed.reshape(rows, n)
-        return np.maximum(weights * keep, drawn * best)
-    # l* = 0 off the targets: the sums over all actions are the sums over the targets
-    claimed = np.bincount(flat_source, weights=flat_best, minlength=rows * n)
-    keep = 1.0 - np.minimum(claimed, 1.0).reshape(rows, n)
-    gain = best / np.maximum(claimed, 1.0).take(flat_source).reshape(rows, n)
-    return weights * keep + drawn * gain
-
-
 def transfer_in_place(
     effect: TransferEffect,
     mode: TransferMode,

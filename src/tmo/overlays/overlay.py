@@ -18,16 +18,14 @@ from tmo.overlays.effects import (
     prohibit_effect,
     transfer_effect,
     transfer_in_place,
-    transfer_rows,
 )
 from tmo.overlays.kinds import OverlayKind, TransferMode
-from tmo.overlays.sources import Sources, restricted, restricted_rows, sources_for
+from tmo.overlays.sources import Sources, restricted, sources_for
 
 Effect = ScaleEffect | TransferEffect
 
 _CACHE_SIZE = 256  # effects kept per overlay, for state-dependent posts and recurring masks
 _CACHE_BYTES = 16 << 20  # and at most about this much memory for them
-_ROWS_AT_ONCE = 1 << 20  # (rows × actions) re-chosen at once in a batch
 
 
 class Overlay:
@@ -133,21 +131,7 @@ class Overlay:
         effect = self._constant
         if type(effect) is ScaleEffect:
             np.multiply(weights, effect.scale, out=weights, where=rows[:, None])
-        elif type(effect) is TransferEffect:
-            if feasible is not None:
-                if feasible_by_action is None:
-                    feasible_by_action = np.ascontiguousarray(feasible.T)
-                # rows where a target that can be taken could draw on another source than the
-                # one its mask rules out choose anew; elsewhere such a target receives nothing
-                found = self._sources
-                others = np.flatnonzero(found.others)
-                if others.size:
-                    open_targets = feasible_by_action[found.targets[others]]
-                    closed_sources = ~feasible_by_action[found.target_source[others]]
-                    redo = rows & (open_targets & closed_sources).any(axis=0)
-                    if redo.any():
-                        rows = rows & ~redo
-                        self._rechoose_rows(weights, np.flatnonzero(redo), feasible)
+        elif type(effect) is TransferEffect:  # the stack shapes rows that choose anew alone
             transfer_in_place(effect, self.mode, weights, rows, feasible_by_action)
         elif self.kind is not OverlayKind.TRANSFER:
             scale = self._effect_of(self.compiled.post_many(states)).scale
@@ -158,15 +142,17 @@ class Overlay:
                 weights[b] = self.effect(states[b], row_feasible).apply(weights[b])
         return weights
 
-    def _rechoose_rows(self, weights: np.ndarray, rows: np.ndarray, feasible: np.ndarray) -> None:
-        """A constant transfer on states whose masks rule out some target's source: line 12 again
-        under each mask, all the rows at once (in chunks), then line 13 row by row."""
-        step = max(1, _ROWS_AT_ONCE // weights.shape[1])
-        for start in range(0, rows.size, step):
-            chunk = rows[start : start + step]
-            source, best = restricted_rows(self._sources, feasible[chunk])
-            shaped = transfer_rows(np.ascontiguousarray(weights[chunk]), source, best, self.mode)
-            weights[chunk] = shaped
+    def rows_choosing_anew(self, feasible_by_action: np.ndarray) -> np.ndarray | None:
+        """For a constant transfer, the states of a batch (masks (A, B)) in which some target
+        that can be taken must choose another source than the one its mask rules out; None when
+        no target has another candidate (a mask then only calls pairs off)."""
+        found = self._sources
+        if found is None or not found.any_others:
+            return None
+        others = np.flatnonzero(found.others)
+        open_targets = feasible_by_action[found.targets[others]]
+        closed_sources = ~feasible_by_action[found.target_source[others]]
+        return (open_targets & closed_sources).any(axis=0)
 
     def _effect_of(self, post: np.ndarray) -> Effect:
         if self.kind is OverlayKind.PERMIT:

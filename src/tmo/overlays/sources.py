@@ -38,7 +38,7 @@ NEAR_LIMIT = 32  # a related set larger than this is handled by groups (one rela
 FAR_CLASSES = 64  # more source classes than this with a positive pattern-0 degree: by rows
 ROW_CHUNK = 1 << 20  # degrees held at once when a target's whole row is read
 
-Choice = tuple[np.ndarray, np.ndarray]  # (source, l*), each (A,) or (B, A)
+Choice = tuple[np.ndarray, np.ndarray]  # (source, l*) of each target
 Targets = tuple[np.ndarray, np.ndarray, np.ndarray, bool]  # targets, sources, l* (T,); unique
 
 
@@ -54,15 +54,16 @@ class DenseSources:
         self.source, self.best = _settled(source, best)
         _targets(self, (degrees > 0.0).sum(axis=1) > 1)
 
-    def rechoose(self, rows: np.ndarray, targets: np.ndarray, feasible: np.ndarray) -> Choice:
-        """(source, l*) of each target targets[k] among the feasible actions of feasible[rows[k]]."""
+    def rechoose(self, targets: np.ndarray, feasible: np.ndarray) -> Choice:
+        """(source, l*) of each of `targets` among the feasible actions (`feasible`: (A + 1,),
+        the last entry False)."""
         source = np.zeros(targets.size, dtype=np.intp)
         best = np.zeros(targets.size)
         n = self._matrix.shape[0]
         step = max(1, ROW_CHUNK // n)
         for start in range(0, targets.size, step):
             part = slice(start, start + step)
-            degrees = np.where(feasible[rows[part], :n], self._matrix[targets[part]], 0.0)
+            degrees = np.where(feasible[:n], self._matrix[targets[part]], 0.0)
             degrees[np.arange(degrees.shape[0]), targets[part]] = 0.0
             source[part] = degrees.argmax(axis=1)
             best[part] = degrees[np.arange(degrees.shape[0]), source[part]]
@@ -84,9 +85,9 @@ class KeyedSources:
         self._far = _Far(pairs, potential, self._near, self._by_rows)
         self._buckets = _Buckets(pairs, potential, self._near, self._by_rows)
         self._rows = np.flatnonzero(self._by_rows)
-        everything = np.ones((1, n + 1), dtype=bool)
-        everything[0, n] = False
-        value, index = self._choose(np.zeros(potential.size, dtype=np.intp), potential, everything)
+        everything = np.ones(n + 1, dtype=bool)
+        everything[n] = False
+        value, index = self._choose(potential, everything)
         source, best = np.zeros(n, dtype=np.intp), np.zeros(n)
         source[potential], best[potential] = index, value
         self.source, self.best = _settled(source, best)
@@ -94,27 +95,26 @@ class KeyedSources:
         others |= self._by_rows | self._buckets.big | self._far.wanting
         _targets(self, others)
 
-    def rechoose(self, rows: np.ndarray, targets: np.ndarray, feasible: np.ndarray) -> Choice:
-        """(source, l*) of each target targets[k] among the feasible actions of feasible[rows[k]];
-        `feasible` is (B, A + 1), its last column False (the padding of the candidate lists)."""
-        value, index = self._choose(rows, targets, feasible)
+    def rechoose(self, targets: np.ndarray, feasible: np.ndarray) -> Choice:
+        """(source, l*) of each of `targets` among the feasible actions (`feasible`: (A + 1,),
+        the last entry False: the padding of the candidate lists)."""
+        value, index = self._choose(targets, feasible)
         return _settled(index, value)
 
-    def _choose(self, rows: np.ndarray, targets: np.ndarray, feasible: np.ndarray) -> Choice:
+    def _choose(self, targets: np.ndarray, feasible: np.ndarray) -> Choice:
         value = np.full(targets.size, -1.0)
         index = np.full(targets.size, self.n, dtype=np.intp)
         for finder in (self._near, self._far, self._buckets):
             if finder.active:
-                _better(value, index, *finder.find(rows, targets, feasible))
+                _better(value, index, *finder.find(targets, feasible))
         if self._rows.size:
             along = self._by_rows[targets]
             if along.any():
                 at = np.flatnonzero(along)
-                row_value, row_index = self._whole_rows(rows[at], targets[at], feasible)
-                value[at], index[at] = row_value, row_index
+                value[at], index[at] = self._whole_rows(targets[at], feasible)
         return value, index
 
-    def _whole_rows(self, rows: np.ndarray, targets: np.ndarray, feasible: np.ndarray) -> Choice:
+    def _whole_rows(self, targets: np.ndarray, feasible: np.ndarray) -> Choice:
         n = self.n
         value, index = np.zeros(targets.size), np.zeros(targets.size, dtype=np.intp)
         step = max(1, ROW_CHUNK // n)
@@ -122,7 +122,7 @@ class KeyedSources:
         for start in range(0, targets.size, step):
             part = slice(start, start + step)
             degrees = self.pairs.degrees(targets[part, None], everyone[None, :])
-            degrees = np.where(feasible[rows[part], :n], degrees, 0.0)
+            degrees = np.where(feasible[:n], degrees, 0.0)
             degrees[np.arange(degrees.shape[0]), targets[part]] = 0.0
             index[part] = degrees.argmax(axis=1)
             value[part] = degrees[np.arange(degrees.shape[0]), index[part]]
@@ -174,7 +174,7 @@ class _Near:
             width *= 2
         self.active = bool(self.tables)
 
-    def find(self, rows: np.ndarray, targets: np.ndarray, feasible: np.ndarray) -> Choice:
+    def find(self, targets: np.ndarray, feasible: np.ndarray) -> Choice:
         value = np.full(targets.size, -1.0)
         index = np.zeros(targets.size, dtype=np.intp)
         bins = self.bin[targets]
@@ -184,9 +184,9 @@ class _Near:
                 continue
             listed = self.row[targets[at]]
             cands = candidates[listed]  # (n_k, W)
-            allowed = feasible[rows[at, None], cands]
+            allowed = feasible[cands]
             # the first feasible candidate in rank order
-            column = allowed.argmax(axis=1) if cands.shape[1] > 1 else np.zeros(at.size, dtype=np.intp)
+            column = _first_true(allowed)
             span = np.arange(at.size)
             ok = allowed[span, column]
             value[at] = np.where(ok, values[listed, column], -1.0)
@@ -222,45 +222,38 @@ class _Far:
         # several relations: the first L feasible of a class hold one outside any target's groups
         self.depth = 0 if self.exclusion is not None else int(near.related_size[open_targets].max()) + 2
 
-    def find(self, rows: np.ndarray, targets: np.ndarray, feasible: np.ndarray) -> Choice:
-        n = self.pairs.n_actions
+    def find(self, targets: np.ndarray, feasible: np.ndarray) -> Choice:
         value = np.full(targets.size, -1.0)
         index = np.zeros(targets.size, dtype=np.intp)
-        used, where = (np.zeros(1, dtype=np.intp), np.zeros(targets.size, dtype=np.intp))
-        if feasible.shape[0] > 1:
-            used, where = np.unique(rows, return_inverse=True)
-        allowed = feasible[used, :n]  # (U, A)
+        allowed = feasible[: self.pairs.n_actions]
         own = self.degrees[self.pairs.target_class[targets]]  # (n_t, C)
         for k in range(self.classes.size):
             members = allowed if self.members is None else allowed & self.members[k]
             if self.exclusion is None:
-                candidate, ok = self._outside_several(members, where, targets)
+                candidate, ok = self._outside_several(members, targets)
             else:
-                candidate, ok = self._outside_one(members, where, targets)
+                candidate, ok = self._outside_one(members, targets)
             _better(value, index, np.where(ok, own[:, k], -1.0), candidate)
         return value, index
 
-    def _outside_one(self, members: np.ndarray, where: np.ndarray, targets: np.ndarray):
+    def _outside_one(self, members: np.ndarray, targets: np.ndarray):
         """The lowest member (l1), or the lowest in another group than l1's (l2) when l1 shares
         the target's group; with no relation each action is its own group."""
         exclusion = self.exclusion
-        first = members.argmax(axis=1)
-        has_first = members[np.arange(members.shape[0]), first]
-        other = members & (exclusion[None, :] != exclusion[first][:, None])
-        second = other.argmax(axis=1)
-        has_second = other[np.arange(other.shape[0]), second]
-        clash = exclusion[first[where]] == exclusion[targets]
-        candidate = np.where(clash, second[where], first[where])
-        ok = np.where(clash, has_second[where], has_first[where])
-        return candidate, ok
+        first = int(members.argmax())
+        has_first = bool(members[first])
+        other = members & (exclusion != exclusion[first])
+        second = int(other.argmax())
+        has_second = bool(other[second])
+        clash = exclusion[first] == exclusion[targets]
+        return np.where(clash, second, first), np.where(clash, has_second, has_first)
 
-    def _outside_several(self, members: np.ndarray, where: np.ndarray, targets: np.ndarray):
+    def _outside_several(self, members: np.ndarray, targets: np.ndarray):
         depth = self.depth
-        firsts = np.full((members.shape[0], depth), self.pairs.n_actions, dtype=np.intp)
-        for u in range(members.shape[0]):
-            found = np.flatnonzero(members[u])[:depth]
-            firsts[u, : found.size] = found
-        candidates = firsts[where]  # (n_t, L)
+        firsts = np.full(depth, self.pairs.n_actions, dtype=np.intp)
+        found = np.flatnonzero(members)[:depth]
+        firsts[: found.size] = found
+        candidates = np.broadcast_to(firsts, (targets.size, depth))  # (n_t, L)
         real = candidates < self.pairs.n_actions
         clear = real.copy()
         safe = np.where(real, candidates, 0)
@@ -323,28 +316,23 @@ class _Buckets:
         self.bucket_of[big] = np.where(bucket_keys[found] == wanted, found, -1)
         self.big[big] = True
 
-    def find(self, rows: np.ndarray, targets: np.ndarray, feasible: np.ndarray) -> Choice:
+    def find(self, targets: np.ndarray, feasible: np.ndarray) -> Choice:
         n = self.pairs.n_actions
         value = np.full(targets.size, -1.0)
         index = np.zeros(targets.size, dtype=np.intp)
         at = np.flatnonzero(self.big[targets])
         if at.size == 0:
             return value, index
-        used, where = (np.zeros(1, dtype=np.intp), np.zeros(at.size, dtype=np.intp))
-        if feasible.shape[0] > 1:
-            used, where = np.unique(rows[at], return_inverse=True)
-        first = np.full((used.size, self.bucket_count), n, dtype=np.intp)
-        second = np.full((used.size, self.bucket_count), n, dtype=np.intp)
+        first = np.full(self.bucket_count, n, dtype=np.intp)
+        second = np.full(self.bucket_count, n, dtype=np.intp)
         for chosen, table in self.tables:
-            allowed = feasible[used][:, table]  # (U, nb, W)
-            lowest = allowed.argmax(axis=2)
-            has = np.take_along_axis(allowed, lowest[..., None], axis=2)[..., 0]
-            slots = np.arange(chosen.size)[None, :]
-            first[:, chosen] = np.where(has, table[slots, lowest], n)
-            np.put_along_axis(allowed, lowest[..., None], False, axis=2)
-            next_lowest = allowed.argmax(axis=2)
-            has = np.take_along_axis(allowed, next_lowest[..., None], axis=2)[..., 0]
-            second[:, chosen] = np.where(has, table[slots, next_lowest], n)
+            allowed = feasible[table]  # (nb, W)
+            slots = np.arange(chosen.size)
+            lowest = allowed.argmax(axis=1)
+            first[chosen] = np.where(allowed[slots, lowest], table[slots, lowest], n)
+            allowed[slots, lowest] = False
+            next_lowest = allowed.argmax(axis=1)
+            second[chosen] = np.where(allowed[slots, next_lowest], table[slots, next_lowest], n)
         mine = targets[at]
         own = self.degrees[self.pairs.target_class[mine]]  # (n_t, C)
         found_value = np.full(at.size, -1.0)
@@ -352,8 +340,8 @@ class _Buckets:
         for k in range(self.classes.size):
             bucket = self.bucket_of[mine, k]
             safe = np.maximum(bucket, 0)
-            candidate = first[where, safe]
-            candidate = np.where(candidate == mine, second[where, safe], candidate)
+            candidate = first[safe]
+            candidate = np.where(candidate == mine, second[safe], candidate)
             ok = (bucket >= 0) & (candidate < n)
             _better(found_value, found_index, np.where(ok, own[:, k], -1.0), candidate)
         value[at], index[at] = found_value, found_index
@@ -385,6 +373,18 @@ def _pairs_within_groups(
         _, first = np.unique(targets_all.astype(np.int64) * n + sources_all, return_index=True)
         targets_all, sources_all = targets_all[first], sources_all[first]
     return targets_all, sources_all
+
+
+def _first_true(table: np.ndarray) -> np.ndarray:
+    """Each row's first True column (0 when none): for a few columns one pass per column, which
+    is faster than numpy's row-wise argmax on short rows."""
+    width = table.shape[1]
+    if width > 4:
+        return table.argmax(axis=1)
+    column = np.zeros(table.shape[0], dtype=np.intp)
+    for k in range(width - 1, 0, -1):  # the last column first: an earlier True overrides it
+        column = np.where(table[:, k], k, column)
+    return np.where(table[:, 0], 0, column)
 
 
 def _better(value: np.ndarray, index: np.ndarray, new_value: np.ndarray, new_index: np.ndarray) -> None:
@@ -436,32 +436,11 @@ def restricted(found: Sources, feasible: np.ndarray) -> Targets | None:
     again = np.flatnonzero(allowed & ~reachable & found.others) if found.any_others else _NONE
     if again.size:  # their source is ruled out, and they have others: choose anew
         n = feasible.shape[0]
-        padded = np.zeros((1, n + 1), dtype=bool)
-        padded[0, :n] = feasible
-        chosen, degree = found.rechoose(np.zeros(again.size, dtype=np.intp), targets[again], padded)
+        padded = np.zeros(n + 1, dtype=bool)
+        padded[:n] = feasible
+        chosen, degree = found.rechoose(targets[again], padded)
         source, best = source.copy(), best.copy()
         source[again], best[again] = chosen, degree
         stays[again[degree > 0.0]] = True
     kept = np.flatnonzero(stays)
     return targets.take(kept), source.take(kept), best.take(kept), found.unique and again.size == 0
-
-
-def restricted_rows(found: Sources, feasible: np.ndarray) -> Choice:
-    """Line 12 under each of R states' masks, `feasible` (R, A): (source, l*), each (R, A)."""
-    rows, n = feasible.shape
-    targets = found.targets
-    source = np.broadcast_to(found.source, (rows, n)).copy()
-    best = np.broadcast_to(found.best, (rows, n)).copy()
-    allowed = feasible[:, targets]  # (R, T)
-    reachable = feasible[:, found.target_source]
-    shut_row, shut = np.nonzero(~(allowed & reachable))
-    best[shut_row, targets[shut]] = 0.0  # nothing moves onto an action that cannot be taken
-    source[shut_row, targets[shut]] = 0
-    again_row, again = np.nonzero(allowed & ~reachable & found.others)
-    if again.size:
-        padded = np.zeros((rows, n + 1), dtype=bool)
-        padded[:, :n] = feasible
-        chosen, degree = found.rechoose(again_row, targets[again], padded)
-        source[again_row, targets[again]] = chosen
-        best[again_row, targets[again]] = degree
-    return source, best

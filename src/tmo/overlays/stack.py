@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Iterator, Sequence
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -410,27 +410,37 @@ class OverlayStack:
         if not weights.flags.f_contiguous:
             return self._one_by_one(states, weights, feasible, exact_log_weights, out)
         n = len(states)
+        ids = tuple(oid for oid, _ in self._sorted)
         active = np.zeros((n, len(self._sorted)), dtype=bool)
-        constant_scales: list[int] = []  # columns of permits/prohibits with a constant l_post
+        for column, (_, overlay) in enumerate(self._sorted):
+            active[:, column] = overlay.compiled.pre_many(states) > self.tau
         by_action = None  # the masks action-major, for the transfers' column reads
+        alone = np.zeros(n, dtype=bool)  # rows where a transfer chooses anew: one by one
+        if feasible is not None and self._has_transfer:
+            by_action = np.ascontiguousarray(feasible.T)
+            for column, (_, overlay) in enumerate(self._sorted):
+                anew = overlay.rows_choosing_anew(by_action) if overlay.kind is OverlayKind.TRANSFER else None
+                if anew is not None:
+                    alone |= active[:, column] & anew
+        lone_rows = np.flatnonzero(alone)
+        originals = weights[lone_rows] if lone_rows.size else None
+        constant_scales: list[int] = []  # columns of permits/prohibits with a constant l_post
         for column, (_, overlay) in enumerate(self._sorted):  # transfers first (line 5)
-            rows = overlay.compiled.pre_many(states) > self.tau
-            active[:, column] = rows
             if overlay.kind is not OverlayKind.TRANSFER and not overlay.compiled.post_depends_on_state:
                 constant_scales.append(column)
-            elif rows.any():
-                if by_action is None and feasible is not None and overlay.kind is OverlayKind.TRANSFER:
-                    by_action = np.ascontiguousarray(feasible.T)
+                continue
+            rows = active[:, column] & ~alone
+            if rows.any():
                 overlay.apply_many(weights, states, rows, feasible, by_action)
         if constant_scales:
             self._scale_by_pattern(weights, active, constant_scales)
         total = weights.sum(axis=1, keepdims=True)
-        ids = tuple(oid for oid, _ in self._sorted)
-        vanished = ~(total[:, 0] > _UNDERFLOW)
-        if not vanished.any():
+        vanished = ~(total[:, 0] > _UNDERFLOW) & ~alone
+        if not (vanished.any() or lone_rows.size):
             return BatchShaped(np.divide(weights, total, out=out), ids, active, {})
-        # Rare: underflow or a conflict in some states; those rows take the one-state path.
-        probs = np.divide(weights, np.where(vanished[:, None], 1.0, total), out=out)
+        # Rare: underflow or a conflict in some states; those rows take the one-state path, and
+        # the rows where a transfer chooses anew are shaped as single decisions (by their plans).
+        probs = np.divide(weights, np.where(vanished[:, None] | alone[:, None], 1.0, total), out=out)
         dropped: dict[int, tuple[int, ...]] = {}
         for b in np.flatnonzero(vanished):
             row_feasible = None if feasible is None else feasible[b]
@@ -439,6 +449,8 @@ class OverlayStack:
             if one.dropped:
                 dropped[int(b)] = one.dropped
             active[b] = [oid in one.active for oid in ids]
+        rows = ((int(b), originals[k]) for k, b in enumerate(lone_rows))
+        self._each(rows, states, feasible, exact_log_weights, probs, active, dropped)
         return BatchShaped(probs, ids, active, dropped)
 
     def _one_by_one(
@@ -452,13 +464,29 @@ class OverlayStack:
         """A block of few states over many actions, state by state by the plans of single
         decisions (their arrays stay in cache, where a block's columns would not)."""
         ids = tuple(oid for oid, _ in self._sorted)
-        column = {oid: k for k, oid in enumerate(ids)}
         probs = np.empty(weights.shape) if out is None else out
         active = np.zeros((len(states), len(ids)), dtype=bool)
         dropped: dict[int, tuple[int, ...]] = {}
-        for b, state in enumerate(states):
+        self._each(enumerate(weights), states, feasible, exact_log_weights, probs, active, dropped)
+        return BatchShaped(probs, ids, active, dropped)
+
+    def _each(
+        self,
+        rows: Iterable[tuple[int, np.ndarray]],
+        states: Sequence[Any],
+        feasible: np.ndarray | None,
+        exact_log_weights: Callable[[int], np.ndarray],
+        probs: np.ndarray,
+        active: np.ndarray,
+        dropped: dict[int, tuple[int, ...]],
+    ) -> None:
+        """Rows (index, weights) of a batch shaped one by one as single decisions, into `probs`,
+        `active` and `dropped`."""
+        column = {oid: k for k, (oid, _) in enumerate(self._sorted)}
+        for b, weights in rows:
+            state = states[b]
             row_feasible = None if feasible is None else feasible[b]
-            shaped, acted = self._planned(state, weights[b], row_feasible)
+            shaped, acted = self._planned(state, weights, row_feasible)
             total = shaped.sum()
             if total > _UNDERFLOW:
                 np.divide(shaped, total, out=probs[b])
@@ -467,8 +495,8 @@ class OverlayStack:
                 probs[b], acted = one.probs, one.active
                 if one.dropped:
                     dropped[b] = one.dropped
+            active[b] = False
             active[b, [column[oid] for oid in acted]] = True
-        return BatchShaped(probs, ids, active, dropped)
 
     def _check_batch(self, states: Sequence[Any], values: np.ndarray, feasible: np.ndarray | None) -> None:
         expected = (len(states), self.domain.n_actions)
