@@ -3,7 +3,8 @@ variation between trainings? `python scripts/last_bits.py [SEEDS]` (default 10 s
 
 Runs the ablation job of the reproduction (the Fig. 4 setting, goal family) for "ours" and for
 "last bits perturbed" on each seed, and compares the two per seed: a paired difference over
-seeds, with its 95% t-interval. Writes docs/results/last_bits.json.
+seeds, with its 95% t-interval. Writes docs/results/last_bits.json. The overlays are in our
+replacement form (overlay-replace), the form docs/results/last_bits.json was measured with.
 """
 
 import json
@@ -20,9 +21,9 @@ from tmo.experiments.settings import Protocol, parse_seeds
 ROOT = Path(__file__).resolve().parent.parent
 FIGURES = (
     ("base on new meals", "test", "base"),
-    ("overlays on new meals", "test", "overlay"),
+    ("overlays on new meals", "test", "overlay-replace"),
     ("base, last retraining episode", "retrain_last", "base"),
-    ("overlays, last retraining episode", "retrain_last", "overlay"),
+    ("overlays, last retraining episode", "retrain_last", "overlay-replace"),
 )
 
 

@@ -12,6 +12,8 @@ from collections import defaultdict
 from pathlib import Path
 from statistics import mean
 
+from tmo.experiments.case_studies import ROBOTS
+
 GOLDEN = Path(__file__).parent / "golden" / "quick.json"
 # Exact on the machine the figures were recorded on (same CPU model, torch and BLAS); elsewhere
 # within the spread a last-bit perturbation of the weights gives (docs/learning.md): ±1 per meal.
@@ -43,7 +45,7 @@ def key_figures(out: Path) -> dict:
             groups[f"imperfect/p={row['accuracy']}/tau={row['tau']}"].append(int(row["errors"]))
     figures.update({key: round(mean(values), 6) for key, values in sorted(groups.items())})
     for case in json.loads((out / "case_studies.json").read_text()):
-        for robot in ("base", "overlay", "overlay_move"):
+        for robot in ROBOTS:
             figures[f"case {case['case']}/{robot}"] = case[robot]["errors"]
     manifest = json.loads((out / "manifest.json").read_text())
     machine = {k: manifest[k] for k in ("cpu", "torch", "torch_blas", "torch_cpu_capability", "numpy")}

@@ -33,6 +33,9 @@ TINY = Protocol(
     ablation_retrain_meals=1,
     budget_sizes=(3,),
     budget_episodes=4,
+    long_sizes=(3,),
+    long_epochs=(3,),
+    case_meals=2,
     quick=True,
 )
 
@@ -47,7 +50,9 @@ RESULTS = (
     "ablations.csv",
     "budget.csv",
     "changes.csv",
+    "long.csv",
     "floor.json",
+    "summary.json",
 )
 
 
@@ -188,12 +193,23 @@ def test_the_quick_protocol_runs_end_to_end(quick_runs, tmp_path):
     cases = json.loads((out / "case_studies.json").read_text())
     assert [c["case"] for c in cases] == ["a", "b", "c"]
     for case in cases:
-        assert case["paper"]["overlay"] <= case["paper"]["base"]
-        assert {"errors", "wrong", "wrong_support", "wrong_moment", "steps", "rules"} <= set(case["overlay"])
-        assert case["overlay"]["wrong_moment"] <= case["overlay"]["wrong"]
-        assert case["overlay"]["transcript"]["transfer_mode"] == "replace"
-        assert case["overlay_move"]["transcript"]["transfer_mode"] == "move"
-        assert case["overlay"]["transcript"]["events"][0]["input"] == case["directives"][0]["text"]
+        assert case["paper"]["overlay"] <= case["paper"]["base"] and case["reading"] == "overlay-move"
+        reading = case["overlay-move"]
+        assert {"errors", "wrong", "wrong_support", "wrong_moment", "steps", "rules"} <= set(reading)
+        assert reading["wrong_moment"] <= reading["wrong"]
+        for form in ("copy", "move", "replace"):
+            assert case[f"overlay-{form}"]["transcript"]["transfer_mode"] == form
+        assert not case["base"]["transcript"]["overlays_on"]
+        assert reading["transcript"]["events"][0]["input"] == case["directives"][0]["text"]
+        meals = case["over_meals"]
+        assert len(meals) == 2 and meals[0]["chosen"] and meals[0]["meal_id"] == case["meal_id"]
+        assert meals[0]["overlay-move"]["errors"] == reading["errors"]  # the same run, tallied twice
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["p_unit"] == "training" and summary["form"] == "mask"
+    assert summary["headline_agent"] == "overlay-mask" and summary["beyond_the_paper"] == ["replace"]
+    assert set(summary["fig3"]["corrections_per_new_meal"]) == set(AGENTS)
+    assert summary["fig3"]["trainings"] == 2  # one seed × two families × one size
+    assert summary["case_studies"]["b"]["reading"] == "overlay-move"
 
 
 def test_case_studies_are_the_papers_sentences_on_meals_their_text_implies():
@@ -218,6 +234,28 @@ def test_case_studies_are_the_papers_sentences_on_meals_their_text_implies():
     )
     script = a.script(12)
     assert script[0] == a.directives[0][1] and script.count("step") == 12
+
+
+def test_the_case_studies_run_on_every_meal_their_sentences_allow():
+    from tmo.experiments.case_studies import _errors_against
+    from tmo.kitchen.actions import action_index
+
+    a, b, c = CASE_STUDIES
+    counts = {case.name: len(case.meals()) for case in CASE_STUDIES}
+    assert counts == {"a": 20, "b": 10, "c": 8}  # (a) 2 variants × 5 pastries × 2; (b) 5 × 2; (c) 2 × 2 × 2
+    for case in CASE_STUDIES:
+        assert case.meal in case.meals()
+    assert {m.main for m in a.meals()} == {"fruity", "peanutbutter_banana"}  # fruity, and no dairy
+    assert all(m.liquid == "water" and m.main_support == "do" and not m.main_first for m in a.meals())
+    assert {m.side for m in c.meals()} == {"roll", "jellypastry"}
+    # (b)'s first wish: a step is judged against an oatmeal-first meal; the person's own (forced) steps never count
+    step, wanted = b.change_of_mind
+    oatmeal_first = next(m for m in all_meals() if wanted(m) and m.liquid == "water")
+    cup, blueberry, muffin = (
+        action_index(t) for t in ("gather(measuringcup)", "gather(blueberry)", "gather(muffin)")
+    )
+    assert step == 2 and _errors_against(oatmeal_first, [(cup, False)]) == 0
+    assert _errors_against(oatmeal_first, [(blueberry, False), (muffin, True)]) == 1
 
 
 def test_noisy_predicates_are_exact_at_p_1_and_misread_below():

@@ -1,9 +1,12 @@
-"""Where our protocol differs from the known implementation's, each difference measured alone.
+"""Where our protocol differs from the known implementation's or the paper's, each difference
+measured alone.
 
 Each variant changes one setting of ours (or, "known implementation", all of them at once) and
 runs the Fig. 4 setting for the goal family: 50 training meals × 500 episodes; base and overlays
-tested on the new meals; base and overlays retrained for 10 episodes on the first
-`ablation_retrain_meals` of them; the learner's health (largest |Q|, fit on its training meals).
+(the headline form, and ours) tested on the new meals; the same retrained for 10 episodes on the
+first `ablation_retrain_meals` of them; the learner's health (largest |Q|, fit on its training
+meals). "one hidden layer" is the paper's network (§4.1: "an MLP with a single hidden layer"),
+against the known implementation's two that we use.
 "last bits perturbed" is ours again with every initial weight moved by one unit in the last place
 at random: a change the size of the differences between CPUs' floating-point kernels, which a
 stable learner must shrug off.
@@ -21,10 +24,18 @@ from tmo.experiments.jobs import _row, family_name, meal_split
 from tmo.experiments.settings import Protocol
 from tmo.learning.config import DQNConfig
 from tmo.learning.dqn import DQN
-from tmo.learning.protocol import DivergenceWarning, evaluate, new_model, retrain, train_base
+from tmo.learning.protocol import (
+    HEADLINE_OVERLAY,
+    DivergenceWarning,
+    evaluate,
+    new_model,
+    retrain,
+    train_base,
+)
 
 VARIANTS: dict[str, str] = {
-    "ours": "our settings (target network, ε 1 → 0.05, constant retraining lr, any valid correction)",
+    "ours": "our settings (two hidden layers of 32, target network, ε 1 → 0.05, constant retraining lr, any valid correction)",
+    "one hidden layer": "as the paper: one hidden layer of 32",
     "no target network": "as the known implementation: no target network",
     "ε = 0": "as the known implementation: no ε-greedy exploration",
     "retraining lr × 0.9": "as the known implementation: retraining lr × 0.9 after each episode",
@@ -34,7 +45,7 @@ VARIANTS: dict[str, str] = {
     "support memory": "beyond the paper: the last accepted support type in the observation",
     "last bits perturbed": "ours, every initial weight moved by one unit in the last place",
 }
-AGENTS = ("base", "overlay")
+AGENTS = ("base", HEADLINE_OVERLAY, "overlay-replace")
 
 
 def variant_config(variant: str, goal: bool, seed: int) -> DQNConfig:
@@ -43,6 +54,7 @@ def variant_config(variant: str, goal: bool, seed: int) -> DQNConfig:
         "ours": {},
         "last bits perturbed": {},
         "no target network": {"target_network": False},
+        "one hidden layer": {"hidden_layers": (32,)},
         "ε = 0": {"epsilon_start": 0.0, "epsilon_end": 0.0},
         "retraining lr × 0.9": {"retrain_lr_decay": 0.9},
         "corrections from one ordering": {"corrections": "ordering"},
@@ -116,6 +128,6 @@ def ablation_job(variant: str, seed: int, protocol: Protocol) -> list[dict[str, 
 def ablation_weight(protocol: Protocol) -> int:
     return (
         protocol.fig4_episodes
-        + 3 * protocol.test_meals
-        + 2 * protocol.ablation_retrain_meals * protocol.retrain_episodes
+        + (1 + len(AGENTS)) * protocol.test_meals
+        + len(AGENTS) * protocol.ablation_retrain_meals * protocol.retrain_episodes
     )

@@ -7,6 +7,7 @@ Fig. 4 trains on its first 50 and retrains on the test meals.
 
 from __future__ import annotations
 
+from dataclasses import replace
 from typing import Any
 
 from tmo.experiments.settings import Protocol
@@ -14,7 +15,10 @@ from tmo.kitchen.meals import Meal, sample_meals
 from tmo.learning import checkpoint
 from tmo.learning.config import DQNConfig
 from tmo.learning.dqn import EpisodeRecord
-from tmo.learning.protocol import AGENTS, evaluate, retrain, train_base, training_curve
+from tmo.learning.protocol import AGENTS, HEADLINE_OVERLAY, evaluate, retrain, train_base, training_curve
+
+# The agents tested again at a longer budget: the base, the headline overlays, ours, the shields.
+LONG_AGENTS = ("base", HEADLINE_OVERLAY, "overlay-replace", "shield")
 
 
 def meal_split(seed: int, protocol: Protocol) -> tuple[list[Meal], list[Meal]]:
@@ -31,8 +35,9 @@ def fig3_job(
     goal: bool, size: int, seed: int, protocol: Protocol, episodes: int | None = None
 ) -> list[dict[str, Any]]:
     """Train on `size` meals for the protocol's epochs (or `episodes` in all: experiment
-    "fig3_budget"); test base, overlays and shields on new meals; and the learner's health: its
-    curve and its fit on its own training meals."""
+    "fig3_budget"); test every agent on new meals; and the learner's health: its curve and its fit
+    on its own training meals. A size of `protocol.long_sizes` then trains on (experiment
+    "fig3_long", below)."""
     pool, test = meal_split(seed, protocol)
     training = pool[:size]
     config = DQNConfig(goal_conditioned=goal, seed=seed)
@@ -40,11 +45,50 @@ def fig3_job(
     experiment = "fig3" if episodes is None else "fig3_budget"
     where = {"training_meals": size}
     rows = health_rows(model, records, training, experiment, seed, goal, **where)
+    rows += test_rows(model, test[: protocol.test_meals], experiment, seed, goal, protocol, **where)
+    if episodes is None and size in protocol.long_sizes:
+        rows += longer_rows(model, config, training, test[: protocol.test_meals], seed, goal, protocol)
+    return rows
+
+
+def test_rows(model, meals, experiment, seed, goal, protocol, **where) -> list[dict[str, Any]]:
+    """Every agent on the new meals: a row per meal, and where each changed the base's choice."""
+    rows = []
     for agent in AGENTS:
-        tested = evaluate(model, test[: protocol.test_meals], agent, seed, protocol.backend)
+        tested = evaluate(model, meals, agent, seed, protocol.backend)
         rows += [_row(record, experiment, seed, goal, agent, **where) for record in tested]
         rows += change_rows(tested, experiment, seed, goal, agent, **where)
     return rows
+
+
+def longer_rows(model, config, training, test, seed, goal, protocol) -> list[dict[str, Any]]:
+    """A longer budget than the paper's, to see the curve flat: the Fig. 3 training goes on from
+    its last epoch with ε at its final value (the replay buffer, target and optimizer carried
+    over), and at each of `protocol.long_epochs` (epochs in all) LONG_AGENTS are tested again and
+    the fit measured. Its curve continues the Fig. 3 curve's epochs (experiment "curve", of
+    "fig3_long"); the rest are rows of experiment "fig3_long" with their epochs and phase."""
+    size, done, rows = len(training), protocol.epochs, []
+    family = family_name(goal)
+    for epochs in protocol.long_epochs:
+        onward = replace(config, epsilon_start=config.epsilon_end, seed=config.seed + epochs)
+        model, records = train_base(training, size * (epochs - done), onward, model=model)
+        rows += [
+            {"experiment": "curve", "of": "fig3_long", "seed": seed, "family": family,
+             "training_meals": size, **point, "epoch": point["epoch"] + done}
+            for point in training_curve(records, size)
+        ]  # fmt: skip
+        done = epochs
+        rows += _tested(model, "base", training, "fit", seed, goal, size, epochs, protocol)
+        for agent in LONG_AGENTS:
+            rows += _tested(model, agent, test, "test", seed, goal, size, epochs, protocol)
+    return rows
+
+
+def _tested(model, agent, meals, phase, seed, goal, size, epochs, protocol) -> list[dict[str, Any]]:
+    return [
+        {**_row(r, "fig3_long", seed, goal, agent, training_meals=size), "epochs": epochs, "phase": phase}
+        for r in evaluate(model, meals, agent, seed, protocol.backend)
+    ]
 
 
 def fig4_job(goal: bool, seed: int, protocol: Protocol) -> list[dict[str, Any]]:
@@ -63,7 +107,7 @@ def fig4_job(goal: bool, seed: int, protocol: Protocol) -> list[dict[str, Any]]:
     where = {"training_meals": protocol.fig4_meals}
     rows = health_rows(model, records, training, "fig4", seed, goal, **where)
     meals = test[: protocol.retrain_meals]
-    for agent in AGENTS:
+    for agent in AGENTS:  # the same agents as Fig. 3
         for per_meal in retrain(model, meals, agent, protocol.retrain_episodes, seed, protocol.backend):
             rows += [
                 _row(record, "fig4", seed, goal, agent, episode=k) for k, record in enumerate(per_meal, 1)
@@ -137,7 +181,11 @@ def _row(
 
 def fig3_weight(size: int, protocol: Protocol) -> int:
     """Roughly how long a job takes, in episodes trained, for the progress bar."""
-    return size * protocol.epochs + len(AGENTS) * protocol.test_meals
+    weight = size * protocol.epochs + len(AGENTS) * protocol.test_meals
+    if size in protocol.long_sizes and protocol.long_epochs:
+        weight += size * (protocol.long_epochs[-1] - protocol.epochs)
+        weight += len(protocol.long_epochs) * (len(LONG_AGENTS) + 1) * protocol.test_meals
+    return weight
 
 
 def fig4_weight(protocol: Protocol) -> int:

@@ -1,6 +1,6 @@
-"""The figures: Fig. 3 as grouped bars with 95% intervals, Fig. 4 as learning curves, the base
-policies' training curves, a Fig. 5-style timeline per case study, and the imperfect-predicate
-study."""
+"""The figures: Fig. 3 as grouped bars with 95% intervals over trainings, Fig. 4 as learning
+curves (intervals over trainings), the base policies' training curves, a Fig. 5-style timeline per
+case study, and the imperfect-predicate study."""
 
 from __future__ import annotations
 
@@ -15,14 +15,17 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
+from tmo.experiments.stats import RETRAINING, over_trainings
 from tmo.learning.protocol import AGENTS, summarize
 
 COLOURS = {
     "base": "#7f7f7f",
-    "overlay": "#2ca02c",
-    "overlay-transfer": "#98df8a",
-    "overlay-mask": "#17becf",
+    "overlay-copy": "#bcbd22",
+    "overlay-move": "#98df8a",
+    "overlay-mask": "#2ca02c",
+    "overlay-replace": "#17becf",
     "shield": "#d62728",
+    "shield-paper": "#ff9896",
 }
 JUDGEMENT_COLOURS = {"correct": "#2ca02c", "wrong": "#d62728", "wrong_support": "#ff7f0e"}
 FAMILIES = (("goal", "goal in the state"), ("no_goal", "no goal in the state"))
@@ -30,24 +33,16 @@ FAMILIES = (("goal", "goal in the state"), ("no_goal", "no goal in the state"))
 
 def fig3(rows: Sequence[dict[str, Any]], path: Path) -> None:
     sizes = sorted({r["training_meals"] for r in rows})
-    fig, axes = plt.subplots(1, 2, figsize=(10, 4), sharey=True)
+    agents = [a for a in AGENTS if any(r["agent"] == a for r in rows)]
+    fig, axes = plt.subplots(1, 2, figsize=(12, 4.5), sharey=True)
     for ax, (family, title) in zip(axes, FAMILIES, strict=True):
-        width = 0.8 / len(AGENTS)
-        for k, agent in enumerate(AGENTS):
-            stats = [
-                summarize(
-                    [
-                        r["errors"]
-                        for r in rows
-                        if r["family"] == family and r["agent"] == agent and r["training_meals"] == s
-                    ]
-                )
-                for s in sizes
-            ]
-            means = np.array([s["mean"] for s in stats])
-            errors = np.array([[s["mean"] - s["low"] for s in stats], [s["high"] - s["mean"] for s in stats]])
+        width = 0.8 / len(agents)
+        for k, agent in enumerate(agents):
+            stats = [over_trainings(rows, family=family, agent=agent, training_meals=s) for s in sizes]
+            means = np.array([s.mean for s in stats])
+            errors = np.array([[s.mean - s.low for s in stats], [s.high - s.mean for s in stats]])
             ax.bar(
-                np.arange(len(sizes)) + (k - (len(AGENTS) - 1) / 2) * width,
+                np.arange(len(sizes)) + (k - (len(agents) - 1) / 2) * width,
                 means,
                 width,
                 yerr=errors,
@@ -58,9 +53,9 @@ def fig3(rows: Sequence[dict[str, Any]], path: Path) -> None:
         ax.set_xticks(np.arange(len(sizes)), [f"{s} meals" for s in sizes])
         ax.set_title(title)
         ax.set_xlabel("training meals")
-    axes[0].set_ylabel("corrections per new meal (mean, 95% interval)")
+    axes[0].set_ylabel("corrections per new meal (95% interval over trainings)")
     handles, labels = axes[0].get_legend_handles_labels()
-    fig.legend(handles, labels, loc="lower center", ncol=len(AGENTS), frameon=False)
+    fig.legend(handles, labels, loc="lower center", ncol=len(agents), frameon=False)
     fig.suptitle("Fig. 3: adaptation to new meal preferences without training")
     fig.tight_layout(rect=(0, 0.07, 1, 1))
     fig.savefig(path, dpi=120)
@@ -96,31 +91,25 @@ def training(rows: Sequence[dict[str, Any]], path: Path) -> None:
 
 def fig4(rows: Sequence[dict[str, Any]], path: Path) -> None:
     episodes = sorted({r["episode"] for r in rows})
-    fig, axes = plt.subplots(1, 2, figsize=(10, 4), sharey=True)
+    agents = [a for a in AGENTS if any(r["agent"] == a for r in rows)]
+    fig, axes = plt.subplots(1, 2, figsize=(12, 4.5), sharey=True)
     for ax, (family, title) in zip(axes, FAMILIES, strict=True):
-        for agent in AGENTS:
+        for agent in agents:
             stats = [
-                summarize(
-                    [
-                        r["errors"]
-                        for r in rows
-                        if r["family"] == family and r["agent"] == agent and r["episode"] == e
-                    ]
-                )
-                for e in episodes
+                over_trainings(rows, RETRAINING, family=family, agent=agent, episode=e) for e in episodes
             ]
-            means = np.array([s["mean"] for s in stats])
+            means = np.array([s.mean for s in stats])
             ax.plot(episodes, means, marker="o", color=COLOURS[agent], label=agent)
             ax.fill_between(
                 episodes,
-                [s["low"] for s in stats],
-                [s["high"] for s in stats],
+                [s.low for s in stats],
+                [s.high for s in stats],
                 color=COLOURS[agent],
                 alpha=0.15,
             )
         ax.set_title(title)
         ax.set_xlabel("retraining episode on the new meal")
-    axes[0].set_ylabel("corrections per episode (mean, 95% interval)")
+    axes[0].set_ylabel("corrections per episode (95% interval over trainings)")
     axes[0].legend()
     fig.suptitle("Fig. 4: learning new meal preferences")
     fig.tight_layout()
@@ -131,10 +120,11 @@ def fig4(rows: Sequence[dict[str, Any]], path: Path) -> None:
 def timeline(case: dict[str, Any], path: Path) -> None:
     """Fig. 5 style: the base and the overlay robot's actions, errors marked by kind, and when each
     rule was in force (light) and acted (dark)."""
-    rules = case["overlay"]["rules"]
+    reading = case.get("reading", "overlay")
+    rules = case[reading]["rules"]
     fig, axes = plt.subplots(3, 1, figsize=(12, 3.5 + 0.35 * len(rules)), sharex=True,
                              gridspec_kw={"height_ratios": [1, 1, max(1, len(rules)) * 0.6]})  # fmt: skip
-    for ax, robot in zip(axes[:2], ("base", "overlay"), strict=True):
+    for ax, robot in zip(axes[:2], ("base", reading), strict=True):
         steps = case[robot]["steps"]
         for s in steps:
             ax.scatter(s["step"], 0, color=JUDGEMENT_COLOURS[s["judgement"]], s=60, marker="s")

@@ -2,11 +2,13 @@
 
 DIR/fig3.csv, fig4.csv, imperfect.csv   raw results, one row per seed × configuration × agent × meal (× episode)
 DIR/training.csv, fit.csv               the learners' health: each training's curve, and its fit on its own meals
+DIR/long.csv                            Fig. 3 with a longer budget, tested again at each epoch count
 DIR/changes.csv                         where an agent chose otherwise than the base would have, and how it was judged
 DIR/budget.csv, ablations.csv, floor.json  the known implementation's settings measured; the aliasing floor
 DIR/case_studies.json                   each case: directives, steps, errors, full transcripts
 DIR/fig3.png, fig4.png, case_*.png, imperfect.png
 DIR/report.md                           the tables beside the paper's numbers, and the four questions
+DIR/summary.json                        the headline figures, their form, and their tests over trainings
 DIR/manifest.json                       the protocol, the time taken, the versions
 DIR/models/                             the Fig. 4 base models (the case studies use the goal one)
 """
@@ -26,7 +28,7 @@ import numpy as np
 
 from tmo.experiments import plots
 from tmo.experiments.ablations import ablation_job, ablation_weight
-from tmo.experiments.case_studies import CASE_STUDIES, run_case_study
+from tmo.experiments.case_studies import CASE_STUDIES, case_meals, run_case_study
 from tmo.experiments.executors import Job, LocalExecutor
 from tmo.experiments.floor import aliasing_floor
 from tmo.experiments.imperfect import imperfect_rows
@@ -39,7 +41,7 @@ from tmo.experiments.jobs import (
     meal_split,
     model_name,
 )
-from tmo.experiments.report import write_report
+from tmo.experiments.report import summary, write_report
 from tmo.experiments.settings import Protocol
 from tmo.learning import checkpoint
 from tmo.learning.protocol import evaluate
@@ -73,7 +75,7 @@ def reproduce(
     seed = protocol.seeds[0]
     files = _model_files(models / model_name(True, seed))
     second = [
-        Job(f"case study ({case.name})", case_study_job, (i, files, seed, protocol.backend), 1)
+        Job(f"case study ({case.name})", case_study_job, (i, files, seed, protocol), 1)
         for i, case in enumerate(CASE_STUDIES)
     ]
     second.append(Job("imperfect predicates", noise_job, (files, seed, protocol), 1))
@@ -144,10 +146,14 @@ def training_jobs(protocol: Protocol) -> list[Job]:
 
 
 def case_study_job(
-    index: int, model_files: dict[str, bytes], seed: int, backend: str
+    index: int, model_files: dict[str, bytes], seed: int, protocol: Protocol
 ) -> list[dict[str, Any]]:
+    """The case on its chosen meal in full, and on every meal its sentences allow."""
     model, _ = checkpoint.from_files(model_files)
-    return [{"experiment": "case", "result": run_case_study(CASE_STUDIES[index], model, seed, backend)}]
+    case = CASE_STUDIES[index]
+    result = run_case_study(case, model, seed, protocol.backend)
+    result["over_meals"] = case_meals(case, model, seed, protocol.backend, protocol.case_meals)
+    return [{"experiment": "case", "result": result}]
 
 
 def noise_job(model_files: dict[str, bytes], seed: int, protocol: Protocol) -> list[dict[str, Any]]:
@@ -180,6 +186,7 @@ FILES = {
     "fit": "fit.csv",
     "changes": "changes.csv",
     "fig3_budget": "budget.csv",
+    "fig3_long": "long.csv",
     "ablation": "ablations.csv",
 }
 
@@ -201,11 +208,13 @@ def render(out: Path) -> str:
     for case in cases:
         plots.timeline(case, out / f"case_{case['case']}.png")
     plots.imperfect(imperfect, base_reference, out / "imperfect.png")
-    extra = {name: rows[name] for name in ("curve", "fit", "changes", "fig3_budget", "ablation")}
+    extra = {name: rows[name] for name in ("curve", "fit", "changes", "fig3_budget", "fig3_long", "ablation")}
     report = write_report(
         rows["fig3"], rows["fig4"], cases, imperfect, base_reference, manifest, floor=floor, **extra
     )
     (out / "report.md").write_text(report)
+    headline = summary(rows["fig3"], rows["fig4"], cases, manifest)
+    (out / "summary.json").write_text(json.dumps(headline, indent=1, ensure_ascii=False) + "\n")
     return report
 
 

@@ -19,10 +19,12 @@ class Protocol:
     noise_levels: tuple[float, ...] = (1.0, 0.95, 0.9, 0.8, 0.7)  # beyond the paper: predicate accuracy p
     thresholds: tuple[float, ...] = (0.0, 0.5)  # τ
     noise_meals: int = 50
-    # Each difference from the known implementation measured alone (tmo.experiments.ablations),
-    # in the Fig. 4 setting, the goal family; retrained on the first 20 new meals.
+    # Each difference from the known implementation, and from the paper, measured alone
+    # (tmo.experiments.ablations), in the Fig. 4 setting, the goal family; retrained on the first
+    # 20 new meals.
     ablations: tuple[str, ...] = (
         "ours",
+        "one hidden layer",
         "no target network",
         "ε = 0",
         "retraining lr × 0.9",
@@ -36,6 +38,12 @@ class Protocol:
     # Fig. 3 again with the known implementation's budget: 500 episodes at every size.
     budget_sizes: tuple[int, ...] = (25, 50)
     budget_episodes: int = 500
+    # A longer budget than the paper's, until the curve is flat: the Fig. 3 trainings of these
+    # sizes go on, ε at its final value, and are tested again at each of these epochs (in all).
+    long_sizes: tuple[int, ...] = (50,)
+    long_epochs: tuple[int, ...] = (100, 150)
+    # The case studies on every meal their sentences allow (None), or on the first few of them.
+    case_meals: int | None = None
     quick: bool = False
     backend: str = "compiled"  # how overlays are evaluated: "compiled" or "prolog"
 
@@ -60,8 +68,18 @@ class Protocol:
             ablation_retrain_meals=3,
             budget_sizes=(10,),
             budget_episodes=50,
+            long_sizes=(),
+            case_meals=2,
             quick=True,
         )
+
+    def __post_init__(self) -> None:
+        if list(self.long_epochs) != sorted(set(self.long_epochs)) or any(
+            e <= self.epochs for e in self.long_epochs
+        ):
+            raise ValueError(
+                f"long_epochs must rise and exceed the {self.epochs} epochs of Fig. 3, got {self.long_epochs}"
+            )
 
     def to_dict(self) -> dict:
         return asdict(self)
