@@ -112,19 +112,28 @@ def test_a_failing_job_is_reported_with_its_name_and_traceback(where, ray_execut
     assert "Traceback" in failure.value.trace and "AttributeError" in failure.value.trace
 
 
+# pyswip, once imported, replaces sys.exit with a hook of its own that keeps the builtin
+BUILTIN_EXIT = getattr(getattr(sys.exit, "__self__", None), "_orig_exit", sys.exit)
+
+
 @pytest.mark.parametrize("where", ["local", "ray"])
 @pytest.mark.parametrize(
     ("fn", "args", "says"),
     [
         (os._exit, (3,), "ended without a result|a worker process died"),
-        (sys.exit, ("bye",), "SystemExit: bye"),
+        (BUILTIN_EXIT, ("bye",), "SystemExit: bye"),
     ],
     ids=["os._exit", "sys.exit"],
 )
-def test_a_job_whose_worker_dies_ends_the_run_with_a_failure_naming_it(where, fn, args, says, ray_executor):
+def test_a_job_whose_worker_dies_ends_the_run_with_a_failure_naming_it(
+    where, fn, args, says, ray_executor, monkeypatch
+):
     """A job that kills its worker process (os._exit, as a segfault or the out-of-memory killer
     would) surfaced from Ray as WorkerCrashedError and from the pool as BrokenProcessPool."""
     from tmo.experiments.executors import RayExecutor
+
+    if fn is BUILTIN_EXIT:  # the job is pickled by name: while it runs, the name is the builtin's
+        monkeypatch.setattr(sys, "exit", fn)
 
     # on the test's Ray instance, without Ray's retries of a lost worker (each takes seconds)
     executor = LocalExecutor(1) if where == "local" else RayExecutor(retries=0)
@@ -132,7 +141,7 @@ def test_a_job_whose_worker_dies_ends_the_run_with_a_failure_naming_it(where, fn
         executor.run([Job("the crashing job", fn, args, 1)])
     assert failure.value.name == "the crashing job" and re.search(says, failure.value.trace)
     if where == "ray":
-        assert fn is sys.exit or "after 0 retries (WorkerCrashedError" in failure.value.trace
+        assert fn is BUILTIN_EXIT or "after 0 retries (WorkerCrashedError" in failure.value.trace
     assert executor.run([Job("a job after it", len, ("abc",), 1)]) == [3]  # the executor still works
 
 
