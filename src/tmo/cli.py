@@ -607,7 +607,9 @@ def bench_directives(
 @bench_app.command("voice")
 def bench_voice(
     as_json: Annotated[bool, typer.Option("--json", help="print one JSON object")] = False,
-    split: Annotated[str, typer.Option(help="the labelled split said (dev, probe, probe2, heldout)")] = "heldout",
+    split: Annotated[
+        str, typer.Option(help="the labelled split said (dev, probe, probe2, heldout)")
+    ] = "heldout",
     voices: Annotated[str, typer.Option(help="all, tuning, test, or voice names joined by commas")] = "all",
     noises: Annotated[
         str, typer.Option(help="conditions joined by commas: clean, white 20, white 10, babble 20, babble 10")
@@ -628,7 +630,9 @@ def bench_voice(
         typer.echo(json.dumps(result))
         return
     tuning = {v["name"] for v in result["voices"] if v["tuning"]}
-    console.print(f"[bold]voice[/] ({result['split']}, {result['sentences']} sentences; tuned on: {', '.join(sorted(tuning)) or 'none of these'})")
+    console.print(
+        f"[bold]voice[/] ({result['split']}, {result['sentences']} sentences; tuned on: {', '.join(sorted(tuning)) or 'none of these'})"
+    )
     for c in result["cells"]:
         console.print(
             f"  {c['voice']:<10} {c['noise']:<10} WER {c['word_error_rate']:.1%} (median {c['median_word_error_rate']:.1%}), "
