@@ -7,7 +7,9 @@ from dataclasses import asdict, dataclass
 
 @dataclass(frozen=True)
 class Protocol:
-    seeds: tuple[int, ...] = (0, 1000, 888888)  # the known implementation's seeds
+    # The known implementation's three seeds, and two more: its figures' intervals and tests are
+    # over trainings, one per seed and configuration, and three per configuration give wide ones.
+    seeds: tuple[int, ...] = (0, 1000, 888888, 1, 2)
     families: tuple[bool, ...] = (True, False)  # goal in the observation, or not
     training_sizes: tuple[int, ...] = (10, 25, 50)  # Fig. 3
     epochs: int = 50  # Fig. 3: passes over the training meals
