@@ -102,11 +102,13 @@ class KeyedSources:
         return _settled(index, value)
 
     def _choose(self, targets: np.ndarray, feasible: np.ndarray) -> Choice:
+        finders = [f for f in (self._near, self._far, self._buckets) if f.active]
+        if len(finders) == 1 and not self._rows.size:  # the common case: near candidates only
+            return finders[0].find(targets, feasible)
         value = np.full(targets.size, -1.0)
         index = np.full(targets.size, self.n, dtype=np.intp)
-        for finder in (self._near, self._far, self._buckets):
-            if finder.active:
-                _better(value, index, *finder.find(targets, feasible))
+        for finder in finders:
+            _better(value, index, *finder.find(targets, feasible))
         if self._rows.size:
             along = self._by_rows[targets]
             if along.any():

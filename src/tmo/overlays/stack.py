@@ -237,11 +237,15 @@ class OverlayStack:
         return Shaped(probs, log_weights, active if type(active) is tuple else tuple(active), dropped, record)
 
     def _planned(
-        self, state: Any, weights: np.ndarray, feasible: np.ndarray | None
+        self,
+        state: Any,
+        weights: np.ndarray,
+        feasible: np.ndarray | None,
+        active: tuple[int, ...] | None = None,
     ) -> tuple[np.ndarray, tuple[int, ...]]:
         """Lines 6–17 for one state by its plan (see `_plan`): the unnormalized π̂ and the ids
-        of the overlays that acted."""
-        active, plan = self._plan(state, feasible)
+        of the overlays that acted (`active`, when their preconditions were read already)."""
+        active, plan = self._plan(state, feasible, active)
         shaped = weights
         if plan is None:  # a transfer's postcondition depends on the state: Algorithm 1 step by
             # step, over the overlays found active (their preconditions are not read again: a
@@ -259,15 +263,18 @@ class OverlayStack:
             shaped = shaped * post(state) if permit else shaped * (1.0 - post(state))
         return shaped, active
 
-    def _plan(self, state: Any, feasible: np.ndarray | None) -> tuple[tuple[int, ...], tuple | None]:
+    def _plan(
+        self, state: Any, feasible: np.ndarray | None, active: tuple[int, ...] | None = None
+    ) -> tuple[tuple[int, ...], tuple | None]:
         """The active overlays and their plan, cached per set of active overlays (and mask, when
         a transfer is among them): the composed effects of those whose postconditions are
         constant (see algorithm1.compose), and the permits and prohibits whose postconditions
         must be read in each state, applied after them (scales commute, and come after every
         transfer). None when an active transfer's postcondition depends on the state: no plan
         holds for it, and that too is remembered."""
-        tau = self.tau
-        active = tuple([oid for oid, overlay in self._sorted if overlay.pre(state) > tau])
+        if active is None:
+            tau = self.tau
+            active = tuple([oid for oid, overlay in self._sorted if overlay.pre(state) > tau])
         plan = self._plans.get((active, _ANY_MASK), _UNSEEN)  # a plan that holds under any mask
         if plan is _UNSEEN:
             key = (active, None if feasible is None else feasible.tobytes())
@@ -423,6 +430,8 @@ class OverlayStack:
                 if anew is not None:
                     alone |= active[:, column] & anew
         lone_rows = np.flatnonzero(alone)
+        if 2 * lone_rows.size > n:  # most states choose anew: all of them as single decisions
+            return self._one_by_one(states, weights, feasible, exact_log_weights, out, active)
         originals = weights[lone_rows] if lone_rows.size else None
         constant_scales: list[int] = []  # columns of permits/prohibits with a constant l_post
         for column, (_, overlay) in enumerate(self._sorted):  # transfers first (line 5)
@@ -450,7 +459,7 @@ class OverlayStack:
                 dropped[int(b)] = one.dropped
             active[b] = [oid in one.active for oid in ids]
         rows = ((int(b), originals[k]) for k, b in enumerate(lone_rows))
-        self._each(rows, states, feasible, exact_log_weights, probs, active, dropped)
+        self._each(rows, states, feasible, exact_log_weights, probs, active, dropped, known=True)
         return BatchShaped(probs, ids, active, dropped)
 
     def _one_by_one(
@@ -460,14 +469,18 @@ class OverlayStack:
         feasible: np.ndarray | None,
         exact_log_weights: Callable[[int], np.ndarray],
         out: np.ndarray | None,
+        active: np.ndarray | None = None,
     ) -> BatchShaped:
         """A block of few states over many actions, state by state by the plans of single
-        decisions (their arrays stay in cache, where a block's columns would not)."""
+        decisions (their arrays stay in cache, where a block's columns would not); `active`:
+        the overlays' preconditions already read, (B, n_overlays)."""
         ids = tuple(oid for oid, _ in self._sorted)
         probs = np.empty(weights.shape) if out is None else out
-        active = np.zeros((len(states), len(ids)), dtype=bool)
+        known = active is not None
+        if active is None:
+            active = np.zeros((len(states), len(ids)), dtype=bool)
         dropped: dict[int, tuple[int, ...]] = {}
-        self._each(enumerate(weights), states, feasible, exact_log_weights, probs, active, dropped)
+        self._each(enumerate(weights), states, feasible, exact_log_weights, probs, active, dropped, known)
         return BatchShaped(probs, ids, active, dropped)
 
     def _each(
@@ -479,14 +492,18 @@ class OverlayStack:
         probs: np.ndarray,
         active: np.ndarray,
         dropped: dict[int, tuple[int, ...]],
+        known: bool = False,
     ) -> None:
         """Rows (index, weights) of a batch shaped one by one as single decisions, into `probs`,
-        `active` and `dropped`."""
-        column = {oid: k for k, (oid, _) in enumerate(self._sorted)}
+        `active` and `dropped`; `known`: `active` holds the preconditions already read (they are
+        not read a second time)."""
+        ids = [oid for oid, _ in self._sorted]
+        column = {oid: k for k, oid in enumerate(ids)}
         for b, weights in rows:
             state = states[b]
             row_feasible = None if feasible is None else feasible[b]
-            shaped, acted = self._planned(state, weights, row_feasible)
+            acting = tuple(ids[k] for k in np.flatnonzero(active[b])) if known else None
+            shaped, acted = self._planned(state, weights, row_feasible, acting)
             total = shaped.sum()
             if total > _UNDERFLOW:
                 np.divide(shaped, total, out=probs[b])
