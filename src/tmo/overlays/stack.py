@@ -430,8 +430,10 @@ class OverlayStack:
                 if anew is not None:
                     alone |= active[:, column] & anew
         lone_rows = np.flatnonzero(alone)
-        if 2 * lone_rows.size > n:  # most states choose anew: all of them as single decisions
-            return self._one_by_one(states, weights, feasible, exact_log_weights, out, active)
+        if 2 * lone_rows.size > n:  # most states choose anew: all of them as single decisions,
+            # on rows made contiguous (a single decision's arrays are)
+            contiguous = np.ascontiguousarray(weights)
+            return self._one_by_one(states, contiguous, feasible, exact_log_weights, out, active)
         originals = weights[lone_rows] if lone_rows.size else None
         constant_scales: list[int] = []  # columns of permits/prohibits with a constant l_post
         for column, (_, overlay) in enumerate(self._sorted):  # transfers first (line 5)
@@ -502,7 +504,9 @@ class OverlayStack:
         for b, weights in rows:
             state = states[b]
             row_feasible = None if feasible is None else feasible[b]
-            acting = tuple(ids[k] for k in np.flatnonzero(active[b])) if known else None
+            acting = (
+                tuple(oid for oid, on in zip(ids, active[b].tolist(), strict=True) if on) if known else None
+            )
             shaped, acted = self._planned(state, weights, row_feasible, acting)
             total = shaped.sum()
             if total > _UNDERFLOW:
