@@ -618,16 +618,11 @@ def bench_voice(
 ) -> None:
     """Speech in: espeak-ng's voices say the labelled sentences, clean and in noise; pocketsphinx
     hears them; the reader reads them; each voice × noise scored (and speech not meant for the robot)."""
-    from rich.progress import Progress
-
     from tmo.bench.voice import run
     from tmo.errors import TmoError
 
-    conditions = tuple(n.strip() for n in noises.split(",") if n.strip())
     try:
-        with Progress(console=Console(stderr=True), transient=True) as bar:
-            task = bar.add_task("saying and hearing", total=None)
-            result = run(split, voices, conditions, every, progress=lambda d, t: bar.update(task, completed=d, total=t))
+        result = run(split, voices, tuple(n.strip() for n in noises.split(",") if n.strip()), every)
     except TmoError as error:
         console.print(f"[red]{escape(str(error))}[/]", highlight=False)
         raise typer.Exit(2) from None

@@ -25,7 +25,6 @@ import subprocess
 import tempfile
 import time
 from collections import Counter
-from collections.abc import Callable
 from dataclasses import dataclass
 from functools import cache
 from importlib.resources import files
@@ -202,12 +201,7 @@ INTENDED = ("right", "asked_right", "needless_ask")
 
 
 def measure_cell(
-    entries: list[labelled.Labelled],
-    voice: Voice,
-    noise: str,
-    speaker: Speaker,
-    rows: bool,
-    tick: Callable[[], None] = lambda: None,
+    entries: list[labelled.Labelled], voice: Voice, noise: str, speaker: Speaker, rows: bool
 ) -> dict[str, Any]:
     rng = np.random.default_rng([SEED, len(noise), sum(map(ord, voice.name + noise))])
     counts: Counter = Counter()
@@ -227,7 +221,6 @@ def measure_cell(
         errors, words = errors + wrong, words + len(reference)
         wers.append(wrong / max(len(reference), 1))
         result, meaning = outcome(entry, heard)
-        tick()
         counts[result] += 1
         counts["asked"] += isinstance(meaning, Proposal | Ambiguous)
         if rows:
@@ -261,13 +254,7 @@ def measure_cell(
     return cell
 
 
-def not_for_me(
-    voice: Voice,
-    speaker: Speaker,
-    task: str = "kitchen",
-    rows: bool = False,
-    tick: Callable[[], None] = lambda: None,
-) -> dict[str, Any]:
+def not_for_me(voice: Voice, speaker: Speaker, task: str = "kitchen", rows: bool = False) -> dict[str, Any]:
     """Speech not meant for the robot (sets/prose.txt, [heard]) said clean in `voice`, heard by
     `task`'s recognizer: how much was applied, asked back, or not caught."""
     read, hearing = recognizer(task)
@@ -312,7 +299,6 @@ def run(
     every: int = 1,
     tasks: tuple[str, ...] = labelled.TASKS,
     show: bool = False,
-    progress: Callable[[int, int], None] | None = None,
 ) -> dict[str, Any]:
     """The grid: every voice × noise over `split` (every `every`-th sentence of `tasks`), and
     speech not meant for the robot per voice. `show` keeps each sentence's row — refused for the
@@ -322,21 +308,14 @@ def run(
     entries = [e for e in labelled.load(split) if e.task in tasks][::every]
     speaker = Speaker()
     chosen = voices(which)
-    total, done = len(chosen) * (len(noises) * len(entries) + len(prose("heard"))), [0]
-
-    def tick() -> None:
-        done[0] += 1
-        if progress is not None:
-            progress(done[0], total)
-
-    cells = [measure_cell(entries, v, noise, speaker, show, tick) for v in chosen for noise in noises]
+    cells = [measure_cell(entries, v, noise, speaker, show) for v in chosen for noise in noises]
     report: dict[str, Any] = {
         "split": split,
         "sentences": len(entries),
         "min_confidence": confirm.MIN_CONFIDENCE,
         "voices": [{"name": v.name, "espeak": v.espeak, "rate": v.rate, "tuning": v.tuning} for v in chosen],
         "cells": cells,
-        "not_for_me": [not_for_me(v, speaker, rows=show, tick=tick) for v in chosen],
+        "not_for_me": [not_for_me(v, speaker, rows=show) for v in chosen],
     }
     for group in ("tuning", "test"):
         part = [
