@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from tmo.bench.directives import reader
-from tmo.voice import confirm, listen, nbest
+from tmo.voice import listen, nbest
 from tmo.voice.grammar_forms import GrammarSentences, like
 
 needs_speech = pytest.mark.skipif(
@@ -34,15 +34,11 @@ def test_hypotheses_that_read_the_same_pool_and_one_that_reads_beats_one_that_do
         read,
     )
     assert heard.text == "don't go north" and heard.verdict() == "heard"
-    assert (
-        heard.readings == 1 and heard.share > confirm.MIN_CONFIDENCE
-    )  # three hypotheses, one reading: applied
+    assert heard.readings == 1 and heard.share > 0.6  # three hypotheses, one reading
     mixed = nbest.agree(
-        [(f"go {way}", -100.0 - k) for k, way in enumerate(("north", "south", "east", "west"))]
-        + [("pick up", -104.0), ("drop off", -105.0)],
-        read,
+        [("go north", -100.0), ("go south", -110.0), ("go east", -120.0), ("go west", -125.0)], read
     )
-    assert mixed.readings == 6 and mixed.share < nbest.FLOOR and mixed.verdict() == "not caught"
+    assert mixed.readings == 4 and mixed.share < nbest.FLOOR and mixed.verdict() == "not caught"
     assert mixed.reply() == nbest.NOT_CAUGHT
     nothing = nbest.agree([("the weather is lovely", -100.0), ("the weather is lively", -120.0)], read)
     assert nothing.text == "" and nothing.verdict() == "not caught"

@@ -37,12 +37,9 @@ from tmo.language.meanings import (
     Removal,
 )
 
-# Chosen on the tuning voices (us-f5, us-default) saying every third sentence of the probe2
-# split, clean and in white noise at 10 dB, with a model estimated without probe2
-# (docs/session.md): the setting with no reading applied wrong and the most intended readings.
-TEMPERATURE = 300.0  # in the decoder's log units (base 1.0001): how peaked the posteriors are
-UNREAD_WEIGHT = 2.0  # a hypothesis the reader does not read counts twice against the best reading
-FLOOR = 0.2  # a best reading with less of the posterior than this is not caught at all
+TEMPERATURE = 2000.0  # in the decoder's log units (base 1.0001): how peaked the posteriors are
+UNREAD_WEIGHT = 0.5  # how much a hypothesis the reader does not read counts against the best reading
+FLOOR = 0.3  # a best reading with less of the posterior than this is not caught at all
 POLAR_SHARE = 0.15  # a reading of the opposite polarity with this much makes the polarity unclear
 NOT_CAUGHT = "I didn't catch that."
 UNCLEAR = "I didn't catch whether you want {what} or not: please say it again."
@@ -116,8 +113,7 @@ class Agreement:
         return NOT_CAUGHT
 
 
-def posteriors(scores: list[float], temperature: float | None = None) -> list[float]:
-    temperature = TEMPERATURE if temperature is None else temperature
+def posteriors(scores: list[float], temperature: float = TEMPERATURE) -> list[float]:
     top = max(scores)
     weights = [math.exp((s - top) / temperature) for s in scores]
     total = sum(weights)
