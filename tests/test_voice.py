@@ -168,6 +168,23 @@ def test_a_session_journals_what_it_heard_and_asks_again_for_a_misheard_yes(mode
 
 
 @needs_speech
+def test_spoken_directives_are_heard_and_read_as_intended():
+    """The issue's measure: espeak-ng says the case studies' directives and a dozen sentences of
+    the labelled set (every tenth); docs/session.md has the figures over the whole set."""
+    from tmo.bench import voice
+
+    cases = voice.measure(voice.case_study_sentences())
+    assert cases["sentences"] == 10 and cases["rule_accuracy"] >= 0.8, cases["rows"]
+    assert cases["word_error_rate"] < 0.1
+    more = voice.measure(voice.labelled_sentences(every=10))
+    assert more["sentences"] == 12
+    rows = cases["rows"] + more["rows"]
+    assert sum(r["intended"] for r in rows) >= 0.8 * len(rows), [r for r in rows if not r["intended"]]
+    # What was misheard was asked back, never applied.
+    assert not any(r["applied_wrong"] for r in rows), rows
+
+
+@needs_speech
 def test_tmo_session_listens_to_wav_files_and_script_recordings(model_dir, tmp_path):  # noqa: F811
     from tmo.voice.speak import say
 

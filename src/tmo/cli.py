@@ -606,45 +606,31 @@ def bench_directives(
 
 @bench_app.command("voice")
 def bench_voice(
-    as_json: Annotated[bool, typer.Option("--json", help="print one JSON object")] = False,
-    split: Annotated[
-        str, typer.Option(help="the labelled split said (dev, probe, probe2, heldout)")
-    ] = "heldout",
-    voices: Annotated[str, typer.Option(help="all, tuning, test, or voice names joined by commas")] = "all",
-    noises: Annotated[
-        str, typer.Option(help="conditions joined by commas: clean, white 20, white 10, babble 20, babble 10")
-    ] = "clean,white 20,white 10,babble 20,babble 10",
-    every: Annotated[int, typer.Option(help="every N-th sentence of the split", min=1)] = 1,
+    as_json: Annotated[
+        bool, typer.Option("--json", help="print one JSON object (with every sentence)")
+    ] = False,
+    voice: Annotated[str, typer.Option(help="the espeak-ng voice that says the sentences")] = "en-us+f5",
+    every: Annotated[int, typer.Option(help="every N-th sentence of the labelled set", min=1)] = 1,
 ) -> None:
-    """Speech in: espeak-ng's voices say the labelled sentences, clean and in noise; pocketsphinx
-    hears them; the reader reads them; each voice × noise scored (and speech not meant for the robot)."""
+    """Speech in: espeak-ng says the directives, pocketsphinx hears them, the interpreter reads them."""
     from tmo.bench.voice import run
     from tmo.errors import TmoError
 
     try:
-        result = run(split, voices, tuple(n.strip() for n in noises.split(",") if n.strip()), every)
+        result = run(voice, every)
     except TmoError as error:
         console.print(f"[red]{escape(str(error))}[/]", highlight=False)
         raise typer.Exit(2) from None
     if as_json:
         typer.echo(json.dumps(result))
         return
-    tuning = {v["name"] for v in result["voices"] if v["tuning"]}
-    console.print(
-        f"[bold]voice[/] ({result['split']}, {result['sentences']} sentences; tuned on: {', '.join(sorted(tuning)) or 'none of these'})"
-    )
-    for c in result["cells"]:
+    for name, part in result.items():
+        intended = sum(row["intended"] for row in part["rows"])
         console.print(
-            f"  {c['voice']:<10} {c['noise']:<10} WER {c['word_error_rate']:.1%} (median {c['median_word_error_rate']:.1%}), "
-            f"intended {c['intended']} ({c['intended_rate']:.0%}), asked back {c['asked_back']}, "
-            f"applied wrong {c['applied_wrong']}, proposed wrong {c['proposed_wrong']}, not caught {c['not_caught']}",
-            highlight=False,
-        )
-    for p in result["not_for_me"]:
-        console.print(
-            f"  not meant for the robot, {p['voice']}: {p['utterances']} utterances, applied {p['applied']}, "
-            f"asked {p['asked']}, answered {p['answered']}, not caught {p['not_caught']}",
-            highlight=False,
+            f"[bold]{name}[/] ({part['sentences']} sentences, {voice}): word error rate {part['word_error_rate']:.1%}, "
+            f"intended reading {intended} ({part['rule_accuracy']:.0%}), applied at once {part['applied_at_once']}, "
+            f"applied and wrong {part['applied_wrong']}; {part['median_ms_per_utterance']} ms per utterance "
+            f"(real-time factor {part['real_time_factor']})"
         )
 
 

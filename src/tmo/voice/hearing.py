@@ -27,17 +27,10 @@ class HearingStopped(ListenError):
 
 
 class HearingProcess:
-    """`Recognizer(sentences, vocabulary, lexicon)` in a child process, started on the first
-    recording (tmo.voice.listen.sources gives the three)."""
+    """`Recognizer(sentences, vocabulary)` in a child process, started on the first recording."""
 
-    def __init__(
-        self,
-        sentences: list[tuple[str, float]],
-        vocabulary: set[str],
-        lexicon: Any = None,
-        timeout: float = TIMEOUT,
-    ):
-        self._sources = (list(sentences), sorted(vocabulary), lexicon)
+    def __init__(self, sentences: list[tuple[str, float]], vocabulary: set[str], timeout: float = TIMEOUT):
+        self._sources = (list(sentences), sorted(vocabulary))
         self.timeout = timeout
         self._turn = threading.Lock()
         self._child: Any = None
@@ -93,12 +86,12 @@ def _end(child: Any, pipe: Any) -> None:
         child.join(timeout=5)
 
 
-def _serve(pipe: Any, sentences: list[tuple[str, float]], vocabulary: list[str], lexicon: Any) -> None:
+def _serve(pipe: Any, sentences: list[tuple[str, float]], vocabulary: list[str]) -> None:
     """The child: build the recognizer, then hear each WAV sent until the pipe closes."""
     from tmo.voice.listen import Recognizer
 
     try:
-        recognizer: Recognizer | None = Recognizer(sentences, vocabulary, lexicon)
+        recognizer: Recognizer | None = Recognizer(sentences, vocabulary)
         unavailable = ""
     except ListenError as error:  # no pocketsphinx, or nothing it can pronounce: said to every caller
         recognizer, unavailable = None, str(error)

@@ -35,8 +35,6 @@ from tmo.voice.language_model import arpa
 from tmo.voice.wav import MAX_FILE_BYTES, MAX_SECONDS, WavError, parse_header
 
 RATE = 16000  # what the bundled acoustic model was trained on
-LEVEL = 0.25  # of full scale: the level the loudest parts of an utterance are brought to
-NBEST = 20  # distinct hypotheses read and pooled (tmo.voice.nbest)
 DITHER_SEED = 0  # the same dither for every utterance: the same WAV is always heard the same way
 # pocketsphinx's options beyond its defaults: wider search beams (its defaults prune paths that
 # would win: on the labelled set, 77% of intended readings with them, 82% without; ~2x the time).
@@ -53,9 +51,7 @@ class Heard:
     confidence: float  # the posterior probability of those words, 0 to 1
     seconds: float  # how long the utterance was
     speech: bool = True  # False: no speech in it (silence, noise, a tone), and it was not decoded
-    why: str = ""  # when there was no speech, what there was instead; when words were not caught, the reply
-    readings: int = 0  # distinct readings among the n-best (0: not read, or no reader)
-    best: str = ""  # the decoder's likeliest words, whether or not they were taken (for measuring)
+    why: str = ""  # when there was no speech, what there was instead
 
     def record(self) -> dict[str, Any]:
         record = {
@@ -64,9 +60,7 @@ class Heard:
             "seconds": round(self.seconds, 2),
             "speech": self.speech,
         }
-        if not self.speech:
-            return {**record, "no_speech": self.why}
-        return {**record, "not_caught": self.why} if self.why else record
+        return record if self.speech else {**record, "no_speech": self.why}
 
 
 def recognizer_library() -> Any:
@@ -112,17 +106,6 @@ def _file_bytes(path: Path) -> bytes:
         raise ListenError(f"{path} is a folder, not an audio file") from None
 
 
-def levelled(samples: np.ndarray) -> np.ndarray:
-    """`samples` scaled so that their loudest parts (the 99.5th percentile of the magnitude) sit
-    at LEVEL of full scale: the decoder then hears a quiet and a loud speaker alike."""
-    x = np.asarray(samples, dtype=np.float64)
-    x = x - x.mean() if len(x) else x
-    peak = float(np.percentile(np.abs(x), 99.5)) if len(x) else 0.0
-    if peak < 1.0:
-        return np.asarray(samples, dtype=np.int16)
-    return np.clip(np.round(x * (LEVEL * 32767 / peak)), -32768, 32767).astype(np.int16)
-
-
 def dithered(samples: np.ndarray) -> np.ndarray:
     """`samples` with every exact zero replaced by -1, 0 or +1 from a fixed seed: digital silence
     becomes the quietest noise, the same for every utterance of the same length."""
@@ -148,24 +131,25 @@ def spoken_words(sentence: str) -> list[str]:
     return re.sub(r"[^a-z' ]", " ", sentence.lower()).split()
 
 
-def sources(interpreter: Any) -> tuple[list[tuple[str, float]], set[str], Any]:
-    """The weighted sentences and the vocabulary a recognizer for `interpreter` is built from,
-    and the lexicon its hypotheses are read with (None: they are not read): for the directive
-    reader, sentences of its grammar and sentences people said with the task's names
-    (tmo.voice.reading_model); for an older interpreter, its forms."""
+def sources(interpreter: Any) -> tuple[list[tuple[str, float]], set[str]]:
+    """The weighted sentences and the vocabulary a recognizer for `interpreter` is built from:
+    the kitchen's lexicon's forms, a task lexicon's, or a phrasebook's."""
     from tmo.language.words import Lexicon as TaskLexicon
     from tmo.voice import forms
 
     lexicon = getattr(interpreter, "lexicon", None)
     if isinstance(lexicon, TaskLexicon):  # the directive reader
-        from tmo.voice.reading_model import reading_sources
-
-        sentences, vocabulary = reading_sources(interpreter)
-        return sentences, vocabulary, lexicon
+        if lexicon.sentence_forms is not None:
+            sentences, vocabulary = lexicon.sentence_forms()
+            return list(sentences), set(vocabulary)
+        made = forms.task_lexicon_forms(lexicon)
+        # the words of its forms and names, not every word the reader knows: a wider floor
+        # of single words makes the recognizer hear more of them where there are none
+        return list(made), {w for sentence, _ in made for w in sentence.split()} | set(lexicon.words())
     if hasattr(interpreter, "lexicon"):
-        return list(forms.lexicon_forms(interpreter.lexicon)), set(interpreter.known_words), None
+        return list(forms.lexicon_forms(interpreter.lexicon)), set(interpreter.known_words)
     if hasattr(interpreter, "book"):
-        return list(forms.phrasebook_forms(interpreter.book)), set(interpreter.known), None
+        return list(forms.phrasebook_forms(interpreter.book)), set(interpreter.known)
     raise ListenError(f"no sentence forms are known for a {type(interpreter).__name__}")
 
 
@@ -187,17 +171,9 @@ def _model_file(sentences: list[tuple[str, float]], vocabulary: list[str]) -> Pa
 
 class Recognizer:
     """pocketsphinx, with a trigram model of `sentences` and every word of `vocabulary` (words
-    the acoustic model's dictionary cannot pronounce are left out, and listed in `unheard`).
-    With a `lexicon`, the n-best hypotheses are read by its reader and what is heard is decided
-    by what they read as (tmo.voice.nbest); without one, the best hypothesis and its posterior."""
+    the acoustic model's dictionary cannot pronounce are left out, and listed in `unheard`)."""
 
-    def __init__(
-        self,
-        sentences: Iterable[tuple[str, float]],
-        vocabulary: Iterable[str] = (),
-        lexicon: Any = None,
-        context: Any = None,
-    ):
+    def __init__(self, sentences: Iterable[tuple[str, float]], vocabulary: Iterable[str] = ()):
         ps = recognizer_library()
         probe = ps.Decoder(samprate=RATE, lm=None)
         said = [(s, w) for s, w in ((" ".join(spoken_words(x)), w) for x, w in sentences) if s]
@@ -208,19 +184,11 @@ class Recognizer:
         if not heard:
             raise ListenError("none of the task's sentences can be pronounced by the recognizer's dictionary")
         self.decoder = ps.Decoder(samprate=RATE, lm=str(_model_file(heard, sorted(known))), **DECODER)
-        self.reader = None
-        if lexicon is not None:
-            from tmo.language.reader import Reader
-
-            self.reader = Reader(lexicon)
-        self.context = context
 
     @classmethod
-    def for_interpreter(cls, interpreter: Any, context: Any = None) -> Recognizer:
-        """The recognizer for a session's interpreter; its hypotheses read in `context` (the
-        rules in force, for removals; None: none)."""
-        sentences, vocabulary, lexicon = sources(interpreter)
-        return cls(sentences, vocabulary, lexicon, context)
+    def for_interpreter(cls, interpreter: Any) -> Recognizer:
+        """The recognizer for a session's interpreter: the kitchen's (a lexicon) or a phrasebook's."""
+        return cls(*sources(interpreter))
 
     def transcribe(self, samples: np.ndarray) -> Heard:
         """One utterance, 16 kHz mono 16-bit samples; without speech in it, nothing is heard."""
@@ -230,51 +198,19 @@ class Recognizer:
             return Heard("", 0.0, len(pcm) / RATE, speech=False, why=found.why)
         return self.decode(pcm)
 
-    def hypotheses(self, samples: np.ndarray) -> list[tuple[str, float]]:
-        """The distinct n-best hypotheses of `samples` with their path scores, best first."""
-        pcm = dithered(levelled(samples))
+    def decode(self, samples: np.ndarray) -> Heard:
+        """What the recognizer hears in `samples`, speech or not (transcribe checks first)."""
+        pcm = dithered(samples)
         # Feature extraction adapts as it hears (cepstral mean normalisation): it starts afresh,
         # so what is heard does not depend on what was heard before.
         self.decoder.reinit_feat()
         self.decoder.start_utt()
         self.decoder.process_raw(pcm.tobytes(), full_utt=True)
         self.decoder.end_utt()
-        best = self.decoder.hyp()
-        if best is None or not best.hypstr.split():
-            return []
-        logmath = self.decoder.get_logmath()
-        seen: dict[str, float] = {}
-        for n, hypothesis in enumerate(self.decoder.nbest()):
-            if hypothesis is None:  # the lattice had no more paths
-                break
-            text = " ".join(hypothesis.hypstr.split())
-            if text and text not in seen:
-                seen[text] = float(logmath.log(hypothesis.score))
-            if len(seen) >= NBEST or n >= 10 * NBEST:
-                break
-        top = " ".join(best.hypstr.split())
-        if top not in seen:  # the n-best may miss the best path itself; it leads
-            seen = {top: max(seen.values(), default=0.0), **seen}
-        return sorted(seen.items(), key=lambda kv: -kv[1])
-
-    def decode(self, samples: np.ndarray) -> Heard:
-        """What the recognizer hears in `samples`, speech or not (transcribe checks first)."""
-        seconds = len(samples) / RATE
-        hypotheses = self.hypotheses(samples)
-        if not hypotheses:
-            return Heard("", 0.0, seconds)
-        if self.reader is None:
-            best = self.decoder.hyp()
-            top = hypotheses[0][0]
-            return Heard(top, min(max(float(best.prob), 0.0), 1.0), seconds, best=top)
-        from tmo.voice.nbest import agree
-
-        agreement = agree(hypotheses, lambda text: self.reader.interpret(text, self.context))
-        top = hypotheses[0][0]
-        if agreement.verdict() != "heard":
-            return Heard("", 0.0, seconds, why=agreement.reply(), readings=agreement.readings, best=top)
-        share = min(max(agreement.share, 0.0), 1.0)
-        return Heard(agreement.text, share, seconds, readings=agreement.readings, best=top)
+        hypothesis = self.decoder.hyp()
+        text = " ".join(hypothesis.hypstr.split()) if hypothesis is not None else ""
+        confidence = float(hypothesis.prob) if hypothesis is not None and text else 0.0
+        return Heard(text, min(max(confidence, 0.0), 1.0), len(pcm) / RATE)
 
     def transcribe_wav(self, source: str | Path | bytes) -> Heard:
         return self.transcribe(read_wav(source))
@@ -335,9 +271,10 @@ def hear(session: Any, heard: Heard) -> dict[str, Any]:
     """What was heard, to a session: the words go in as its input, with their confidence; an
     utterance with no words in it (or no speech at all) changes nothing and is not journaled."""
     if not heard.text:
-        if not heard.speech:
-            kind, reply = "no_speech", NO_SPEECH.format(why=heard.why)
-        else:  # no words, or words that read as nothing sure (tmo.voice.nbest)
-            kind, reply = ("not_caught", heard.why) if heard.why else ("not_heard", NOTHING_HEARD)
-        return {"input": "", "heard": heard.record(), "understood": {"kind": kind}, "reply": reply}
+        return {
+            "input": "",
+            "heard": heard.record(),
+            "understood": {"kind": "not_heard" if heard.speech else "no_speech"},
+            "reply": NOTHING_HEARD if heard.speech else NO_SPEECH.format(why=heard.why),
+        }
     return session.handle(heard.text, heard.confidence)
