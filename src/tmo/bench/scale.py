@@ -284,13 +284,16 @@ def plot(result: dict[str, Any], path: str) -> None:
     size_colors = plt.cm.plasma(np.linspace(0.0, 0.8, len(sizes)))
     for color, n in zip(size_colors, sizes, strict=True):
         line = row(actions=n, masks="new")
-        first = line[0]["decision_us"]
-        xs, ys = [c["overlays"] for c in line], [c["decision_us"] - first for c in line]
+        # each cell in units of its own floor, timed beside it, times the size's median floor:
+        # the machine's slow phases, which fall on a cell's decision and floor alike, cancel
+        floor_us = float(np.median([c["floor_us"] for c in line]))
+        costs = [c["ratio_to_floor"] * floor_us for c in line]
+        xs, ys = [c["overlays"] for c in line], [cost - costs[0] for cost in costs]
         by_overlays.plot(xs, ys, "-", marker="o", color=color, label=f"{n:,} actions")
     by_overlays.set(
         xlabel="overlays",
         ylabel="µs added to the one-transfer stack",
-        title="cost against overlays (new masks)",
+        title="cost against overlays (new masks, scaled by the floor)",
     )
     by_overlays.legend(fontsize=7)
     figure.suptitle(f"tmo bench scale: one decision, median of {result['runs']} runs")
