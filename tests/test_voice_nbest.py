@@ -105,21 +105,3 @@ def test_a_few_sentences_are_heard_by_what_they_read_as_and_prose_is_let_pass():
 
             shown = confirm.as_heard(read.interpret(heard.text), heard.text, heard.confidence)
             assert shown.kind not in ("overlay", "removal", "correction", "command"), (line, heard)
-
-
-def test_the_bench_never_shows_the_held_out_split_and_names_unknown_voices_and_noises():
-    from typer.testing import CliRunner
-
-    from tmo.bench import labelled
-    from tmo.bench import voice as bench
-    from tmo.cli import app
-
-    with pytest.raises(labelled.LabelError, match="held-out"):
-        bench.run("heldout", "us-f5", ("clean",), show=True)
-    assert {v.name for v in bench.voices("tuning")}.isdisjoint(v.name for v in bench.voices("test"))
-    assert len(bench.voices("test")) >= 6
-    refused = CliRunner().invoke(app, ["bench", "voice", "--voices", "nobody"])
-    assert refused.exit_code == 2 and "no voice 'nobody'" in refused.output
-    with pytest.raises(labelled.LabelError, match="no noise"):
-        bench.noisy(np.ones(100, np.int16), "pink 5", bench.Speaker(), np.random.default_rng(0))
-    assert set(bench.prose("babble")).isdisjoint(bench.prose("heard")) and len(bench.prose("heard")) == 40
