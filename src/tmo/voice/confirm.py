@@ -2,11 +2,9 @@
 rules (add one, take one back, correct the robot) is applied only when the recognizer is sure of
 the words; otherwise it is asked back, quoting what was heard. Questions are answered either way.
 
-The confidence of words heard by the directive reader's recognizer is the share of the n-best
-that read as the same thing (tmo.voice.nbest), and words whose best reading falls far below the
-bar never reach here ("I didn't catch that"). MIN_CONFIDENCE was first chosen on the recognizer's
-posterior (a misheard sentence was heard with up to 0.39); with the n-best's share, the tuning
-voices' readings applied at or above it were never wrong (docs/session.md).
+MIN_CONFIDENCE was chosen on espeak-ng's voice reading the labelled directive set (docs/session.md):
+a misheard sentence was heard with confidence up to 0.39 ("never add any sodium" for "never add any
+sugar"), so the bar leaves a margin above that; it costs a question for most sentences.
 """
 
 from __future__ import annotations
