@@ -168,6 +168,23 @@ def test_a_session_journals_what_it_heard_and_asks_again_for_a_misheard_yes(mode
 
 
 @needs_speech
+def test_spoken_directives_are_heard_and_read_as_intended():
+    """The issue's measure: espeak-ng says the case studies' directives and a dozen sentences of
+    the labelled set (every tenth); docs/session.md has the figures over the whole set."""
+    from tmo.bench import voice
+
+    cases = voice.measure(voice.case_study_sentences())
+    assert cases["sentences"] == 10 and cases["rule_accuracy"] >= 0.8, cases["rows"]
+    assert cases["word_error_rate"] < 0.1
+    more = voice.measure(voice.labelled_sentences(every=10))
+    assert more["sentences"] == 12
+    rows = cases["rows"] + more["rows"]
+    assert sum(r["intended"] for r in rows) >= 0.8 * len(rows), [r for r in rows if not r["intended"]]
+    # What was misheard was asked back, never applied.
+    assert not any(r["applied_wrong"] for r in rows), rows
+
+
+@needs_speech
 def test_tmo_session_listens_to_wav_files_and_script_recordings(model_dir, tmp_path):  # noqa: F811
     from tmo.voice.speak import say
 
@@ -192,12 +209,17 @@ def test_tmo_session_listens_to_wav_files_and_script_recordings(model_dir, tmp_p
     )
     assert result.exit_code == 0, result.output
     events = json.loads(out.read_text())["events"]
-    inputs = [e["input"] for e in events]
-    # heard as words that read as the same rule ("don't use …" or "not use …"): its likeliest wording
-    assert inputs[0] == "step" and "use anything with dairy" in inputs[1] and inputs[2] == "yes"
-    assert events[3]["understood"]["kind"] == "question"  # "what are the rules", in whatever words read so
-    assert 0 <= events[1]["heard"]["confidence"] <= 1 and f"heard: “{inputs[1]}”" in result.output
-    assert "not use anything with dairy" in events[3]["reply"]  # the rule, applied (at once or after the yes)
+    assert [e["input"] for e in events] == [
+        "step",
+        "don't use anything with dairy",
+        "yes",
+        "what are the rules",
+    ]
+    assert (
+        0 <= events[1]["heard"]["confidence"] <= 1
+        and "heard: “don't use anything with dairy”" in result.output
+    )
+    assert "not use anything with dairy" in events[3]["reply"]  # the rule, applied after the yes
     unheard = CliRunner().invoke(
         app, ["session", "--model", str(model_dir), "--listen", str(tmp_path / "x.wav")]
     )
@@ -215,7 +237,7 @@ def test_the_console_hears_a_recording_through_its_endpoint(model_dir, tmp_path)
     )
     wav = {"content-type": "audio/wav"}
     answer = client.post("/api/listen", content=(tmp_path / "dairy.wav").read_bytes(), headers=wav).json()
-    assert "use anything with dairy" in answer["event"]["input"]  # in the likeliest words that read so
+    assert answer["event"]["input"] == "don't use anything with dairy"
     assert answer["event"]["understood"]["kind"] in ("overlay", "proposal")
     speech = client.get(f"/api/speech/{answer['index']}")
     assert speech.status_code == 200 and speech.content[:4] == b"RIFF"
