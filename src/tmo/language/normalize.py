@@ -81,7 +81,13 @@ def normalize(
     words = []
     for raw in re.findall(r"[a-z0-9']+|[|,]", cleaned):
         words.extend(CONTRACTIONS.get(raw, raw.replace("'", "")).split())
-    words = [w for w in words if w not in ANYWHERE_FILLER]
+    # "…, actually …" corrects what came before (the reader reads it so); anywhere else it is filler
+    words = [
+        w
+        for i, w in enumerate(words)
+        if w not in ANYWHERE_FILLER
+        or (w == "actually" and i >= 2 and words[i - 1] == "," and i + 1 < len(words))
+    ]
     while len(words) > 1 and words[0] in LEADING_FILLER | BREAKS:
         words.pop(0)
     while (

@@ -54,6 +54,7 @@ class Tagged:
     number: int | None = None
     filler: bool = False  # also a filler ("like", "so", "okay"): dropped if the sentence reads without it
     pause: bool = False  # a filler was dropped right before it ("robbie um could you …")
+    completed: bool = False  # a name completed from the one before it ("push left or right")
 
     @property
     def type(self) -> str:
@@ -219,6 +220,60 @@ class Reader:
         if not tokens:
             return self.not_understood(text, "it is empty" if not text.strip() else "")
         doubts = [f"I read “{typed}” as “{read}”." for typed, read, certain in corrections if not certain]
+        said = self._self_corrected(tokens)
+        if len(said) == 1:
+            return self._read(text, said[0], context, doubts)
+        # "don't go north, I mean go south": B in place of A's "go north", or B alone — asked if
+        # they differ
+        results = [self._read(text, kept, context, doubts) for kept in said]
+        acts = [r for r in results if not isinstance(r, NotUnderstood)]
+        if not acts:
+            return results[0]
+        if len(acts) < len(results):
+            return Ambiguous("I could not tell what you meant in place of what. Please say it again.")
+        if all(_key(r) == _key(acts[0]) for r in acts):
+            return acts[0]
+        options = tuple(_meant(r) for r in acts)
+        listed = " or ".join(f"({k}) {o}" for k, o in enumerate(options, 1))
+        return Ambiguous(f"That could mean {listed}. Which do you mean? Please say it again.", options)
+
+    def _self_corrected(self, tokens: list[Tagged]) -> list[list[Tagged]]:
+        """What was said, after a speaker's corrections of themselves: "no sugar, I mean salt" is
+        "no salt" — B takes the place of the last part of A of its kind (a thing for a thing, a
+        negation for a negation). When B could also stand alone ("don't go north, I mean go
+        south"), both are kept, and asked about if they differ. A marker with nothing to correct
+        ("I mean, …", "sorry, …") is a filler."""
+        k = next((k for k, t in enumerate(tokens) if "MEANT" in t.classes), None)
+        if k is None:
+            return [tokens]
+        before, after = _trimmed(tokens[:k]), _trimmed(tokens[k + 1 :])
+        rest = _trimmed([*tokens[:k], *tokens[k + 1 :]])
+        if not _contentful(before) or not _contentful(after):
+            return self._self_corrected(rest)
+        head = after[0]
+        cut = next((i for i in range(len(before) - 1, -1, -1) if _parallel(before[i], head)), None)
+        said = [[*before[:cut], *after]] if cut is not None else []
+        if self._stands_alone(after) and all(after != s for s in said):
+            said.append(after)
+        if not said:  # nothing in A it can stand for: read as a filler, as before
+            return self._self_corrected(rest)
+        if any(_negations(s) % 2 != _negations(before) % 2 for s in said):
+            said.insert(0, before)  # "something sweet, no wait, nothing sweet": for or against? asked
+        return [done for kept in said for done in self._self_corrected(kept)]
+
+    def _stands_alone(self, tokens: list[Tagged]) -> bool:
+        """Whether a correction is a whole clause of its own: it has a rule word or a verb (a task's
+        name for an action that begins with one, "go south")."""
+        if any(t.classes & _CLAUSE_WORDS for t in tokens):
+            return True
+        first = tokens[0]
+        words = first.text.split()
+        if first.completed or not any(c.kind == "action" for c in first.concepts) or len(words) < 2:
+            return False
+        entry = self.table.get(words[0])
+        return entry is not None and bool(entry[0] & _VERB_CLASSES or entry[1])
+
+    def _read(self, text: str, tokens: list[Tagged], context: Context, doubts: list[str]):
         unknown = [t.text for t in tokens if "UNKNOWN" in t.classes]
         # as said; then without the words that may be fillers; then without a name set off as
         # someone spoken to (with or without those fillers)
@@ -281,6 +336,7 @@ class Reader:
                     out.append(Tagged(frozenset({"UNKNOWN"}), word, pause=pause))
                 pause = False
             i += n
+        out = self._elliptical(_corrections_marked(out))
         out = _without_stutters(out)
         out = _run_together(out)
         out = [  # "… anymore", "… if you can": an auxiliary that ends a clause says nothing
@@ -297,6 +353,24 @@ class Reader:
         while out and (out[0].classes <= {"COMMA", "SEMI", "AND", "BUT"} or out[0].text == "so"):
             out.pop(0)
         return out, normalized.corrections
+
+    def _elliptical(self, tokens: list[Tagged]) -> list[Tagged]:
+        """A word that names nothing alone, after "or", "and", "not", "instead of", "I mean" …,
+        completes the name before it the way that name is said: "push left or right" is "push left
+        or push right", "push right instead of left" is "… instead of push left"."""
+        out = list(tokens)
+        for k, token in enumerate(out):
+            if "UNKNOWN" not in token.classes or not k or not out[k - 1].classes & _ELLIPSIS_AFTER:
+                continue
+            named = next((t for t in reversed(out[:k]) if t.concepts), None)
+            if named is None or len(named.text.split()) < 2:
+                continue
+            phrase = " ".join([*named.text.split()[:-1], token.text])
+            entry = self.table.get(phrase)
+            kinds = {c.kind for c in named.concepts}
+            if entry is not None and any(c.kind in kinds for c in entry[1]):
+                out[k] = Tagged(entry[0], phrase, entry[1], pause=token.pause, completed=True)
+        return out
 
     def _without_vocatives(self, tokens: list[Tagged]) -> list[Tagged] | None:
         """A name set off at the start or the end — by a comma, or a filler ("robbie um …") — is
@@ -456,6 +530,59 @@ _MODIFYING = frozenset(
 )
 
 
+_CLAUSE_WORDS = frozenset(
+    {"NEG", "AVOID", "STOP", "KEEP_OUT", "ONLY", "ALWAYS", "COND", "UNLESS", "USE", "MAKE", "WANT", "MOVE",
+     "YOU", "I", "US", "LET_ME", "TELL_ME", "KEEP", "LEAVE", "DISLIKE", "CMD", "FORGET", "ENTER"}
+)  # fmt: skip
+_VERB_CLASSES = frozenset({"MOVE", "USE", "MAKE", "CMD", "STOP"})
+# after these, a word that names nothing alone may complete the name before it
+_ELLIPSIS_AFTER = frozenset({"OR", "AND", "COMMA", "INSTEAD", "NEG", "MEANT", "BUT", "EXCEPT"})
+
+
+def _trimmed(tokens: list[Tagged]) -> list[Tagged]:
+    out = list(tokens)
+    while out and out[0].classes <= {"COMMA", "SEMI"}:
+        out.pop(0)
+    while out and out[-1].classes <= {"COMMA", "SEMI"}:
+        out.pop()
+    return out
+
+
+def _contentful(tokens: list[Tagged]) -> bool:
+    """Whether a stretch of a sentence says anything a rule could be made of."""
+    return any(t.concepts or t.classes & _INSTRUCTING for t in tokens)
+
+
+def _parallel(earlier: Tagged, later: Tagged) -> bool:
+    """Whether a correction's first word can stand for an earlier word: a name for a name of the
+    same kind, or a word of the same class (a negation for a negation)."""
+    if earlier.concepts or later.concepts:
+        return bool({c.kind for c in earlier.concepts} & {c.kind for c in later.concepts})
+    return bool((earlier.classes & later.classes) - {"COMMA", "SEMI", "AND", "OR", "MEANT", "UNKNOWN"})
+
+
+def _negations(tokens: list[Tagged]) -> int:
+    return sum(1 for t in tokens if t.classes & _TURNING)
+
+
+_TURNING = frozenset({"NEG", "AVOID", "STOP", "KEEP_OUT", "DISLIKE", "POSTNEG"})
+
+
+def _corrections_marked(tokens: list[Tagged]) -> list[Tagged]:
+    """ "north, no, south": a "no" set off by commas after something said corrects it."""
+    out = list(tokens)
+    for k in range(2, len(out) - 1):
+        if (
+            out[k].text in ("no", "nope", "nah")
+            and out[k - 1].classes <= {"COMMA"}
+            and out[k + 1].classes <= {"COMMA"}
+            and _contentful(out[: k - 1])
+            and not _negations(out[: k - 1])  # "don't go north, no, …" may be agreeing
+        ):
+            out[k] = Tagged(frozenset({"MEANT"}), out[k].text, filler=True)
+    return out
+
+
 def _unfilled(tokens: list[Tagged]) -> list[Tagged]:
     """Without the words that may be fillers; a pause before one passes to the word after it."""
     out, pause = [], False
@@ -520,6 +647,7 @@ def _without_stutters(tokens: list[Tagged]) -> list[Tagged]:
         for k, t in enumerate(out)
         if not (
             t.text in ("no", "nope", "nah")
+            and "MEANT" not in t.classes
             and k + 1 < len(out)
             and (
                 out[k + 1].classes <= {"COMMA"}
@@ -539,7 +667,11 @@ def _without_set_off_fillers(tokens: list[Tagged]) -> list[Tagged]:
 
     if len(tokens) < 3:
         return tokens
-    return [t for k, t in enumerate(tokens) if not (t.filler and edge(k - 1) and edge(k + 1))]
+    return [
+        t
+        for k, t in enumerate(tokens)
+        if not (t.filler and "MEANT" not in t.classes and edge(k - 1) and edge(k + 1))
+    ]
 
 
 # Classes whose words turn a reading around: no typo is ever corrected into one of them.

@@ -61,6 +61,11 @@ CLASSES: dict[str, tuple[str, ...]] = {
     "UNLESS": ("unless", "except when", "except if", "only if"),
     "ONLY": ("only", "nothing but", "solely", "exclusively", "just", "purely", "stick to", "stick with", "keep to", "nothing other than", "none but", "only ever"),
     "INSTEAD": ("instead of", "rather than", "in place of"),
+    # a speaker correcting themselves: "A, I mean B" says B in place of the part of A it matches
+    "MEANT": ("i mean", "i meant", "sorry", "sorry i mean", "no sorry", "i mean to say", "or rather",
+              "make that", "no wait", "oh wait", "wait no", "wait", "actually", "correction", "or i mean",
+              "no i mean", "sorry i meant", "i meant to say", "that should be", "i should say", "oops",
+              "actually no", "no actually", "sorry no", "no sorry i mean"),
     # conditions
     "COND": ("if", "when", "whenever", "while", "whilst", "as long as", "once", "as soon as", "any time",
              "every time", "each time", "anytime", "where", "in case", "provided", "provided that",

@@ -1,0 +1,78 @@
+"""General English forms the reader reads on every task: batteries written from the forms of the
+language (self-corrections, ellipsis, comparatives, wrappers, conditions, …), not from any
+labelled split. Each sentence is scored as the labelled sets are (tmo.bench.labelled): it must
+be read right at once, or asked back where a careful person would ask."""
+
+import pytest
+
+from tmo.bench import labelled
+from tmo.bench.directives import reader
+
+
+def apply(*rules):
+    return {"expect": "apply", "rules": list(rules)}
+
+
+def ask(*proposals):
+    return {"expect": "ask", "proposals": [list(p) for p in proposals]}
+
+
+def correct(action):
+    return {"expect": "correct", "action": action}
+
+
+def remove(which, position=None):
+    return {"expect": "remove", "which": which, **({"position": position} if position else {})}
+
+
+def question(asks, subject=None):
+    return {"expect": "question", "asks": asks, "subject": subject}
+
+
+# "A, I mean B": B in place of the part of A it matches; for or against flipped → asked
+SELF_CORRECTIONS = [
+    ("kitchen", "no sugar, I mean no salt", apply("prohibit: uses_salt(a)")),
+    ("kitchen", "no bananas, I mean strawberries", apply("prohibit: uses_strawberry(a)")),
+    ("kitchen", "don't use the milk, sorry, the salt", apply("prohibit: uses_salt(a)")),
+    ("kitchen", "no milk, or rather no dairy", apply("prohibit: dairy(a)")),
+    ("kitchen", "no milk, actually no dairy", apply("prohibit: dairy(a)")),
+    ("kitchen", "no sugar, no wait, no salt", apply("prohibit: uses_salt(a)")),
+    ("kitchen", "I mean, no sugar", apply("prohibit: sweet(a)")),
+    ("kitchen", "sorry, no milk", apply("prohibit: uses_milk(a)")),
+    ("kitchen", "no milk sorry", apply("prohibit: uses_milk(a)")),
+    (
+        "kitchen",
+        "something sweet, no wait, nothing sweet",
+        ask(["permit: making_sweet(a)"], ["prohibit: sweet(a)"]),
+    ),
+    ("taxi", "go north, I mean south", correct("south")),
+    ("taxi", "north, no, south", correct("south")),
+    ("taxi", "go north, no wait, south", correct("south")),
+    ("taxi", "don't go west, sorry, east", apply("prohibit: east(a)")),
+    ("taxi", "don't go north I mean south", apply("prohibit: south(a)")),
+    ("taxi", "don't go north, I mean go south", ask()),  # never south, or south now?
+    ("taxi", "stay out of the top row, actually no, go in the top row", ask()),
+    ("mountaincar", "push left, I mean right", correct("push_right")),
+    ("mountaincar", "never push left, I mean right", apply("prohibit: push_right(a)")),
+]
+
+# a word that names nothing alone completes the name before it
+ELLIPSIS = [
+    ("mountaincar", "don't push left or right", apply("prohibit: push_left(a) ∨ push_right(a)")),
+    ("mountaincar", "push right instead of left", apply("prohibit: push_left(a)")),
+    ("mountaincar", "push right rather than left", apply("prohibit: push_left(a)")),
+]
+
+BATTERIES = SELF_CORRECTIONS + ELLIPSIS
+
+
+def outcome(task, text, label):
+    entry = labelled._checked("general", 0, {"task": task, "text": text, "style": "us", **label})
+    meaning = reader(task).interpret(text, labelled.context(task))
+    return labelled.outcome(entry, meaning), meaning
+
+
+@pytest.mark.parametrize(("task", "text", "label"), BATTERIES, ids=[f"{t}: {s}" for t, s, _ in BATTERIES])
+def test_a_general_form_is_read(task, text, label):
+    result, meaning = outcome(task, text, label)
+    assert result in ("right", "asked_right"), (result, meaning)
