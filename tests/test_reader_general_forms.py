@@ -63,7 +63,22 @@ ELLIPSIS = [
     ("mountaincar", "push right rather than left", apply("prohibit: push_left(a)")),
 ]
 
-BATTERIES = SELF_CORRECTIONS + ELLIPSIS
+# the task's names as they are also said: without articles, a state's verb in its other forms, the
+# one acted on between the verb and the rest, or after the action
+NAMES_AS_SAID = [
+    ("mountaincar", "Kindly do not accelerate to the left when car is on right hill",
+     apply("prohibit: on_right_hill(s) → push_left(a)")),
+    ("mountaincar", "don't push left when it moves left", apply("prohibit: moving_left(s) → push_left(a)")),
+    ("mountaincar", "push right when the car rolls right", apply("permit: moving_right(s) → push_right(a)")),
+    ("mountaincar", "push the car to the left if it is on the left slope",
+     apply("permit: on_left_hill(s) → push_left(a)")),
+    ("taxi", "don't go north when you carry passenger", apply("prohibit: carrying(s) → north(a)")),
+    ("taxi", "don't go in left column", apply("prohibit: enters_left_column(s, a)")),
+    ("taxi", "do not pick up anyone unless you're at a stand", apply("prohibit: ¬at_stand(s) → pickup(a)")),
+    ("taxi", "only pick up passengers at the stands", apply("prohibit: ¬at_stand(s) → pickup(a)")),
+]  # fmt: skip
+
+BATTERIES = SELF_CORRECTIONS + ELLIPSIS + NAMES_AS_SAID
 
 
 def outcome(task, text, label):

@@ -162,6 +162,8 @@ class Reader:
         self.names = frozenset(lexicon.words())
         self.spellings = {**wc.SPELLINGS, **lexicon.spellings}
         self.inflections = inflections(self.known_words)
+        # who an action is done to or with, between its verb and the rest ("push the car left")
+        self.objects = wc.OBJECTS | {" ".join(a.lower().split()) for a in lexicon.agent}
 
     # -- building ---------------------------------------------------------------------------------
 
@@ -185,6 +187,10 @@ class Reader:
             for phrase in phrases:
                 classes.setdefault(phrase, set()).add(name)
         concepts: dict[str, tuple[Concept, ...]] = dict(self.lexicon.phrases)
+        taken = {*classes, *wc.IGNORED, *wc.FILLERS, *concepts}
+        for phrase, named in _said_variants(concepts).items():
+            if phrase not in taken:
+                concepts[phrase] = named
         for phrase, named in concepts.items():
             kinds = {"STATE" if c.kind == "condition" else "NAME" for c in named}
             classes.setdefault(phrase, set()).update(kinds)
@@ -305,7 +311,7 @@ class Reader:
         )
         # hesitations go first, so that "push um right" is "push right"; the pause stays marked
         words, paused = [], set()
-        for word in _particles_joined(list(normalized.words), self.table):
+        for word in _particles_joined(list(normalized.words), self.table, self.objects):
             if word in wc.HESITATIONS:
                 paused.add(len(words))
             else:
@@ -598,21 +604,78 @@ def _unfilled(tokens: list[Tagged]) -> list[Tagged]:
 _COMMA = Tagged(frozenset({"COMMA"}), ",")
 
 
-def _particles_joined(words: list[str], table: dict) -> list[str]:
-    """ "pick anyone up", "drop them off": a phrasal verb of the task's, with its object between the
-    verb and the particle, read as the verb and the particle (the object is who it is done to)."""
+def _particles_joined(words: list[str], table: dict, objects: frozenset[str] = wc.OBJECTS) -> list[str]:
+    """ "pick anyone up", "drop them off", "push the car to the left": a phrase of the task's, with
+    its object between the verb and the rest, read as the verb and the rest (the object is who it
+    is done to). So is an object after the whole phrase ("pick up passengers")."""
     out, k = [], 0
     while k < len(words):
-        for size in (2, 1):
-            phrase = f"{words[k]} {words[k + size + 1]}" if k + size + 1 < len(words) else ""
-            if phrase in table and " ".join(words[k + 1 : k + 1 + size]) in wc.OBJECTS:
+        for size, tail in ((2, 3), (2, 2), (2, 1), (1, 3), (1, 2), (1, 1)):
+            if k + size + tail >= len(words) or " ".join(words[k + 1 : k + 1 + size]) not in objects:
+                continue
+            phrase = " ".join([words[k], *words[k + size + 1 : k + size + 1 + tail]])
+            if phrase in table and table[phrase][1]:
                 out += phrase.split()
-                k += size + 2
+                k += size + 1 + tail
                 break
         else:
             out.append(words[k])
             k += 1
+    return _objects_after(out, table, objects)
+
+
+def _objects_after(words: list[str], table: dict, objects: frozenset[str]) -> list[str]:
+    """ "pick up passengers", "drop off anyone": who an action of two words or more is done to,
+    said after it, says nothing more than the action."""
+    out, k = [], 0
+    while k < len(words):
+        out.append(words[k])
+        k += 1
+        for n in (3, 2):
+            if len(out) >= n and (entry := table.get(" ".join(out[-n:]))) and entry[1]:
+                if any(c.kind == "action" for c in entry[1]):
+                    for size in (2, 1):
+                        if " ".join(words[k : k + size]) in objects and " ".join(words[k : k + size]) != "it":
+                            k += size
+                            break
+                break
     return out
+
+
+def _said_variants(phrases: dict[str, tuple[Concept, ...]]) -> dict[str, tuple[Concept, ...]]:
+    """How the task's names are also said: without their articles ("when car is on right hill",
+    "with passenger"), and a state's "-ing" phrase with the verb's other forms ("when you carry
+    a passenger", "when it moves left")."""
+    out: dict[str, tuple[Concept, ...]] = {}
+    for phrase, named in phrases.items():
+        words = phrase.split()
+        said = [(words, named)]
+        if any(c.kind == "condition" for c in named) and words[0].endswith("ing") and len(words[0]) > 5:
+            states = tuple(c for c in named if c.kind == "condition")
+            said += [([verb, *words[1:]], states) for verb in _verb_forms(words[0])]
+        for k, (form, meant) in enumerate(said):
+            bare = [w for w in form if w not in ("the", "a", "an")]
+            if k:
+                out.setdefault(" ".join(form), meant)
+            if len(bare) >= 2 and len(bare) < len(form):
+                out.setdefault(" ".join(bare), meant)
+    return out
+
+
+def _verb_forms(gerund: str) -> list[str]:
+    """ "carrying" → carry, carries; "moving" → move, moves; "hitting" → hit, hits."""
+    stem, vowels = gerund[:-3], "aeiou"
+    if len(stem) >= 3 and stem[-1] == stem[-2] and stem[-1] not in "ls":
+        stem = stem[:-1]
+    elif len(stem) >= 3 and stem[-1] not in vowels + "wxy" and stem[-2] in vowels and stem[-3] not in vowels:
+        stem += "e"
+    if stem.endswith(("s", "sh", "ch", "x", "o")):
+        third = stem + "es"
+    elif stem.endswith("y") and stem[-2:-1] not in tuple(vowels):
+        third = stem[:-1] + "ies"
+    else:
+        third = stem + "s"
+    return [stem, third]
 
 
 def _run_together(tokens: list[Tagged]) -> list[Tagged]:
