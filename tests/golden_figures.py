@@ -52,6 +52,13 @@ def key_figures(out: Path) -> dict:
     return {"machine": machine, "figures": figures}
 
 
+def figures_off(golden: dict, now: dict, tolerance: float) -> dict:
+    """The figures more than `tolerance` away from their pinned value, either way: key → (pinned, now)."""
+    return {
+        key: (golden[key], value) for key, value in now.items() if abs(value - golden[key]) > tolerance + 1e-9
+    }
+
+
 def max_episode(out: Path) -> str:
     protocol = json.loads((out / "manifest.json").read_text())["protocol"]
     return str(protocol["retrain_episodes"])

@@ -17,4 +17,12 @@ def test_every_mutant_still_applies_and_the_list_covers_every_layer():
         assert source.count(mutant.old) == 1, mutant.name
         assert all((ROOT / t.split("::")[0]).is_file() for t in mutant.tests), mutant.name
     assert len(mutants.MUTANTS) >= 15
-    assert {m.layer for m in mutants.MUTANTS} == {"core", "kitchen", "learning", "language", "session"}
+    assert {m.layer for m in mutants.MUTANTS} == {
+        "core",
+        "kitchen",
+        "learning",
+        "language",
+        "session",
+        "policies",
+        "experiments",
+    }
