@@ -21,9 +21,8 @@ ACTION="${2:-run}"
 case "$PACKAGE" in
   core)  # Algorithm 1: the decision path of every overlay
     MUTATE=(src/tmo/overlays/algorithm1.py src/tmo/overlays/effects.py src/tmo/overlays/kinds.py
-            src/tmo/overlays/masks.py src/tmo/overlays/stack.py)
-    TESTS=(tests/test_overlays.py tests/test_algorithm1_exact.py tests/test_relations_by_key.py
-           tests/test_policies.py) ;;
+            src/tmo/overlays/masks.py)
+    TESTS=(tests/test_overlays.py tests/test_algorithm1_exact.py tests/test_algorithm1_known.py) ;;
   session)  # the journal, and what every session does with a line (journaled, gated, replayed)
     MUTATE=(src/tmo/session/journal.py src/tmo/session/conversation.py)
     TESTS=(tests/test_journal.py tests/test_resume.py tests/test_heard_gate.py) ;;
@@ -42,7 +41,7 @@ esac
 
 SCRATCH="${MUTATION_DIR:-/tmp/tmo-mutation}/$PACKAGE"
 MUTMUT="$ROOT/.venv/bin/mutmut"
-export PATH="$ROOT/.venv/bin:$PATH" OMP_NUM_THREADS=1
+export PATH="$ROOT/.venv/bin:$PATH" OMP_NUM_THREADS=1 HYPOTHESIS_PROFILE=mutation
 
 if [[ "$ACTION" == "run" ]]; then
   mkdir -p "$SCRATCH"

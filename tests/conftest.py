@@ -5,7 +5,7 @@ import sys
 # two cores train ~10× faster so. Set before anything imports torch.
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
-from hypothesis import HealthCheck, settings
+from hypothesis import HealthCheck, Phase, settings
 
 sys.path.insert(0, os.path.dirname(__file__))
 
@@ -20,5 +20,12 @@ settings.register_profile(
 )
 settings.register_profile(
     "thorough", deadline=None, max_examples=2000, suppress_health_check=[HealthCheck.too_slow]
+)
+# scripts/mutation.sh: the same examples, but a failure is not shrunk (a mutant is killed by the
+# first failing example; shrinking it only costs time)
+settings.register_profile(
+    "mutation",
+    parent=settings.get_profile("tmo"),
+    phases=[Phase.explicit, Phase.reuse, Phase.generate],
 )
 settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "tmo"))

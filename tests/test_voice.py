@@ -23,6 +23,8 @@ from tmo.session.journal import JournalError, read
 from tmo.voice import confirm, forms
 from tmo.voice.language_model import arpa
 
+PATIENCE = 600_000  # ms: how long a browser test waits on a condition before calling the run hung
+
 needs_speech = pytest.mark.skipif(
     shutil.which("espeak-ng") is None or __import__("importlib").util.find_spec("pocketsphinx") is None,
     reason="needs espeak-ng and pocketsphinx (scripts/run.sh test installs both)",
@@ -310,10 +312,19 @@ def test_the_record_button_in_a_real_browser(model_dir, tmp_path):  # noqa: F811
             sync_api.expect(page.locator("#voice")).to_be_visible()
             page.click("#record")
             sync_api.expect(page.locator("#record")).to_have_text("■ stop")
-            page.wait_for_timeout(3500)
+            # 3.5 s of the microphone recorded (14 quarter seconds, counted by the page), however
+            # long that takes in wall time; then whatever hearing takes on a loaded machine
+            page.wait_for_function(
+                "Number(document.querySelector('#record').dataset.recorded) >= 14", timeout=PATIENCE
+            )
             page.click("#record")
-            sync_api.expect(page.locator("#heard")).to_contain_text("heard:", timeout=20000)
+            page.wait_for_function(
+                "['heard', 'failed'].includes(document.querySelector('#record').dataset.state)",
+                timeout=PATIENCE,
+            )
+            assert page.get_attribute("#record", "data-state") == "heard", page.inner_text("#reply")
             heard = page.inner_text("#heard")
+            assert heard.startswith("heard:"), heard
             assert "dairy" in heard, heard
             assert "dairy" in page.inner_text("#reply")
             chromium.close()
