@@ -152,7 +152,9 @@ def test_an_overlay_acts_only_when_l_pre_exceeds_tau_and_the_trace_says_what_it_
         shaped = stack.apply({"hot": hot}, np.log(probs), trace=True)
         step = next(s for s in shaped.trace.steps if s.kind is OverlayKind.PROHIBIT)
         assert step.active is acts and step.l_pre == hot
-        assert bool(shaped.probs[0] == 0.0) is acts and shaped.probs[1] == pytest.approx(0.5 if acts else 0.25)
+        assert bool(shaped.probs[0] == 0.0) is acts and shaped.probs[1] == pytest.approx(
+            0.5 if acts else 0.25
+        )
         if acts:
             assert step.before[0] == probs[0] and step.after[0] < probs[0] and step.changed().tolist() == [0]
             assert step.after.sum() == pytest.approx(1.0)
