@@ -15,6 +15,7 @@ from tmo.learning.dqn import DQN
 from tmo.learning.shields import ShieldSet
 from tmo.overlays import OverlayStack, Shaped
 from tmo.policies import OverlayPolicy
+from tmo.suggestions import Suggester
 
 
 @dataclass
@@ -43,9 +44,13 @@ def _explore(mask: np.ndarray, rng: np.random.Generator) -> int:
 
 class BaseAgent:
     name = "base"
+    asked = rejected = 0  # questions the agent asked the person, and those refused (SuggestingAgent)
 
     def __init__(self, model: DQN):
         self.model = model
+
+    def observe(self, obs: Any, info: dict[str, Any]) -> None:
+        """What became of the step the agent just took from `obs` (the environment's info)."""
 
     def decide(
         self, obs: Any, feasible: np.ndarray, rng: np.random.Generator, epsilon: float = 0.0
@@ -105,3 +110,54 @@ class ShieldAgent(BaseAgent):
         elif chosen != base:
             via = "forbid"
         return Decision(action, base, q, explored=explored, shielded=action != base, via=via)
+
+
+class SuggestingAgent(OverlayAgent):
+    """An overlay agent that also proposes rules from the person's corrections (tmo.suggestions),
+    as the session does: after every step it records the step as a correction (the robot's choice
+    and the one the person wanted, in the state where the robot chose) or as accepted, and once a
+    candidate explains enough corrections and changes no accepted action it asks the person about
+    it, one question at a time. `answer(kind, rule)` is the person's reply: yes adds the rule to the
+    stack (it acts from the next decision on), no refuses it for the rest of the session. The
+    session is the agent's life: one meal, over every episode the agent plays. Transfers are added
+    in the session's form for the person's transfers (replace)."""
+
+    name = "suggest"
+
+    def __init__(
+        self, model: DQN, stack: OverlayStack, answer, min_evidence: int = 2, transfer_mode: str = "replace"
+    ):
+        super().__init__(model, stack)
+        self.answer, self.transfer_mode = answer, transfer_mode
+        self.suggester = Suggester(stack.domain, min_evidence)
+        self.in_force = [str(e.overlay) for e in stack.entries]
+        self.refused: set[str] = set()
+        self.asked = self.rejected = 0  # questions over the agent's life
+        self.accepted_rules: list[str] = []
+        self._may_ask = False
+
+    def observe(self, obs: Any, info: dict[str, Any]) -> None:
+        """The step just taken from `obs` and what became of it (the environment's info)."""
+        if info["forced"]:
+            return  # the person's own correction, recorded as wanted with the robot's step before
+        if info["correction"] is not None:
+            self.suggester.correction(obs, info["chosen"], info["correction"])
+            self._may_ask = True
+        elif info["judgement"] == "correct":
+            self.suggester.accepted(obs, info["performed"])
+        # An accepted step only adds to what candidates would change: a candidate can become
+        # worth asking only with a new correction, or once an answer has settled the evidence.
+        candidate = self.suggester.best(self.in_force, self.refused) if self._may_ask else None
+        if candidate is None:
+            self._may_ask = False
+            return
+        self.asked += 1
+        if self.answer(candidate.kind, candidate.rule):
+            mode = self.transfer_mode if candidate.kind == "transfer" else None
+            self.stack.add(candidate.kind, candidate.rule, transfer_mode=mode)
+            self.in_force.append(candidate.spec)
+            self.accepted_rules.append(candidate.spec)
+        else:
+            self.refused.add(candidate.spec)
+            self.rejected += 1
+        self.suggester.settle(candidate)

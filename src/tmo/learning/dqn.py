@@ -121,6 +121,8 @@ class EpisodeRecord:
     # Where the agent's choice differs from the base policy's in the same state, how the person
     # would judge each (KitchenEnv.preview): (what changed it, base's judgement, agent's) → count.
     changes: Counter = field(default_factory=Counter)
+    asked: int = 0  # rules the agent proposed to the person in the episode (tmo.suggestions)
+    rejected: int = 0  # and those the person refused
 
     @property
     def worse_timed(self) -> int:
@@ -170,6 +172,7 @@ def run_episodes(
         meal = meals[order.pop(0)]
         obs, info = env.reset(seed=int(rng.integers(2**31)), options={"meal": meal})
         record = EpisodeRecord(info["meal"], 0, 0.0, 0, 0, False)
+        asked, rejected = agent.asked, agent.rejected
         losses: list[float] = []
         while True:
             feasible = info["action_mask"].astype(bool)
@@ -180,6 +183,7 @@ def run_episodes(
                 record.changes[judged] += 1
             next_obs, reward, terminated, truncated, info = env.step(decision.action)
             performed = info["performed"]  # the person's correction, when one was pending
+            agent.observe(obs, info)
             if learn and (config.replay_corrections or not info["forced"]):
                 model.buffer.add(
                     obs, performed, reward, next_obs, terminated, info["action_mask"].astype(bool)
@@ -198,6 +202,7 @@ def run_episodes(
                 record.wrong_moment = env.wrong_moment
                 record.completed = bool(terminated and not info["unrecoverable"])
                 break
+        record.asked, record.rejected = agent.asked - asked, agent.rejected - rejected
         if losses:
             record.td_loss = float(np.mean(losses))
         records.append(record)

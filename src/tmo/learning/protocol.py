@@ -15,17 +15,21 @@ from __future__ import annotations
 import warnings
 from collections.abc import Callable, Sequence
 from dataclasses import replace
+from functools import partial
 
 import numpy as np
 
 from tmo.kitchen import KitchenEnv
 from tmo.kitchen.actions import ACTIONS
+from tmo.kitchen.agreement import agrees
 from tmo.kitchen.meals import Meal
+from tmo.kitchen.predicates import kitchen_domain
 from tmo.kitchen.state import FEATURES, GOAL_FEATURES, MEMORY_FEATURES
-from tmo.learning.agents import BaseAgent, OverlayAgent, ShieldAgent
+from tmo.learning.agents import BaseAgent, OverlayAgent, ShieldAgent, SuggestingAgent
 from tmo.learning.config import DQNConfig
 from tmo.learning.dqn import DQN, EpisodeRecord, exploration, run_episodes
 from tmo.learning.generation import HEADLINE_FORM, meal_shields, meal_stack
+from tmo.overlays import OverlayStack
 
 # The overlay agents differ only in the form of the generated support overlay
 # (tmo.learning.generation): Algorithm 1's line 13 as printed, the paper's text, the authors'
@@ -38,8 +42,13 @@ OVERLAY_AGENTS = {
     "overlay-replace": "replace",
 }
 SHIELD_AGENTS = {"shield": True, "shield-paper": False}  # agent → with the liquid alternative
-AGENTS = ("base", *OVERLAY_AGENTS, *SHIELD_AGENTS)
 HEADLINE_OVERLAY = next(a for a, form in OVERLAY_AGENTS.items() if form == HEADLINE_FORM)
+# Beyond the paper: agents that propose rules from the person's corrections (tmo.suggestions) and
+# ask; the simulated person says yes exactly when the rule agrees with their meal
+# (tmo.kitchen.agreement). "suggest" starts with no overlay, "overlay-suggest" with the meal's
+# generated overlays in the headline form.
+SUGGEST_AGENTS = {"suggest": None, "overlay-suggest": HEADLINE_FORM}
+AGENTS = ("base", *OVERLAY_AGENTS, *SHIELD_AGENTS, *SUGGEST_AGENTS)
 # Older and shorter names: "overlay" is the headline form, "overlay-transfer" the text's move.
 AGENT_ALIASES = {"overlay": HEADLINE_OVERLAY, "overlay-transfer": "overlay-move"}
 AGENT_NAMES = (*AGENTS, *AGENT_ALIASES)
@@ -79,6 +88,14 @@ def make_agent(kind: str, model: DQN, meal: Meal | None = None, backend: str = "
         raise ValueError(f"a {kind} agent is made for a meal")
     if kind in OVERLAY_AGENTS:
         agent = OverlayAgent(model, meal_stack(meal, OVERLAY_AGENTS[kind], backend))
+    elif kind in SUGGEST_AGENTS:
+        form = SUGGEST_AGENTS[kind]
+        stack = (
+            OverlayStack(kitchen_domain(), backend=backend)
+            if form is None
+            else meal_stack(meal, form, backend)
+        )
+        agent = SuggestingAgent(model, stack, partial(agrees, meal))
     else:
         agent = ShieldAgent(model, meal_shields(meal, liquid=SHIELD_AGENTS[kind]))
     agent.name = kind
