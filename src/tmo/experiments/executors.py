@@ -64,7 +64,10 @@ class LocalExecutor:
         self.workers = workers or max(1, os.cpu_count() or 1)
 
     def run(
-        self, jobs: Sequence[Job], done: Callable[[Job], None] | None = None
+        self,
+        jobs: Sequence[Job],
+        done: Callable[[Job], None] | None = None,
+        keep: Callable[[Job, list[dict[str, Any]]], None] | None = None,
     ) -> list[list[dict[str, Any]]]:
         context = multiprocessing.get_context("spawn")
         results: dict[int, list[dict[str, Any]]] = {}
@@ -76,6 +79,8 @@ class LocalExecutor:
                 for future in sorted(finished, key=pending.__getitem__):
                     i = pending.pop(future)
                     results[i] = _rows(jobs[i], _outcome(future))
+                    if keep:  # e.g. on disk, as soon as it is done (tmo.experiments.finished)
+                        keep(jobs[i], results[i])
                     if done:
                         done(jobs[i])
         except BaseException:
@@ -115,7 +120,10 @@ class RayExecutor:
         self._remote = ray.remote(num_cpus=1, max_retries=retries)(run_job)
 
     def run(
-        self, jobs: Sequence[Job], done: Callable[[Job], None] | None = None
+        self,
+        jobs: Sequence[Job],
+        done: Callable[[Job], None] | None = None,
+        keep: Callable[[Job, list[dict[str, Any]]], None] | None = None,
     ) -> list[list[dict[str, Any]]]:
         refs = {self._remote.remote(j.name, j.fn, j.args): i for i, j in enumerate(jobs)}
         results: dict[int, list[dict[str, Any]]] = {}
@@ -126,6 +134,8 @@ class RayExecutor:
                 for ref in finished:
                     i = refs[ref]
                     results[i] = _rows(jobs[i], self._outcome(jobs[i], ref))
+                    if keep:  # e.g. on disk, as soon as it is done (tmo.experiments.finished)
+                        keep(jobs[i], results[i])
                     if done:
                         done(jobs[i])
         except BaseException:

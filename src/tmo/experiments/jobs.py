@@ -176,6 +176,8 @@ def _row(
         "better_timed": record.better_timed,
         "completed": int(record.completed),
         "steps": record.steps,
+        "asked": record.asked,
+        "rejected": record.rejected,
     }
 
 

@@ -26,6 +26,8 @@ COLOURS = {
     "overlay-replace": "#17becf",
     "shield": "#d62728",
     "shield-paper": "#ff9896",
+    "suggest": "#9467bd",
+    "overlay-suggest": "#c5b0d5",
 }
 JUDGEMENT_COLOURS = {"correct": "#2ca02c", "wrong": "#d62728", "wrong_support": "#ff7f0e"}
 FAMILIES = (("goal", "goal in the state"), ("no_goal", "no goal in the state"))
@@ -55,9 +57,9 @@ def fig3(rows: Sequence[dict[str, Any]], path: Path) -> None:
         ax.set_xlabel("training meals")
     axes[0].set_ylabel("corrections per new meal (95% interval over trainings)")
     handles, labels = axes[0].get_legend_handles_labels()
-    fig.legend(handles, labels, loc="lower center", ncol=len(agents), frameon=False)
+    fig.legend(handles, labels, loc="lower center", ncol=min(len(agents), 5), frameon=False)
     fig.suptitle("Fig. 3: adaptation to new meal preferences without training")
-    fig.tight_layout(rect=(0, 0.07, 1, 1))
+    fig.tight_layout(rect=(0, 0.12, 1, 1))
     fig.savefig(path, dpi=120)
     plt.close(fig)
 

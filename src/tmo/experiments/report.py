@@ -21,13 +21,14 @@ from tmo.experiments.stats import (
     Interval,
     Paired,
     compare,
+    interval,
     over_trainings,
     paired,
     per_training,
 )
 from tmo.learning.dqn import DUE
 from tmo.learning.generation import HEADLINE_FORM
-from tmo.learning.protocol import AGENTS, HEADLINE_OVERLAY, OVERLAY_AGENTS
+from tmo.learning.protocol import AGENTS, HEADLINE_OVERLAY, OVERLAY_AGENTS, SUGGEST_AGENTS
 
 FAMILY_TITLES = {"goal": "goal in the state", "no_goal": "no goal in the state"}
 TRAINING_TITLES = {
@@ -50,6 +51,8 @@ SHORT = {
     "overlay-replace": "replace (ours)",
     "shield": "shields",
     "shield-paper": "shields, the paper's list",
+    "suggest": "suggest (ours)",
+    "overlay-suggest": "mask + suggest (ours)",
 }
 OVERLAYS = tuple(OVERLAY_AGENTS)
 SHIELD = "shield"  # the headline shields: the known implementation's set, with the liquid alternative
@@ -111,7 +114,7 @@ def write_report(
         f"meals × {protocol['epochs']} epochs, tested on {protocol['test_meals']} new meals; Fig. 4: "
         f"{protocol['fig4_meals']} meals × {protocol['fig4_episodes']} episodes, retrained {protocol['retrain_episodes']} "
         f"episodes on each of {protocol['retrain_meals']} new meals. Wall time {manifest['seconds']:.0f} s with "
-        f"{_where(manifest)}. Errors are the person's corrections: completely wrong actions plus wrong support types.",
+        f"{_where(manifest)}{_reused(manifest)}. Errors are the person's corrections: completely wrong actions plus wrong support types.",
         "",
         "**The support overlay's four forms.** The overlay agents differ only in the generated support-type "
         "overlay: "
@@ -180,6 +183,7 @@ def write_report(
 
     # -- Fig. 4 and Tables 3–5 ------------------------------------------------------------------
     out += _fig4(fig4)
+    out += _suggestions(fig3, fig4)
 
     # -- case studies -----------------------------------------------------------------------
     out += _cases(cases)
@@ -1064,6 +1068,70 @@ def _rq4(fig3, fig4, changes=()) -> str:
     return text
 
 
+# -- rules the robot proposes (beyond the paper) --------------------------------------------------
+
+
+def gap_closed(fig3, agent: str = "suggest", toward: str = HEADLINE_OVERLAY) -> float:
+    """The share of the base's excess over `toward` (the generated overlays) that `agent` removes:
+    (base − agent) / (base − toward), from the means over trainings."""
+    base = over_trainings(fig3, agent="base").mean
+    gap = base - over_trainings(fig3, agent=toward).mean
+    return (base - over_trainings(fig3, agent=agent).mean) / gap if gap > 0 else float("nan")
+
+
+def _suggestions(fig3, fig4) -> list[str]:
+    if not any(r["agent"] in SUGGEST_AGENTS for r in fig3):
+        return []
+    h, last = HEADLINE_OVERLAY, _last_episode(fig4)
+    first = min((r["episode"] for r in fig4), default=1)
+    out = [
+        "## Rules the robot proposes (beyond the paper)",
+        "",
+        "The suggesting agents (tmo.suggestions) propose a rule once it explains at least two of the person's "
+        "corrections in the session (one meal, over all its episodes) and changes no step the person accepted; the "
+        "simulated person answers yes exactly when the rule agrees with their meal — it never takes away a step "
+        "they want, in any state of any valid way to make the meal (tmo.kitchen.agreement). *suggest* starts from "
+        "the base with no overlay, *mask + suggest* from the generated overlays in the headline form. Questions and "
+        "refusals are per meal (Fig. 4: per meal over its whole retraining).",
+        "",
+        "| | Fig. 3 | questions per meal | refused per meal | Fig. 4, episode "
+        f"{first} | Fig. 4, episode {last} | questions per meal | refused per meal |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
+    for agent in ("base", h, *SUGGEST_AGENTS):
+        f3 = over_trainings(fig3, agent=agent)
+        if not f3.n:
+            continue
+        cells = [f3.cell()]
+        cells += [over_trainings(fig3, agent=agent, value=v).cell() for v in ("asked", "rejected")]
+        cells += [over_trainings(fig4, RETRAINING, agent=agent, episode=e).cell() for e in (first, last)]
+        # Fig. 4's questions: summed over a meal's episodes, then the mean over meals of each training
+        for value in ("asked", "rejected"):
+            totals = _per_meal_totals(fig4, agent, value)
+            cells.append(interval(totals.values()).cell() if totals else "")
+        out.append(f"| {_title(agent)} | " + " | ".join(cells) + " |")
+    out += [
+        "",
+        f"In Fig. 3 the suggesting base closes {gap_closed(fig3):.0%} of the gap between the base and the generated "
+        f"overlays (suggest − base {compare(fig3, {'agent': 'suggest'}, {'agent': 'base'}).text()}); at episode "
+        f"{first} of Fig. 4 suggest − base {compare(fig4, {'agent': 'suggest'}, {'agent': 'base'}, RETRAINING, episode=first).text()}, "
+        f"and mask + suggest − mask {compare(fig4, {'agent': 'overlay-suggest'}, {'agent': h}, RETRAINING, episode=first).text()}.",
+        "",
+    ]
+    return out
+
+
+def _per_meal_totals(fig4, agent: str, value: str) -> dict[tuple, float]:
+    """Each training's mean over its meals of `value` summed over the meal's episodes."""
+    sums: dict[tuple, dict[Any, float]] = {}
+    for r in fig4:
+        if r["agent"] == agent and value in r:
+            unit = tuple(r[k] for k in RETRAINING)
+            sums.setdefault(unit, {}).setdefault(r["meal"], 0.0)
+            sums[unit][r["meal"]] += float(r[value])
+    return {unit: float(np.mean(list(meals.values()))) for unit, meals in sums.items()}
+
+
 # -- summary.json ----------------------------------------------------------------------------------
 
 
@@ -1114,6 +1182,16 @@ def summary(fig3, fig4, cases, manifest) -> dict[str, Any]:
         "fig4": {},
         "case_studies": {},
     }
+    out["fig3"]["base"] = {"corrections": over_trainings(fig3, agent="base").mean}
+    out["fig3"]["overlay"] = {"agent": h, "corrections": over_trainings(fig3, agent=h).mean}
+    for agent in SUGGEST_AGENTS:
+        if agent in agents:
+            out["fig3"][agent.replace("-", "_")] = {
+                "corrections": over_trainings(fig3, agent=agent).mean,
+                "asked_per_meal": over_trainings(fig3, agent=agent, value="asked").mean,
+                "rejected_per_meal": over_trainings(fig3, agent=agent, value="rejected").mean,
+                "gap_closed": gap_closed(fig3, agent),
+            }
     for family in FAMILY_TITLES:
         where = {"family": family}
         if not over_trainings(fig4, RETRAINING, agent="base", **where).n:
@@ -1142,6 +1220,13 @@ def summary(fig3, fig4, cases, manifest) -> dict[str, Any]:
             "over_meals": {robot: ranges(rows, robot) for robot in ROBOTS if rows and robot in rows[0]},
         }
     return out
+
+
+def _reused(manifest: dict[str, Any]) -> str:
+    n = manifest.get("jobs_reused", 0)
+    return (
+        f" (the last run; {n} training jobs had finished in earlier runs into the same folder)" if n else ""
+    )
 
 
 def _where(manifest: dict[str, Any]) -> str:

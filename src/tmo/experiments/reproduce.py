@@ -11,6 +11,8 @@ DIR/report.md                           the tables beside the paper's numbers, a
 DIR/summary.json                        the headline figures, their form, and their tests over trainings
 DIR/manifest.json                       the protocol, the time taken, the versions
 DIR/models/                             the Fig. 4 base models (the case studies use the goal one)
+DIR/jobs/                               each finished training job's rows: a run into the same folder goes on
+                                        where the last one stopped (tmo.experiments.finished)
 """
 
 from __future__ import annotations
@@ -30,6 +32,7 @@ from tmo.experiments import plots
 from tmo.experiments.ablations import ablation_job, ablation_weight
 from tmo.experiments.case_studies import CASE_STUDIES, case_meals, run_case_study
 from tmo.experiments.executors import Job, LocalExecutor
+from tmo.experiments.finished import FinishedJobs
 from tmo.experiments.floor import aliasing_floor
 from tmo.experiments.imperfect import imperfect_rows
 from tmo.experiments.jobs import (
@@ -60,8 +63,19 @@ def reproduce(
     models.mkdir(exist_ok=True)
     executor = executor or LocalExecutor(workers)
     first = training_jobs(protocol)
-    task = progress.add_task("training and testing", total=sum(j.weight for j in first)) if progress else None
-    rows = _gathered(first, executor.run(first, lambda job: progress and progress.advance(task, job.weight)))
+    kept = FinishedJobs(out / "jobs")
+    results = {i: kept.get(job) for i, job in enumerate(first)}
+    todo = [i for i, found in results.items() if found is None]
+    task = (
+        progress.add_task("training and testing", total=sum(first[i].weight for i in todo))
+        if progress
+        else None
+    )
+    ran = executor.run(
+        [first[i] for i in todo], lambda job: progress and progress.advance(task, job.weight), kept.put
+    )
+    results.update(zip(todo, ran, strict=True))
+    rows = _gathered(first, [results[i] for i in range(len(first))])
     by_experiment: dict[str, list[dict[str, Any]]] = {}
     for row in rows:
         by_experiment.setdefault(row["experiment"], []).append(row)
@@ -97,6 +111,8 @@ def reproduce(
     manifest = {
         "protocol": protocol.to_dict(),
         "seconds": round(time.perf_counter() - start, 1),
+        "jobs_reused": len(first) - len(todo),  # finished in an earlier run into this folder
+        "code": kept.code,
         **executor.describe(),
         "cores": os.cpu_count(),
         "base_reference": base_reference,  # the base on the noise study's meals
