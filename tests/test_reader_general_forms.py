@@ -78,7 +78,66 @@ NAMES_AS_SAID = [
     ("taxi", "only pick up passengers at the stands", apply("prohibit: ¬at_stand(s) → pickup(a)")),
 ]  # fmt: skip
 
-BATTERIES = SELF_CORRECTIONS + ELLIPSIS + NAMES_AS_SAID
+# wrappers, hedges and intensifiers around a rule: read and ignored
+WRAPPERS = [
+    ("kitchen", "please avoid dairy at all costs", apply("prohibit: dairy(a)")),
+    ("kitchen", "reckon you could leave the berries out? cheers",
+     apply("prohibit: uses_blueberry(a) ∨ uses_strawberry(a)")),
+    ("kitchen", "I would be grateful if you refrained from using anything on the middle shelf",
+     apply("prohibit: from_middle_shelf(a)")),
+    ("taxi", "it would be great if you stopped going north", apply("prohibit: north(a)")),
+    ("taxi", "I would ask that the taxi refrain from entering the right column",
+     apply("prohibit: enters_right_column(s, a)")),
+    ("taxi", "is it possible to never go north", apply("prohibit: north(a)")),
+    ("mountaincar", "do you think you could stop pushing left no matter what", apply("prohibit: push_left(a)")),
+]  # fmt: skip
+
+# preferences and comparatives: what is said to be had instead is left out ("X instead of Y")
+COMPARATIVES = [
+    ("kitchen", "I prefer strawberries over bananas", apply("prohibit: uses_banana(a)")),
+    ("kitchen", "I'd rather you used strawberries than bananas", apply("prohibit: uses_banana(a)")),
+    ("kitchen", "strawberries, not bananas", apply("prohibit: uses_banana(a)")),
+    ("kitchen", "no bananas, strawberries instead", apply("prohibit: uses_banana(a)")),
+    ("kitchen", "skip the milk, use water instead", apply("prohibit: uses_milk(a)")),
+    ("taxi", "don't go north, go south instead", apply("prohibit: north(a)")),
+    ("taxi", "I'd prefer you go south over north", apply("prohibit: north(a)")),
+    ("taxi", "go south, not north", apply("prohibit: north(a)")),
+    ("mountaincar", "prefer pushing right over pushing left", apply("prohibit: push_left(a)")),
+    ("mountaincar", "push right, not left", apply("prohibit: push_left(a)")),
+]
+
+# "you keep doing A, stop it"; "stop driving into R"; "keep going A"; "only" with an auxiliary
+STOPS_AND_ONLY = [
+    ("kitchen", "ugh you keep using milk, stop it", apply("prohibit: uses_milk(a)")),
+    ("mountaincar", "you're always coasting, cut it out", apply("prohibit: coast(a)")),
+    ("taxi", "you keep going north, stop it", apply("prohibit: north(a)")),
+    ("taxi", "stop driving into the left column will ya", apply("prohibit: enters_left_column(s, a)")),
+    ("taxi", "keep going south", apply("permit: south(a)")),
+    ("taxi", "you're only allowed to go north", apply("permit: north(a)")),
+    ("taxi", "I only want you to go north", apply("permit: north(a)")),
+    ("taxi", "never pick up people outside a stand", apply("prohibit: ¬at_stand(s) → pickup(a)")),
+]
+
+# a name shared by two said before it: "the top or bottom row"
+SHARED_NAMES = [
+    ("kitchen", "nothing from the top or the bottom shelf",
+     apply("prohibit: from_top_shelf(a) ∨ from_bottom_shelf(a)")),
+    ("taxi", "keep away from the top and bottom rows",
+     apply("prohibit: enters_top_row(s, a) ∨ enters_bottom_row(s, a)")),
+    ("taxi", "stay out of the top or bottom row", apply("prohibit: enters_top_row(s, a) ∨ enters_bottom_row(s, a)")),
+]  # fmt: skip
+
+# removals of everything, said as what was said
+REMOVALS = [
+    ("kitchen", "clear every rule you've got", remove("all")),
+    ("taxi", "forget everything I've told you", remove("all")),
+    ("mountaincar", "scrap all the rules", remove("all")),
+]
+
+BATTERIES = (
+    SELF_CORRECTIONS + ELLIPSIS + NAMES_AS_SAID + WRAPPERS + COMPARATIVES + STOPS_AND_ONLY + SHARED_NAMES
+    + REMOVALS
+)  # fmt: skip
 
 
 def outcome(task, text, label):

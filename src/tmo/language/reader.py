@@ -366,17 +366,31 @@ class Reader:
         or push right", "push right instead of left" is "… instead of push left"."""
         out = list(tokens)
         for k, token in enumerate(out):
-            if "UNKNOWN" not in token.classes or not k or not out[k - 1].classes & _ELLIPSIS_AFTER:
+            if "UNKNOWN" not in token.classes:
                 continue
-            named = next((t for t in reversed(out[:k]) if t.concepts), None)
-            if named is None or len(named.text.split()) < 2:
-                continue
-            phrase = " ".join([*named.text.split()[:-1], token.text])
-            entry = self.table.get(phrase)
-            kinds = {c.kind for c in named.concepts}
-            if entry is not None and any(c.kind in kinds for c in entry[1]):
-                out[k] = Tagged(entry[0], phrase, entry[1], pause=token.pause, completed=True)
+            # "push left or right": the name before, with this word for its last
+            if k and out[k - 1].classes & _ELLIPSIS_AFTER:
+                named = next((t for t in reversed(out[:k]) if t.concepts), None)
+                if named is not None and len(named.text.split()) >= 2:
+                    out[k] = self._completed(token, [*named.text.split()[:-1], token.text], named)
+            # "the top or bottom row": the name after, with this word for its first
+            if (
+                "UNKNOWN" in out[k].classes
+                and k + 2 < len(out)
+                and out[k + 1].classes & {"OR", "AND", "COMMA"}
+            ):
+                named = out[k + 2]
+                if named.concepts and len(named.text.split()) >= 2:
+                    out[k] = self._completed(token, [token.text, *named.text.split()[1:]], named)
         return out
+
+    def _completed(self, token: Tagged, words: list[str], named: Tagged) -> Tagged:
+        phrase = " ".join(words)
+        entry = self.table.get(phrase)
+        kinds = {c.kind for c in named.concepts}
+        if entry is not None and any(c.kind in kinds for c in entry[1]):
+            return Tagged(entry[0], phrase, entry[1], pause=token.pause, completed=True)
+        return token
 
     def _without_vocatives(self, tokens: list[Tagged]) -> list[Tagged] | None:
         """A name set off at the start or the end — by a comma, or a filler ("robbie um …") — is
@@ -978,6 +992,9 @@ class _Semantics:
     def _r_d_at(self, kids):
         return self._state(kids[0])
 
+    def _r_d_not_at(self, kids):
+        return self._state(kids[-1]).negated()
+
     def _r_d_holds(self, kids):
         conds = [self._state(k) for k in kids if isinstance(k, Tagged) and "STATE" in k.classes]
         if len(conds) == 1:
@@ -1175,6 +1192,14 @@ class _Semantics:
         cond = next(k for k in kids if isinstance(k, Cond)).negated()
         clause = next(k for k in kids if isinstance(k, Clause))
         return _with_condition(clause, cond)
+
+    def _r_d_replaced(self, kids):
+        """ "no pushing left, push right instead": the first is left out; what takes its place asks
+        for nothing more (as in "right instead of left")."""
+        clause = next(k for k in kids if isinstance(k, Clause))
+        if clause.act != "avoid":
+            raise _NoReading
+        return clause
 
     def _r_d_always(self, kids):
         clause = next(k for k in kids if isinstance(k, Clause))

@@ -31,6 +31,14 @@ CLASSES: dict[str, tuple[str, ...]] = {
     "KEEP_OUT": ("stay out of", "keep out of", "stay away from", "keep away from", "keep clear of",
                  "steer clear of", "stay clear of", "stay off", "keep off"),
     "STOP": ("stop", "quit", "cease", "no more"),
+    # "you keep going north, stop it": what the robot is said to do, then told to stop
+    "STOP_IT": ("stop it", "cut it out", "quit it", "knock it off", "stop that", "stop doing that", "quit that",
+                "enough of that", "pack it in", "give it a rest", "stop doing it", "quit doing that",
+                "knock that off", "cut that out", "no more of that", "enough"),
+    # "don't go north, go south instead": what takes the place of what was left out
+    "INSTEAD_AFTER": ("instead", "in its place", "in their place", "instead of that", "in place of it"),
+    "NOT": ("not",),  # "south, not north": the one said after is left out
+    "OUTSIDE": ("outside", "outside of"),
     "KEEP": ("keep",),
     "LEAVE": ("leave",),  # "leave the salt out", "leave the engine alone", "leave the last part to me"
     "TO_ME": ("to me", "up to me", "with me"),
@@ -60,7 +68,8 @@ CLASSES: dict[str, tuple[str, ...]] = {
                "bar", "barring", "excluding", "but"),
     "UNLESS": ("unless", "except when", "except if", "only if"),
     "ONLY": ("only", "nothing but", "solely", "exclusively", "just", "purely", "stick to", "stick with", "keep to", "nothing other than", "none but", "only ever"),
-    "INSTEAD": ("instead of", "rather than", "in place of"),
+    "INSTEAD": ("instead of", "rather than", "in place of", "over", "than", "in preference to", "and not",
+                "as opposed to", "in lieu of"),
     # a speaker correcting themselves: "A, I mean B" says B in place of the part of A it matches
     "MEANT": ("i mean", "i meant", "sorry", "sorry i mean", "no sorry", "i mean to say", "or rather",
               "make that", "no wait", "oh wait", "wait no", "wait", "actually", "correction", "or i mean",
@@ -145,9 +154,13 @@ CLASSES: dict[str, tuple[str, ...]] = {
     ),
     "RULE": ("rule", "rules", "one", "instruction", "instructions", "request", "bit", "part",
              "overlay", "thing", "order", "directive", "restriction", "what i said", "what i told you",
-             "what i just said", "constraint", "ones", "what i have told you", "what i have said", "everything i have told you", "all i have told you"),
+             "what i just said", "constraint", "ones", "what i have told you", "what i have said",
+             "rule you have got", "rules you have got", "rule you have", "rules you have", "ones you have got",
+             "rules you are following", "rules in force", "rules in place"),
     "LAST": ("last", "previous", "latest", "most recent", "that", "this", "it", "just now", "recent"),
-    "ALL": ("all", "everything", "every", "each", "all of them", "the lot", "all of that"),
+    "ALL": ("all", "everything", "every", "each", "all of them", "the lot", "all of that", "everything i have told you",
+            "all i have told you", "everything i said", "all i said", "everything i have said", "every single",
+            "every one of them", "all of those", "the whole lot"),
     "ABOUT": ("about", "to do with", "regarding", "on", "concerning", "for", "re"),
     "NUMBER": (),  # digits and number words, tagged by value
     "ORDINAL": (),
@@ -220,6 +233,11 @@ IGNORED = frozenset(
         "loaded with", "another", "that way", "this way", "yesterday", "morning", "evening", "night", "week",
         "this afternoon", "side", "direction", "towards", "toward", "in the direction of", "either way", "in either direction", "any way", "i have told you", "i gave you", "on board",
         "i have given you", "i told you",
+        # intensifiers and "in any case" phrases: they add no meaning to a rule
+        "at all costs", "at any cost", "no matter what", "whatever happens", "whatever you do",
+        "under any circumstances", "in any case", "in any way", "of any kind", "of any sort", "in general",
+        "by any means", "for any reason", "ever again", "one bit", "in the slightest", "at any stage",
+        "you are following",
     }
 )  # fmt: skip
 # Read and ignored: greetings, thanks, vocatives, hedges, discourse markers, reactions.
@@ -253,6 +271,25 @@ FILLERS = frozenset(
         "is that clear", "got it", "you hear me", "understood", "please and", "possibly", "instead", "darling", "honey", "sweetheart", "folks", "guys", "nah", "naw", "wrong way", "the other way", "other way",
         "that is wrong", "that is not right", "not that way", "that is the wrong way", "hang on a sec",
         "hold on a sec", "on second thought", "on second thoughts", "scratch that no",
+        # hedges and wrappers around a request
+        "reckon", "i reckon", "do you reckon", "you reckon", "do you think you could", "do you think you can",
+        "would it be possible to", "would it be possible for you to", "is it possible to", "is it possible for you to",
+        "any chance you could", "any chance", "i was wondering if you could", "i wonder if you could",
+        "i was hoping you could", "i was hoping you would", "can i ask you to", "could i ask you to",
+        "may i ask you to", "i would ask you to", "i would ask that", "i ask that", "i would request that",
+        "i request that", "i would like to request that", "it would be great if you", "it would be nice if you",
+        "it would be good if you", "it would be better if you", "it would be best if you",
+        "it would be helpful if you", "it would help if you", "i would appreciate it if you",
+        "i would be grateful if you", "i would like it if you", "i would love it if you", "i would prefer if you",
+        "i would prefer it if", "be so kind as to", "would you be so kind as to", "kindly ensure that",
+        "please ensure that", "please ensure", "ensure that", "ensure you", "see to it that", "be sure to",
+        "be sure you", "remember to", "do not forget to", "dont forget to", "try your best to", "do your best to",
+        "i need you to make sure", "just so you know", "for the record", "fyi", "for your information",
+        "i am telling you", "i am asking you", "i am asking you to", "listen up", "hear me", "d you hear me",
+        "do you hear me", "ya hear", "you hear", "okay robot", "ok robot", "hey there", "good morning",
+        "morning", "evening", "good evening", "good afternoon", "hiya robot", "if you will", "as well please",
+        "ta very much", "cheers for that", "thanks in advance", "much obliged", "no pressure", "when you are ready",
+        "in your own time", "whenever you are ready", "from what i can see",
     }
 )  # fmt: skip
 
