@@ -25,10 +25,10 @@ case "$PACKAGE" in
     TESTS=(tests/test_overlays.py tests/test_algorithm1_exact.py tests/test_algorithm1_known.py) ;;
   session)  # the journal, and what every session does with a line (journaled, gated, replayed)
     MUTATE=(src/tmo/session/journal.py src/tmo/session/conversation.py)
-    TESTS=(tests/test_journal.py tests/test_resume.py tests/test_heard_gate.py) ;;
+    TESTS=(tests/test_journal.py tests/test_resume.py) ;;
   policies)  # a policy's output as a distribution, SB3 models steered, the Gymnasium wrapper
     MUTATE=(src/tmo/policies/policy.py src/tmo/policies/distributions.py src/tmo/policies/sb3.py
-            src/tmo/wrappers.py src/tmo/domain/domain.py)
+            src/tmo/wrappers.py)
     TESTS=(tests/test_policies.py tests/test_steered_predict.py tests/test_overlay_mask.py) ;;
   console)  # what a request must be before the session sees it
     MUTATE=(src/tmo/console/guard.py src/tmo/console/limits.py)

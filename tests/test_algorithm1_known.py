@@ -206,3 +206,33 @@ def test_kinds_and_choices_are_read_from_their_names_in_any_case():
         ConflictPolicy.parse("newest")
     with pytest.raises(OverlayError, match="unknown transfer mode 'swap'; use one of: move, copy, replace"):
         TransferMode.parse("swap")
+
+
+def traced(rules, probs, **options):
+    d = domain()
+    d.add_action_predicate("any", lambda t: True)
+    d.add_action_predicate("half_a", lambda t: 0.5 if t.functor == "a" else 0.0)
+    d.add_action_predicate("nearly_b", lambda t: 1.0 - 1e-7 if t.functor == "b" else 1.0)
+    d.add_relation("c_for_a", lambda a1, a2: float(a1.functor == "c" and a2.functor == "a"))
+    stack = OverlayStack(d, **options)
+    for kind, rule in rules:
+        stack.add(kind, rule)
+    return stack.apply({"hot": 1.0}, np.log(np.asarray(probs, float)), trace=True)
+
+
+def test_a_traced_transfer_names_each_targets_source_and_minus_one_elsewhere():
+    shaped = traced([("transfer", "c_for_a(a1, a2)")], [0.5, 0.25, 0.25])
+    (step,) = shaped.trace.steps
+    assert step.sources.tolist() == [-1, -1, 0] and sorted(step.changed().tolist()) == [0, 2]
+    np.testing.assert_allclose(step.after, [0.0, 0.25, 0.75])
+    (plain,) = traced([("prohibit", "is_a(a)")], [0.5, 0.25, 0.25]).trace.steps
+    assert plain.sources is None
+
+
+def test_a_trace_counts_as_altered_every_change_however_small_or_partial():
+    (half,) = traced([("prohibit", "half_a(a)")], [0.5, 0.25, 0.25]).trace.steps
+    assert half.changed().tolist() == [0]  # halved, not removed
+    (nearly,) = traced([("permit", "nearly_b(a)")], [0.5, 0.25, 0.25]).trace.steps
+    assert nearly.changed().tolist() == [1]  # scaled by 1 − 10⁻⁷
+    (tiny,) = traced([("prohibit", "is_a(a)")], [1e-10, 0.5, 0.5 - 1e-10]).trace.steps
+    assert tiny.changed().tolist() == [0]  # 10⁻¹⁰ → 0

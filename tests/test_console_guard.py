@@ -107,3 +107,36 @@ def test_a_recording_without_a_length_is_cut_off_one_byte_past_its_limit(voice_c
     at = voice_client.post("/api/listen", content=chunks(MAX_AUDIO), headers=wav)
     assert at.status_code == 422  # taken whole, then refused as no WAV: its header is read first
     assert voice_client.get("/api/state").json()["history"] == []
+
+
+def test_slots_are_one_per_client_and_bounded_in_all_and_given_back_however_the_work_ends():
+    from fastapi import HTTPException
+
+    from tmo.console.limits import RETRY_AFTER, Slots
+
+    slots = Slots("recording", total=2)
+    with slots.taken("a"):
+        assert slots.busy == {"a": 1}
+        with pytest.raises(HTTPException) as same, slots.taken("a"):
+            pass
+        assert same.value.status_code == 429 and same.value.headers == {"Retry-After": RETRY_AFTER}
+        assert same.value.detail == "one recording at a time from each client: the last one is still in hand"
+        with slots.taken("b"):
+            assert slots.busy == {"a": 1, "b": 1}
+            with pytest.raises(HTTPException) as full, slots.taken("c"):
+                pass
+            assert full.value.status_code == 429 and full.value.headers == {"Retry-After": "2"}
+            assert full.value.detail == "the console has 2 recordings in hand already; try again in a moment"
+        assert slots.busy == {"a": 1}
+    assert slots.busy == {}
+    with pytest.raises(RuntimeError), slots.taken("a"):
+        raise RuntimeError("the work failed")
+    assert slots.busy == {}  # given back all the same
+    two = Slots("reply", total=3, per_client=2)
+    with two.taken("a"), two.taken("a"):
+        assert two.busy == {"a": 2}
+        with pytest.raises(HTTPException, match="429"), two.taken("a"):
+            pass
+        with two.taken("b"):
+            assert sum(two.busy.values()) == 3
+    assert two.busy == {}
