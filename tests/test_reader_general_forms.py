@@ -134,7 +134,44 @@ REMOVALS = [
     ("mountaincar", "scrap all the rules", remove("all")),
 ]
 
+# wanting a food: "something with X" is a permit of its steps; X named alone, or with a wish
+# word that may ask for it now, is asked; a tool is no rule; "grab X" is a step
+THINGS_WANTED = [
+    ("kitchen", "let's have something wi chocolate chips", apply("permit: uses_chocolatechips(a)")),
+    ("kitchen", "could we have something with peanut butter", apply("permit: uses_peanutbutter(a)")),
+    ("kitchen", "bananas", ask(["permit: uses_banana(a)"])),
+    ("kitchen", "use the stove", ask(["permit: uses_stove(a)"])),
+    ("kitchen", "can I have a banana", ask(["permit: uses_banana(a)"])),
+    ("kitchen", "always use bananas", apply("permit: uses_banana(a)")),
+    ("kitchen", "I want the bowl", ask()),  # fmt: skip
+    ("kitchen", "serve it in the bowl", ask()),
+    ("kitchen", "keep the bowl", ask()),
+    (
+        "kitchen",
+        "I want a banana and a muffin",
+        ask(["permit: uses_banana(a)", "permit: no_completed_dish(s) → making_pastry(a)"]),
+    ),  # never both in one step
+]
+
+# quantities: "more X" is asked, as "less X" is
+QUANTITIES = [
+    ("kitchen", "more fruit please", ask(["permit: making_fruity(a)"])),
+    ("kitchen", "a bit more milk", ask(["permit: uses_milk(a)"])),
+    ("kitchen", "a bit less sugar please", ask(["prohibit: sweet(a)"])),
+    ("kitchen", "no more milk", apply("prohibit: uses_milk(a)")),
+    ("mountaincar", "push right a bit more", ask()),
+]
+
+# a liking conceded by "but …": only what follows is a rule
+CONCESSIONS = [
+    ("kitchen", "I love milk but I'm lactose intolerant", apply("prohibit: dairy(a)")),
+    ("kitchen", "I like fruit but no bananas please", apply("prohibit: uses_banana(a)")),
+    ("kitchen", "I want something sweet but no chocolate",
+     apply("permit: making_sweet(a)", "prohibit: uses_chocolatechips(a)")),
+]  # fmt: skip
+
 BATTERIES = (
+    THINGS_WANTED + QUANTITIES + CONCESSIONS +
     SELF_CORRECTIONS + ELLIPSIS + NAMES_AS_SAID + WRAPPERS + COMPARATIVES + STOPS_AND_ONLY + SHARED_NAMES
     + REMOVALS
 )  # fmt: skip

@@ -37,6 +37,7 @@ DISH_NAMES = {
     "pastry": ("pastry", "pastries", "side", "side dish", *PASTRIES, "jelly pastry", "bread roll", "muffins"),
 }
 MAIN_NAMES = ("main", "main dish", "main course")
+TOOLS = ("bowl", "measuringcup", "mixingspoon", "eatingspoon", "pan")  # what food is made with, not of
 PROPERTY_NAMES = {
     "sweet": ("sweet", "sugary", "sweets", "sugar"),
     "fruity": ("fruity", "fruit", "fruits"),
@@ -223,7 +224,10 @@ def kitchen_words():
     concepts = []
     for item, names in old.items.items():
         said = f"the {old.item_name(item)}"
-        concepts.append(Concept(item, "thing", names, said, avoid=f"uses_{item}(a)"))
+        # wanting a food is a permit of the steps that use it ("I want blueberries in my oatmeal");
+        # wanting a tool ("I want the bowl") asks for it now, not for a rule
+        wanted = None if item in TOOLS else f"uses_{item}(a)"
+        concepts.append(Concept(item, "thing", names, said, avoid=f"uses_{item}(a)", want=wanted))
     for prop, names in old.properties.items():
         said = f"anything {old.property_phrase(prop)}"
         concepts.append(Concept(prop, "thing", names, said, avoid=f"{prop}(a)", want=f"making_{prop}(a)"))
@@ -247,7 +251,9 @@ def kitchen_words():
     for appliance, names in old.appliances.items():
         uses = f"uses_{appliance}(a)" if appliance in ("stove", "microwave") else None
         holds = f"{appliance}_on(s)" if uses else None
-        concepts.append(Concept(appliance, "thing", names, f"the {appliance}", avoid=uses, holds=holds))
+        concepts.append(
+            Concept(appliance, "thing", names, f"the {appliance}", avoid=uses, want=uses, holds=holds)
+        )
     for dish, names in old.dishes.items():
         concepts.append(
             Concept(dish, "subgoal", names, f"the {dish}", avoid=f"making_{dish}(a)", want=f"making_{dish}(a)", holds=f"{dish}_done(s)")

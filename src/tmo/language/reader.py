@@ -37,7 +37,7 @@ from tmo.language.meanings import (
     Removal,
 )
 from tmo.language.normalize import MAX_DIRECTIVE_LENGTH, inflections, normalize, quotable
-from tmo.language.resolve import contradicts, merge
+from tmo.language.resolve import PLAIN_THING_DOUBT, contradicts, merge
 from tmo.language.words import Concept, Lexicon
 
 MAX_PARSES = 64  # distinct readings kept per node: a sentence with more is asked back anyway
@@ -102,6 +102,9 @@ class Clause:
     implicit: bool = False  # a role read from a bare imperative ("do the first part for me")
     bare: bool = False  # a name alone, no verb or wish word ("the top row")
     remark: bool = False  # "(it) is too sweet": a reason beside a rule, no rule of its own
+    wish: bool = False  # said with a wish word ("I want", "let's have", "would be nice")
+    step_verb: bool = False  # said with one of the task's verbs for a step ("grab", "serve")
+    taste: bool = False  # a liking said ("I love X"), which a "but …" after it may take back
 
 
 @dataclass(frozen=True)
@@ -475,6 +478,16 @@ class Reader:
                 resolved.append(result)
         if not resolved:
             return self.not_understood(text)
+        applied = {_key(r) for r in resolved if isinstance(r, NewOverlays)}
+        resolved = [  # a thing said with a wish word in one reading is not doubted for its plain one
+            r
+            for r in resolved
+            if not (
+                isinstance(r, Proposal)
+                and r.doubt.strip() == PLAIN_THING_DOUBT
+                and _key(r.reading) in applied
+            )
+        ]
         acts = _simplest([r for r in resolved if not isinstance(r, Ambiguous | NotUnderstood)])
         if len(acts) > 1 and all(isinstance(a, Question) and a.asks == acts[0].asks for a in acts):
             acts = acts[:1]  # one question, whichever words it is about first
@@ -1043,7 +1056,21 @@ class _Semantics:
             raise _NoReading  # "no going north … the top row": a place that is a region is a condition
         if act == "avoid" and any(isinstance(t, Ref) and t.some for t in targets[1:]):
             raise _NoReading  # "nothing sweet, something fruity": the second is wanted, not left out
-        return Clause(act, targets, joiner, exceptions, where=place, **extra)
+        words = [k for k in _leaves(kids) if isinstance(k, Tagged)]
+        wish = any(k.classes & {"WANT", "GOOD", "US"} and k.text not in _REQUESTS for k in words)
+        step_verb = any("CMD" in k.classes for k in words)
+        taste = any(k.text in _TASTE for k in words)
+        return Clause(
+            act,
+            targets,
+            joiner,
+            exceptions,
+            where=place,
+            wish=wish,
+            step_verb=step_verb,
+            taste=taste,
+            **extra,
+        )
 
     def _r_d_avoid(self, kids):
         return self._clause("avoid", kids)
@@ -1097,8 +1124,18 @@ class _Semantics:
     def _r_d_want(self, kids):
         return self._clause("want", kids)
 
+    def _r_d_want_more(self, kids):
+        """ "more fruit", "a bit more sugar": a wish whose strength is not said — proposed, like "less"."""
+        return self._clause("want_more", kids)
+
     def _r_d_keep_doing(self, kids):
-        return replace(self._clause("want", kids), always=True)
+        clause = self._clause("want", kids)
+        verbs = {"USE", "MAKE", "WANT", "MOVE"}
+        if not any(isinstance(k, Tagged) and k.classes & verbs for k in _leaves(kids)) and any(
+            _names_item(t) for t in clause.targets
+        ):
+            raise _NoReading  # "keep the bowl": kept for later, not used from now on
+        return replace(clause, always=True)
 
     def _r_d_identity(self, kids):
         """ "I'm vegan": who one is says what to leave out; nothing else is a rule."""
@@ -1116,7 +1153,8 @@ class _Semantics:
 
     def _r_d_want_plain(self, kids):
         verbs = {"USE", "MAKE", "WANT", "MOVE"}
-        bare = not any(isinstance(k, Tagged) and k.classes & verbs for k in _leaves(kids))
+        leaves = _leaves(kids)
+        bare = not any(isinstance(k, Tagged) and k.classes & verbs for k in leaves)
         return replace(self._clause("want_plain", kids), bare=bare)
 
     def _r_d_only(self, kids):
@@ -1206,16 +1244,19 @@ class _Semantics:
         return replace(clause, always=True)
 
     def _r_clauses(self, kids):
-        items, after_or = [], False
+        items, after_or, after_but = [], False, False
         for k in kids:
             if isinstance(k, Tagged):
                 after_or = after_or or "OR" in k.classes
+                after_but = after_but or "BUT" in k.classes
                 continue
             new = k.items if isinstance(k, Clauses) else [k] if isinstance(k, Clause) else []
             if after_or and new and new[0].bare and items and items[-1].act == "avoid":
                 raise _NoReading  # "don't go north or south": one list left out, not a wish for south
+            if after_but and new and new[0].act.startswith("avoid") and items and items[-1].taste:
+                items.pop()  # "I love nuts but I'm allergic": the liking is conceded, not asked for
             items.extend(new)
-            after_or = False
+            after_or = after_but = False
         if len(items) > 1 and any(c.remark for c in items):  # "no chocolate, it's too sweet"
             items = [c for c in items if not c.remark] or items
         return Clauses(tuple(items))
@@ -1372,6 +1413,33 @@ def _ref(item: Any) -> Ref:
     if isinstance(item, Tagged) and item.concepts:
         return Ref(0, item.text, item.concepts)
     raise _NoReading
+
+
+# a liking, not a wish: "I like X but …" concedes X
+_TASTE = frozenset({"like", "love", "enjoy", "adore", "keen on", "fond of", "a fan of"})
+# wish words that may ask for a thing now rather than for a rule ("can I have the bowl", "I need sugar")
+_REQUESTS = frozenset(
+    {
+        "need",
+        "how about",
+        "what about",
+        "can i have",
+        "could i have",
+        "can i get",
+        "could i get",
+        "may i have",
+        "can we have",
+        "could we have",
+    }
+)
+
+
+def _names_item(target: Any) -> bool:
+    """Whether a target names a thing that is used (an item), and no subgoal."""
+    concepts = getattr(target, "concepts", ())
+    return not any(c.kind == "subgoal" for c in concepts) and any(
+        c.kind == "thing" and c.want is not None and c.want == c.avoid for c in concepts
+    )
 
 
 def _only_subgoal(target: Any) -> bool:

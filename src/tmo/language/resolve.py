@@ -9,6 +9,7 @@ or nothing, never a rule that says less or more.
 
 from __future__ import annotations
 
+from dataclasses import replace
 from typing import Any
 
 from tmo.language.meanings import (
@@ -105,8 +106,28 @@ def _clause(lexicon: Lexicon, context: Context, clause) -> tuple[NewOverlays, st
         return reading, doubt
     if act == "avoid_action":
         return _avoid(lexicon, clause, enter=any(_has(t, "region") for t in clause.targets)), ""
+    if act == "want_more":
+        if any(_has(t, "action") or _has(t, "subgoal") for t in clause.targets if not _every(t)):
+            raise Unreadable(
+                "more of a step: a step, or a stronger push, not a rule"
+            )  # "a bit more to the right"
+        return _want(lexicon, context, replace(clause, act="want")), "I am not sure how much more you mean."
     if act in ("want", "want_plain", "only"):
-        return _want(lexicon, context, clause), ""
+        reading = _want(lexicon, context, clause)
+        items = [
+            t
+            for t in clause.targets
+            if not _every(t) and not _has(t, "subgoal") and _item(_pick(t, ("thing", "action")))
+        ]
+        if items and act != "only":
+            if clause.step_verb:
+                raise Unreadable(
+                    "one of the task's verbs for a step, with a thing: a step"
+                )  # "serve it in the bowl"
+            scoped = clause.always or clause.condition is not None or any(t.some for t in items)
+            if not scoped:  # "sugar", "use the oven": a thing named with no wish word and no scope
+                return reading, PLAIN_THING_DOUBT
+        return reading, ""
     if act in ("sequence", "start", "not_first"):
         return _order(lexicon, context, clause), ""
     raise Unreadable(act)
@@ -146,6 +167,14 @@ def _avoid(lexicon: Lexicon, clause, enter: bool = False) -> NewOverlays:
     return NewOverlays(
         (("prohibit", rule),), _when(description, clause.condition), keywords=frozenset(keys), avoids=avoided
     )
+
+
+PLAIN_THING_DOUBT = "I am not sure you mean it as a rule."
+
+
+def _item(concept: Concept) -> bool:
+    """A thing that is used, not a property a step has: wanting it is wanting the steps that use it."""
+    return concept.kind == "thing" and concept.want is not None and concept.want == concept.avoid
 
 
 def _avoid_said(concept: Concept) -> str:
@@ -190,6 +219,16 @@ def _want(lexicon: Lexicon, context: Context, clause) -> NewOverlays:
         said.append(concept.said)
         keys |= _keywords(concept)
         permits.add(concept.key)
+    if (
+        clause.joiner != "or"
+        and len(formulas) > 1
+        and any(
+            _item(_pick(t, ("thing", "action")))
+            for t in clause.targets
+            if not _every(t) and not _negated(t) and _has(t, "thing")
+        )
+    ):
+        raise Unreadable("things wanted together: no one step uses them all")  # "an apple and a pear"
     overlays = []
     parts = []
     if formulas:
@@ -203,6 +242,9 @@ def _want(lexicon: Lexicon, context: Context, clause) -> NewOverlays:
         else:
             joined_said = (" or " if clause.joiner == "or" else " and ").join(
                 x.removeprefix("anything ") for x in said
+            )
+            joined_said = " ".join(
+                f"with {w}" if w.startswith("the ") and clause.act != "only" else w for w in [joined_said]
             )
             parts.append(("I only use " if clause.act == "only" else "I only make something ") + joined_said)
     for concept in prohibits:
@@ -274,7 +316,7 @@ def _roles(lexicon: Lexicon, context: Context, clauses) -> NewOverlays:
                 )
                 continue
             concept = _pick(target, ("subgoal", "thing"))
-            if concept.kind == "thing" and concept.want is not None:
+            if concept.kind == "thing" and concept.want not in (None, concept.avoid):
                 raise Unreadable("a role over a property")  # who makes "something fruity"?
             if concept.kind == "subgoal":
                 concept = _subgoal(lexicon, context, target)

@@ -38,6 +38,11 @@ CLASSES: dict[str, tuple[str, ...]] = {
     # "don't go north, go south instead": what takes the place of what was left out
     "INSTEAD_AFTER": ("instead", "in its place", "in their place", "instead of that", "in place of it"),
     "NOT": ("not",),  # "south, not north": the one said after is left out
+    # "more fruit", "a bit more sugar": how much changes how strongly, as "less" does (SOFT)
+    "MORE": ("more", "a bit more", "a little more", "a lot more", "lots more", "some more", "extra", "plenty of",
+             "lots of", "loads of", "heaps of", "tons of", "a lot of", "lot of", "a bit of", "bit of", "a little bit of",
+             "a touch of", "a dash of", "a splash of", "a drop of", "a pinch of", "a sprinkle of", "double", "more of",
+             "a bit more of", "a little more of", "as much as possible", "as much as you can", "a good amount of"),
     "OUTSIDE": ("outside", "outside of"),
     "KEEP": ("keep",),
     "LEAVE": ("leave",),  # "leave the salt out", "leave the engine alone", "leave the last part to me"
@@ -216,7 +221,7 @@ IGNORED = frozenset(
         "the", "a", "an", "any", "some", "my", "your", "our", "their", "his", "her", "of", "me",
         "kindly", "actually", "really", "today", "tonight", "this morning", "now", "right now",
         "for me", "for us", "at all", "whatsoever", "there", "here", "little", "these", "those", "lot",
-        "lots", "whole", "entire", "certain", "bit of", "more", "in", "type", "sort of", "kind of",
+        "lots", "whole", "entire", "certain", "bit of", "in", "type", "sort of", "kind of",
         "with", "from", "by", "at", "this time", "for now", "for the moment", "again", "even", "ever", "either",
         "the rest of", "rest of", "all of", "in it", "on it", "in there", "on top", "at the moment",
         "for once", "these days", "this week", "for today", "for the day", "quite", "that comes from", "that come from", "which comes from", "which come from", "made with",
