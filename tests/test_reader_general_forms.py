@@ -143,7 +143,7 @@ THINGS_WANTED = [
     ("kitchen", "use the stove", ask(["permit: uses_stove(a)"])),
     ("kitchen", "can I have a banana", ask(["permit: uses_banana(a)"])),
     ("kitchen", "always use bananas", apply("permit: uses_banana(a)")),
-    ("kitchen", "I want the bowl", ask()),  # fmt: skip
+    ("kitchen", "I want the bowl", ask()),
     ("kitchen", "serve it in the bowl", ask()),
     ("kitchen", "keep the bowl", ask()),
     (
