@@ -25,7 +25,7 @@ case "$PACKAGE" in
     TESTS=(tests/test_overlays.py tests/test_algorithm1_exact.py tests/test_algorithm1_known.py) ;;
   session)  # the journal, and what every session does with a line (journaled, gated, replayed)
     MUTATE=(src/tmo/session/journal.py src/tmo/session/conversation.py)
-    TESTS=(tests/test_journal.py tests/test_resume.py) ;;
+    TESTS=(tests/test_journal.py tests/test_conversation.py tests/test_resume.py) ;;
   policies)  # a policy's output as a distribution, SB3 models steered, the Gymnasium wrapper
     MUTATE=(src/tmo/policies/policy.py src/tmo/policies/distributions.py src/tmo/policies/sb3.py
             src/tmo/wrappers.py)
@@ -44,9 +44,8 @@ MUTMUT="$ROOT/.venv/bin/mutmut"
 export PATH="$ROOT/.venv/bin:$PATH" OMP_NUM_THREADS=1 HYPOTHESIS_PROFILE=mutation
 
 if [[ "$ACTION" == "run" ]]; then
-  mkdir -p "$SCRATCH"
-  # a fresh copy of the code and tests; mutmut's own state (mutants/) is kept between runs
-  rm -rf "$SCRATCH/src" "$SCRATCH/tests" "$SCRATCH/docs"
+  # a fresh copy of the code and tests, and a fresh start: every score is of one whole run
+  rm -rf "$SCRATCH" && mkdir -p "$SCRATCH"
   cp -r "$ROOT/src" "$ROOT/tests" "$ROOT/docs" "$SCRATCH/"
   find "$SCRATCH" -name __pycache__ -prune -exec rm -rf {} +
   {

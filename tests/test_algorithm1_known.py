@@ -236,3 +236,27 @@ def test_a_trace_counts_as_altered_every_change_however_small_or_partial():
     assert nearly.changed().tolist() == [1]  # scaled by 1 − 10⁻⁷
     (tiny,) = traced([("prohibit", "is_a(a)")], [1e-10, 0.5, 0.5 - 1e-10]).trace.steps
     assert tiny.changed().tolist() == [0]  # 10⁻¹⁰ → 0
+
+
+def test_a_transfer_that_empties_a_source_warns_of_nothing_in_log_space():
+    import warnings
+
+    emptied = effect([0], [2], [1.0], MOVE)  # the source keeps 0: log 0 = −inf, on purpose
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        logged = emptied.apply_log(np.log(W))
+    assert logged[2] == -np.inf and np.exp(logged[0]) == pytest.approx(0.4)
+
+
+def test_sources_are_taken_as_shared_unless_the_caller_says_otherwise():
+    shared = transfer_effect(4, np.array([0, 1]), np.array([3, 3]), np.array([0.75, 0.75]), MOVE)
+    np.testing.assert_allclose(shared.apply(W), [0.3, 0.4, 0.3, 0.0], rtol=0, atol=1e-15)
+
+
+def test_a_trace_redone_in_log_space_shows_probabilities():
+    # what the prohibit leaves (2e-300) is below the underflow bar: the decision is redone exactly
+    shaped = traced([("prohibit", "is_a(a)")], [1.0, 1e-300, 1e-300])
+    (step,) = shaped.trace.steps
+    np.testing.assert_allclose(step.before, [1.0, 0.0, 0.0], atol=1e-12)
+    np.testing.assert_allclose(step.after, [0.0, 0.5, 0.5])
+    np.testing.assert_allclose(shaped.probs, [0.0, 0.5, 0.5])

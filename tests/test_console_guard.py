@@ -140,3 +140,16 @@ def test_slots_are_one_per_client_and_bounded_in_all_and_given_back_however_the_
         with two.taken("b"):
             assert sum(two.busy.values()) == 3
     assert two.busy == {}
+
+
+def test_each_refusal_says_why():
+    assert refusal(request("GET"), ALLOWED) == (400, "the Host header must name one host (and port), once")
+    assert refusal(request("GET", host="evil.example"), ALLOWED) == (
+        421,
+        "this console answers only to its own address",
+    )
+    assert post(kind="application/json", path="/api/listen") == (
+        415,
+        "send a WAV recording (content-type: audio/wav)",
+    )
+    assert post(kind="text/plain") == (415, "send JSON (content-type: application/json)")

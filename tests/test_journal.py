@@ -220,3 +220,42 @@ def test_a_question_asked_back_is_settled_by_yes_or_no_and_a_refused_line_is_nev
     assert [e["text"] for e in lines(path)[1:]] == [
         "don't go north", "Nope.", "don't go north", "yes", "  Yes please! ", "run five", "run 3", "run 3"
     ]  # fmt: skip
+
+
+def test_a_journal_that_cannot_be_reopened_or_read_is_named(tmp_path, monkeypatch):
+    import errno
+    from pathlib import Path
+
+    path = tmp_path / "j.jsonl"
+    Journal(path, HEADER).close()
+
+    def full(*_args, **_kwargs):
+        raise OSError(errno.ENOSPC, "No space left on device")
+
+    with monkeypatch.context() as patched:
+        patched.setattr("tmo.session.journal.open", full, raising=False)
+        with pytest.raises(JournalError, match=f"^cannot write the journal {path}: No space left on device$"):
+            Journal.reopen(path)
+    with monkeypatch.context() as patched:
+        patched.setattr(Path, "read_bytes", lambda self: full())
+        with pytest.raises(JournalError, match=f"^cannot read the journal {path}: No space left on device$"):
+            read(path)
+
+
+@pytest.mark.parametrize("line", ["5", "[1]", '"text"', "null"])
+def test_a_line_of_json_that_is_no_object_is_no_entry(tmp_path, line):
+    path = tmp_path / "j.jsonl"
+    path.write_text(f'{{"type": "header", "format": "tmo-session/1"}}\n{line}\n')
+    with pytest.raises(JournalError, match="line 2: not a journal entry"):
+        read(path)
+    path.write_text(f'{{"type": "header", "format": "tmo-session/1"}}\n{line}')  # as a cut-off tail
+    assert read(path).dropped == line and read(path).inputs == []
+
+
+def test_what_a_refusal_quotes_is_the_entry_as_written(tmp_path):
+    import re
+
+    path = tmp_path / "j.jsonl"
+    path.write_text('{"type": "header", "format": "tmo-session/1"}\n{"type": "note", "text": "café ☕"}\n')
+    with pytest.raises(JournalError, match=re.escape('got {"type": "note", "text": "café ☕"}') + "$"):
+        read(path)
