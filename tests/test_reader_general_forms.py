@@ -170,8 +170,23 @@ CONCESSIONS = [
      apply("permit: making_sweet(a)", "prohibit: uses_chocolatechips(a)")),
 ]  # fmt: skip
 
+# a direction said alone names the one action whose names end with it; a state "at X" said as X
+# after a verb of arriving; dialect and wrappers
+WORDS_ALONE = [
+    ("taxi", "left", correct("west")),
+    ("taxi", "no, left", correct("west")),
+    ("mountaincar", "no, left", correct("push_left")),
+    ("taxi", "right", {"expect": "unknown"}),  # "right" alone may be a yes
+    ("taxi", "okay so whenever you get to the passenger you know pick em up",
+     apply("permit: at_passenger(s) → pickup(a)")),
+    ("kitchen", "you'll dae the porridge", apply("transfer: alternative(a1, a2) ∧ (making_oatmeal(a1) ∧ do(a1))")),
+    ("kitchen", "what I'd like is something fruity", apply("permit: making_fruity(a)")),
+    ("kitchen", "something with a bit of protein", apply("permit: making_protein(a)")),
+    ("mountaincar", "play it out to the end", {"expect": "command", "command": "run", "count": None}),
+]  # fmt: skip
+
 BATTERIES = (
-    THINGS_WANTED + QUANTITIES + CONCESSIONS +
+    WORDS_ALONE + THINGS_WANTED + QUANTITIES + CONCESSIONS +
     SELF_CORRECTIONS + ELLIPSIS + NAMES_AS_SAID + WRAPPERS + COMPARATIVES + STOPS_AND_ONLY + SHARED_NAMES
     + REMOVALS
 )  # fmt: skip

@@ -190,7 +190,7 @@ class Reader:
             for phrase in phrases:
                 classes.setdefault(phrase, set()).add(name)
         concepts: dict[str, tuple[Concept, ...]] = dict(self.lexicon.phrases)
-        taken = {*classes, *wc.IGNORED, *wc.FILLERS, *concepts}
+        taken = {*classes, *wc.IGNORED, *wc.FILLERS, *concepts}  # "right" alone may be "yes": unknown
         for phrase, named in _said_variants(concepts).items():
             if phrase not in taken:
                 concepts[phrase] = named
@@ -684,8 +684,27 @@ def _said_variants(phrases: dict[str, tuple[Concept, ...]]) -> dict[str, tuple[C
             bare = [w for w in form if w not in ("the", "a", "an")]
             if k:
                 out.setdefault(" ".join(form), meant)
-            if len(bare) >= 2 and len(bare) < len(form):
+            if bare and len(bare) < len(form):
                 out.setdefault(" ".join(bare), meant)
+        # "(get to) the passenger": a state "at / in / on X" said as X, after a verb of arriving
+        if any(c.kind == "condition" for c in named) and words[0] in ("at", "in", "on") and len(words) >= 3:
+            out.setdefault(" ".join(words[1:]), tuple(c for c in named if c.kind == "condition"))
+    # "left", "right": the last word of an action's names, when it ends the names of no other action
+    ends: dict[str, set[str]] = {}
+    counts: dict[tuple[str, str], int] = {}
+    for phrase, named in phrases.items():
+        words = phrase.split()
+        for c in named:
+            if c.kind == "action" and len(words) >= 2:
+                ends.setdefault(words[-1], set()).add(c.key)
+                counts[(words[-1], c.key)] = counts.get((words[-1], c.key), 0) + 1
+    for word, keys in ends.items():
+        if len(keys) == 1 and counts[(word, next(iter(keys)))] >= 2 and word not in phrases:
+            key = next(iter(keys))
+            concepts = {
+                c.key: c for named in phrases.values() for c in named if c.kind == "action" and c.key == key
+            }
+            out.setdefault(word, (concepts[key],))
     return out
 
 

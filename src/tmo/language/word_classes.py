@@ -39,10 +39,8 @@ CLASSES: dict[str, tuple[str, ...]] = {
     "INSTEAD_AFTER": ("instead", "in its place", "in their place", "instead of that", "in place of it"),
     "NOT": ("not",),  # "south, not north": the one said after is left out
     # "more fruit", "a bit more sugar": how much changes how strongly, as "less" does (SOFT)
-    "MORE": ("more", "a bit more", "a little more", "a lot more", "lots more", "some more", "extra", "plenty of",
-             "lots of", "loads of", "heaps of", "tons of", "a lot of", "lot of", "a bit of", "bit of", "a little bit of",
-             "a touch of", "a dash of", "a splash of", "a drop of", "a pinch of", "a sprinkle of", "double", "more of",
-             "a bit more of", "a little more of", "as much as possible", "as much as you can", "a good amount of"),
+    "MORE": ("more", "a bit more", "a little more", "a lot more", "lots more", "some more", "extra", "double",
+             "more of", "a bit more of", "a little more of", "as much as possible", "as much as you can"),
     "OUTSIDE": ("outside", "outside of"),
     "KEEP": ("keep",),
     "LEAVE": ("leave",),  # "leave the salt out", "leave the engine alone", "leave the last part to me"
@@ -190,7 +188,9 @@ CLASSES: dict[str, tuple[str, ...]] = {
                  "until it is done", "until finished", "all the way", "to completion", "until you are done",
                  "till you are done", "till it is over", "until the end of the episode", "to the finish",
                  "the rest of the way", "until it ends", "till it ends", "keep going", "finish it",
-                 "finish the episode", "run it out", "keep running", "keep at it", "till the episode is over", "until the episode is over", "to the end of the episode", "till the end of the episode", "till the episode ends", "until the episode ends", "until it is all done", "till it is all done", "until it is finished"),
+                 "finish the episode", "run it out", "keep running", "keep at it", "till the episode is over", "until the episode is over", "to the end of the episode", "till the end of the episode", "till the episode ends", "until the episode ends", "until it is all done", "till it is all done", "until it is finished", "play it out", "play it out to the end",
+                 "see it through", "let it play out", "run it to the end", "run to the end", "go to the end",
+                 "carry on to the end", "keep going to the end", "play it through"),
     "EPISODE": ("next episode", "new episode", "start over", "start again", "reset", "restart",
                 "another episode", "new game", "new round", "next round", "begin again", "from the beginning", "from scratch",
                 "start again from the beginning", "start over from the beginning",
@@ -221,7 +221,8 @@ IGNORED = frozenset(
         "the", "a", "an", "any", "some", "my", "your", "our", "their", "his", "her", "of", "me",
         "kindly", "actually", "really", "today", "tonight", "this morning", "now", "right now",
         "for me", "for us", "at all", "whatsoever", "there", "here", "little", "these", "those", "lot",
-        "lots", "whole", "entire", "certain", "bit of", "in", "type", "sort of", "kind of",
+        "lots", "whole", "entire", "certain", "bit of", "a bit of", "a little bit of", "lots of", "plenty of", "loads of", "heaps of",
+        "a touch of", "a dash of", "a splash of", "a drop of", "a pinch of", "a sprinkle of", "in", "type", "sort of", "kind of",
         "with", "from", "by", "at", "this time", "for now", "for the moment", "again", "even", "ever", "either",
         "the rest of", "rest of", "all of", "in it", "on it", "in there", "on top", "at the moment",
         "for once", "these days", "this week", "for today", "for the day", "quite", "that comes from", "that come from", "which comes from", "which come from", "made with",
@@ -294,7 +295,10 @@ FILLERS = frozenset(
         "do you hear me", "ya hear", "you hear", "okay robot", "ok robot", "hey there", "good morning",
         "morning", "evening", "good evening", "good afternoon", "hiya robot", "if you will", "as well please",
         "ta very much", "cheers for that", "thanks in advance", "much obliged", "no pressure", "when you are ready",
-        "in your own time", "whenever you are ready", "from what i can see",
+        "in your own time", "whenever you are ready", "from what i can see", "what i would like is",
+        "what i want is", "what i need is", "all i want is", "all i ask is", "what i would like is for you to",
+        "what i want is for you to", "the thing is", "here is the thing", "here is what i want",
+        "this is what i want", "you know what", "tell you what", "i will tell you what",
     }
 )  # fmt: skip
 
@@ -339,4 +343,7 @@ SPELLINGS = {
     "goin": "going", "movin": "moving", "pushin": "pushing", "wil": "will", "em": "them",
     "rite": "right", "awya": "away", "otu": "out", "nothin": "nothing", "somethin": "something",
     "anythin": "anything", "ye've": "you have", "ye're": "you are", "ye'll": "you will",
+    "dae": "do", "gonnae": "going to",
+    "havnae": "have not", "hasnae": "has not", "aboot": "about",
+    "cannot've": "cannot have", "y'know": "you know", "ya'll": "you will", "wanna've": "want to have",
 }  # fmt: skip
