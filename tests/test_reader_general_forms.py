@@ -185,8 +185,28 @@ WORDS_ALONE = [
     ("mountaincar", "play it out to the end", {"expect": "command", "command": "run", "count": None}),
 ]  # fmt: skip
 
+# questions: two question words ("remind me what rules …"), what the plan is about, where to
+QUESTIONS = [
+    ("kitchen", "could you remind me what rules you're following", question("rules")),
+    ("kitchen", "what is the plan for breakfast", question("strategy")),
+    ("kitchen", "explain what you're doing", question("strategy")),
+    ("kitchen", "what's going on", question("strategy")),
+    ("taxi", "so like where are you going with this", question("strategy")),
+    ("taxi", "where to now", question("strategy")),
+    ("taxi", "which way are you going", question("strategy")),
+    ("taxi", "why won't you go north", question("why_not", "north")),
+    ("mountaincar", "why aren't you pushing right", question("why_not", "push_right")),
+]
+
+# a wish for a step with no scope: a rule from now on, or the next step? asked
+ACTION_WISHES = [
+    ("taxi", "I'd like to head north", ask(["permit: north(a)"])),
+    ("mountaincar", "I want it to go right", ask(["permit: push_right(a)"])),
+    ("taxi", "I want you to go south", correct("south")),
+]
+
 BATTERIES = (
-    WORDS_ALONE + THINGS_WANTED + QUANTITIES + CONCESSIONS +
+    QUESTIONS + ACTION_WISHES + WORDS_ALONE + THINGS_WANTED + QUANTITIES + CONCESSIONS +
     SELF_CORRECTIONS + ELLIPSIS + NAMES_AS_SAID + WRAPPERS + COMPARATIVES + STOPS_AND_ONLY + SHARED_NAMES
     + REMOVALS
 )  # fmt: skip

@@ -112,6 +112,10 @@ def _clause(lexicon: Lexicon, context: Context, clause) -> tuple[NewOverlays, st
                 "more of a step: a step, or a stronger push, not a rule"
             )  # "a bit more to the right"
         return _want(lexicon, context, replace(clause, act="want")), "I am not sure how much more you mean."
+    standing = clause.always or clause.condition is not None
+    if act == "want" and clause.wish and not standing and any(_has(t, "action") for t in clause.targets):
+        # "I'd like to head north": a wish for a step, or for a rule from now on? asked
+        return _want(lexicon, context, replace(clause, always=True)), "I am not sure you mean it from now on."
     if act in ("want", "want_plain", "only"):
         reading = _want(lexicon, context, clause)
         items = [
