@@ -173,6 +173,9 @@ MUTANTS = (
            'if names is None and hasattr(unwrapped, "get_action_meanings"):',
            'if hasattr(unwrapped, "get_action_meanings"):',
            ("tests/test_steered_predict.py",)),
+    Mutant("a dotted name's model saved where load never looks", "policies", "src/tmo/policies/sb3.py",
+           'model_file = Path(f"{base}.zip")', 'model_file = base.with_suffix(".zip")',
+           ("tests/test_policy_batches.py",)),
     # -- the report's statistics ---------------------------------------------------------------
     Mutant("the golden check misses a figure that falls", "experiments", "tests/golden_figures.py",
            "if abs(value - golden[key]) > tolerance + 1e-9", "if value - golden[key] > tolerance + 1e-9",

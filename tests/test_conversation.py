@@ -169,3 +169,22 @@ def test_a_question_asked_back_is_settled_only_by_yes_or_no_and_the_acts_are_tol
 def test_yes_only_confirms_a_question_that_is_open():
     stand = Stand({"yes": NotUnderstood("yes", ()), "maybe north": Proposal(NORTH, "")})
     assert stand.handle("yes")["understood"]["kind"] == "not_understood" and stand.acts == []
+
+
+def test_a_refused_line_and_a_step_are_recorded_with_what_was_said():
+    from tmo.session.conversation import MAX_INPUT_LENGTH
+
+    stand = Stand({})
+    assert stand.handle(5) == {"input": "5", "refused": True, "reply": "an input is text, not int"}
+    long = "x" * (MAX_INPUT_LENGTH + 1)
+    assert stand.handle(long) == {
+        "input": long,
+        "refused": True,
+        "reply": f"That line is longer than {MAX_INPUT_LENGTH:,} characters; please say it in shorter parts.",
+    }
+    assert stand.handle("a\udcffb")["reply"] == (
+        "That line holds something that is not text (a broken character); please type it again."
+    )
+    assert stand.events == [] and stand.acts == []
+    step = stand.handle("step")
+    assert step == {"actions": [{"step": 0}], "reply": "1 steps", "input": "step"} and stand.events == [step]

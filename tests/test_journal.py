@@ -28,20 +28,20 @@ def test_a_journal_is_its_header_then_one_line_per_input(tmp_path):
     path = tmp_path / "j.jsonl"
     journal = Journal(path, HEADER)
     journal.record("don't go north")
-    journal.record("ne va pas au nord", 0.75)
+    journal.record("ne va pas au nord, café", 0.75)
     journal.record("step", 0.0)
     journal.close()
     assert lines(path) == [
         {"type": "header", "format": FORMAT, "task": "taxi", "seed": 3},
         {"type": "input", "text": "don't go north"},
-        {"type": "input", "text": "ne va pas au nord", "confidence": 0.75},
+        {"type": "input", "text": "ne va pas au nord, café", "confidence": 0.75},
         {"type": "input", "text": "step", "confidence": 0.0},
     ]
-    assert path.read_text(encoding="utf-8").endswith("}\n") and "\\u" not in path.read_text(encoding="utf-8")
+    assert path.read_text(encoding="utf-8").endswith("}\n") and "café" in path.read_text(encoding="utf-8")
     contents = read(path)
     assert contents.header == lines(path)[0] and contents.inputs == [
         "don't go north",
-        "ne va pas au nord",
+        "ne va pas au nord, café",
         "step",
     ]
     assert (
@@ -93,7 +93,7 @@ def test_reopening_repairs_the_tail_and_appends(tmp_path):
         ('{"type": "header", "format": "tmo-session/1"}\nnot json\n{"type": "input", "text": "x"}\n',
          "line 2: not a journal entry"),
         ('{"type": "header", "format": "tmo-session/1"}\n\n{"type": "note", "text": "x"}\n',
-         'line 3: expected an input entry, got {"type": "note", "text": "x"}'),
+         'line 3: expected an input entry, got {"type": "note", "text": "x"}$'),
         ('{"type": "header", "format": "tmo-session/1"}\n{"type": "input", "text": "x", "confidence": 2}\n',
          "line 2: a confidence is a number from 0 to 1, got 2"),
         ('{"type": "header", "format": "tmo-session/1"}\n{"type": "note", "text": "' + "y" * 100 + '"}\n',
@@ -259,3 +259,64 @@ def test_what_a_refusal_quotes_is_the_entry_as_written(tmp_path):
     path.write_text('{"type": "header", "format": "tmo-session/1"}\n{"type": "note", "text": "café ☕"}\n')
     with pytest.raises(JournalError, match=re.escape('got {"type": "note", "text": "café ☕"}') + "$"):
         read(path)
+
+
+def test_even_a_one_byte_file_is_not_overwritten(tmp_path):
+    path = tmp_path / "j.jsonl"
+    path.write_text("x")
+    with pytest.raises(JournalError, match="exists; resume it with --resume"):
+        Journal(path, HEADER)
+    assert path.read_text() == "x"
+
+
+def test_a_journal_that_cannot_be_created_or_written_is_named(tmp_path, monkeypatch):
+    import errno
+
+    missing = tmp_path / "no such folder" / "j.jsonl"
+    with pytest.raises(
+        JournalError, match=f"^cannot write the journal {missing}: No such file or directory$"
+    ):
+        Journal(missing, HEADER)
+    journal = Journal(tmp_path / "j.jsonl", HEADER)
+
+    def full(_fd):
+        raise OSError(errno.ENOSPC, "No space left on device")
+
+    monkeypatch.setattr("tmo.session.journal.os.fsync", full)
+    with pytest.raises(
+        JournalError, match=f"^cannot write the journal {journal.path}: No space left on device$"
+    ):
+        journal.record("step")
+
+
+def test_a_journal_moved_away_and_replaced_stops_the_next_write_too(tmp_path):
+    path = tmp_path / "j.jsonl"
+    journal = Journal(path, HEADER)
+    path.rename(tmp_path / "moved.jsonl")  # the file lives on elsewhere: still linked
+    path.write_text("someone else's\n")
+    with pytest.raises(JournalError) as refused:
+        journal.record("step")
+    assert str(refused.value) == (
+        f"the journal {path} was replaced by another file while the session ran; stopping, so that no "
+        "input goes unrecorded"
+    )
+    deleted = tmp_path / "k.jsonl"
+    journal = Journal(deleted, HEADER)
+    deleted.unlink()
+    with pytest.raises(JournalError) as gone:
+        journal.record("step")
+    assert str(gone.value) == (
+        f"the journal {deleted} was deleted while the session ran; stopping, so that no input goes unrecorded"
+    )
+
+
+@pytest.mark.parametrize(("length", "quoted"), [(80, "whole"), (81, "cut")])
+def test_a_refused_entry_is_quoted_whole_up_to_80_characters(tmp_path, length, quoted):
+    entry = '{"type": "note", "text": "' + "z" * (length - 28) + '"}'
+    assert len(entry) == length
+    path = tmp_path / "j.jsonl"
+    path.write_text('{"type": "header", "format": "tmo-session/1"}\n' + entry + "\n")
+    with pytest.raises(JournalError) as refused:
+        read(path)
+    shown = str(refused.value).split("got ", 1)[1]
+    assert shown == (entry if quoted == "whole" else entry[:77] + "...")

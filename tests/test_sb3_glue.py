@@ -129,6 +129,9 @@ def test_a_steered_policy_saves_beside_sb3s_zip_and_loads_the_same(ppo, tmp_path
         a, b = steered.distribution(observation, observation), again.distribution(observation, observation)
         assert np.allclose(a.probs, b.probs)
         observation, *_ = env.step(int(a.greedy()))
+    dotted, _ = steered.save(tmp_path / "steered.v1")  # SB3 appends .zip only to a name with no suffix
+    assert dotted == tmp_path / "steered.v1.zip" and dotted.is_file()
+    assert SteeredPolicy.load(tmp_path / "steered.v1", cartpole_domain(), sb3.PPO).n_actions == 2
 
 
 def test_exploration_as_the_model_does_it_is_epsilon_greedy_within_the_rules():

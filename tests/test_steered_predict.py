@@ -2,6 +2,8 @@
 masks given to `predict` win over the env's own, a `Discrete(n, start=k)` space gets its offset
 back, and Domain.from_env keeps the caller's names. A stand-in for an SB3 model with a Q-table."""
 
+from pathlib import Path
+
 import gymnasium as gym
 import numpy as np
 import pytest
@@ -252,11 +254,12 @@ def test_the_envs_own_masks_come_from_a_vec_env_or_through_wrappers():
 
 
 class SavedModel(QTableModel):
-    """Saves as SB3 does: `save(path)` writes path.zip; `load(path.zip, device=)` reads it back."""
+    """Saves as SB3 does: `save(path)` writes path.zip if the name has no suffix, else path as
+    named (so "steered.v1" is written as steered.v1); `load(path, device=)` reads it back."""
 
     def save(self, path):
-        with open(f"{path}.zip", "w") as handle:
-            handle.write(str(self.action_space.start))
+        named = Path(path) if Path(path).suffix else Path(f"{path}.zip")
+        named.write_text(str(self.action_space.start))
 
     @classmethod
     def load(cls, path, device):

@@ -238,8 +238,9 @@ class SteeredPolicy:
         from tmo.overlays.saved import save_rules
 
         base = Path(path).with_suffix("") if Path(path).suffix == ".zip" else Path(path)
-        self.model.save(str(base))
-        return base.with_suffix(".zip"), save_rules(self.stack, rules_path(base), says)
+        model_file = Path(f"{base}.zip")  # named whole: SB3 adds .zip only to a name with no suffix
+        self.model.save(str(model_file))
+        return model_file, save_rules(self.stack, rules_path(base), says)
 
     @classmethod
     def load(
@@ -251,7 +252,7 @@ class SteeredPolicy:
 
         base = Path(path).with_suffix("") if Path(path).suffix == ".zip" else Path(path)
         stack, _ = load_rules(rules_path(base), domain, backend=backend)
-        return cls(model_class.load(str(base.with_suffix(".zip")), device="cpu"), stack, **options)
+        return cls(model_class.load(f"{base}.zip", device="cpu"), stack, **options)
 
 
 def rules_path(base: str | Path) -> Path:
