@@ -202,7 +202,8 @@ ORDER_RULES = (
 )
 VERBS = {
     "gather": ("gather", "get", "grab", "fetch", "bring", "pass", "bring over", "get out"),
-    "pour": ("pour", "add", "put", "tip", "chuck", "throw", "pour in", "put in", "add in"),
+    "pour": ("pour", "add", "put", "tip", "chuck", "throw", "pour in", "put in", "add in", "pop", "stick", "bung",
+             "shove", "pop in", "stick in", "place"),
     "turn_on": ("turn on", "switch on", "turn", "switch", "put on", "fire up", "start up"),
     "mix": ("mix", "stir", "give it a stir", "stir it"),
     "reduce_heat": ("reduce the heat", "lower the heat", "turn down the heat", "turn the heat down",
@@ -325,8 +326,8 @@ def _command(verb: str, things, who: str, particle: str) -> str | None:
     """A correction's verb and things as one of the kitchen's action terms (or None)."""
     lexicon = kitchen_lexicon()
     first = things[0] if things else None
-    if verb == "gather" and particle != "out" and first:
-        return f"gather({first})"
+    if verb == "gather" and first and (particle != "out" or first not in PASTRIES):
+        return f"gather({first})"  # "get the measuring cup out": from the shelf
     if verb == "turn_on" and first in ("stove", "microwave"):
         return f"turn_on({first}, {who})"
     if verb == "mix":

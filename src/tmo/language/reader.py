@@ -1400,7 +1400,8 @@ class _Semantics:
         )
         if verb is None:
             raise _NoReading
-        return StepForm(Ref(0, verb.text, ()), things, "say" if subject == "i" else "do", particle)
+        mine = subject == "i" or any(isinstance(k, Tagged) and "LET_ME" in k.classes for k in kids)
+        return StepForm(Ref(0, verb.text, ()), things, "say" if mine else "do", particle)
 
     def _r_d_done(self, kids):
         return DoneForm(_ref(next(k for k in kids if _has_concepts(k))))
