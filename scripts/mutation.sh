@@ -29,7 +29,8 @@ case "$PACKAGE" in
   policies)  # a policy's output as a distribution, SB3 models steered, the Gymnasium wrapper
     MUTATE=(src/tmo/policies/policy.py src/tmo/policies/distributions.py src/tmo/policies/sb3.py
             src/tmo/wrappers.py)
-    TESTS=(tests/test_policies.py tests/test_steered_predict.py tests/test_overlay_mask.py) ;;
+    TESTS=(tests/test_policies.py tests/test_policy_batches.py tests/test_steered_predict.py
+           tests/test_overlay_mask.py tests/test_overlay_mask_known.py) ;;
   console)  # what a request must be before the session sees it
     MUTATE=(src/tmo/console/guard.py src/tmo/console/limits.py)
     TESTS=(tests/test_console_guard.py tests/test_console_limits.py) ;;
