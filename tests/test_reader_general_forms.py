@@ -129,6 +129,9 @@ SHARED_NAMES = [
 
 # removals of everything, said as what was said
 REMOVALS = [
+    ("kitchen", "forget the order I gave you", remove("position", 1)),
+    ("taxi", "scrap the stand rule", remove("position", 3)),
+    ("taxi", "never mind the stand thing", remove("position", 3)),
     ("kitchen", "clear every rule you've got", remove("all")),
     ("taxi", "forget everything I've told you", remove("all")),
     ("mountaincar", "scrap all the rules", remove("all")),
@@ -198,6 +201,13 @@ QUESTIONS = [
     ("mountaincar", "why aren't you pushing right", question("why_not", "push_right")),
 ]
 
+# corrections said with "let me", and with everyday verbs
+CORRECTIONS = [
+    ("kitchen", "let me pour the milk into the bowl", correct("pour(milk, bowl, say)")),
+    ("kitchen", "pop the muffin in the microwave", correct("put_in_microwave(muffin, do)")),
+    ("kitchen", "get the measuring cup out", correct("gather(measuringcup)")),
+]
+
 # a wish for a step with no scope: a rule from now on, or the next step? asked
 ACTION_WISHES = [
     ("taxi", "I'd like to head north", ask(["permit: north(a)"])),
@@ -206,7 +216,7 @@ ACTION_WISHES = [
 ]
 
 BATTERIES = (
-    QUESTIONS + ACTION_WISHES + WORDS_ALONE + THINGS_WANTED + QUANTITIES + CONCESSIONS +
+    QUESTIONS + CORRECTIONS + ACTION_WISHES + WORDS_ALONE + THINGS_WANTED + QUANTITIES + CONCESSIONS +
     SELF_CORRECTIONS + ELLIPSIS + NAMES_AS_SAID + WRAPPERS + COMPARATIVES + STOPS_AND_ONLY + SHARED_NAMES
     + REMOVALS
 )  # fmt: skip

@@ -1349,12 +1349,18 @@ class _Semantics:
         groups = [k for k in kids if isinstance(k, tuple) and len(k) == 2 and isinstance(k[0], tuple)]
         return RemoveForm("about_maybe", about=groups[0][0])
 
+    def _r_d_about_state(self, kids):
+        """ "scrap the stand rule": a rule named by the state it is conditioned on."""
+        token = next(k for k in kids if isinstance(k, Tagged) and "STATE" in k.classes)
+        return RemoveForm("about", about=(Ref(0, token.text, token.concepts),))
+
     def _r_d_about_word(self, kids):
         word = kids[-1].text  # "forget the rule about the order": a rule's own word for itself
         return RemoveForm("about", about=(Ref(0, word, ()),))
 
     def _r_d_rule_only(self, kids):
-        return RemoveForm("rule_only")
+        words = tuple(Ref(0, k.text, ()) for k in _leaves(kids) if isinstance(k, Tagged))
+        return RemoveForm("rule_only", about=words)  # "forget the order": a rule word may say which
 
     def _r_d_why(self, kids):
         groups = [k for k in kids if isinstance(k, tuple) and len(k) == 2 and isinstance(k[0], tuple)]

@@ -359,6 +359,9 @@ def _removal(lexicon: Lexicon, context: Context, form) -> Any:
     if form.how == "rule_only":
         if len(notes) <= 1:
             return Removal("last")
+        named = [o for o in notes if any(t.text in o.keywords for t in form.about)]
+        if len(named) == 1:  # "forget the order I gave you": the one rule that word is about
+            return Removal("position", named[0].position)
         return Ambiguous("Which rule should I forget? Say “forget the last rule” or “forget rule 2”.")
     if form.how == "numbered":
         if notes and not any(o.position == form.number for o in notes):
