@@ -76,6 +76,9 @@ NAMES_AS_SAID = [
     ("taxi", "don't go in left column", apply("prohibit: enters_left_column(s, a)")),
     ("taxi", "do not pick up anyone unless you're at a stand", apply("prohibit: ¬at_stand(s) → pickup(a)")),
     ("taxi", "only pick up passengers at the stands", apply("prohibit: ¬at_stand(s) → pickup(a)")),
+    ("taxi", "don't move while you've got someone in the back", apply("prohibit: carrying(s) → moving(a)")),
+    ("taxi", "don't head north while someone is in the back", apply("prohibit: carrying(s) → north(a)")),
+    ("taxi", "once you've got the passenger, don't go north", apply("prohibit: carrying(s) → north(a)")),
 ]  # fmt: skip
 
 # wrappers, hedges and intensifiers around a rule: read and ignored

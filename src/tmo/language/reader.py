@@ -320,10 +320,11 @@ class Reader:
             else:
                 words.append(word)
         out: list[Tagged] = []
+        sizes = self._segmented(words)
         i, pause = 0, False
         while i < len(words):
             pause = pause or i in paused
-            for n in range(min(self.longest, len(words) - i), 0, -1):
+            for n in range(sizes[i], 0, -1):
                 phrase = " ".join(words[i : i + n])
                 entry = self.table.get(phrase)
                 if entry is None:
@@ -362,6 +363,24 @@ class Reader:
         while out and (out[0].classes <= {"COMMA", "SEMI", "AND", "BUT"} or out[0].text == "so"):
             out.pop(0)
         return out, normalized.corrections
+
+    def _segmented(self, words: list[str]) -> list[int]:
+        """The longest phrase to read at each point, of those that leave the fewest words unknown:
+        "while you've got someone in the back" is "got" + "someone in the back", not "got someone"
+        + "back" (the longest first, left to right, when the count is the same)."""
+        unknown = [0] * (len(words) + 1)
+        size = [1] * (len(words) + 1)
+        for i in range(len(words) - 1, -1, -1):
+            best, choice = None, 1
+            for n in range(min(self.longest, len(words) - i), 0, -1):
+                known = " ".join(words[i : i + n]) in self.table or (n == 1 and words[i].isdigit())
+                if not known and n > 1:
+                    continue
+                cost = unknown[i + n] + (0 if known else 1)
+                if best is None or cost < best:
+                    best, choice = cost, n
+            unknown[i], size[i] = best, choice
+        return size
 
     def _elliptical(self, tokens: list[Tagged]) -> list[Tagged]:
         """A word that names nothing alone, after "or", "and", "not", "instead of", "I mean" …,
@@ -686,9 +705,33 @@ def _said_variants(phrases: dict[str, tuple[Concept, ...]]) -> dict[str, tuple[C
                 out.setdefault(" ".join(form), meant)
             if bare and len(bare) < len(form):
                 out.setdefault(" ".join(bare), meant)
+        # "someone is in the back": a state "X in Y" said with its verb
+        if any(c.kind == "condition" for c in named) and len(words) >= 3:
+            at = next((k for k, w in enumerate(words) if k and w in ("in", "on", "at", "near", "with")), None)
+            if at is not None and words[at - 1] not in ("is", "are"):
+                for verb in ("is", "are"):
+                    out.setdefault(
+                        " ".join([*words[:at], verb, *words[at:]]),
+                        tuple(c for c in named if c.kind == "condition"),
+                    )
         # "(get to) the passenger": a state "at / in / on X" said as X, after a verb of arriving
         if any(c.kind == "condition" for c in named) and words[0] in ("at", "in", "on") and len(words) >= 3:
             out.setdefault(" ".join(words[1:]), tuple(c for c in named if c.kind == "condition"))
+    # "got someone in the back": a state's verb of having ("got someone", "have a passenger") before
+    # its other names
+    by_state: dict[str, list[str]] = {}
+    for phrase, named in phrases.items():
+        for c in named:
+            if c.kind == "condition":
+                by_state.setdefault(c.key, []).append(phrase)
+    for key, names in by_state.items():
+        concept = next(c for c in phrases[names[0]] if c.key == key and c.kind == "condition")
+        heads = {p.split()[0] for p in names} & {"got", "have", "has", "with"}
+        for head in heads:
+            for name in names:
+                first = name.split()[0]
+                if first not in heads and first not in _NOT_A_NOUN and not first.endswith("ing"):
+                    out.setdefault(f"{head} {name}", (concept,))
     # "left", "right": the last word of an action's names, when it ends the names of no other action
     ends: dict[str, set[str]] = {}
     counts: dict[tuple[str, str], int] = {}
@@ -706,6 +749,11 @@ def _said_variants(phrases: dict[str, tuple[Concept, ...]]) -> dict[str, tuple[C
             }
             out.setdefault(word, (concepts[key],))
     return out
+
+
+_NOT_A_NOUN = frozenset(
+    {"in", "at", "on", "near", "by", "while", "where", "when", "up", "picked", "close", "the"}
+)
 
 
 def _verb_forms(gerund: str) -> list[str]:
