@@ -218,8 +218,25 @@ ACTION_WISHES = [
     ("taxi", "I want you to go south", correct("south")),
 ]
 
+# speech and dialect: complaints that end "so cut it out", "keep oot", vocatives and insults,
+# verbs of hitting and going back into, "the whole time", several ways to start again
+SPEECH = [
+    ("taxi", "i'm sick of you going up so cut it out", apply("prohibit: north(a)")),
+    ("taxi", "aye, keep oot the bottom row", apply("prohibit: enters_bottom_row(s, a)")),
+    ("taxi", "what's the plan, driver", question("strategy")),
+    ("mountaincar", "why did ye do that, ya numpty", question("why")),
+    ("mountaincar", "dinnae go back intae the dip", apply("prohibit: enters_valley(s, a)")),
+    ("mountaincar", "dont bash into the left wall", apply("prohibit: enters_left_edge(s, a)")),
+    ("mountaincar", "floor it to the right the whole time", apply("permit: push_right(a)")),
+    ("mountaincar", "let's try again from the start, new episode", {"expect": "command", "command": "next_episode"}),
+    ("kitchen", "what are ye at", question("strategy")),
+    ("kitchen", "i'll make the oatmeal n you do the pastry k",
+     apply("transfer: alternative(a1, a2) ∧ ((making_oatmeal(a1) ∧ say(a1)) ∨ (making_pastry(a1) ∧ do(a1)))")),
+    ("kitchen", "ease up on the salt", ask(["prohibit: uses_salt(a)"])),
+]  # fmt: skip
+
 BATTERIES = (
-    QUESTIONS + CORRECTIONS + ACTION_WISHES + WORDS_ALONE + THINGS_WANTED + QUANTITIES + CONCESSIONS +
+    SPEECH + QUESTIONS + CORRECTIONS + ACTION_WISHES + WORDS_ALONE + THINGS_WANTED + QUANTITIES + CONCESSIONS +
     SELF_CORRECTIONS + ELLIPSIS + NAMES_AS_SAID + WRAPPERS + COMPARATIVES + STOPS_AND_ONLY + SHARED_NAMES
     + REMOVALS
 )  # fmt: skip
