@@ -188,3 +188,40 @@ def test_a_refused_line_and_a_step_are_recorded_with_what_was_said():
     assert stand.events == [] and stand.acts == []
     step = stand.handle("step")
     assert step == {"actions": [{"step": 0}], "reply": "1 steps", "input": "step"} and stand.events == [step]
+
+
+class Correcting(Stand):
+    """A session whose task takes corrections."""
+
+    def _correct(self, meaning):
+        self.acts.append(("correct", meaning))
+        return f"OK, {meaning.action or meaning.completed} next."
+
+
+def test_a_correction_and_the_event_whole():
+    fix = Correction(action="north")
+    done = Correction(completed="pickup")
+    stand = Correcting({"go north": fix, "pickup is done": done, "don't go north": NORTH, "no south": NORTH})
+    event = stand.handle("go north")
+    assert event == {
+        "input": "go north",
+        "understood": {"kind": "correction", "action": "north", "completed": None},
+        "reply": "OK, north next.",
+    }
+    assert stand.acts == [("correct", fix)]
+    assert stand.handle("pickup is done")["understood"] == {
+        "kind": "correction",
+        "action": None,
+        "completed": "pickup",
+    }
+    assert stand.handle("don't go north") == {
+        "input": "don't go north",
+        "understood": {
+            "kind": "overlay", "rules_added": ["prohibit: north(a)"], "description": "I never go north",
+            "goal": ["pickup", "dropoff"],
+        },
+        "reply": "OK. I never go north.",
+    }  # fmt: skip
+    stand.handle("no south")
+    stand.interpreter.readings["forget all"] = Removal("all")
+    assert stand.handle("forget all")["reply"] == "OK: I forget “I never go north”; “I never go north”."

@@ -228,6 +228,7 @@ def test_a_journal_that_cannot_be_reopened_or_read_is_named(tmp_path, monkeypatc
 
     path = tmp_path / "j.jsonl"
     Journal(path, HEADER).close()
+    path.write_bytes(path.read_bytes() + b'{"type": "inp')  # a cut-off tail, to be cut away on reopening
 
     def full(*_args, **_kwargs):
         raise OSError(errno.ENOSPC, "No space left on device")
