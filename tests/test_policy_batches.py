@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from test_steered_predict import START, MaskedEnv, QTableModel, SavedModel, named_domain
-from tmo import OverlayPolicy, OverlayStack, PolicyInputError
+from tmo import Domain, OverlayPolicy, OverlayStack, PolicyInputError
 from tmo.policies.distributions import log_weights_from_logits, log_weights_from_probabilities
 
 from garden import garden_domain
@@ -140,6 +140,8 @@ def test_saving_keeps_a_name_with_dots_and_what_the_rules_say(tmp_path):
         tmp_path / "steered.v1", named_domain(), SavedModel, exploration="model", seed=1
     )
     assert loaded.exploration == "model" and loaded.stack.backend == "compiled"
+    in_prolog = SteeredPolicy.load(tmp_path / "steered.v1", named_domain(), SavedModel, backend="prolog")
+    assert in_prolog.stack.backend == "prolog" and in_prolog.predict(0, deterministic=True)[0] == START + 3
 
 
 class Counted:
@@ -184,3 +186,132 @@ def test_the_wrapper_asks_for_a_reset_before_a_trace():
         env.trace()
     with pytest.raises(gym.error.ResetNeeded, match=r"^call reset\(\) before action_masks\(\)$"):
         env.action_masks()
+
+
+def softmax(x):
+    e = np.exp(x - np.max(x))
+    return e / e.sum()
+
+
+def test_a_steered_dqn_is_a_boltzmann_policy_at_its_temperature_and_a_seed_repeats_its_draws():
+    from test_steered_predict import Q
+    from tmo.policies.distributions import log_weights_from_q_values
+    from tmo.policies.sb3 import SteeredPolicy
+
+    np.testing.assert_array_equal(log_weights_from_q_values(Q[1]), Q[1])  # temperature 1 unless told
+    stack = OverlayStack(named_domain())
+    np.testing.assert_allclose(SteeredPolicy(QTableModel(), stack).distribution(1, 1).probs, softmax(Q[1]))
+    hot = SteeredPolicy(QTableModel(), stack, temperature=2.0)
+    np.testing.assert_allclose(hot.distribution(1, 1).probs, softmax(Q[1] / 2.0))
+
+    class TaskPolicy:
+        output = "q_values"
+
+        def values(self, observation):
+            return [int(v) for v in Q[observation]]  # whole numbers, as a table might hold them
+
+    task = SteeredPolicy(TaskPolicy(), OverlayStack(named_domain(start=0)), temperature=4.0)
+    assert task.values(1).dtype == np.float64
+    np.testing.assert_allclose(task.distribution(1, 1).probs, softmax(Q[1] / 4.0))
+    draws = [
+        [
+            int(SteeredPolicy(QTableModel(), stack, seed=5).predict(np.array([3, 3, 3]))[0][i])
+            for i in range(3)
+        ]
+        for _ in range(2)
+    ]
+    assert draws[0] == draws[1]
+    actions, _ = SteeredPolicy(QTableModel(), stack).predict(np.array([0, 1]), deterministic=True)
+    assert actions.dtype == np.int64
+
+
+def test_the_state_the_rules_read_is_of_each_observation():
+    from tmo.policies.sb3 import SteeredPolicy
+
+    stack = OverlayStack(named_domain())
+    stack.add("prohibit", "cold(s) -> first(a)")
+    by_observation = SteeredPolicy(
+        QTableModel(), stack, state_of=lambda obs: "cold" if int(obs) == 0 else "warm"
+    )
+    assert by_observation.act(0)[0] == 3 and by_observation.act(1)[0] == 1
+    assert by_observation.predict(0, deterministic=True)[0] == START + 3
+    assert (by_observation.predict(np.array([0, 1]), deterministic=True)[0] - START).tolist() == [3, 1]
+    assert [s.greedy() for s in by_observation.decisions(np.array([0, 1]))] == [3, 1]
+    recorded = SteeredPolicy(QTableModel(), stack, record=True)
+    only_two = np.array([[False, False, True, False]])
+    assert recorded.predict(np.array([0]), deterministic=True, action_masks=only_two)[0].tolist() == [
+        START + 2
+    ]
+
+
+def test_a_dqn_steered_with_shaped_exploration_samples_the_shaped_distribution():
+    from tmo.policies.sb3 import SteeredPolicy
+
+    model = QTableModel()
+    model.exploration_rate = 0.0  # its own exploration would be greedy
+    shaped = SteeredPolicy(model, OverlayStack(named_domain()), seed=2)
+    assert len({int(shaped.predict(3)[0]) for _ in range(40)}) > 1
+
+
+def test_what_is_not_an_sb3_model_or_a_task_policy_is_refused_or_told_apart():
+    from types import SimpleNamespace
+
+    from tmo.policies.sb3 import SteeredPolicy
+
+    stack = OverlayStack(named_domain())
+    with pytest.raises(
+        TypeError, match=r"^cannot steer SimpleNamespace: only a model with a Discrete action space"
+    ):
+        SteeredPolicy(SimpleNamespace(), stack)
+    with pytest.raises(TypeError, match=r"^cannot steer SimpleNamespace: only a model with a Discrete"):
+        SteeredPolicy(SimpleNamespace(action_space=gym.spaces.Box(0, 1, (2,))), stack)
+    no_start = QTableModel()
+    no_start.action_space = SimpleNamespace(n=4)  # a space without `start` starts at 0
+    assert SteeredPolicy(no_start, stack).predict(2, deterministic=True)[0] == 2
+    with pytest.raises(PolicyInputError) as sizes:
+        SteeredPolicy(QTableModel(), OverlayStack(Domain.from_space(gym.spaces.Discrete(5))))
+    assert str(sizes.value) == (
+        "the model QTableModel has 4 actions but the stack's domain 'env' has 5: build the domain from the "
+        "model's action space (Domain.from_space)"
+    )
+    both = QTableModel()
+    both.values = lambda observation: np.zeros(4)  # an SB3 model with a `values` attribute is still one
+    both.output = "probs"
+    assert SteeredPolicy(both, stack).output == "q_values"
+
+    class NoLogits:
+        def obs_to_tensor(self, observation):
+            import torch
+
+            return torch.as_tensor(np.asarray(observation).reshape(-1)), False
+
+        def get_distribution(self, tensor):
+            return SimpleNamespace(distribution=SimpleNamespace(mean=0.0))
+
+    gaussian = QTableModel()
+    gaussian.policy = NoLogits()
+    with pytest.raises(
+        TypeError, match=r"^only a Discrete action space \(a categorical distribution\) can be steered$"
+    ):
+        SteeredPolicy(gaussian, stack).values(0)
+
+
+def test_an_overlay_policy_names_what_it_reads():
+    stack = OverlayStack(named_domain())
+    assert OverlayPolicy(stack, "logits").output == "logits" and OverlayPolicy(stack).output == "q_values"
+    with pytest.raises(ValueError, match=r"^output must be 'q_values', 'logits' or 'probs', got 'values'$"):
+        OverlayPolicy(stack, "values")
+
+
+def test_a_wrappers_own_mask_wins_over_the_unwrapped_envs():
+    from test_overlay_mask_known import Line, line_domain
+    from tmo.wrappers import OverlayMask
+
+    class Narrower(gym.Wrapper):
+        def action_masks(self):
+            return np.array([False, False, True])
+
+    inner = Line([5], [[True, True, True]], "method")
+    env = OverlayMask(Narrower(inner), OverlayStack(line_domain()))
+    env.reset()
+    assert env.action_masks().tolist() == [False, False, True]
