@@ -299,6 +299,8 @@ def test_what_is_not_an_sb3_model_or_a_task_policy_is_refused_or_told_apart():
 def test_an_overlay_policy_names_what_it_reads():
     stack = OverlayStack(named_domain())
     assert OverlayPolicy(stack, "logits").output == "logits" and OverlayPolicy(stack).output == "q_values"
+    assert OverlayPolicy(stack).distribution(0, np.zeros(4)).trace is None  # traced only when asked
+    assert OverlayPolicy(stack).distribution(0, np.zeros(4), trace=True).trace is not None
     with pytest.raises(ValueError, match=r"^output must be 'q_values', 'logits' or 'probs', got 'values'$"):
         OverlayPolicy(stack, "values")
 
