@@ -235,8 +235,22 @@ SPEECH = [
     ("kitchen", "ease up on the salt", ask(["prohibit: uses_salt(a)"])),
 ]  # fmt: skip
 
+# speech repeats itself: a word or words said twice are said once; one action named twice; a new
+# subject after a name begins a clause; "no no X" is "no X"
+REPEATS = [
+    ("taxi", "uh go go south", correct("south")),
+    ("taxi", "um left left go left", correct("west")),
+    ("mountaincar", "uh push push left now", correct("push_left")),
+    ("kitchen", "yeah so i'll i'll do the pastry you do the oatmeal",
+     apply("transfer: alternative(a1, a2) ∧ ((making_pastry(a1) ∧ say(a1)) ∨ (making_oatmeal(a1) ∧ do(a1)))")),
+    ("kitchen", "no no sugar", apply("prohibit: sweet(a)")),
+    ("taxi", "no no go north", correct("north")),
+    ("mountaincar", "no pushing except to the right", apply("prohibit: pushing(a) ∧ ¬push_right(a)")),
+    ("mountaincar", "no pushing other than to the right", apply("prohibit: pushing(a) ∧ ¬push_right(a)")),
+]  # fmt: skip
+
 BATTERIES = (
-    SPEECH + QUESTIONS + CORRECTIONS + ACTION_WISHES + WORDS_ALONE + THINGS_WANTED + QUANTITIES + CONCESSIONS +
+    REPEATS + SPEECH + QUESTIONS + CORRECTIONS + ACTION_WISHES + WORDS_ALONE + THINGS_WANTED + QUANTITIES + CONCESSIONS +
     SELF_CORRECTIONS + ELLIPSIS + NAMES_AS_SAID + WRAPPERS + COMPARATIVES + STOPS_AND_ONLY + SHARED_NAMES
     + REMOVALS
 )  # fmt: skip

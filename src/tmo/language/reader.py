@@ -319,6 +319,7 @@ class Reader:
                 paused.add(len(words))
             else:
                 words.append(word)
+        words, paused = _words_said_once(words, paused)
         out: list[Tagged] = []
         sizes = self._segmented(words)
         i, pause = 0, False
@@ -386,15 +387,28 @@ class Reader:
         """A word that names nothing alone, after "or", "and", "not", "instead of", "I mean" …,
         completes the name before it the way that name is said: "push left or right" is "push left
         or push right", "push right instead of left" is "… instead of push left"."""
-        out = list(tokens)
+        out, dropped = list(tokens), set()
         for k, token in enumerate(out):
             if "UNKNOWN" not in token.classes:
                 continue
             # "push left or right": the name before, with this word for its last
-            if k and out[k - 1].classes & _ELLIPSIS_AFTER:
-                named = next((t for t in reversed(out[:k]) if t.concepts), None)
-                if named is not None and len(named.text.split()) >= 2:
-                    out[k] = self._completed(token, [*named.text.split()[:-1], token.text], named)
+            before = k
+            while before and out[before - 1].text in ("to", "the"):  # "except to the right"
+                before -= 1
+            if before and out[before - 1].classes & _ELLIPSIS_AFTER:
+                named = next((t for t in reversed(out[:before]) if t.concepts), None)
+                if named is not None:
+                    said = named.text.split()
+                    for words in (
+                        [*said[:-1], token.text],
+                        [*said, token.text],
+                        [*said[:-1], "to the", token.text],
+                    ):
+                        if len(said) >= 2 or words[: len(said)] == said:
+                            out[k] = self._completed(token, words, named)
+                            if out[k].completed:
+                                dropped |= set(range(before, k))  # "… except to the right": "to" is in it
+                                break
             # "the top or bottom row": the name after, with this word for its first
             if (
                 "UNKNOWN" in out[k].classes
@@ -404,7 +418,13 @@ class Reader:
                 named = out[k + 2]
                 if named.concepts and len(named.text.split()) >= 2:
                     out[k] = self._completed(token, [token.text, *named.text.split()[1:]], named)
-        return out
+        out = [t for k, t in enumerate(out) if k not in dropped]
+        # "left left go left": one action named twice in a row is named once
+        return [
+            t
+            for k, t in enumerate(out)
+            if not (k + 1 < len(out) and t.concepts and _same_names(t, out[k + 1]))
+        ]
 
     def _completed(self, token: Tagged, words: list[str], named: Tagged) -> Tagged:
         phrase = " ".join(words)
@@ -589,6 +609,56 @@ _CLAUSE_WORDS = frozenset(
 _VERB_CLASSES = frozenset({"MOVE", "USE", "MAKE", "CMD", "STOP"})
 # after these, a word that names nothing alone may complete the name before it
 _ELLIPSIS_AFTER = frozenset({"OR", "AND", "COMMA", "INSTEAD", "NEG", "MEANT", "BUT", "EXCEPT"})
+
+
+_NEVER_ONCE = frozenset(
+    {
+        "no",
+        "not",
+        "never",
+        "nothing",
+        "none",
+        "nor",
+        "neither",
+        "without",
+        "cannot",
+        "nope",
+        "nah",
+        "very",
+        "far",
+    }
+)
+
+
+def _words_said_once(words: list[str], paused: set[int]) -> tuple[list[str], set[int]]:
+    """Speech repeats itself: "go go south", "i will i will do", "push push left" say each once (a
+    negation said twice stays twice: "no no" rejects, "not not" turns around)."""
+    out, marks = [], set()
+    k = 0
+    while k < len(words):
+        for n in (3, 2, 1):
+            chunk = words[k : k + n]
+            if (
+                len(chunk) == n
+                and words[k + n : k + 2 * n] == chunk
+                and not any(w in _NEVER_ONCE or w.isdigit() or w in (",", "|") for w in chunk)
+            ):
+                marks |= {len(out)} if k in paused or k + n in paused else set()
+                k += n  # the first saying is dropped, the second read
+                break
+        else:
+            if k in paused:
+                marks.add(len(out))
+            out.append(words[k])
+            k += 1
+    return out, marks
+
+
+def _same_names(one: Tagged, other: Tagged) -> bool:
+    def keys(t: Tagged) -> set[tuple[str, str]]:
+        return {(c.key, c.kind) for c in t.concepts}
+
+    return bool(other.concepts) and keys(one) == keys(other) and all(c.kind == "action" for c in one.concepts)
 
 
 def _trimmed(tokens: list[Tagged]) -> list[Tagged]:
@@ -779,6 +849,14 @@ def _run_together(tokens: list[Tagged]) -> list[Tagged]:
     for k, token in enumerate(tokens):
         if out and token.text == "no" and out[-1].concepts and k + 1 < len(tokens) and tokens[k + 1].concepts:
             out.append(_COMMA)  # not "salt no", which says no to the salt
+        elif (  # "I'll do the first part you do the rest": a new subject after a name begins a clause
+            out
+            and token.text in ("you", "i", "we")
+            and out[-1].concepts
+            and k + 1 < len(tokens)
+            and tokens[k + 1].classes & {"MAKE", "USE", "CAN", "WANT", "MOVE", "CMD", "NEG", "KEEP", "LET_ME"}
+        ):
+            out.append(_COMMA)
         out.append(token)
     return out
 
@@ -788,8 +866,11 @@ def _without_stutters(tokens: list[Tagged]) -> list[Tagged]:
     don't": a "no" before a comma or another negation is an interjection. ("never not go north"
     is two negations, and stays so.)"""
     out = list(tokens)
-    if len(out) > 2 and out[0].text == out[1].text == "no":  # "no no go north": rejecting, not negating
-        out = [replace(out[2], pause=True), *out[3:]]
+    if len(out) > 2 and out[0].text == out[1].text == "no":
+        if out[2].concepts and not any(c.kind == "action" for c in out[2].concepts):
+            out = out[1:]  # "no no sugar": "no sugar", said with feeling
+        else:
+            out = [replace(out[2], pause=True), *out[3:]]  # "no no go north": rejecting, not negating
     for n in (3, 2, 1):
         k = 0
         while k + 2 * n <= len(out):
