@@ -249,8 +249,18 @@ REPEATS = [
     ("mountaincar", "no pushing other than to the right", apply("prohibit: pushing(a) ∧ ¬push_right(a)")),
 ]  # fmt: skip
 
+# a comment set off by a comma is left aside and the rest read whole; a typo with two letters
+# swapped is asked
+COMMENTS_AND_TYPOS = [
+    ("kitchen", "while the microwave is running, don't use anything from the top shelf, it's too far to reach",
+     apply("prohibit: microwave_on(s) → from_top_shelf(a)")),
+    ("kitchen", "please dont use the mixing spoon, its filthy", apply("prohibit: uses_mixingspoon(a)")),
+    ("taxi", "dont go nroth", ask(["prohibit: north(a)"])),
+    ("kitchen", "no diary pls", ask(["prohibit: dairy(a)"])),
+]  # fmt: skip
+
 BATTERIES = (
-    REPEATS + SPEECH + QUESTIONS + CORRECTIONS + ACTION_WISHES + WORDS_ALONE + THINGS_WANTED + QUANTITIES + CONCESSIONS +
+    COMMENTS_AND_TYPOS + REPEATS + SPEECH + QUESTIONS + CORRECTIONS + ACTION_WISHES + WORDS_ALONE + THINGS_WANTED + QUANTITIES + CONCESSIONS +
     SELF_CORRECTIONS + ELLIPSIS + NAMES_AS_SAID + WRAPPERS + COMPARATIVES + STOPS_AND_ONLY + SHARED_NAMES
     + REMOVALS
 )  # fmt: skip

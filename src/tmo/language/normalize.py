@@ -107,7 +107,7 @@ def normalize(
             continue
         fixed = _correct(word, known_words, vocabulary, fuzzy_cutoff, preferred)
         if fixed != word:
-            certain = len(word) >= 5 and Levenshtein.distance(word, fixed) == 1
+            certain = len(word) >= 5 and Levenshtein.distance(word, fixed) == 1  # a swap is asked
             corrections.append((word, fixed, certain))
         corrected.append(fixed)
     return Tokens(tuple(corrected), question, " ".join(corrected), tuple(corrections))
@@ -121,11 +121,26 @@ def _correct(
     if word in known or len(word) < 4 or word.isdigit() or word in BREAKS:
         return word
     matches = process.extract(word, vocabulary, scorer=fuzz.ratio, score_cutoff=cutoff, limit=5)
-    if not matches:
-        return word
+    if not matches:  # "dorp": two letters swapped, which the ratio counts as two edits
+        swaps = [v for v in vocabulary if _swapped(word, v)]
+        return swaps[0] if len(swaps) == 1 else word
     best = matches[0][1]
     closest = [m[0] for m in matches if m[1] == best]
     return next((m for m in closest if m in preferred), closest[0])
+
+
+def _swapped(typed: str, word: str) -> bool:
+    """Whether `typed` is `word` with two neighbouring letters swapped ("dorp" for "drop"): the
+    commonest slip of typing, which the ratio counts as two edits."""
+    if len(typed) != len(word) or len(typed) < 4 or typed == word:
+        return False
+    diff = [k for k in range(len(word)) if typed[k] != word[k]]
+    return (
+        len(diff) == 2
+        and diff[1] == diff[0] + 1
+        and typed[diff[0]] == word[diff[1]]
+        and typed[diff[1]] == word[diff[0]]
+    )
 
 
 IRREGULAR = {

@@ -466,7 +466,7 @@ class Reader:
     def _partial(self, text: str, tokens: list[Tagged], context: Context, doubts: list[str]):
         """A sentence that does not parse whole: its clauses one by one. What some clauses mean is
         proposed, naming the clause that could not be read; nothing is applied."""
-        pieces, current = [], []
+        pieces, current, spans, start = [], [], [], 0
         for k, token in enumerate(tokens):
             # never "while", "except", "only": they modify a clause; "so" ends one ("I'm coeliac
             # so nothing with gluten"), but not after a negation ("not so sweet")
@@ -474,11 +474,26 @@ class Reader:
             if token.classes <= _SEPARATORS or reason:
                 if current:
                     pieces.append(current)
-                current = []
+                    spans.append((start, k))
+                current, start = [], k + 1
             else:
                 current.append(token)
         if current:
             pieces.append(current)
+            spans.append((start, len(tokens)))
+        # the rest read whole, without its comments ("while you're in the top row, don't go west,
+        # it's too busy")
+        comments = [span for piece, span in zip(pieces, spans, strict=True) if not _instructs(piece)]
+        if comments and len(comments) < len(pieces):
+            drop = set()
+            for begin, end in comments:
+                drop |= set(range(begin, end))
+                drop.add(begin - 1 if begin else end)  # the word that set it off
+            rest = _trimmed([t for k, t in enumerate(tokens) if k not in drop])
+            meanings = self._parse(rest, context) if rest else None
+            whole = self._settle(text, meanings, doubts) if meanings is not None else None
+            if isinstance(whole, NewOverlays | Removal | Correction | Question):
+                return whole  # what it would only propose is left to the clauses one by one
         if len(pieces) < 2:
             return self.not_understood(text)
         readings, unread = [], []
