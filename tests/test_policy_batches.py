@@ -317,3 +317,17 @@ def test_a_wrappers_own_mask_wins_over_the_unwrapped_envs():
     env = OverlayMask(Narrower(inner), OverlayStack(line_domain()))
     env.reset()
     assert env.action_masks().tolist() == [False, False, True]
+
+
+def test_each_output_is_read_as_what_it_is_and_as_floats():
+    from tmo.policies.distributions import log_weights_from_q_values
+
+    stack = OverlayStack(named_domain())
+    probs = np.array([0.1, 0.2, 0.3, 0.4])
+    np.testing.assert_allclose(OverlayPolicy(stack, "probs").distribution(0, probs).probs, probs)
+    np.testing.assert_allclose(OverlayPolicy(stack, "logits").distribution(0, np.log(probs)).probs, probs)
+    np.testing.assert_allclose(OverlayPolicy(stack).distribution(0, np.log(probs)).probs, probs)  # T = 1
+    for given in ([1, 2, 3], np.array([1, 2, 3], dtype=np.int32), np.array([1, 2, 3], dtype=np.float32)):
+        for read in (log_weights_from_q_values, log_weights_from_logits, log_weights_from_probabilities):
+            out = read(given)
+            assert out.dtype == np.float64 and out.shape == (3,)
