@@ -73,6 +73,13 @@ def test_the_same_seed_reproduces_the_same_numbers_wherever_the_jobs_run(tmp_pat
         reproduce(tmp_path / run, TINY, executor=executor)
         outputs.append({name: (tmp_path / run / name).read_bytes() for name in RESULTS})
     assert outputs[0] == outputs[1]
+    # A run into the same folder goes on where the last stopped: it reuses each finished training
+    # job (DIR/jobs) and runs the one missing, to the same bytes.
+    jobs = sorted((tmp_path / "two" / "jobs").glob("*.json.gz"))
+    jobs[0].unlink()
+    again = reproduce(tmp_path / "two", TINY, executor=LocalExecutor(2))
+    assert again["jobs_reused"] == len(jobs) - 1 and jobs[0].is_file()
+    assert {name: (tmp_path / "two" / name).read_bytes() for name in RESULTS} == outputs[0]
     outputs = [{name: text.decode() for name, text in outputs[0].items()}]
     fig3 = outputs[0]["fig3.csv"].splitlines()
     assert fig3[0].startswith("experiment,seed,family,training_meals,agent,meal,errors")
@@ -217,6 +224,12 @@ def test_the_quick_protocol_runs_end_to_end(quick_runs, tmp_path):
     assert summary["p_unit"] == "training" and summary["form"] == "mask"
     assert summary["headline_agent"] == "overlay-mask" and summary["beyond_the_paper"] == ["replace"]
     assert set(summary["fig3"]["corrections_per_new_meal"]) == set(AGENTS)
+    suggest = summary["fig3"]["suggest"]
+    assert summary["fig3"]["overlay"]["agent"] == "overlay-mask"
+    assert 0 <= suggest["rejected_per_meal"] <= suggest["asked_per_meal"]
+    base, overlay = summary["fig3"]["base"]["corrections"], summary["fig3"]["overlay"]["corrections"]
+    assert suggest["gap_closed"] == pytest.approx((base - suggest["corrections"]) / (base - overlay))
+    assert "## Rules the robot proposes (beyond the paper)" in report
     assert summary["fig3"]["trainings"] == 2  # one seed × two families × one size
     assert summary["case_studies"]["b"]["reading"] == "overlay-move"
 
