@@ -259,8 +259,24 @@ COMMENTS_AND_TYPOS = [
     ("kitchen", "no diary pls", ask(["prohibit: dairy(a)"])),
 ]  # fmt: skip
 
+# order said with "before" and "once … is done"
+ORDER = [
+    ("kitchen", "before the oatmeal, make the pastry",
+     apply("permit: ¬two_completed_dish(s) → (no_completed_dish(s) ∧ making_pastry(a)) ∨ "
+           "(one_completed_dish(s) ∧ making_oatmeal(a))")),
+    ("kitchen", "before you make the pastry make the oatmeal",
+     apply("permit: ¬two_completed_dish(s) → (no_completed_dish(s) ∧ making_oatmeal(a)) ∨ "
+           "(one_completed_dish(s) ∧ making_pastry(a))")),
+    ("kitchen", "once the pastry is done, make the oatmeal",
+     apply("permit: ¬two_completed_dish(s) → (no_completed_dish(s) ∧ making_pastry(a)) ∨ "
+           "(one_completed_dish(s) ∧ making_oatmeal(a))")),
+    ("kitchen", "the oatmeal shouldn't be first", apply("permit: no_completed_dish(s) → ¬making_oatmeal(a)")),
+    ("kitchen", "once the oatmeal's done you can do the pastry",
+     apply("transfer: oatmeal_done(s) → alternative(a1, a2) ∧ (making_pastry(a1) ∧ do(a1))")),
+]  # fmt: skip
+
 BATTERIES = (
-    COMMENTS_AND_TYPOS + REPEATS + SPEECH + QUESTIONS + CORRECTIONS + ACTION_WISHES + WORDS_ALONE + THINGS_WANTED + QUANTITIES + CONCESSIONS +
+    ORDER + COMMENTS_AND_TYPOS + REPEATS + SPEECH + QUESTIONS + CORRECTIONS + ACTION_WISHES + WORDS_ALONE + THINGS_WANTED + QUANTITIES + CONCESSIONS +
     SELF_CORRECTIONS + ELLIPSIS + NAMES_AS_SAID + WRAPPERS + COMPARATIVES + STOPS_AND_ONLY + SHARED_NAMES
     + REMOVALS
 )  # fmt: skip
