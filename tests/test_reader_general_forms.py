@@ -275,8 +275,20 @@ ORDER = [
      apply("transfer: oatmeal_done(s) → alternative(a1, a2) ∧ (making_pastry(a1) ∧ do(a1))")),
 ]  # fmt: skip
 
+# one step with its count; "make sure the taxi never goes north"; staying put
+STEPS_AND_SUBJECTS = [
+    ("taxi", "head east one", correct("east")),
+    ("taxi", "go north one step", correct("north")),
+    ("taxi", "one step north", correct("north")),
+    ("taxi", "north once", correct("north")),
+    ("taxi", "make sure the taxi never goes north", apply("prohibit: north(a)")),
+    ("taxi", "don't let the taxi enter the top row", apply("prohibit: enters_top_row(s, a)")),
+    ("taxi", "stay put, don't budge", apply("prohibit: moving(a)")),
+    ("taxi", "where you headed", question("strategy")),
+]
+
 BATTERIES = (
-    ORDER + COMMENTS_AND_TYPOS + REPEATS + SPEECH + QUESTIONS + CORRECTIONS + ACTION_WISHES + WORDS_ALONE + THINGS_WANTED + QUANTITIES + CONCESSIONS +
+    STEPS_AND_SUBJECTS + ORDER + COMMENTS_AND_TYPOS + REPEATS + SPEECH + QUESTIONS + CORRECTIONS + ACTION_WISHES + WORDS_ALONE + THINGS_WANTED + QUANTITIES + CONCESSIONS +
     SELF_CORRECTIONS + ELLIPSIS + NAMES_AS_SAID + WRAPPERS + COMPARATIVES + STOPS_AND_ONLY + SHARED_NAMES
     + REMOVALS
 )  # fmt: skip

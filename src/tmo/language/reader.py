@@ -165,6 +165,9 @@ class Reader:
         self.names = frozenset(lexicon.words())
         self.spellings = {**wc.SPELLINGS, **lexicon.spellings}
         self.inflections = inflections(self.known_words)
+        # a form of a one-word phrase that is itself only part of longer ones ("goes", of "goes after")
+        single = {p for p in self.table if " " not in p}
+        self.base_forms = {form: base for form, base in inflections(single).items() if form not in single}
         # who an action is done to or with, between its verb and the rest ("push the car left")
         self.objects = wc.OBJECTS | {" ".join(a.lower().split()) for a in lexicon.agent}
 
@@ -319,7 +322,7 @@ class Reader:
                 paused.add(len(words))
             else:
                 words.append(word)
-        words, paused = _words_said_once(words, paused)
+        words, paused = _words_said_once(_paraphrased(self._based(words)), paused)
         out: list[Tagged] = []
         sizes = self._segmented(words)
         i, pause = 0, False
@@ -364,6 +367,22 @@ class Reader:
         while out and (out[0].classes <= {"COMMA", "SEMI", "AND", "BUT"} or out[0].text == "so"):
             out.pop(0)
         return out, normalized.corrections
+
+    def _based(self, words: list[str]) -> list[str]:
+        """ "never goes north": a form of a word ("goes") that no phrase here takes as it is, read as
+        the word ("go north")."""
+        out = list(words)
+        for i, word in enumerate(words):
+            if word not in self.base_forms:
+                continue
+            covered = any(
+                " ".join(words[start : start + n]) in self.table
+                for n in range(2, self.longest + 1)
+                for start in range(max(0, i - n + 1), i + 1)
+            )
+            if not covered:
+                out[i] = self.base_forms[word]
+        return out
 
     def _segmented(self, words: list[str]) -> list[int]:
         """The longest phrase to read at each point, of those that leave the fewest words unknown:
@@ -643,6 +662,22 @@ _NEVER_ONCE = frozenset(
         "far",
     }
 )
+
+
+def _paraphrased(words: list[str]) -> list[str]:
+    """ "stay put" is "do not move": a phrase said another way, as the plain one."""
+    out, k = [], 0
+    while k < len(words):
+        for n in (4, 3, 2):
+            said = " ".join(words[k : k + n])
+            if said in wc.PARAPHRASES:
+                out += wc.PARAPHRASES[said].split()
+                k += n
+                break
+        else:
+            out.append(words[k])
+            k += 1
+    return out
 
 
 def _words_said_once(words: list[str], paused: set[int]) -> tuple[list[str], set[int]]:

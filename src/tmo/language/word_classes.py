@@ -41,6 +41,9 @@ CLASSES: dict[str, tuple[str, ...]] = {
     # "more fruit", "a bit more sugar": how much changes how strongly, as "less" does (SOFT)
     "MORE": ("more", "a bit more", "a little more", "a lot more", "lots more", "some more", "extra", "double",
              "more of", "a bit more of", "a little more of", "as much as possible", "as much as you can"),
+    # "go north one step", "north once": one step, said with its count (a correction, not a rule)
+    "ONCE": ("once", "one step", "one square", "one space", "one cell", "one block", "a step", "a square",
+             "a space", "a cell", "a block", "one"),
     "OUTSIDE": ("outside", "outside of"),
     "KEEP": ("keep",),
     "LEAVE": ("leave",),  # "leave the salt out", "leave the engine alone", "leave the last part to me"
@@ -130,7 +133,8 @@ CLASSES: dict[str, tuple[str, ...]] = {
                "constantly", "each time", "keep on", "make sure you", "make sure to", "going forward",
                "from here on", "from here on out", "from this point on", "from now", "for the rest of the trip",
                "for the rest of the episode", "for good", "the whole time", "the entire time", "throughout",
-               "all along", "every chance you get", "at every step", "each and every time"),
+               "all along", "every chance you get", "at every step", "each and every time", "make sure",
+               "ensure", "ensure that", "see that"),
     "MOVE": ("go", "move", "drive", "head", "steer", "travel", "get", "roll", "going", "moving",
              "driving", "heading"),
     "ARRIVE": ("get to", "reach", "arrive at", "come to", "pull up at", "pull up to", "make it to",
@@ -147,7 +151,7 @@ CLASSES: dict[str, tuple[str, ...]] = {
             "do", "does", "did", "be", "going to", "gonna", "have", "able to", "mind", "bother",
             "would you mind", "do you mind", "try", "try and", "attempt to", "bother to", "already",
             "ever", "anymore", "any more", "at any point", "any longer",
-            "rather", "would rather", "had better", "better"),
+            "rather", "would rather", "had better", "better", "let"),
     # taking rules back
     "FORGET": (
         "forget", "undo", "revoke", "cancel", "remove", "delete", "scrap", "scratch", "drop", "ditch",
@@ -177,7 +181,8 @@ CLASSES: dict[str, tuple[str, ...]] = {
                  "where next", "which way are you going", "which way are you heading", "which way now",
                  "where are you taking me", "where are you taking us", "where are you driving", "where now",
                  "which way are you going to go", "where are you going to go", "where are you going with this",
-                 "where are you going with that", "what are you at", "what are you at now"),
+                 "where are you going with that", "what are you at", "what are you at now", "where you headed",
+                 "where you going", "where you off to", "where are we off to"),
     "WHY": ("why", "how come", "what for", "for what reason", "why on earth", "what made you", "what was that for",
             "explain that", "explain yourself", "explain why", "what is the reason", "whats the reason"),
     "WHAT": ("what", "which", "what is", "what are", "whats", "tell me", "list", "show", "show me",
@@ -337,6 +342,13 @@ OBJECTS = frozenset({
 
 HESITATIONS = frozenset({"um", "umm", "uh", "uhh", "uhm", "er", "erm", "err", "hmm", "mm", "ah", "eh"})
 
+# Whole phrases said another way, read as the plain one before the sentence is cut into words.
+PARAPHRASES = {
+    "stay put": "do not move", "stay still": "do not move", "hold still": "do not move",
+    "keep still": "do not move", "stay where you are": "do not move", "stay right there": "do not move",
+    "stand still": "do not move", "sit tight": "do not move",
+}  # fmt: skip
+
 # Spellings of function words in other Englishes and in speech, read as the standard ones.
 SPELLINGS = {
     "dinnae": "do not", "dinna": "do not", "didnae": "did not", "cannae": "cannot", "canna": "cannot",
@@ -358,6 +370,7 @@ SPELLINGS = {
     "rite": "right", "awya": "away", "otu": "out", "nothin": "nothing", "somethin": "something",
     "anythin": "anything", "ye've": "you have", "ye're": "you are", "ye'll": "you will",
     "dae": "do", "gonnae": "going to",
+    "budge": "move", "budging": "moving",
     "havnae": "have not", "hasnae": "has not", "aboot": "about",
     "cannot've": "cannot have", "y'know": "you know", "ya'll": "you will", "wanna've": "want to have",
 }  # fmt: skip
