@@ -285,7 +285,11 @@ STEPS_AND_SUBJECTS = [
     ("taxi", "don't let the taxi enter the top row", apply("prohibit: enters_top_row(s, a)")),
     ("taxi", "stay put, don't budge", apply("prohibit: moving(a)")),
     ("taxi", "where you headed", question("strategy")),
-]
+    ("taxi", "going north is strictly prohibited", apply("prohibit: north(a)")),
+    ("taxi", "only let people out at their destination", apply("prohibit: ¬at_destination(s) → dropoff(a)")),
+    ("taxi", "don't let anyone out except at the destination", apply("prohibit: ¬at_destination(s) → dropoff(a)")),
+    ("taxi", "no going north along the top row", apply("prohibit: in_top_row(s) → north(a)")),
+]  # fmt: skip
 
 BATTERIES = (
     STEPS_AND_SUBJECTS + ORDER + COMMENTS_AND_TYPOS + REPEATS + SPEECH + QUESTIONS + CORRECTIONS + ACTION_WISHES + WORDS_ALONE + THINGS_WANTED + QUANTITIES + CONCESSIONS +

@@ -784,10 +784,27 @@ def _particles_joined(words: list[str], table: dict, objects: frozenset[str] = w
                 out += phrase.split()
                 k += size + 1 + tail
                 break
+            # "let people out": the phrase said with another of the words for whom ("let them out")
+            rest = words[k + size + 1 : k + size + 1 + tail]
+            said = next(
+                (
+                    f"{words[k]} {who} {' '.join(rest)}"
+                    for who in _WHOM
+                    if f"{words[k]} {who} {' '.join(rest)}" in table
+                ),
+                None,
+            )
+            if said is not None and table[said][1]:
+                out += said.split()
+                k += size + 1 + tail
+                break
         else:
             out.append(words[k])
             k += 1
     return _objects_after(out, table, objects)
+
+
+_WHOM = ("them", "the passenger", "someone", "anyone", "him", "her", "em")
 
 
 def _objects_after(words: list[str], table: dict, objects: frozenset[str]) -> list[str]:
@@ -834,6 +851,9 @@ def _said_variants(phrases: dict[str, tuple[Concept, ...]]) -> dict[str, tuple[C
                         " ".join([*words[:at], verb, *words[at:]]),
                         tuple(c for c in named if c.kind == "condition"),
                     )
+        # "along the top row": a state "in / on the X" of a place one moves along
+        if any(c.kind == "condition" for c in named) and words[0] in ("in", "on") and words[1:2] == ["the"]:
+            out.setdefault(" ".join(["along", *words[1:]]), tuple(c for c in named if c.kind == "condition"))
         # "(get to) the passenger": a state "at / in / on X" said as X, after a verb of arriving
         if any(c.kind == "condition" for c in named) and words[0] in ("at", "in", "on") and len(words) >= 3:
             out.setdefault(" ".join(words[1:]), tuple(c for c in named if c.kind == "condition"))

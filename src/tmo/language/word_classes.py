@@ -51,7 +51,7 @@ CLASSES: dict[str, tuple[str, ...]] = {
     "OUT": ("out", "away", "out of it", "away from it", "off", "alone"),
     "POSTNEG": ("free", "allergy", "allergies", "intolerant", "intolerance", "less", "off the menu",
                 "out of the question", "a no go", "a no", "banned", "forbidden", "off limits", "not allowed",
-                "a no no", "gross", "disgusting", "horrible", "awful", "nasty", "vile", "the worst", "not nice"),
+                "a no no", "prohibited", "not permitted", "disallowed", "verboten", "gross", "disgusting", "horrible", "awful", "nasty", "vile", "the worst", "not nice"),
     "DISLIKE": (
         "hate", "hates", "dislike", "dislikes", "detest", "loathe", "cannot stand", "can not stand",
         "allergic to", "allergic", "intolerant to", "intolerant of", "sick of", "tired of", "not a fan of",
