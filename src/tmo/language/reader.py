@@ -438,12 +438,43 @@ class Reader:
                 if named.concepts and len(named.text.split()) >= 2:
                     out[k] = self._completed(token, [token.text, *named.text.split()[1:]], named)
         out = [t for k, t in enumerate(out) if k not in dropped]
+        out = self._directed(out)
         # "left left go left": one action named twice in a row is named once
         return [
             t
             for k, t in enumerate(out)
             if not (k + 1 < len(out) and t.concepts and _same_names(t, out[k + 1]))
         ]
+
+    def _directed(self, tokens: list[Tagged]) -> list[Tagged]:
+        """ "give it gas to the right": an action said with a word that, after another name of the
+        same action ("push"), names a narrower one ("push right") — that one."""
+        out = list(tokens)
+        for k, token in enumerate(tokens):
+            if "UNKNOWN" not in token.classes and not (token.concepts and " " not in token.text):
+                continue
+            before = k
+            while before and out[before - 1] is not None and out[before - 1].text in ("to", "the"):
+                before -= 1
+            named = out[before - 1] if before else None
+            if before == k and token.concepts:
+                continue  # a name said right after another ("push left"): two names, not one
+            if named is None or not any(c.kind == "action" for c in named.concepts):
+                continue
+            keys = {c.key for c in named.concepts if c.kind == "action"}
+            for phrase, concepts in self.lexicon.phrases.items():
+                if not any(c.key in keys for c in concepts):
+                    continue
+                for said in (f"{phrase} {token.text}", f"{phrase} to the {token.text}"):
+                    entry = self.table.get(said)
+                    if entry and entry[1] and all(c.kind == "action" and c.key not in keys for c in entry[1]):
+                        out[before - 1] = Tagged(entry[0], said, entry[1], pause=named.pause, completed=True)
+                        out[before : k + 1] = [None] * (k + 1 - before)
+                        break
+                else:
+                    continue
+                break
+        return [t for t in out if t is not None]
 
     def _completed(self, token: Tagged, words: list[str], named: Tagged) -> Tagged:
         phrase = " ".join(words)

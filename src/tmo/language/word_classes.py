@@ -370,7 +370,9 @@ SPELLINGS = {
     "rite": "right", "awya": "away", "otu": "out", "nothin": "nothing", "somethin": "something",
     "anythin": "anything", "ye've": "you have", "ye're": "you are", "ye'll": "you will",
     "dae": "do", "gonnae": "going to",
-    "budge": "move", "budging": "moving",
+    "budge": "move", "budging": "moving", "wen": "when", "wot": "what", "wiv": "with", "nd": "and",
+    "bc": "because", "b4": "before", "dnt": "do not", "wont": "will not", "shouldnt've": "should not have",
+    "lft": "left", "rght": "right", "nxt": "next",
     "havnae": "have not", "hasnae": "has not", "aboot": "about",
     "cannot've": "cannot have", "y'know": "you know", "ya'll": "you will", "wanna've": "want to have",
 }  # fmt: skip
