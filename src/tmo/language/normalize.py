@@ -120,13 +120,29 @@ def _correct(
     domain's names before grammar words); short words and numbers are left alone."""
     if word in known or len(word) < 4 or word.isdigit() or word in BREAKS:
         return word
-    matches = process.extract(word, vocabulary, scorer=fuzz.ratio, score_cutoff=cutoff, limit=5)
+    matches = [
+        m
+        for m in process.extract(word, vocabulary, scorer=fuzz.ratio, score_cutoff=cutoff, limit=5)
+        if not _turned(word, m[0])
+    ]
     if not matches:  # "dorp": two letters swapped, which the ratio counts as two edits
         swaps = [v for v in vocabulary if _swapped(word, v)]
         return swaps[0] if len(swaps) == 1 else word
     best = matches[0][1]
     closest = [m[0] for m in matches if m[1] == best]
     return next((m for m in closest if m in preferred), closest[0])
+
+
+NEGATING_PREFIXES = ("un", "non", "dis", "in", "im", "ir", "il", "anti", "de")
+NEGATING_SUFFIXES = ("less", "free", "proof")
+
+
+def _turned(typed: str, word: str) -> bool:
+    """Whether `typed` is `word` with an affix that turns it around ("unhealthy", "sugarless"):
+    never a typo of it."""
+    return any(typed == p + word or typed == p + "-" + word for p in NEGATING_PREFIXES) or any(
+        typed == word + s or typed.startswith(word) and typed.endswith(s) for s in NEGATING_SUFFIXES
+    )
 
 
 def _swapped(typed: str, word: str) -> bool:
