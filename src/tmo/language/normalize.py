@@ -141,7 +141,7 @@ def _turned(typed: str, word: str) -> bool:
     """Whether `typed` is `word` with an affix that turns it around ("unhealthy", "sugarless"):
     never a typo of it."""
     return any(typed == p + word or typed == p + "-" + word for p in NEGATING_PREFIXES) or any(
-        typed == word + s or typed.startswith(word) and typed.endswith(s) for s in NEGATING_SUFFIXES
+        typed == word + s or (typed.startswith(word) and typed.endswith(s)) for s in NEGATING_SUFFIXES
     )
 
 
