@@ -255,6 +255,12 @@ COMMENTS_AND_TYPOS = [
     ("kitchen", "while the microwave is running, don't use anything from the top shelf, it's too far to reach",
      apply("prohibit: microwave_on(s) → from_top_shelf(a)")),
     ("kitchen", "please dont use the mixing spoon, its filthy", apply("prohibit: uses_mixingspoon(a)")),
+    ("kitchen", "please dont use the mixing spoon its filthy", apply("prohibit: uses_mixingspoon(a)")),
+    ("kitchen", "no oats unless it's cold outside", ask()),  # a condition it cannot read: never dropped
+    ("taxi", "go north unless it's busy", ask()),
+    ("taxi", "no dropoffs in the left column unless it's the destination",
+     apply("prohibit: in_left_column(s) ∧ ¬at_destination(s) → dropoff(a)")),
+    ("mountaincar", "no pushing at all except to the right", apply("prohibit: pushing(a) ∧ ¬push_right(a)")),
     ("taxi", "dont go nroth", ask(["prohibit: north(a)"])),
     ("kitchen", "no diary pls", ask(["prohibit: dairy(a)"])),
 ]  # fmt: skip

@@ -422,6 +422,7 @@ class Reader:
                         [*said[:-1], token.text],
                         [*said, token.text],
                         [*said[:-1], "to the", token.text],
+                        [said[0], token.text],  # "pushing at all … right": "pushing right"
                     ):
                         if len(said) >= 2 or words[: len(said)] == said:
                             out[k] = self._completed(token, words, named)
@@ -521,6 +522,18 @@ class Reader:
             # never "while", "except", "only": they modify a clause; "so" ends one ("I'm coeliac
             # so nothing with gluten"), but not after a negation ("not so sweet")
             reason = "REASON" in token.classes and not (k and "NEG" in tokens[k - 1].classes)
+            # "don't use the spoon it's filthy": a new "it is" after a name begins a comment
+            comment = (
+                token.text in ("it", "they", "i")
+                and k + 1 < len(tokens)
+                and "BE" in tokens[k + 1].classes
+                and bool(current)
+                and bool(current[-1].concepts)  # right after a name: never "when it's cold"
+            )
+            if comment and current:
+                pieces.append(current)
+                spans.append((start, k))
+                current, start = [], k
             if token.classes <= _SEPARATORS or reason:
                 if current:
                     pieces.append(current)
@@ -1474,6 +1487,14 @@ class _Semantics:
         ):
             raise _NoReading  # "A before B" is an order of subgoals, not a start under a condition
         return _with_condition(clause, cond)
+
+    def _r_d_conditioned_unless(self, kids):
+        """ "no drop-offs in the left column unless it's the destination": C, and not U."""
+        conds = [k for k in kids if isinstance(k, Cond)]
+        clause = next(k for k in kids if isinstance(k, Clause))
+        if len(conds) != 2:
+            raise _NoReading
+        return _with_condition(_with_condition(clause, conds[0]), conds[1].negated())
 
     def _r_d_unless(self, kids):
         cond = next(k for k in kids if isinstance(k, Cond)).negated()
