@@ -172,6 +172,7 @@ QUANTITIES = [
 CONCESSIONS = [
     ("kitchen", "I love milk but I'm lactose intolerant", apply("prohibit: dairy(a)")),
     ("kitchen", "I like fruit but no bananas please", apply("prohibit: uses_banana(a)")),
+    ("kitchen", "make it vegan, would you", apply("prohibit: non_vegan(a)")),
     ("kitchen", "I want something sweet but no chocolate",
      apply("permit: making_sweet(a)", "prohibit: uses_chocolatechips(a)")),
 ]  # fmt: skip

@@ -1521,7 +1521,13 @@ class _Semantics:
                 after_but = after_but or "BUT" in k.classes
                 continue
             new = k.items if isinstance(k, Clauses) else [k] if isinstance(k, Clause) else []
-            if after_or and new and new[0].bare and items and items[-1].act == "avoid":
+            if (
+                after_or
+                and new
+                and items
+                and items[-1].act == "avoid"
+                and (new[0].bare or (new[0].act in ("want", "want_plain") and not new[0].wish))
+            ):
                 raise _NoReading  # "don't go north or south": one list left out, not a wish for south
             if after_but and new and new[0].act.startswith("avoid") and items and items[-1].taste:
                 items.pop()  # "I love nuts but I'm allergic": the liking is conceded, not asked for

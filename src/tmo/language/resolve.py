@@ -320,8 +320,8 @@ def _roles(lexicon: Lexicon, context: Context, clauses) -> NewOverlays:
                 )
                 continue
             concept = _pick(target, ("subgoal", "thing"))
-            if concept.kind == "thing" and concept.want not in (None, concept.avoid):
-                raise Unreadable("a role over a property")  # who makes "something fruity"?
+            if concept.kind == "thing" and (concept.want not in (None, concept.avoid) or concept.negated):
+                raise Unreadable("a role over a property")  # who makes "something fruity", or "vegan"?
             if concept.kind == "subgoal":
                 concept = _subgoal(lexicon, context, target)
             formula = concept.want or concept.avoid
