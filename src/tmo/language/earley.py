@@ -51,11 +51,12 @@ class EarleyParser:
         lark = Lark(grammar, parser="earley", lexer=_NoLexer, start=start)
         self.start = start
         self.cap = cap  # meanings kept per span: a sentence with more is asked back anyway
+        # plain strings: Lark's names are Tokens, whose comparisons are slow in the inner loops
         self.productions = [
             Production(
-                r.origin.name,
-                tuple(s.name for s in r.expansion),
-                r.alias or r.origin.name,
+                str(r.origin.name),
+                tuple(str(s.name) for s in r.expansion),
+                str(r.alias or r.origin.name),
                 r.origin.name.startswith("_"),
                 bool(r.options.expand1) and not r.alias,
             )
