@@ -202,6 +202,12 @@ QUESTIONS = [
     ("taxi", "where to now", question("strategy")),
     ("taxi", "which way are you going", question("strategy")),
     ("taxi", "why won't you go north", question("why_not", "north")),
+    ("taxi", "what was the point of that", question("why")),
+    ("taxi", "why the heck did you do that", question("why")),
+    ("taxi", "what are the current rules", question("rules")),
+    ("taxi", "one more", {"expect": "command", "command": "step"}),
+    ("taxi", "again from the top", {"expect": "command", "command": "next_episode"}),
+    ("mountaincar", "do another 3", {"expect": "command", "command": "run", "count": 3}),
     ("mountaincar", "why aren't you pushing right", question("why_not", "push_right")),
 ]
 
