@@ -173,6 +173,9 @@ CONCESSIONS = [
     ("kitchen", "I love milk but I'm lactose intolerant", apply("prohibit: dairy(a)")),
     ("kitchen", "I like fruit but no bananas please", apply("prohibit: uses_banana(a)")),
     ("kitchen", "make it vegan, would you", apply("prohibit: non_vegan(a)")),
+    ("kitchen", "keep it all vegan", apply("prohibit: non_vegan(a)")),
+    ("kitchen", "for breakfast I'd like something fruity", apply("permit: making_fruity(a)")),
+    ("kitchen", "something fruity for breakfast", apply("permit: making_fruity(a)")),
     ("kitchen", "I want something sweet but no chocolate",
      apply("permit: making_sweet(a)", "prohibit: uses_chocolatechips(a)")),
 ]  # fmt: skip

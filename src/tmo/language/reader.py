@@ -359,6 +359,7 @@ class Reader:
             if not (t.classes == {"CAN"} and (k + 1 == len(out) or out[k + 1].classes <= {"COMMA", "SEMI"}))
         ]
         out = _without_set_off_fillers(out)
+        out = _without_scope(out)
         while out and (
             out[-1].classes <= {"COMMA", "SEMI", "AND"}  # "…, as well"
             or (out[-1].text == "too" and len(out) > 1 and out[-2].concepts)  # "no salt too": also
@@ -746,6 +747,32 @@ def _words_said_once(words: list[str], paused: set[int]) -> tuple[list[str], set
             out.append(words[k])
             k += 1
     return out, marks
+
+
+def _without_scope(tokens: list[Tagged]) -> list[Tagged]:
+    """ "for the trip, …", "… for this round": what the whole sentence is for, said at its start
+    or end, says nothing more than the sentence (the task's own words for "something")."""
+    out = list(tokens)
+    if (
+        len(out) > 3
+        and out[0].text == "for"
+        and out[1].classes == {"SOMETHING"}
+        and out[1].text not in _PRONOUNS
+    ):
+        out = out[2:]
+        while out and out[0].classes <= {"COMMA"}:
+            out.pop(0)
+    if (
+        len(out) > 3
+        and out[-2].text == "for"
+        and out[-1].classes == {"SOMETHING"}
+        and out[-1].text not in _PRONOUNS
+    ):
+        out = out[:-2]
+    return out
+
+
+_PRONOUNS = frozenset({"it", "that", "them", "this", "something", "anything", "it all", "all of it"})
 
 
 def _same_names(one: Tagged, other: Tagged) -> bool:

@@ -126,6 +126,7 @@ CLASSES: dict[str, tuple[str, ...]] = {
              "would prefer", "wish", "hoping for", "could go for", "dying for", "after", "i am after",
              "looking for", "need"),
     "SOMETHING": ("something", "anything", "stuff", "things", "items", "item", "options", "it", "that", "them", "bits",
+                  "it all", "all of it",
                   "products", "product", "stuff like that", "any of that", "none of that", "any of it"),
     "EVERYTHING": ("everything", "all of it", "the rest", "it all", "all the steps", "every step",
                    "all the cooking", "the whole thing", "the lot", "all", "rest", "what to do",
