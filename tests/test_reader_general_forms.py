@@ -307,7 +307,31 @@ STEPS_AND_SUBJECTS = [
     ("taxi", "no going north along the top row", apply("prohibit: in_top_row(s) → north(a)")),
 ]  # fmt: skip
 
+# the task's words in more of their everyday forms: "-most", "on board", speed and velocity said
+# as quantities; "after" at the start of a sentence is never a wish ("I'm after …" is)
+MORE_NAMES = [
+    ("taxi", "never enter the rightmost column", apply("prohibit: enters_right_column(s, a)")),
+    ("taxi", "don't go west in the leftmost column", apply("prohibit: in_left_column(s) → west(a)")),
+    ("taxi", "while the passenger is in the cab, don't go north", apply("prohibit: carrying(s) → north(a)")),
+    ("taxi", "once you have picked up the passenger never go south", apply("prohibit: carrying(s) → south(a)")),
+    ("taxi", "as soon as you've picked up the passenger, go north", apply("permit: carrying(s) → north(a)")),
+    ("taxi", "with someone on board, don't go west", apply("prohibit: carrying(s) → west(a)")),
+    ("taxi", "after picking up the passenger, don't go west", ask()),
+    ("mountaincar", "when your speed is high, don't push", apply("prohibit: fast(s) → pushing(a)")),
+    ("mountaincar", "if speed is low push right", apply("permit: slow(s) → push_right(a)")),
+    ("mountaincar", "when velocity is negative push left", apply("permit: moving_left(s) → push_left(a)")),
+    ("mountaincar", "when velocity is positive push right", apply("permit: moving_right(s) → push_right(a)")),
+    ("mountaincar", "when rolling back, push left", apply("permit: moving_left(s) → push_left(a)")),
+    ("mountaincar", "when you're high on the left, push right", apply("permit: on_left_hill(s) → push_right(a)")),
+    ("mountaincar", "when you are going up the right hill keep pushing right",
+     apply("permit: on_right_hill(s) → push_right(a)")),
+    ("mountaincar", "close to the top don't coast", apply("prohibit: near_goal(s) → coast(a)")),
+    ("mountaincar", "if you're not moving fast don't push left", apply("prohibit: ¬(fast(s)) → push_left(a)")),
+    ("mountaincar", "with lots of momentum, don't push left", apply("prohibit: fast(s) → push_left(a)")),
+]  # fmt: skip
+
 BATTERIES = (
+    MORE_NAMES +
     STEPS_AND_SUBJECTS + ORDER + COMMENTS_AND_TYPOS + REPEATS + SPEECH + QUESTIONS + CORRECTIONS + ACTION_WISHES + WORDS_ALONE + THINGS_WANTED + QUANTITIES + CONCESSIONS +
     SELF_CORRECTIONS + ELLIPSIS + NAMES_AS_SAID + WRAPPERS + COMPARATIVES + STOPS_AND_ONLY + SHARED_NAMES
     + REMOVALS

@@ -142,10 +142,14 @@ PHRASEBOOK_ACTIONS = {
     ),
 }  # fmt: skip
 PHRASEBOOK_CONDITIONS = {
-    "in_top_row": ("in the top row", "on the top row", "at the top", "in the upper row", "up top"),
-    "in_bottom_row": ("in the bottom row", "on the bottom row", "at the bottom", "in the lower row"),
-    "in_left_column": ("in the left column", "on the left side", "in the left hand column", "on the left edge"),
-    "in_right_column": ("in the right column", "on the right side", "in the right hand column", "on the right edge"),
+    "in_top_row": ("in the top row", "on the top row", "at the top", "in the upper row", "up top",
+                   "in the topmost row", "in the uppermost row"),
+    "in_bottom_row": ("in the bottom row", "on the bottom row", "at the bottom", "in the lower row",
+                      "in the bottommost row", "in the lowest row"),
+    "in_left_column": ("in the left column", "on the left side", "in the left hand column", "on the left edge",
+                       "in the leftmost column", "in the far left column"),
+    "in_right_column": ("in the right column", "on the right side", "in the right hand column", "on the right edge",
+                        "in the rightmost column", "in the far right column"),
     "at_destination": (
         "at the destination", "the destination", "at the passenger's destination", "their destination",
         "at their destination", "the drop off point", "at the drop off", "where they are going",
@@ -168,14 +172,20 @@ PHRASEBOOK_CONDITIONS = {
         "picked up", "picked them up", "picked someone up", "picked the passenger up", "got em",
         "got them", "passenger on board", "have someone", "a passenger in the taxi", "someone in the taxi",
         "a passenger in the car", "someone in the car", "a passenger aboard", "a fare on board",
+        "picked up the passenger", "picked up a passenger", "picked up someone", "picked up the fare",
+        "picked up your passenger", "the passenger is in the cab", "the passenger is in the car",
+        "a passenger in the cab", "someone in the cab", "someone on board", "the passenger on board",
+        "the passenger is on board", "the passenger is aboard",
     ),
 }  # fmt: skip
 PHRASEBOOK_REGIONS = {
-    "enters_top_row": ("the top row", "the upper row", "the top"),
-    "enters_bottom_row": ("the bottom row", "the lower row", "the bottom"),
-    "enters_left_column": ("the left column", "the left hand column", "the left side", "the left edge"),
-    "enters_right_column": ("the right column", "the right hand column", "the right side", "the right edge"),
-}
+    "enters_top_row": ("the top row", "the upper row", "the top", "the topmost row", "the uppermost row"),
+    "enters_bottom_row": ("the bottom row", "the lower row", "the bottom", "the bottommost row", "the lowest row"),
+    "enters_left_column": ("the left column", "the left hand column", "the left side", "the left edge",
+                           "the leftmost column", "the far left column"),
+    "enters_right_column": ("the right column", "the right hand column", "the right side", "the right edge",
+                            "the rightmost column", "the far right column"),
+}  # fmt: skip
 EXAMPLES = (
     "don't go north",
     "stay out of the top row",

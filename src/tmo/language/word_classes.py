@@ -123,7 +123,7 @@ CLASSES: dict[str, tuple[str, ...]] = {
             "bringing", "touching", "serving", "giving me", "give me"),
     "WANT": ("want", "like", "love", "fancy", "prefer", "crave", "craving", "feel like", "in the mood for",
              "would like", "how about", "what about", "up for", "keen on", "would love", "wanna",
-             "would prefer", "wish", "hoping for", "could go for", "dying for", "after", "i am after",
+             "would prefer", "wish", "hoping for", "could go for", "dying for", "i am after", "we are after", "am after",
              "looking for", "need"),
     "SOMETHING": ("something", "anything", "stuff", "things", "items", "item", "options", "it", "that", "them", "bits",
                   "it all", "all of it",
