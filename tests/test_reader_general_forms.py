@@ -330,8 +330,25 @@ MORE_NAMES = [
     ("mountaincar", "with lots of momentum, don't push left", apply("prohibit: fast(s) → push_left(a)")),
 ]  # fmt: skip
 
+# "A only if C" is "A only when C" (never A unless C), not "A unless C"; warnings and verdicts
+# said as advice or as what the thing is ("careful not to", "ought not to", "is a bad idea")
+ONLY_IF_AND_ADVICE = [
+    ("mountaincar", "push left only if moving left", apply("prohibit: ¬(moving_left(s)) → push_left(a)")),
+    ("taxi", "go north only if you're in the bottom row", apply("prohibit: ¬(in_bottom_row(s)) → north(a)")),
+    ("taxi", "pick up only if you're at a stand", apply("prohibit: ¬(at_stand(s)) → pickup(a)")),
+    ("taxi", "careful not to go north", apply("prohibit: north(a)")),
+    ("taxi", "be careful not to enter the top row", apply("prohibit: enters_top_row(s, a)")),
+    ("taxi", "it's best not to go north", apply("prohibit: north(a)")),
+    ("taxi", "you ought not to go north", apply("prohibit: north(a)")),
+    ("taxi", "the top row is out of bounds", apply("prohibit: enters_top_row(s, a)")),
+    ("taxi", "going north is a bad idea", apply("prohibit: north(a)")),
+    ("taxi", "for the last time don't go north", apply("prohibit: north(a)")),
+    ("mountaincar", "pushing left is not a good idea", apply("prohibit: push_left(a)")),
+    ("kitchen", "careful not to use the milk", apply("prohibit: uses_milk(a)")),
+]  # fmt: skip
+
 BATTERIES = (
-    MORE_NAMES +
+    MORE_NAMES + ONLY_IF_AND_ADVICE +
     STEPS_AND_SUBJECTS + ORDER + COMMENTS_AND_TYPOS + REPEATS + SPEECH + QUESTIONS + CORRECTIONS + ACTION_WISHES + WORDS_ALONE + THINGS_WANTED + QUANTITIES + CONCESSIONS +
     SELF_CORRECTIONS + ELLIPSIS + NAMES_AS_SAID + WRAPPERS + COMPARATIVES + STOPS_AND_ONLY + SHARED_NAMES
     + REMOVALS

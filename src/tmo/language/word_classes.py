@@ -53,7 +53,7 @@ CLASSES: dict[str, tuple[str, ...]] = {
                 "out of the question", "a no go", "a no", "banned", "forbidden", "off limits", "not allowed",
                 "a no no", "does not agree with me", "do not agree with me", "disagrees with me", "makes me sick",
                 "make me sick", "is bad for me", "are bad for me", "upsets my stomach", "upset my stomach",
-                "prohibited", "not permitted", "disallowed", "verboten", "gross", "disgusting", "horrible", "awful", "nasty", "vile", "the worst", "not nice"),
+                "prohibited", "not permitted", "disallowed", "out of bounds", "a bad idea", "not a good idea", "verboten", "gross", "disgusting", "horrible", "awful", "nasty", "vile", "the worst", "not nice"),
     "DISLIKE": (
         "hate", "hates", "dislike", "dislikes", "detest", "loathe", "cannot stand", "can not stand",
         "allergic to", "allergic", "intolerant to", "intolerant of", "sick of", "tired of", "not a fan of",
@@ -78,7 +78,7 @@ CLASSES: dict[str, tuple[str, ...]] = {
                  "not care about"),
     "EXCEPT": ("except", "except for", "other than", "apart from", "aside from", "besides", "save for",
                "bar", "barring", "excluding", "but"),
-    "UNLESS": ("unless", "except when", "except if", "only if"),
+    "UNLESS": ("unless", "except when", "except if"),
     "ONLY": ("only", "nothing but", "solely", "exclusively", "just", "purely", "stick to", "stick with", "keep to", "nothing other than", "none but", "only ever"),
     "INSTEAD": ("instead of", "rather than", "in place of", "over", "than", "in preference to", "and not",
                 "as opposed to", "in lieu of"),
@@ -157,7 +157,8 @@ CLASSES: dict[str, tuple[str, ...]] = {
             "do", "does", "did", "be", "going to", "gonna", "have", "able to", "mind", "bother",
             "would you mind", "do you mind", "try", "try and", "attempt to", "bother to", "already",
             "ever", "anymore", "any more", "at any point", "any longer",
-            "rather", "would rather", "had better", "better", "let"),
+            "rather", "would rather", "had better", "better", "let", "ought", "be careful", "careful",
+            "take care", "be sure", "it is best", "it is better", "it would be best"),
     # taking rules back
     "FORGET": (
         "forget", "undo", "revoke", "cancel", "remove", "delete", "scrap", "scratch", "drop", "ditch",
@@ -296,7 +297,7 @@ FILLERS = frozenset(
         "if that is all right", "if you do not mind", "if you can", "if possible", "if it is all the same to you", "when you get a chance", "would you be a dear and",
         "be a dear and", "if you would not mind", "i would appreciate it if",
         "i would be grateful if", "fair dinkum", "btw", "lol", "no wait", "oh wait", "wait no", "bye", "goodbye", "do the needful and", "na", "go on", "sure look", "one more thing", "another thing", "let me think", "let me see",
-        "for the love of god", "for goodness sake", "for heaven's sake", "for pete's sake", "i said",
+        "for the love of god", "for the last time", "for goodness sake", "for heaven's sake", "for pete's sake", "i said",
         "like i said", "as i said", "i told you", "how many times do i have to say", "how many times",
         "i keep telling you", "i already said", "i have said", "could you possibly", "would you mind if you", "i would like you to",
         "i want you to", "i need you to", "it would be great if you could", "it would be nice if you could",
