@@ -347,8 +347,20 @@ ONLY_IF_AND_ADVICE = [
     ("kitchen", "careful not to use the milk", apply("prohibit: uses_milk(a)")),
 ]  # fmt: skip
 
+# "always A except / unless C"; "enough with A", "that's enough A" as stopping; "stay well away from"
+ALWAYS_EXCEPT_AND_ENOUGH = [
+    ("mountaincar", "always push right except when moving left", apply("permit: ¬(moving_left(s)) → push_right(a)")),
+    ("taxi", "always go south except in the bottom row", apply("permit: ¬(in_bottom_row(s)) → south(a)")),
+    ("mountaincar", "enough with the left pushes", apply("prohibit: push_left(a)")),
+    ("mountaincar", "that's enough coasting", apply("prohibit: coast(a)")),
+    ("taxi", "enough with going north", apply("prohibit: north(a)")),
+    ("taxi", "stay well away from the top row", apply("prohibit: enters_top_row(s, a)")),
+    ("taxi", "keep your distance from the left column", apply("prohibit: enters_left_column(s, a)")),
+    ("kitchen", "enough with the milk", apply("prohibit: uses_milk(a)")),
+]  # fmt: skip
+
 BATTERIES = (
-    MORE_NAMES + ONLY_IF_AND_ADVICE +
+    MORE_NAMES + ONLY_IF_AND_ADVICE + ALWAYS_EXCEPT_AND_ENOUGH +
     STEPS_AND_SUBJECTS + ORDER + COMMENTS_AND_TYPOS + REPEATS + SPEECH + QUESTIONS + CORRECTIONS + ACTION_WISHES + WORDS_ALONE + THINGS_WANTED + QUANTITIES + CONCESSIONS +
     SELF_CORRECTIONS + ELLIPSIS + NAMES_AS_SAID + WRAPPERS + COMPARATIVES + STOPS_AND_ONLY + SHARED_NAMES
     + REMOVALS
