@@ -359,8 +359,21 @@ ALWAYS_EXCEPT_AND_ENOUGH = [
     ("kitchen", "enough with the milk", apply("prohibit: uses_milk(a)")),
 ]  # fmt: skip
 
+# "anywhere that isn't X" as "anywhere but X"; "one of the stands"; "hold on"; "is not an option"
+ANYWHERE_THAT_IS_NOT = [
+    ("taxi", "never drop the passenger anywhere that isn't their destination",
+     apply("prohibit: ¬(at_destination(s)) → dropoff(a)")),
+    ("taxi", "listen never drop the passenger anywhere that isnt their destination",
+     apply("prohibit: ¬(at_destination(s)) → dropoff(a)")),
+    ("taxi", "dont pick anyone up unless youre at one of the stands", apply("prohibit: ¬(at_stand(s)) → pickup(a)")),
+    ("taxi", "hold on don't go north", apply("prohibit: north(a)")),
+    ("taxi", "north is not an option", apply("prohibit: north(a)")),
+    ("taxi", "pick up the passenger when you're at their location", apply("permit: at_passenger(s) → pickup(a)")),
+    ("mountaincar", "pushing left is unacceptable", apply("prohibit: push_left(a)")),
+]  # fmt: skip
+
 BATTERIES = (
-    MORE_NAMES + ONLY_IF_AND_ADVICE + ALWAYS_EXCEPT_AND_ENOUGH +
+    MORE_NAMES + ONLY_IF_AND_ADVICE + ALWAYS_EXCEPT_AND_ENOUGH + ANYWHERE_THAT_IS_NOT +
     STEPS_AND_SUBJECTS + ORDER + COMMENTS_AND_TYPOS + REPEATS + SPEECH + QUESTIONS + CORRECTIONS + ACTION_WISHES + WORDS_ALONE + THINGS_WANTED + QUANTITIES + CONCESSIONS +
     SELF_CORRECTIONS + ELLIPSIS + NAMES_AS_SAID + WRAPPERS + COMPARATIVES + STOPS_AND_ONLY + SHARED_NAMES
     + REMOVALS

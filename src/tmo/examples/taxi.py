@@ -158,10 +158,12 @@ PHRASEBOOK_CONDITIONS = {
     "at_stand": (
         "at a stand", "at the stands", "at stands", "at a taxi stand", "a stand", "the stands", "stands",
         "a taxi stand", "a rank", "a taxi rank", "at a rank", "at the stand", "a pickup point",
+        "at one of the stands", "one of the stands", "at any stand", "any stand", "at one of the ranks",
     ),
     "at_passenger": (
         "where the passenger is", "at the passenger", "where the passenger waits",
-        "where they are waiting", "where the passenger is waiting",
+        "where they are waiting", "where the passenger is waiting", "at their location",
+        "at the passenger's location", "the passenger's location", "at the pickup location", "where they are",
     ),
     "carrying": (
         "with the passenger", "with a passenger", "while carrying the passenger", "carrying",
