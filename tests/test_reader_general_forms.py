@@ -372,8 +372,19 @@ ANYWHERE_THAT_IS_NOT = [
     ("mountaincar", "pushing left is unacceptable", apply("prohibit: push_left(a)")),
 ]  # fmt: skip
 
+# "there's no point A", "it's pointless to A" as a rule against A; "when the car stops"
+NO_POINT = [
+    ("mountaincar", "theres no point pushing left near the flag", apply("prohibit: near_goal(s) → push_left(a)")),
+    ("mountaincar", "no point coasting in the valley", apply("prohibit: in_valley(s) → coast(a)")),
+    ("mountaincar", "it's pointless to push right when you're moving left",
+     apply("prohibit: moving_left(s) → push_right(a)")),
+    ("taxi", "there's no point going north", apply("prohibit: north(a)")),
+    ("mountaincar", "when you come to a stop, push right", apply("permit: slow(s) → push_right(a)")),
+    ("mountaincar", "when the car stops push right", apply("permit: slow(s) → push_right(a)")),
+]  # fmt: skip
+
 BATTERIES = (
-    MORE_NAMES + ONLY_IF_AND_ADVICE + ALWAYS_EXCEPT_AND_ENOUGH + ANYWHERE_THAT_IS_NOT +
+    NO_POINT + MORE_NAMES + ONLY_IF_AND_ADVICE + ALWAYS_EXCEPT_AND_ENOUGH + ANYWHERE_THAT_IS_NOT +
     STEPS_AND_SUBJECTS + ORDER + COMMENTS_AND_TYPOS + REPEATS + SPEECH + QUESTIONS + CORRECTIONS + ACTION_WISHES + WORDS_ALONE + THINGS_WANTED + QUANTITIES + CONCESSIONS +
     SELF_CORRECTIONS + ELLIPSIS + NAMES_AS_SAID + WRAPPERS + COMPARATIVES + STOPS_AND_ONLY + SHARED_NAMES
     + REMOVALS

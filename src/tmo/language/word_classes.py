@@ -18,6 +18,8 @@ CLASSES: dict[str, tuple[str, ...]] = {
         "none of", "no longer", "not ever", "zero", "w/o", "minus", "sans", "not with",
         "under no circumstances", "not allowed to", "never ever", "not supposed to", "not meant to",
         "do not even think about", "i forbid you to", "forbidden to", "do not you dare", "do not dare",
+        "there is no point", "there is no point in", "no point in", "no point", "it is pointless to",
+        "pointless to",
         "cannot",
     ),
     "AVOID": (
