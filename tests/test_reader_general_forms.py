@@ -383,8 +383,19 @@ NO_POINT = [
     ("mountaincar", "when the car stops push right", apply("permit: slow(s) → push_right(a)")),
 ]  # fmt: skip
 
+# "only" said last ("drop off at the destination only"); entering said with a direction of its own
+ONLY_LAST_AND_ENTERING = [
+    ("taxi", "drop off at the destination only", apply("prohibit: ¬(at_destination(s)) → dropoff(a)")),
+    ("taxi", "pick up at a stand only", apply("prohibit: ¬(at_stand(s)) → pickup(a)")),
+    ("mountaincar", "coast near the top only", apply("prohibit: ¬(near_goal(s)) → coast(a)")),
+    ("mountaincar", "push right when moving right only", apply("prohibit: ¬(moving_right(s)) → push_right(a)")),
+    ("taxi", "don't drive up to the top row", apply("prohibit: enters_top_row(s, a)")),
+    ("taxi", "never turn into the top row", apply("prohibit: enters_top_row(s, a)")),
+    ("taxi", "don't go down into the bottom row", apply("prohibit: enters_bottom_row(s, a)")),
+]  # fmt: skip
+
 BATTERIES = (
-    NO_POINT + MORE_NAMES + ONLY_IF_AND_ADVICE + ALWAYS_EXCEPT_AND_ENOUGH + ANYWHERE_THAT_IS_NOT +
+    ONLY_LAST_AND_ENTERING + NO_POINT + MORE_NAMES + ONLY_IF_AND_ADVICE + ALWAYS_EXCEPT_AND_ENOUGH + ANYWHERE_THAT_IS_NOT +
     STEPS_AND_SUBJECTS + ORDER + COMMENTS_AND_TYPOS + REPEATS + SPEECH + QUESTIONS + CORRECTIONS + ACTION_WISHES + WORDS_ALONE + THINGS_WANTED + QUANTITIES + CONCESSIONS +
     SELF_CORRECTIONS + ELLIPSIS + NAMES_AS_SAID + WRAPPERS + COMPARATIVES + STOPS_AND_ONLY + SHARED_NAMES
     + REMOVALS

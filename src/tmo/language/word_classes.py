@@ -152,6 +152,8 @@ CLASSES: dict[str, tuple[str, ...]] = {
     "ARRIVE": ("get to", "reach", "arrive at", "come to", "pull up at", "pull up to", "make it to",
                "get near", "get close to", "reached", "got to", "arrived at"),
     "ENTER": ("through", "drive through", "go through", "pass through", "cut through", "go across",
+              "turn into", "go down into", "go up into", "drive up into", "drive down into", "drive up to",
+              "head up into", "head down into",
               "drive across", "enter", "go into", "drive into", "move into", "get into", "go in", "into", "onto",
               "go onto", "drive onto", "in to", "wander into", "head into", "entering", "going into",
               "driving into", "get near", "go near", "near", "go to", "drive to", "reach", "touch",
