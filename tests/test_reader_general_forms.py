@@ -392,6 +392,8 @@ ONLY_LAST_AND_ENTERING = [
     ("taxi", "don't drive up to the top row", apply("prohibit: enters_top_row(s, a)")),
     ("taxi", "never turn into the top row", apply("prohibit: enters_top_row(s, a)")),
     ("taxi", "don't go down into the bottom row", apply("prohibit: enters_bottom_row(s, a)")),
+    ("kitchen", "bananas aren't my thing", apply("prohibit: uses_banana(a)")),
+    ("taxi", "going north isn't my thing", apply("prohibit: north(a)")),
 ]  # fmt: skip
 
 BATTERIES = (

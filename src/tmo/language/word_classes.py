@@ -58,7 +58,7 @@ CLASSES: dict[str, tuple[str, ...]] = {
                 "a no no", "does not agree with me", "do not agree with me", "disagrees with me", "makes me sick",
                 "make me sick", "is bad for me", "are bad for me", "upsets my stomach", "upset my stomach",
                 "prohibited", "not permitted", "disallowed", "out of bounds", "a bad idea", "not a good idea", "not ok", "not okay", "not an option",
-                "not acceptable", "unacceptable", "verboten", "gross", "disgusting", "horrible", "awful", "nasty", "vile", "the worst", "not nice"),
+                "not acceptable", "unacceptable", "not my thing", "not really my thing", "not my cup of tea", "verboten", "gross", "disgusting", "horrible", "awful", "nasty", "vile", "the worst", "not nice"),
     "DISLIKE": (
         "hate", "hates", "dislike", "dislikes", "detest", "loathe", "cannot stand", "can not stand",
         "allergic to", "allergic", "intolerant to", "intolerant of", "sick of", "tired of", "not a fan of",
