@@ -394,6 +394,9 @@ ONLY_LAST_AND_ENTERING = [
     ("taxi", "don't go down into the bottom row", apply("prohibit: enters_bottom_row(s, a)")),
     ("kitchen", "bananas aren't my thing", apply("prohibit: uses_banana(a)")),
     ("taxi", "going north isn't my thing", apply("prohibit: north(a)")),
+    ("taxi", "going north while carrying is forbidden", apply("prohibit: carrying(s) → north(a)")),
+    ("taxi", "going north when you have a passenger is not allowed", apply("prohibit: carrying(s) → north(a)")),
+    ("mountaincar", "pushing left near the top is a bad idea", apply("prohibit: near_goal(s) → push_left(a)")),
 ]  # fmt: skip
 
 BATTERIES = (

@@ -1364,6 +1364,12 @@ class _Semantics:
     def _r_d_avoid(self, kids):
         return self._clause("avoid", kids)
 
+    def _r_d_avoid_when(self, kids):
+        """ "going north while carrying is forbidden": what is named, under the condition said
+        between it and the verdict."""
+        cond = next(k for k in kids if isinstance(k, Cond))
+        return _with_condition(self._clause("avoid", [k for k in kids if not isinstance(k, Cond)]), cond)
+
     def _r_d_avoid_except(self, kids):
         return self._clause("avoid", kids)
 
