@@ -25,23 +25,19 @@ from tmo.overlays import OverlayStack
 @cache
 def reachable_states(meal: Meal) -> tuple[tuple[np.ndarray, tuple[int, ...]], ...]:
     """(observation, valid next steps) for every set of steps done along a valid ordering of the
-    meal, each reached by replaying its first-found path from a fresh episode."""
+    meal, each reached once, by replaying its first-found path from a fresh episode."""
     env = KitchenEnv(goal_conditioned=True, max_steps=10_000)
-    paths: dict[frozenset[int], tuple[int, ...]] = {frozenset(): ()}
-    frontier = [()]
-    found = []
+    start = (_replay(env, meal, ()), tuple(env.person.valid_next(env.done)))
+    seen, found, frontier = {env.done}, [start], [((), start[1])]
     while frontier:
-        path = frontier.pop()
-        obs = _replay(env, meal, path)
-        valid = env.person.valid_next(env.done)
-        found.append((obs, tuple(valid)))
+        path, valid = frontier.pop()
         for step in valid:
-            if env.person.meal_complete(env.done | {step}):
-                continue
-            _replay(env, meal, (*path, step))
-            if env.pending is None and env.done not in paths:
-                paths[env.done] = (*path, step)
-                frontier.append((*path, step))
+            obs = _replay(env, meal, (*path, step))
+            if env.pending is None and env.done not in seen and not env.person.meal_complete(env.done):
+                seen.add(env.done)
+                state = (obs, tuple(env.person.valid_next(env.done)))
+                found.append(state)
+                frontier.append(((*path, step), state[1]))
     return tuple(found)
 
 
