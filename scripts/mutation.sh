@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Mutation testing with mutmut, one package at a time, each with the tests that cover it:
 #
-#   bash scripts/mutation.sh core|session|policies|console|stats   # mutate, then print the survivors
+#   bash scripts/mutation.sh PACKAGE                                # mutate, then print the survivors
+#     PACKAGE: core, stack, session, session-task, policies, console or stats
 #   bash scripts/mutation.sh PACKAGE results                        # the last run's results again
 #   bash scripts/mutation.sh PACKAGE show NAME                      # one mutant's diff
 #
@@ -15,7 +16,7 @@
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-PACKAGE="${1:?name a package: core, session, policies, console or stats}"
+PACKAGE="${1:?name a package: core, stack, session, session-task, policies, console or stats}"
 ACTION="${2:-run}"
 
 case "$PACKAGE" in
@@ -23,9 +24,17 @@ case "$PACKAGE" in
     MUTATE=(src/tmo/overlays/algorithm1.py src/tmo/overlays/effects.py src/tmo/overlays/kinds.py
             src/tmo/overlays/masks.py)
     TESTS=(tests/test_overlays.py tests/test_algorithm1_exact.py tests/test_algorithm1_known.py) ;;
+  stack)  # the stack over Algorithm 1 (plans, batches, conflicts) and line 12's source finders
+    MUTATE=(src/tmo/overlays/stack.py src/tmo/overlays/sources.py)
+    TESTS=(tests/test_overlays.py tests/test_algorithm1_exact.py tests/test_algorithm1_known.py
+           tests/test_relations_by_key.py tests/test_overlay_mask.py tests/test_overlay_mask_known.py
+           tests/test_policy_batches.py) ;;
   session)  # the journal, and what every session does with a line (journaled, gated, replayed)
     MUTATE=(src/tmo/session/journal.py src/tmo/session/conversation.py)
     TESTS=(tests/test_journal.py tests/test_conversation.py tests/test_resume.py) ;;
+  session-task)  # the session over a task, and the terminal's start, resume and scripts
+    MUTATE=(src/tmo/session/session.py src/tmo/session/terminal.py)
+    TESTS=(tests/test_session.py tests/test_resume.py tests/test_tasks.py tests/test_heard_gate.py) ;;
   policies)  # a policy's output as a distribution, SB3 models steered, the Gymnasium wrapper
     MUTATE=(src/tmo/policies/policy.py src/tmo/policies/distributions.py src/tmo/policies/sb3.py
             src/tmo/wrappers.py)
@@ -37,7 +46,7 @@ case "$PACKAGE" in
   stats)  # the report's statistics over trainings
     MUTATE=(src/tmo/experiments/stats.py)
     TESTS=(tests/test_stats.py tests/test_stats_known.py) ;;
-  *) echo "unknown package $PACKAGE: core, session, policies, console or stats" >&2; exit 2 ;;
+  *) echo "unknown package $PACKAGE: core, stack, session, session-task, policies, console or stats" >&2; exit 2 ;;
 esac
 
 SCRATCH="${MUTATION_DIR:-/tmp/tmo-mutation}/$PACKAGE"
