@@ -45,7 +45,44 @@ def test_the_wanted_twin_becomes_a_transfer_and_a_shared_wanted_property_a_permi
     t = Suggester(DOMAIN)
     t.correction(DRY, ix("wait"), ix("water(tomato, robot)"))
     t.correction(DRY, ix("charge"), ix("prune(tomato, robot)"))
+    assert t.best() is None  # nothing with the property has been let stand yet: "only" is unproven
+    t.accepted(DRY, ix("water(tomato, robot)"))
+    t.accepted(DRY, ix("prune(tomato, robot)"))
+    assert t.best().spec == "permit: by_robot(a)"  # the broadest permit: it forbids the least
+    t.accepted(DRY, ix("prune(tomato, person)"))  # the person's own work on a tomato was fine
     assert t.best().spec == "permit: edible(a)"
+
+
+def test_evidence_from_one_situation_gives_a_rule_for_that_situation():
+    s = Suggester(DOMAIN)
+    s.accepted(RAIN, ix("prune(fern, robot)"))
+    s.correction(RAIN, ix("water(rose, robot)"), ix("wait"))
+    s.correction(RAIN, ix("water(fern, robot)"), ix("charge"))
+    # only in the rain so far: nothing says whether watering is wrong when it is dry
+    assert s.best().spec == "prohibit: raining(s) → watering(a)"
+    t = Suggester(DOMAIN)
+    t.correction(RAIN, ix("water(rose, robot)"), ix("wait"))
+    t.correction(DRY, ix("water(fern, robot)"), ix("charge"))
+    assert t.best().spec == "prohibit: watering(a)"  # both situations: no scope holds in both
+
+
+def test_a_rule_for_one_situation_leaves_the_opposite_in_another_open():
+    s = Suggester(DOMAIN)
+    s.correction(RAIN, ix("water(rose, robot)"), ix("water(rose, person)"))
+    s.correction(RAIN, ix("prune(rose, robot)"), ix("prune(rose, person)"))
+    first = s.best()
+    assert first.kind == "transfer" and first.condition == "raining"
+    s.settle(first)
+    s.correction(DRY, ix("water(rose, person)"), ix("water(rose, robot)"))
+    s.correction(DRY, ix("prune(rose, person)"), ix("prune(rose, robot)"))
+    in_force = [first.spec]
+    second = s.best(in_force)  # the other way round when it is dry: raining and dry never held together
+    assert second is not None and second.kind == "transfer" and "by_robot(a1)" in second.rule
+    assert second.condition != "raining"
+    s.correction(RAIN, ix("water(fern, robot)"), ix("water(fern, person)"))
+    s.correction(RAIN, ix("prune(fern, robot)"), ix("prune(fern, person)"))
+    again = [c for c in s.candidates(in_force) if c.condition == "raining" and c.kind == "transfer"]
+    assert all(c.rule != first.rule for c in again)  # never the rule in force again
 
 
 def test_nothing_that_repeats_or_contradicts_a_rule_in_force_or_was_refused():
@@ -100,3 +137,33 @@ def test_a_suggestion_waits_while_another_question_is_open(model_dir):  # noqa: 
         if session.finished:
             break
     assert session.pending is asked  # the question asked back stays the one open
+
+
+@pytest.mark.parametrize(
+    ("rule", "asks", "describes"),
+    [
+        (
+            "no_completed_dish(s) → alternative(a1, a2) ∧ say(a1)",
+            "Shall I tell you how to do the steps, rather than do them myself when",
+            "I tell you how to do the steps when",
+        ),
+        (
+            "one_completed_dish(s) → alternative(a1, a2) ∧ do(a1) ∧ making_oatmeal(a1)",
+            "Shall I do the oatmeal myself, rather than tell you how when",
+            "I do the oatmeal myself when",
+        ),
+    ],
+)
+def test_a_proposed_transfer_is_asked_in_the_direction_it_moves(rule, asks, describes):
+    from tmo.kitchen.lexicon import kitchen_words
+    from tmo.kitchen.predicates import kitchen_domain
+    from tmo.session.session import suggestion
+    from tmo.suggestions import Candidate
+
+    condition = rule.split("(s)")[0]
+    part = rule.rsplit("∧ ", 1)[-1].split("(")[0]
+    candidate = Candidate("transfer", rule, part, condition, explains=2, changes=0, touched=10)
+    asked = suggestion(candidate, kitchen_words(), kitchen_domain())
+    assert asks in asked.question and "twice" in asked.question
+    assert asked.reading.description.startswith(describes)
+    assert asked.reading.overlays == (("transfer", rule),)  # a yes applies what was asked

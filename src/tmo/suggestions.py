@@ -11,13 +11,26 @@ predicates, the suggester proposes rules in the rule language:
   the steps with P where that is needed;
 
 each under a precondition C(s) or ¬C(s) from a state predicate where that separates the cases
-(the rule would otherwise have changed an accepted action). A candidate *explains* the
-corrections it would have made unnecessary and *changes* the accepted actions it would have
-overruled (and the wanted actions it would forbid). Candidates are ranked by explains (more),
-changes (fewer), no condition before one, the weaker kind first (a prohibit before a transfer
-before a permit, which allows nothing else), then the fewest actions touched (the most specific
-property), and a candidate
-that repeats or contradicts a rule in force is never proposed.
+(the rule would otherwise have changed an accepted action), or scoped to the situation its
+evidence comes from: a state predicate that held in every case it explains ("while no dish is
+completed"). Evidence from one situation says nothing of the others — corrections made before
+the first dish is done do not tell "never make oatmeal" from "not oatmeal yet" — so a scoped rule
+is proposed before the same rule unscoped, and once corrections of the same kind come from
+several situations no predicate holds in all of them and the rule is proposed unscoped. A
+candidate *explains* the corrections it would have made unnecessary and *changes* the accepted
+actions it would have overruled (and the wanted actions it would forbid). Candidates are ranked
+by explains (more), changes (fewer), under a state predicate before under a negation before
+unconditioned (the narrower reading of the same evidence; of several, the one that held in most
+of the evidence: the longest-lasting situation),
+the weaker kind first (a transfer, which only changes how a step is done, never which step;
+then a prohibit; then a permit, which allows nothing else), then what it takes away (a prohibit
+of the fewest actions, a permit of the most; a transfer of the most steps: who does the steps of
+a situation is one preference, not one per step). A permit, which forbids every action without its property, waits until the person has also
+let at least `min_evidence` actions with the property stand under its condition. A candidate
+that repeats a rule in force (the same rule under the same
+condition) or contradicts one (a prohibit and a permit of the same property, transfers between
+the same twins in opposite directions, a prohibit of every step a transfer moves to, under
+conditions that have held together) is never proposed.
 
 What it cannot learn: a property no predicate names (the person's reason may be one the domain
 has no word for), and a condition no state predicate gives. It reads degrees ≥ 0.5 as true.
@@ -25,8 +38,9 @@ has no word for), and a condition no state predicate gives. It reads degrees ≥
 
 from __future__ import annotations
 
+import re
 from collections.abc import Iterable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 import numpy as np
@@ -34,7 +48,10 @@ import numpy as np
 from tmo.logic.grounding import PredicateKind
 
 TRUE = 0.5
-KIND_ORDER = {"prohibit": 0, "transfer": 1, "permit": 2}  # the weaker form first, on a tie
+KIND_ORDER = {"transfer": 0, "prohibit": 1, "permit": 2}  # the weaker form first, on a tie
+_TRANSFER = re.compile(r"^(\w+)\(a1, a2\) ∧ (\w+)\(a1\)(?: ∧ (\w+)\(a1\))?$")
+_PROPERTY = re.compile(r"^(\w+)\(a\)$")
+_CONDITION = re.compile(r"^(¬?\w+)\(s\) → (.+)$")
 
 
 @dataclass(frozen=True)
@@ -47,13 +64,29 @@ class Candidate:
     changes: int
     touched: int  # how many actions the property holds of
     cases: tuple[int, ...] = ()  # the corrections it explains, by their place in the evidence
+    support: int = 0  # how many cases of the evidence its condition held in (all, unconditioned)
+    kept: int = 0  # a permit: the accepted actions under its condition that have its property
 
     @property
     def spec(self) -> str:
         return f"{self.kind}: {self.rule}"
 
     def key(self) -> tuple:
-        return (-self.explains, self.changes, self.condition is not None, KIND_ORDER[self.kind], self.touched)
+        return (-self.explains, self.changes, self.scope, -self.support, KIND_ORDER[self.kind], self.reach)
+
+    @property
+    def reach(self) -> int:
+        """What it takes away, fewest first: a prohibit the actions with its property, a permit
+        those without it (the broadest permit is the weakest); a transfer is ranked broadest
+        first, since it changes only how steps are done and who does a situation's steps is
+        one preference, not one per step."""
+        return self.touched if self.kind == "prohibit" else -self.touched
+
+    @property
+    def scope(self) -> int:
+        """0 under a state predicate, 1 under a negation, 2 unconditioned: the narrower reading of
+        the same evidence first."""
+        return 2 if self.condition is None else 1 if self.condition.startswith("¬") else 0
 
 
 @dataclass(frozen=True)
@@ -79,15 +112,23 @@ class Suggester:
         }
         self._states = [p for p in predicates if p.kind is PredicateKind.STATE]
         self._relations = [p for p in predicates if p.kind is PredicateKind.RELATION]
+        # the state predicates' truth in every state seen, kept past `settle`: which conditions
+        # have held together
+        self._seen: set[tuple[bool, ...]] = set()
 
     # -- evidence --------------------------------------------------------------------------------
 
     def correction(self, state: Any, taken: int, wanted: int) -> None:
         if taken != wanted:
             self.cases.append(_Case(state, int(taken), int(wanted)))
+            self._see(state)
 
     def accepted(self, state: Any, action: int) -> None:
         self.cases.append(_Case(state, int(action), None))
+        self._see(state)
+
+    def _see(self, state: Any) -> None:
+        self._seen.add(tuple(float(p.at(state)) >= TRUE for p in self._states))
 
     @property
     def corrections(self) -> int:
@@ -108,10 +149,14 @@ class Suggester:
             return []
         in_force, refused = list(in_force), set(refused)
         found: dict[str, Candidate] = {}
-        conditions = self._conditions()
+        conditions = self._conditions(in_force)
         for make in (self._prohibits, self._permits, self._transfers):
             for candidate in make(conditions):
-                if candidate.explains and candidate.spec not in refused and not _clashes(candidate, in_force):
+                if (
+                    candidate.explains
+                    and candidate.spec not in refused
+                    and not self._clashes(candidate, in_force)
+                ):
                     best = found.get(candidate.spec)
                     if best is None or candidate.key() < best.key():
                         found[candidate.spec] = candidate
@@ -121,19 +166,102 @@ class Suggester:
         """The best candidate if it explains at least `min_evidence` corrections and changes no
         accepted action; else None."""
         for candidate in self.candidates(in_force, refused):
-            if candidate.explains >= self.min_evidence and candidate.changes == 0:
+            # a permit forbids everything without its property: corrections towards it do not
+            # show that nothing else is wanted until the person has also let actions with it stand
+            proven = candidate.kind != "permit" or candidate.kept >= self.min_evidence
+            if candidate.explains >= self.min_evidence and candidate.changes == 0 and proven:
                 return candidate
         return None
 
-    def _conditions(self) -> list[tuple[str | None, np.ndarray]]:
-        """None (always), and each state predicate and its negation, as a mask over the cases."""
+    def _conditions(self, in_force: Sequence[str] = ()) -> list[tuple[str | None, np.ndarray]]:
+        """None (always), each state predicate that held somewhere in the evidence (a scope where
+        it held throughout, a condition where it separates the cases), and its negation where it
+        separates them or where a rule in force holds under it (the other situations, for the
+        opposite rule), as a mask over the cases. A negation that merely held throughout is no
+        situation: of the many things that are not the case, none is the reason."""
+        conditioned = {_split(spec.partition(":")[2])[0] for spec in in_force}
         out: list[tuple[str | None, np.ndarray]] = [(None, np.ones(len(self.cases), bool))]
         for predicate in self._states:
             holds = np.array([float(predicate.at(c.state)) >= TRUE for c in self.cases])
-            if holds.all() or not holds.any():
-                continue  # separates nothing here
-            out += [(predicate.name, holds), (f"¬{predicate.name}", ~holds)]
+            if holds.any():
+                out.append((predicate.name, holds))
+            if (holds.any() or predicate.name in conditioned) and not holds.all():
+                out.append((f"¬{predicate.name}", ~holds))
         return out
+
+    # -- what is in force ------------------------------------------------------------------------
+
+    def _clashes(self, candidate: Candidate, in_force: Sequence[str]) -> bool:
+        """Whether a rule in force already says it (the same rule under the same condition), or
+        says the opposite of it under a condition that has held together with its own."""
+        for spec in in_force:
+            kind, _, rule = (part.strip() for part in spec.partition(":"))
+            condition, post = _split(rule)
+            if (
+                kind == candidate.kind
+                and condition == candidate.condition
+                and post == _split(candidate.rule)[1]
+            ):
+                return True
+            if not self._together(condition, candidate.condition):
+                continue
+            if {kind, candidate.kind} == {"prohibit", "permit"}:
+                named = _PROPERTY.match(post)
+                if named is None:  # a rule of another shape: by the property it mentions
+                    if f"{candidate.property}(a" in post:
+                        return True
+                elif named.group(1) == candidate.property:
+                    return True
+            elif kind == candidate.kind == "transfer" and self._opposite(post, _split(candidate.rule)[1]):
+                return True
+            elif {kind, candidate.kind} == {"prohibit", "transfer"}:
+                prohibit, transfer = (post, _split(candidate.rule)[1])[:: 1 if kind == "prohibit" else -1]
+                if self._forbids_target(prohibit, transfer):
+                    return True
+        return False
+
+    def _targets(self, transfer: str) -> np.ndarray | None:
+        """The actions a transfer of the suggester's shape moves probability to."""
+        match = _TRANSFER.match(transfer)
+        if match is None or match.group(2) not in self._actions:
+            return None
+        within = self._actions.get(match.group(3)) if match.group(3) else None
+        return self._actions[match.group(2)] & (True if within is None else within)
+
+    def _forbids_target(self, prohibit: str, transfer: str) -> bool:
+        """Whether a prohibit forbids every step a transfer moves probability to (the form it asks
+        for: "the person does it" against "never the person")."""
+        named, targets = _PROPERTY.match(prohibit), self._targets(transfer)
+        if named is None or targets is None or named.group(1) not in self._actions:
+            return False
+        return bool(targets.any() and self._actions[named.group(1)][targets].all())
+
+    def _together(self, first: str | None, second: str | None) -> bool:
+        """Whether the two conditions (None: always) have held in one state the robot has seen."""
+        if first is None or second is None:
+            return True
+        index = {p.name: k for k, p in enumerate(self._states)}
+
+        def holds(seen: tuple[bool, ...], condition: str) -> bool:
+            name = condition.lstrip("¬")
+            if name not in index:
+                return True  # a condition of no state predicate here: assume it can
+            return seen[index[name]] != condition.startswith("¬")
+
+        return any(holds(seen, first) and holds(seen, second) for seen in self._seen)
+
+    def _opposite(self, first: str, second: str) -> bool:
+        """Whether two transfers move some pair of twins in opposite directions."""
+        a, b = _TRANSFER.match(first), _TRANSFER.match(second)
+        if a is None or b is None:
+            return False
+        if a.group(1) != b.group(1) or a.group(2) == b.group(2):
+            return False  # another relation, or the same direction
+        relation = self.domain.predicates.get(a.group(1))
+        if relation is None or any(g not in self._actions for g in (a.group(2), b.group(2))):
+            return False
+        twins = _twins(relation, self.domain.n_actions)
+        return bool((twins & self._targets(first)[:, None] & self._targets(second)[None, :]).any())
 
     def _prohibits(self, conditions) -> Iterable[Candidate]:
         corrected = np.array([c.wanted is not None for c in self.cases])
@@ -145,7 +273,7 @@ class Suggester:
                 # it would have forbidden an accepted action, or the action the person wanted
                 changes = (holds & ~corrected & taken).sum() + (holds & corrected & wanted).sum()
                 yield from _candidate(
-                    "prohibit", f"{name}(a)", name, condition, explained, changes, has.sum()
+                    "prohibit", f"{name}(a)", name, condition, holds, explained, changes, has.sum()
                 )
 
     def _permits(self, conditions) -> Iterable[Candidate]:
@@ -158,7 +286,10 @@ class Suggester:
             for condition, holds in conditions:
                 explained = holds & corrected & wanted & ~taken
                 changes = (holds & ~corrected & ~taken).sum() + (holds & corrected & ~wanted).sum()
-                yield from _candidate("permit", f"{name}(a)", name, condition, explained, changes, has.sum())
+                for candidate in _candidate(
+                    "permit", f"{name}(a)", name, condition, holds, explained, changes, has.sum()
+                ):
+                    yield replace(candidate, kept=int((holds & ~corrected & taken).sum()))
 
     def _transfers(self, conditions) -> Iterable[Candidate]:
         taken = np.array([c.taken for c in self.cases])
@@ -187,19 +318,26 @@ class Suggester:
                             post,
                             part or form,
                             condition,
+                            holds,
                             holds & explained,
                             (holds & moves_other).sum(),
                             touched,
                         )
 
 
-def _candidate(kind, post, name, condition, explained, changes, touched) -> Iterable[Candidate]:
+def _candidate(kind, post, name, condition, holds, explained, changes, touched) -> Iterable[Candidate]:
     if explained.any():
         rule = post if condition is None else f"{condition}(s) → {post}"
         yield Candidate(
             kind, rule, name, condition, int(explained.sum()), int(changes), int(touched),
-            tuple(int(k) for k in np.flatnonzero(explained)),
+            tuple(int(k) for k in np.flatnonzero(explained)), int(holds.sum()),
         )  # fmt: skip
+
+
+def _split(rule: str) -> tuple[str | None, str]:
+    """A rule's condition literal (None: unconditioned) and its postcondition."""
+    match = _CONDITION.match(rule.strip())
+    return (match.group(1), match.group(2).strip()) if match else (None, rule.strip())
 
 
 def _twins(relation: Any, n: int) -> np.ndarray:
@@ -210,14 +348,3 @@ def _twins(relation: Any, n: int) -> np.ndarray:
         groups = np.asarray(relation.groups)
         twins = (groups[:, None] == groups[None, :]) & (groups[:, None] >= 0)
     return twins & ~np.eye(n, dtype=bool)
-
-
-def _clashes(candidate: Candidate, in_force: Sequence[str]) -> bool:
-    """Whether a rule in force already says it, or says the opposite of it."""
-    opposite = {"prohibit": "permit", "permit": "prohibit"}.get(candidate.kind)
-    mention = f"{candidate.property}(a"
-    for spec in in_force:
-        kind, _, rule = spec.partition(":")
-        if kind.strip() in (candidate.kind, opposite) and mention in rule:  # the same rule, or its
-            return True  # opposite, under any condition
-    return False

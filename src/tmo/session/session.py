@@ -561,14 +561,50 @@ def suggestion(candidate: Candidate, lexicon: Any, domain: Any) -> Suggestion:
         question = f"You moved me to {said} {times}. Shall I only use {said}{when}?"
         description = f"I only use {said}{when}"
     else:
-        question = f"You did {said} yourself {times}. Shall I tell you how, rather than do it{when}?"
-        description = f"I tell you how to do the steps of {said}{when}"
+        question, description = _transfer_words(candidate, lexicon, domain, times, when)
     reading = NewOverlays(
         ((candidate.kind, candidate.rule),),
         description,
         keywords=frozenset({candidate.property, *said.split()}),
     )
     return Suggestion(reading, "", question=question, spec=candidate.spec)
+
+
+def _transfer_words(
+    candidate: Candidate, lexicon: Any, domain: Any, times: str, when: str
+) -> tuple[str, str]:
+    """A proposed transfer in words, in the direction its rule moves: to the form the task's
+    roles call `say` (the person does it, told how) or `do` (the robot does it), or, for a task
+    without roles, to the alternative its form's predicate describes."""
+    form, part = _transfer_parts(candidate.rule)
+    steps = _said(lexicon, f"{part}(a)", _doc(domain, part, state=False)) if part else "the steps"
+    roles = getattr(lexicon, "roles", None)
+    if roles is not None and form == roles.say:
+        return (
+            f"You took {steps} over from me {times}. Shall I tell you how to do {steps}, rather "
+            f"than do them myself{when}?",
+            f"I tell you how to do {steps}{when}",
+        )
+    if roles is not None and form == roles.do:
+        return (
+            f"You asked me to do {steps} myself {times}. Shall I do {steps} myself, rather than "
+            f"tell you how{when}?",
+            f"I do {steps} myself{when}",
+        )
+    how = _doc(domain, form) if form else "the other way"
+    return (
+        f"You moved me {times} from a step to its alternative where {how}. Shall I take that "
+        f"alternative for {steps}{when}?",
+        f"for {steps}, the alternative where {how}{when}",
+    )
+
+
+def _transfer_parts(rule: str) -> tuple[str | None, str | None]:
+    """(the form a transfer moves to, the part of the steps it is limited to) from a rule of the
+    suggester's shape: R(a1, a2) ∧ FORM(a1) [∧ PART(a1)]."""
+    post = rule.split("→")[-1]
+    names = [term.strip().split("(")[0] for term in post.split("∧")[1:]]
+    return (names[0] if names else None), (names[1] if len(names) > 1 else None)
 
 
 def _said(lexicon: Any, formula: str, fallback: str) -> str:
