@@ -399,8 +399,35 @@ ONLY_LAST_AND_ENTERING = [
     ("mountaincar", "pushing left near the top is a bad idea", apply("prohibit: near_goal(s) → push_left(a)")),
 ]  # fmt: skip
 
+# a condition's negation: a phrasebook's "¬name" phrases ("empty"), and "without X" for its "with X"
+NEGATED_CONDITIONS = [
+    ("taxi", "never go north without a passenger", apply("prohibit: ¬carrying(s) → north(a)")),
+    ("taxi", "don't drop off if the taxi is empty", apply("prohibit: ¬carrying(s) → dropoff(a)")),
+    ("taxi", "with nobody in the car don't go south", apply("prohibit: ¬carrying(s) → south(a)")),
+    ("taxi", "only pick up when the cab is empty", apply("prohibit: carrying(s) → pickup(a)")),
+    ("taxi", "don't pick up unless you're empty", apply("prohibit: carrying(s) → pickup(a)")),
+    ("taxi", "no dropping off when empty", apply("prohibit: ¬carrying(s) → dropoff(a)")),
+    ("taxi", "don't go north with a passenger", apply("prohibit: carrying(s) → north(a)")),
+]
+
+
+def test_a_phrasebook_names_a_condition_not_holding_and_with_gives_without():
+    from tmo.language.phrasebook import Phrasebook
+    from tmo.language.words import from_phrasebook
+
+    book = Phrasebook(
+        {"north": ("go north",)}, {"carrying": ("with a passenger",), "¬at_stand": ("off the rank",)}
+    )
+    conditions = {c.names: c.holds for c in from_phrasebook(book, "toy").concepts if c.kind == "condition"}
+    assert conditions == {
+        ("with a passenger",): "carrying(s)",
+        ("without a passenger",): "¬carrying(s)",
+        ("off the rank",): "¬at_stand(s)",
+    }
+
+
 BATTERIES = (
-    ONLY_LAST_AND_ENTERING + NO_POINT + MORE_NAMES + ONLY_IF_AND_ADVICE + ALWAYS_EXCEPT_AND_ENOUGH + ANYWHERE_THAT_IS_NOT +
+    NEGATED_CONDITIONS + ONLY_LAST_AND_ENTERING + NO_POINT + MORE_NAMES + ONLY_IF_AND_ADVICE + ALWAYS_EXCEPT_AND_ENOUGH + ANYWHERE_THAT_IS_NOT +
     STEPS_AND_SUBJECTS + ORDER + COMMENTS_AND_TYPOS + REPEATS + SPEECH + QUESTIONS + CORRECTIONS + ACTION_WISHES + WORDS_ALONE + THINGS_WANTED + QUANTITIES + CONCESSIONS +
     SELF_CORRECTIONS + ELLIPSIS + NAMES_AS_SAID + WRAPPERS + COMPARATIVES + STOPS_AND_ONLY + SHARED_NAMES
     + REMOVALS

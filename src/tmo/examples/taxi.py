@@ -179,6 +179,13 @@ PHRASEBOOK_CONDITIONS = {
         "a passenger in the cab", "someone in the cab", "someone on board", "the passenger on board",
         "the passenger is on board", "the passenger is aboard",
     ),
+    "¬carrying": (
+        "empty", "the taxi is empty", "the cab is empty", "the car is empty", "you're empty", "you are empty",
+        "an empty taxi", "an empty cab", "an empty car", "nobody in the car", "no one in the car",
+        "nobody in the taxi", "no one in the taxi", "nobody in the cab", "no one in the cab",
+        "nobody in the back", "no one in the back", "nobody on board", "no one on board", "no passenger",
+        "no passengers", "no fare", "without anyone", "without anybody", "without someone",
+    ),
 }  # fmt: skip
 PHRASEBOOK_REGIONS = {
     "enters_top_row": ("the top row", "the upper row", "the top", "the topmost row", "the uppermost row"),

@@ -17,7 +17,9 @@ class Phrasebook:
     """What a task's things are called. Keys are predicate names of the task's domain."""
 
     actions: dict[str, tuple[str, ...]]  # action predicate -> phrases ("north": ("go north", "north"))
-    conditions: dict[str, tuple[str, ...]]  # state predicate -> phrases ("at_stand": ("at a stand",))
+    # state predicate -> phrases ("at_stand": ("at a stand",)); "¬name" -> phrases for the predicate
+    # not holding ("¬carrying": ("the taxi is empty",)); a phrase "with X" also gives "without X"
+    conditions: dict[str, tuple[str, ...]]
     regions: dict[str, tuple[str, ...]] = field(default_factory=dict)  # enters_<x> predicate -> phrases
     examples: tuple[str, ...] = ()  # sentences it understands, offered when one is not
     agent: tuple[str, ...] = ()  # what people call the one that acts ("the taxi", "the car"): read as "you"
