@@ -426,7 +426,31 @@ def test_a_phrasebook_names_a_condition_not_holding_and_with_gives_without():
     }
 
 
+# a preference said around a clause: a rule in it is that rule; a step in it is a wish (asked,
+# for now or from now on), not a request to do it now
+PREFERENCES = [
+    ("taxi", "I'd rather you went north", ask(["permit: north(a)"])),
+    ("taxi", "I would prefer it if you headed south", ask(["permit: south(a)"])),
+    ("mountaincar", "I'd like it if you pushed right", ask(["permit: push_right(a)"])),
+    ("taxi", "I'd rather you didn't go west", apply("prohibit: west(a)")),
+    (
+        "taxi",
+        "I would prefer it if you stayed out of the bottom row",
+        apply("prohibit: enters_bottom_row(s, a)"),
+    ),
+    ("kitchen", "I'd prefer it if you didn't use the salt", apply("prohibit: uses_salt(a)")),
+    ("kitchen", "I'd rather not have any chocolate chips", apply("prohibit: uses_chocolatechips(a)")),
+]
+
+# a clause that opens with "before" or "after" may be a condition: never set aside as a comment
+CONDITIONS_NOT_COMMENTS = [
+    ("kitchen", "before anything is ready, leave the salt alone", ask()),
+    ("taxi", "after it all goes quiet, don't go north", ask()),
+]
+
+
 BATTERIES = (
+    PREFERENCES + CONDITIONS_NOT_COMMENTS +
     NEGATED_CONDITIONS + ONLY_LAST_AND_ENTERING + NO_POINT + MORE_NAMES + ONLY_IF_AND_ADVICE + ALWAYS_EXCEPT_AND_ENOUGH + ANYWHERE_THAT_IS_NOT +
     STEPS_AND_SUBJECTS + ORDER + COMMENTS_AND_TYPOS + REPEATS + SPEECH + QUESTIONS + CORRECTIONS + ACTION_WISHES + WORDS_ALONE + THINGS_WANTED + QUANTITIES + CONCESSIONS +
     SELF_CORRECTIONS + ELLIPSIS + NAMES_AS_SAID + WRAPPERS + COMPARATIVES + STOPS_AND_ONLY + SHARED_NAMES

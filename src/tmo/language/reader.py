@@ -670,7 +670,7 @@ def _spelled(text: str, spellings: dict[str, str]) -> str:
 # a comment ("I'm in a hurry") and is read as such.
 _INSTRUCTING = frozenset(
     {"NEG", "AVOID", "STOP", "KEEP_OUT", "ONLY", "EXCEPT", "UNLESS", "COND", "UNTIL", "DISLIKE", "POSTNEG",
-     "SOFT", "FORGET", "INSTEAD", "ENTER", "ALWAYS", "WANT", "NAME", "STATE", "CMD"}
+     "SOFT", "FORGET", "INSTEAD", "ENTER", "ALWAYS", "WANT", "NAME", "STATE", "CMD", "AFTER", "BEFORE"}
 )  # fmt: skip
 
 
@@ -1339,14 +1339,14 @@ class _Semantics:
         exceptions = groups[1][0] if len(groups) > 1 else ()
         place = next((k[1] for k in kids if isinstance(k, tuple) and k[:1] == ("place",)), None)
         subject = next((k[1] for k in kids if isinstance(k, tuple) and k[:1] == ("subject",)), None)
-        if subject == "you" and act in ("want",):
-            raise _NoReading  # "you want …" is not a wish of the person's
+        words = [k for k in _leaves(kids) if isinstance(k, Tagged)]
+        if subject == "you" and act in ("want",) and not any("WISH" in k.classes for k in words):
+            raise _NoReading  # "you want …" is not a wish of the person's ("I'd rather you …" is)
         if isinstance(place, Ref) and any(c.kind in ("region", "condition") for c in place.concepts):
             raise _NoReading  # "no going north … the top row": a place that is a region is a condition
         if act == "avoid" and any(isinstance(t, Ref) and t.some for t in targets[1:]):
             raise _NoReading  # "nothing sweet, something fruity": the second is wanted, not left out
-        words = [k for k in _leaves(kids) if isinstance(k, Tagged)]
-        wish = any(k.classes & {"WANT", "GOOD", "US"} and k.text not in _REQUESTS for k in words)
+        wish = any(k.classes & {"WANT", "WISH", "GOOD", "US"} and k.text not in _REQUESTS for k in words)
         step_verb = any("CMD" in k.classes for k in words)
         taste = any(k.text in _TASTE for k in words)
         return Clause(
@@ -1620,6 +1620,10 @@ class _Semantics:
         if form.how in ("last", "bare", "rule_only") and clause.targets:
             return RemoveForm("about", about=clause.targets)
         return form
+
+    def _r_d_wished(self, kids):
+        """ "I'd rather you didn't use milk": a rule said as a preference is that rule."""
+        return next(k for k in kids if not isinstance(k, Tagged))
 
     def _r_d_two_removals(self, kids):
         """ "never mind, undo that", "you can go north again, drop that rule": one removal said

@@ -89,6 +89,12 @@ CLASSES: dict[str, tuple[str, ...]] = {
     "INSTEAD": ("instead of", "rather than", "in place of", "over", "than", "in preference to", "and not",
                 "as opposed to", "in lieu of"),
     # a speaker correcting themselves: "A, I mean B" says B in place of the part of A it matches
+    # a preference said around a clause: "I'd prefer it if you went east" — a wish, not a request, so
+    # a step said in it may be for now or from now on (asked, as "I'd like to go east" is); a rule
+    # said in it is that rule ("I'd rather you didn't use milk")
+    "WISH": ("i would prefer it if", "i would prefer if", "i would prefer", "i would rather", "i would rather it if",
+             "i would like it if", "i would love it if", "i would prefer that", "i would rather that",
+             "i would prefer it"),
     "MEANT": ("i mean", "i meant", "sorry", "sorry i mean", "no sorry", "i mean to say", "or rather",
               "make that", "no wait", "oh wait", "wait no", "wait", "actually", "correction", "or i mean",
               "no i mean", "sorry i meant", "i meant to say", "that should be", "i should say", "oops",
@@ -309,7 +315,7 @@ FILLERS = frozenset(
         "like i said", "as i said", "i told you", "how many times do i have to say", "how many times",
         "i keep telling you", "i already said", "i have said", "could you possibly", "would you mind if you", "i would like you to",
         "i want you to", "i need you to", "it would be great if you could", "it would be nice if you could",
-        "i would prefer it if you", "i would prefer you", "i would rather you", "how about you", "what if you",
+        "how about you", "what if you",
         "do me a favour and", "do me a favor and", "if that is alright with you", "if that is ok with you",
         "is that clear", "got it", "you hear me", "understood", "please and", "possibly", "instead", "darling", "honey", "sweetheart", "folks", "guys", "nah", "naw", "wrong way", "the other way", "other way",
         "that is wrong", "that is not right", "not that way", "that is the wrong way", "hang on a sec",
@@ -323,8 +329,7 @@ FILLERS = frozenset(
         "i request that", "i would like to request that", "it would be great if you", "it would be nice if you",
         "it would be good if you", "it would be better if you", "it would be best if you",
         "it would be helpful if you", "it would help if you", "i would appreciate it if you",
-        "i would be grateful if you", "i would like it if you", "i would love it if you", "i would prefer if you",
-        "i would prefer it if", "be so kind as to", "would you be so kind as to", "kindly ensure that",
+        "i would be grateful if you", "be so kind as to", "would you be so kind as to", "kindly ensure that",
         "please ensure that", "please ensure", "ensure that", "ensure you", "see to it that", "be sure to",
         "be sure you", "remember to", "do not forget to", "dont forget to", "try your best to", "do your best to",
         "i need you to make sure", "just so you know", "for the record", "fyi", "for your information",
