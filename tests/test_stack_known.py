@@ -1,0 +1,103 @@
+"""The overlay stack's own parts on cases worked by hand: its list of overlays (ids, removal,
+lookup, the errors that name what the stack holds), sampling, the messages of a bad base
+distribution, and line 12's finders on domains too small for the random tests to reach."""
+
+import numpy as np
+import pytest
+
+from tmo import Domain, OverlayStack
+from tmo.errors import OverlayError, PolicyInputError
+from tmo.overlays import sources as sources_module
+from tmo.overlays.sources import DenseSources, KeyedSources, restricted
+from tmo.overlays.stack import Shaped
+
+
+def line_domain(n: int = 4) -> Domain:
+    domain = Domain("line", [f"go({i})" for i in range(n)])
+    domain.add_action_predicate("even", lambda a: int(a.args[0]) % 2 == 0)
+    return domain
+
+
+def test_get_finds_an_overlay_by_id_and_names_a_missing_one():
+    stack = OverlayStack(line_domain())
+    first = stack.add("prohibit", "even(a)")
+    second = stack.add("permit", "even(a)")
+    assert stack.get(first).id == first and str(stack.get(first).overlay) == "prohibit: even(a)"
+    assert stack.get(second).id == second and str(stack.get(second).overlay) == "permit: even(a)"
+    with pytest.raises(OverlayError) as missing:
+        stack.get(7)
+    assert str(missing.value) == "no overlay with id 7"
+
+
+def test_removing_an_unknown_id_names_the_ids_the_stack_holds():
+    stack = OverlayStack(line_domain())
+    with pytest.raises(OverlayError) as empty:
+        stack.remove(1)
+    assert str(empty.value) == "no overlay with id 1 (the stack holds: none)"
+    for _ in range(3):
+        stack.add("prohibit", "even(a)")
+    stack.remove(2)
+    with pytest.raises(OverlayError) as missing:
+        stack.remove(2)
+    assert str(missing.value) == "no overlay with id 2 (the stack holds: 1, 3)"
+    stack.clear()
+    with pytest.raises(OverlayError) as nothing:
+        stack.pop()
+    assert str(nothing.value) == "the stack has no overlays to remove"
+
+
+def test_a_sample_is_drawn_from_the_shaped_distribution():
+    probs = np.array([0.0, 0.0, 1.0, 0.0])
+    shaped = Shaped(probs, np.log(np.full(4, 0.25)), ())
+    rng = np.random.default_rng(0)
+    assert {shaped.sample(rng) for _ in range(50)} == {2}
+    skewed = Shaped(np.array([0.9, 0.1, 0.0, 0.0]), np.zeros(4), ())
+    draws = [skewed.sample(rng) for _ in range(2000)]
+    assert set(draws) <= {0, 1} and 1600 < draws.count(0) < 1990
+
+
+def test_a_base_with_no_feasible_action_is_refused_in_full():
+    stack = OverlayStack(line_domain())
+    with pytest.raises(PolicyInputError) as none:
+        stack.apply(None, np.full(4, -np.inf))
+    assert str(none.value) == (
+        "no feasible action: every action has probability 0 before any overlay "
+        "(the feasible-action mask rules out every action, or every probability is 0)"
+    )
+
+
+@pytest.mark.parametrize("finder", [KeyedSources, DenseSources])
+def test_whole_rows_read_one_at_a_time_choose_what_one_read_chooses(finder, monkeypatch):
+    """Rows of l_post are read in chunks of ROW_CHUNK degrees: with a chunk of one row, every
+    target that must choose again still gets the best feasible source."""
+    n = 9
+    domain = Domain("rows", [f"act({i})" for i in range(n)])
+    degrees = np.array([0.9, 0.8, 0.7, 0.6, 0.5, 0.4, 0.3, 0.2, 0.1])
+    domain.add_action_predicate("worth", lambda a: degrees[int(a.args[0])])
+    domain.add_relation_by_key("one", lambda a: 0)  # a single group: every pair related
+    domain.add_relation_by_key("two", lambda a: int(a.args[0]) % 2)
+    compiled = domain.compile("one(a1, a2) & two(a1, a2) & worth(a2) | ~two(a1, a2) & worth(a2)")
+    monkeypatch.setattr(sources_module, "NEAR_LIMIT", 2)  # two relations, large sets: whole rows
+    monkeypatch.setattr(sources_module, "ROW_CHUNK", 1)
+    found = (
+        KeyedSources(compiled.pairs(None)) if finder is KeyedSources else DenseSources(compiled.post(None))
+    )
+    # every action's best source is act(0) (act(1) for act(0) itself)
+    assert found.source.tolist() == [1, 0, 0, 0, 0, 0, 0, 0, 0]
+    mask = np.ones(n, dtype=bool)
+    mask[[0, 1]] = False  # the best sources ruled out: every other target chooses again
+    targets, source, best, _ = restricted(found, mask)
+    assert targets.tolist() == [2, 3, 4, 5, 6, 7, 8]
+    assert source.tolist() == [3, 2, 2, 2, 2, 2, 2]
+    np.testing.assert_array_equal(best, degrees[source])
+
+
+def test_one_action_has_no_source_whatever_its_relations_say():
+    domain = Domain("alone", ["stay"])
+    domain.add_action_predicate("p", lambda a: 1.0)
+    domain.add_relation_by_key("r", lambda a: 0)
+    domain.add_relation_by_key("o", lambda a: 1)
+    stack = OverlayStack(domain)
+    stack.add("transfer", "~r(a1, a2) & ~o(a1, a2) & p(a2) | r(a1, a2) & p(a2)")
+    shaped = stack.apply(None, np.zeros(1), np.ones(1, dtype=bool))
+    assert shaped.probs.tolist() == [1.0]
