@@ -449,7 +449,80 @@ CONDITIONS_NOT_COMMENTS = [
 ]
 
 
+# idioms of wanting and not wanting, and of going easy on something
+IDIOMS_AND_SOFTENING = [
+    ("kitchen", "the last thing I need is salt", apply("prohibit: uses_salt(a)")),
+    ("kitchen", "I wouldn't say no to something sweet", apply("permit: making_sweet(a)")),
+    ("kitchen", "go a bit lighter on the salt", ask(["prohibit: uses_salt(a)"])),
+    ("kitchen", "a tad less sugar", ask(["prohibit: sweet(a)"])),
+    ("taxi", "could you go easier on the right turns", ask(["prohibit: east(a)"])),
+    ("taxi", "no right turns in the top row", apply("prohibit: in_top_row(s) → east(a)")),
+    ("taxi", "I'd be ever so grateful if you stopped going north", apply("prohibit: north(a)")),
+]
+
+# everyday names of the tasks' actions, places and states
+EVERYDAY_NAMES = [
+    ("mountaincar", "give it some welly to the right", correct("push_right")),
+    (
+        "mountaincar",
+        "when you're moving right, floor it right",
+        apply("permit: moving_right(s) → push_right(a)"),
+    ),
+    ("mountaincar", "don't bang into the wall", apply("prohibit: enters_left_edge(s, a)")),
+    ("mountaincar", "if the speed is positive, push right", apply("permit: moving_right(s) → push_right(a)")),
+    ("mountaincar", "stay away from the left extreme", apply("prohibit: enters_left_edge(s, a)")),
+    ("mountaincar", "keep well clear o' the flag", apply("prohibit: enters_goal(s, a)")),
+    ("mountaincar", "never roll back down into the dip", apply("prohibit: enters_valley(s, a)")),
+    ("taxi", "whenever you reach the passenger, grab them", apply("permit: at_passenger(s) → pickup(a)")),
+    (
+        "taxi",
+        "once you've got the passenger in the back, don't go north",
+        apply("prohibit: carrying(s) → north(a)"),
+    ),
+    ("kitchen", "nothing from the top shelf for brekkie", apply("prohibit: from_top_shelf(a)")),
+    (
+        "kitchen",
+        "let's kick things off with the oatmeal",
+        apply("permit: no_completed_dish(s) → making_oatmeal(a)"),
+    ),
+]
+
+# two conditions, one on each side of the rule or both after it; a reason said after is no condition
+CONDITIONS_AND_REASONS = [
+    (
+        "mountaincar",
+        "no pushing left in the valley when you're moving right",
+        apply("prohibit: in_valley(s) ∧ moving_right(s) → push_left(a)"),
+    ),
+    (
+        "taxi",
+        "once you have the passenger, go south whenever you're in the top row",
+        apply("permit: carrying(s) ∧ in_top_row(s) → south(a)"),
+    ),
+    (
+        "taxi",
+        "never go west in the bottom row, because that's how you lose time",
+        apply("prohibit: in_bottom_row(s) → west(a)"),
+    ),
+    (
+        "mountaincar",
+        "until you've made it onto the right hill, don't coast, because you lose speed",
+        apply("prohibit: ¬on_right_hill(s) → coast(a)"),
+    ),
+    ("mountaincar", "always be pushing right", apply("permit: push_right(a)")),
+]
+
+# questions said in other ways
+QUESTIONS_AS_SAID = [
+    ("taxi", "what on earth made you go north", question("why")),
+    ("kitchen", "may I ask what your plan is", question("strategy")),
+    ("taxi", "why you are not going north in the top row?", question("why_not", "north")),
+    ("mountaincar", "wat are the rules", question("rules")),
+]
+
+
 BATTERIES = (
+    IDIOMS_AND_SOFTENING + EVERYDAY_NAMES + CONDITIONS_AND_REASONS + QUESTIONS_AS_SAID +
     PREFERENCES + CONDITIONS_NOT_COMMENTS +
     NEGATED_CONDITIONS + ONLY_LAST_AND_ENTERING + NO_POINT + MORE_NAMES + ONLY_IF_AND_ADVICE + ALWAYS_EXCEPT_AND_ENOUGH + ANYWHERE_THAT_IS_NOT +
     STEPS_AND_SUBJECTS + ORDER + COMMENTS_AND_TYPOS + REPEATS + SPEECH + QUESTIONS + CORRECTIONS + ACTION_WISHES + WORDS_ALONE + THINGS_WANTED + QUANTITIES + CONCESSIONS +

@@ -117,7 +117,8 @@ PHRASEBOOK_ACTIONS = {
         "leave it", "hold off", "let it coast",
     ),
     "pushing": ("push", "accelerate", "push at all", "use the engine", "use the motor", "pushes", "gas it",
-                "give it gas", "hit the gas", "throttle", "accelerating"),
+                "give it gas", "hit the gas", "throttle", "accelerating", "give it some welly", "give it welly",
+                "floor it", "step on it", "give it some gas", "give it everything"),
 }  # fmt: skip
 PHRASEBOOK_CONDITIONS = {
     "moving_left": (
@@ -126,13 +127,14 @@ PHRASEBOOK_CONDITIONS = {
         "rolling backwards", "moving to the left", "going to the left", "heading to the left",
         "velocity is negative", "negative velocity", "rolling back", "rolling backward", "sliding back",
         "sliding left", "moving leftwards", "going leftwards", "moving backward", "going backward",
+        "speed is negative", "negative speed", "the speed is negative",
     ),
     "moving_right": (
         "moving right", "rolling right", "going right", "heading right", "moving forwards", "going forwards",
         "move right", "roll right", "the car moves right", "it moves right",
         "rolling forwards", "moving to the right", "going to the right", "heading to the right",
         "velocity is positive", "positive velocity", "rolling forward", "moving forward", "sliding right",
-        "moving rightwards", "going rightwards",
+        "moving rightwards", "going rightwards", "speed is positive", "positive speed", "the speed is positive",
     ),
     "fast": ("fast", "going fast", "moving fast", "at speed", "at full speed", "quick", "going quickly",
              "speeding", "flying", "really moving", "picking up speed", "speed is high", "high speed",
@@ -156,10 +158,21 @@ PHRASEBOOK_CONDITIONS = {
                   "close to the top", "near the summit", "near the peak", "almost at the top",
                   "nearly at the top", "close to the finish", "almost at the flag", "nearly at the flag"),
     "at_left_edge": ("at the left wall", "at the left edge", "against the left wall", "at the far left",
-                     "hitting the left wall"),
+                     "hitting the left wall", "at the left extreme", "at the far left end", "at the leftmost point",
+                     "at the left end"),
 }  # fmt: skip
 PHRASEBOOK_REGIONS = {
-    "enters_left_edge": ("the left wall", "the left edge", "the far left", "the wall", "the left end"),
+    "enters_left_edge": (
+        "the left wall",
+        "the left edge",
+        "the far left",
+        "the wall",
+        "the left end",
+        "the left extreme",
+        "the far left end",
+        "the leftmost point",
+        "the left limit",
+    ),
     "enters_valley": ("the valley", "the bottom of the valley", "the dip"),
     "enters_goal": ("the flag", "the goal", "the finish"),
 }

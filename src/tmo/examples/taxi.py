@@ -118,17 +118,18 @@ PHRASEBOOK_ACTIONS = {
     ),
     "east": (
         "go east", "east", "move east", "drive east", "go right", "move right", "head east",
-        "eastwards", "head right", "drive right", "turn right", "hang a right",
+        "eastwards", "head right", "drive right", "turn right", "hang a right", "right turns", "turning right",
     ),
     "west": (
         "go west", "west", "move west", "drive west", "go left", "move left", "head west",
-        "westwards", "head left", "drive left", "turn left", "hang a left",
+        "westwards", "head left", "drive left", "turn left", "hang a left", "left turns", "turning left",
     ),
     "pickup": (
         "pick up", "pick the passenger up", "pick up the passenger", "pickup", "pick anyone up",
         "pick them up", "pick em up", "pick her up", "pick him up", "pick someone up", "pickups",
         "pick up a passenger", "collect the passenger", "let the passenger in", "let them in",
-        "take the passenger on", "load the passenger",
+        "take the passenger on", "load the passenger", "grab the passenger", "grab them", "collect them",
+        "get the passenger", "pick up passengers",
     ),
     "dropoff": (
         "drop off", "drop the passenger off", "drop off the passenger", "drop the passenger", "dropoff",
@@ -177,7 +178,8 @@ PHRASEBOOK_CONDITIONS = {
         "picked up the passenger", "picked up a passenger", "picked up someone", "picked up the fare",
         "picked up your passenger", "the passenger is in the cab", "the passenger is in the car",
         "a passenger in the cab", "someone in the cab", "someone on board", "the passenger on board",
-        "the passenger is on board", "the passenger is aboard",
+        "the passenger is on board", "the passenger is aboard", "got the passenger in the back",
+        "the passenger in the back", "got them in the back", "have got the passenger",
     ),
     "¬carrying": (
         "empty", "the taxi is empty", "the cab is empty", "the car is empty", "you're empty", "you are empty",

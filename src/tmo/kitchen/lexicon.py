@@ -293,7 +293,18 @@ def kitchen_words():
         examples=_EXAMPLES,
         episodic=False,
         sentence_forms=_sentence_forms,
-        class_words={"SOMETHING": ("food", "meal", "breakfast", "dish", "ingredients", "ingredient")},
+        class_words={
+            "SOMETHING": (
+                "food",
+                "meal",
+                "breakfast",
+                "dish",
+                "ingredients",
+                "ingredient",
+                "brekkie",
+                "brekky",
+            )
+        },
         spellings={"micro": "microwave", "nuke": "microwave"},
     )
 

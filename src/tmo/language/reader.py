@@ -459,17 +459,26 @@ class Reader:
             while before and out[before - 1] is not None and out[before - 1].text in ("to", "the"):
                 before -= 1
             named = out[before - 1] if before else None
-            if before == k and token.concepts:
+            adjacent = before == k and bool(token.concepts)
+            if adjacent and not all(c.kind == "action" for c in token.concepts):
                 continue  # a name said right after another ("push left"): two names, not one
             if named is None or not any(c.kind == "action" for c in named.concepts):
                 continue
             keys = {c.key for c in named.concepts if c.kind == "action"}
+            # "floor it left": a direction said alone right after a wider action names the narrower
+            # one only where the two said together name just that one
+            narrower = {c.key for c in token.concepts} if adjacent else None
             for phrase, concepts in self.lexicon.phrases.items():
                 if not any(c.key in keys for c in concepts):
                     continue
                 for said in (f"{phrase} {token.text}", f"{phrase} to the {token.text}"):
                     entry = self.table.get(said)
-                    if entry and entry[1] and all(c.kind == "action" and c.key not in keys for c in entry[1]):
+                    if (
+                        entry
+                        and entry[1]
+                        and all(c.kind == "action" and c.key not in keys for c in entry[1])
+                        and (narrower is None or {c.key for c in entry[1]} == narrower)
+                    ):
                         out[before - 1] = Tagged(entry[0], said, entry[1], pause=named.pause, completed=True)
                         out[before : k + 1] = [None] * (k + 1 - before)
                         break
@@ -519,6 +528,7 @@ class Reader:
         """A sentence that does not parse whole: its clauses one by one. What some clauses mean is
         proposed, naming the clause that could not be read; nothing is applied."""
         pieces, current, spans, start = [], [], [], 0
+        explained = set()  # the starts of clauses that say why ("because that's how you build speed")
         for k, token in enumerate(tokens):
             # never "while", "except", "only": they modify a clause; "so" ends one ("I'm coeliac
             # so nothing with gluten"), but not after a negation ("not so sweet")
@@ -540,6 +550,8 @@ class Reader:
                     pieces.append(current)
                     spans.append((start, k))
                 current, start = [], k + 1
+                if reason and token.text in _BECAUSE:
+                    explained.add(k + 1)
             else:
                 current.append(token)
         if current:
@@ -547,7 +559,11 @@ class Reader:
             spans.append((start, len(tokens)))
         # the rest read whole, without its comments ("while you're in the top row, don't go west,
         # it's too busy")
-        comments = [span for piece, span in zip(pieces, spans, strict=True) if not _instructs(piece)]
+        comments = [
+            span
+            for piece, span in zip(pieces, spans, strict=True)
+            if not _instructs(piece) or (span[0] in explained and span[0] > 0)
+        ]
         if comments and len(comments) < len(pieces):
             drop = set()
             for begin, end in comments:
@@ -1071,6 +1087,9 @@ _POLAR = frozenset(
 )
 
 _SEPARATORS = frozenset({"COMMA", "SEMI", "BUT", "AND", "REASON"})
+# a clause these open says why, never what: "…, because that's how you build up speed" (not "so",
+# which may open the rule itself: "I'm coeliac so nothing with gluten")
+_BECAUSE = frozenset({"because", "cause", "seeing as", "given that"})
 
 
 def _instructs(piece: Sequence[Tagged]) -> bool:
@@ -1521,6 +1540,18 @@ class _Semantics:
             raise _NoReading  # "A before B" is an order of subgoals, not a start under a condition
         return _with_condition(clause, cond)
 
+    def _r_d_conditioned_twice(self, kids):
+        """ "no pushing right on the left hill when you're heading left": both conditions."""
+        conds = [k for k in kids if isinstance(k, Cond)]
+        clause = next(k for k in kids if isinstance(k, Clause))
+        if len(conds) != 2 or clause.act in ("sequence", "start", "not_first") or clause.implicit:
+            raise _NoReading
+        if clause.act == "only" and not isinstance(kids[0], Cond):
+            raise _NoReading  # "only A when C" restricts A to C: read by d_only_where
+        # one condition of both, as "when A and B" is ("slow in the valley": one reading, not two)
+        both = Cond(" ∧ ".join(_conjunct(c.formula) for c in conds), " and ".join(c.said for c in conds))
+        return _with_condition(clause, both)
+
     def _r_d_conditioned_unless(self, kids):
         """ "no drop-offs in the left column unless it's the destination": C, and not U."""
         conds = [k for k in kids if isinstance(k, Cond)]
@@ -1774,6 +1805,10 @@ def _cond_of(item: Any) -> Cond:
     if isinstance(item, Cond):
         return item
     raise _NoReading
+
+
+def _conjunct(formula: str) -> str:
+    return f"({formula})" if any(op in formula for op in (" ∧ ", " ∨ ", "→")) else formula
 
 
 def _with_condition(clause: Clause, cond: Cond) -> Clause:
