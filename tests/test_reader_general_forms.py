@@ -521,7 +521,47 @@ QUESTIONS_AS_SAID = [
 ]
 
 
+# forms of things and choices: "anything but X is fine", "X I do not want", "all X", "in mine",
+# "I'll have X", "X is not coming first", a noun of a property, sentences ended with a full stop
+THINGS_AS_SAID = [
+    ("kitchen", "anything but the pastry is fine", apply("prohibit: making_pastry(a)")),
+    ("kitchen", "bananas I do not want", apply("prohibit: uses_banana(a)")),
+    ("kitchen", "skip all sweet things", apply("prohibit: sweet(a)")),
+    ("kitchen", "no salt in mine", apply("prohibit: uses_salt(a)")),
+    ("kitchen", "I'll have the cereal", apply("permit: no_completed_dish(s) → making_cereal(a)")),
+    (
+        "kitchen",
+        "I'll have to do the pastry myself",
+        apply("transfer: alternative(a1, a2) ∧ (making_pastry(a1) ∧ say(a1))"),
+    ),
+    (
+        "kitchen",
+        "the oatmeal is not coming first",
+        apply("permit: no_completed_dish(s) → ¬making_oatmeal(a)"),
+    ),
+    ("kitchen", "the sweetness should be a bit less", ask(["prohibit: sweet(a)"])),
+    ("kitchen", "No salt. No milk.", apply("prohibit: uses_salt(a)", "prohibit: uses_milk(a)")),
+    (
+        "taxi",
+        "Stay out of the top row. Never go west.",
+        apply("prohibit: enters_top_row(s, a)", "prohibit: west(a)"),
+    ),
+    ("kitchen", "do make sure nothing sweet goes in", apply("prohibit: sweet(a)")),
+    ("kitchen", "once one dish is done, no milk", apply("prohibit: one_completed_dish(s) → uses_milk(a)")),
+]
+
+# commands and removals said in other ways; a typo keeps its first letter
+COMMANDS_AS_SAID = [
+    ("taxi", "carry on for another three steps", {"expect": "command", "command": "run", "count": 3}),
+    ("mountaincar", "take another step", {"expect": "command", "command": "step"}),
+    ("taxi", "would you mind forgetting all the rules", remove("all")),
+    ("kitchen", "give the pan a mix", correct("mix(pan, do)")),
+    ("kitchen", "no milk, I'm running late", apply("prohibit: uses_milk(a)")),
+]
+
+
 BATTERIES = (
+    THINGS_AS_SAID + COMMANDS_AS_SAID +
     IDIOMS_AND_SOFTENING + EVERYDAY_NAMES + CONDITIONS_AND_REASONS + QUESTIONS_AS_SAID +
     PREFERENCES + CONDITIONS_NOT_COMMENTS +
     NEGATED_CONDITIONS + ONLY_LAST_AND_ENTERING + NO_POINT + MORE_NAMES + ONLY_IF_AND_ADVICE + ALWAYS_EXCEPT_AND_ENOUGH + ANYWHERE_THAT_IS_NOT +

@@ -39,8 +39,8 @@ DISH_NAMES = {
 MAIN_NAMES = ("main", "main dish", "main course")
 TOOLS = ("bowl", "measuringcup", "mixingspoon", "eatingspoon", "pan")  # what food is made with, not of
 PROPERTY_NAMES = {
-    "sweet": ("sweet", "sugary", "sweets", "sugar"),
-    "fruity": ("fruity", "fruit", "fruits"),
+    "sweet": ("sweet", "sugary", "sweets", "sugar", "sweetness", "sugariness"),
+    "fruity": ("fruity", "fruit", "fruits", "fruitiness"),
     "dairy": ("dairy", "lactose"),
     "gluten": ("gluten", "wheat"),
     "non_vegan": ("non vegan", "animal products", "animal product", "animals", "animal", "meat"),
@@ -271,8 +271,11 @@ def kitchen_words():
         )
     )
     concepts.append(
-        Concept("first_dish", "thing", ("first dish", "one dish", "one of the dishes", "first course"),
-                "the first dish", holds="¬no_completed_dish(s)")
+        Concept("first_dish", "thing", ("first dish", "first course"), "the first dish", holds="¬no_completed_dish(s)")
+    )  # fmt: skip
+    concepts.append(  # "once one dish is done": one done, one to go (as one_completed_dish is said)
+        Concept("one_dish", "thing", ("one dish", "one of the dishes"), "one dish",
+                holds="one_completed_dish(s)")
     )  # fmt: skip
     concepts.append(
         Concept("no_dish", "thing", ("no dish", "neither dish", "none of the dishes", "no dishes"),
@@ -303,6 +306,9 @@ def kitchen_words():
                 "ingredient",
                 "brekkie",
                 "brekky",
+                "mine",
+                "the other one",
+                "the other dish",
             )
         },
         spellings={"micro": "microwave", "nuke": "microwave"},

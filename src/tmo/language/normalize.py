@@ -75,6 +75,9 @@ def normalize(
     words (into one of `targets`, if given: the known words a typo may be read as)."""
     cleaned = text.lower().replace("’", "'").replace("`", "'").replace(";", " | ").replace(",", " , ")
     question = "?" in cleaned
+    # a sentence ended and another begun ("gluten-free. dairy-free."): a clause ends there, as at a
+    # semicolon
+    cleaned = re.sub(r"(?<=[a-z])[.!?]+\s+(?=[a-z])", " | ", cleaned)
     for thanks in ("thank you so much", "thank you very much", "thanks so much", "thanks a lot",
                    "thanks a million", "thanks very much", "many thanks", "thank you"):  # fmt: skip
         cleaned = cleaned.replace(thanks, " ")
@@ -120,10 +123,14 @@ def _correct(
     domain's names before grammar words); short words and numbers are left alone."""
     if word in known or len(word) < 4 or word.isdigit() or word in BREAKS:
         return word
+    # a slip keeps the word's first letter, and a short word is one slip away ("late" is no
+    # "plate", "state" no "start")
     matches = [
         m
         for m in process.extract(word, vocabulary, scorer=fuzz.ratio, score_cutoff=cutoff, limit=5)
         if not _turned(word, m[0])
+        and m[0][:1] == word[:1]
+        and (len(word) >= 6 or Levenshtein.distance(word, m[0]) == 1)
     ]
     if not matches:  # "dorp": two letters swapped, which the ratio counts as two edits
         swaps = [v for v in vocabulary if _swapped(word, v)]

@@ -15,6 +15,7 @@ is only ever matched against phrases, and rules are assembled from the lexicon's
 
 from __future__ import annotations
 
+import re
 from collections.abc import Sequence
 from dataclasses import dataclass, fields, is_dataclass, replace
 from functools import cache
@@ -360,6 +361,7 @@ class Reader:
         ]
         out = _without_set_off_fillers(out)
         out = _without_scope(out)
+        out = _determiners_dropped(out)
         while out and (
             out[-1].classes <= {"COMMA", "SEMI", "AND"}  # "…, as well"
             or (out[-1].text == "too" and len(out) > 1 and out[-2].concepts)  # "no salt too": also
@@ -571,12 +573,12 @@ class Reader:
                 drop.add(begin - 1 if begin else end)  # the word that set it off
             rest = _trimmed([t for k, t in enumerate(tokens) if k not in drop])
             meanings = self._parse(rest, context) if rest else None
-            whole = self._settle(text, meanings, doubts) if meanings is not None else None
+            whole = self._settle(text, meanings, _doubts_in(doubts, rest)) if meanings is not None else None
             if isinstance(whole, NewOverlays | Removal | Correction | Question):
                 return whole  # what it would only propose is left to the clauses one by one
         if len(pieces) < 2:
             return self.not_understood(text)
-        readings, unread = [], []
+        readings, unread, read = [], [], []
         for piece in pieces:
             meanings = self._parse(piece, context)
             said = " ".join(t.text for t in piece)
@@ -588,6 +590,7 @@ class Reader:
                 unread.append((said, piece))
                 continue
             readings.append(resolved[0])
+            read.append(piece)
         if not readings:
             return self.not_understood(text)
         contradiction = contradicts(readings)
@@ -595,6 +598,7 @@ class Reader:
             return contradiction
         unread = [u for u, piece in unread if _instructs(piece) and not piece[0].classes & {"REASON"}]
         if not unread:  # the rest is comment ("I'm in a hurry"): no name, no rule word
+            doubts = _doubts_in(doubts, [t for piece in read for t in piece])
             return merge(readings) if not doubts else Proposal(merge(readings), " ".join(doubts) + " ")
         # A clause left unread may be a condition or an exception of the rest: applying the rest
         # would do more than was said. Say what was understood, and ask for the whole again.
@@ -789,6 +793,35 @@ def _without_scope(tokens: list[Tagged]) -> list[Tagged]:
 
 
 _PRONOUNS = frozenset({"it", "that", "them", "this", "something", "anything", "it all", "all of it"})
+
+
+def _doubts_in(doubts: list[str], tokens: Sequence[Tagged]) -> list[str]:
+    """The doubts about typos that bear on these tokens: a word read another way in a comment set
+    aside ("we're running late" read as "later") changes nothing, so it is not asked about."""
+    words = {w for t in tokens for w in t.text.split()}
+    kept = []
+    for doubt in doubts:
+        read = re.search(r"as “(.+?)”", doubt)
+        if read is None or set(read.group(1).split()) & words:
+            kept.append(doubt)
+    return kept
+
+
+def _determiners_dropped(tokens: list[Tagged]) -> list[Tagged]:
+    """ "avoid all dairy items", "anything else sweet": "all" before a name and "else" between
+    "anything" and a name only say how much of it, which the rule already covers."""
+    return [
+        t
+        for k, t in enumerate(tokens)
+        if not (
+            k + 1 < len(tokens)
+            and tokens[k + 1].concepts
+            and (
+                (t.text == "all" and not (k and tokens[k - 1].classes & {"FORGET", "ABOUT", "RULE"}))
+                or (t.text == "else" and k and "SOMETHING" in tokens[k - 1].classes)
+            )
+        )
+    ]
 
 
 def _same_names(one: Tagged, other: Tagged) -> bool:

@@ -123,7 +123,8 @@ CLASSES: dict[str, tuple[str, ...]] = {
     "YOU": ("you", "yourself", "you yourself", "robot", "you guys"),
     "I": ("i", "myself", "i myself", "we", "us", "ourselves", "she", "he", "they", "my son", "my daughter",
           "my husband", "my wife", "my partner", "my kid", "my kids", "the kids", "my friend", "my mum",
-          "my mom", "my dad", "the children", "my boyfriend", "my girlfriend", "everyone", "nobody here"),
+          "my mom", "my dad", "the children", "my boyfriend", "my girlfriend", "everyone", "nobody here",
+          "i will have to"),  # "I'll have to do it myself" (not "I'll have", a choice)
     "LET_ME": ("let me", "allow me", "leave it to me", "i will do", "i can do", "i am doing", "i will handle"),
     "TELL_ME": ("tell me how to", "tell me how", "show me how to", "show me how", "walk me through",
                 "talk me through", "guide me through", "explain how to", "coach me through",
@@ -149,7 +150,7 @@ CLASSES: dict[str, tuple[str, ...]] = {
                    "what to do next", "how to do it", "how to do everything"),
     "US": ("let us", "we will", "we should", "we are having", "shall we", "could we", "can we",
            "we can", "we are going to", "we will have", "we are", "lets", "let us have", "let us go for",
-           "let us do", "we want", "we would like", "go for", "let us go with", "go with", "can i have",
+           "let us do", "we want", "we would like", "go for", "let us go with", "go with", "can i have", "i will have", "i will go for", "i will go with", "i think i will have",
            "could i have", "can i get", "could i get", "may i have", "can we have", "could we have"),
     "ALWAYS": ("always", "all the time", "at all times", "from now on", "every single time",
                "constantly", "each time", "keep on", "make sure you", "make sure to", "going forward",
@@ -179,7 +180,7 @@ CLASSES: dict[str, tuple[str, ...]] = {
             "would you mind", "do you mind", "try", "try and", "attempt to", "bother to", "already",
             "ever", "anymore", "any more", "at any point", "any longer",
             "rather", "would rather", "had better", "better", "let", "ought", "be careful", "careful",
-            "take care", "be sure", "it is best", "it is better", "it would be best"),
+            "take care", "be sure", "it is best", "it is better", "it would be best", "coming", "come", "comes"),
     # taking rules back
     "FORGET": (
         "forget", "undo", "revoke", "cancel", "remove", "delete", "scrap", "scratch", "drop", "ditch",
