@@ -68,6 +68,9 @@ class EarleyParser:
         self.nonterminals = frozenset(self.by_origin)
         self.nullable = self._nullable()
         self.predicted = {symbol: self._closure(symbol) for symbol in self.nonterminals}
+        # what each production can begin with: a prediction that cannot begin with the next token
+        # (and cannot be empty) never completes, so it is not made
+        self.first, self.empty = self._first_sets()
 
     def _nullable(self) -> frozenset[str]:
         nullable: set[str] = set()
@@ -79,6 +82,30 @@ class EarleyParser:
                     nullable.add(p.origin)
                     changed = True
         return frozenset(nullable)
+
+    def _first_sets(self) -> tuple[list[frozenset[str]], list[bool]]:
+        first: dict[str, set[str]] = {s: set() for s in self.nonterminals}
+        changed = True
+        while changed:
+            changed = False
+            for p in self.productions:
+                target = first[p.origin]
+                before = len(target)
+                for s in p.expansion:
+                    target |= first[s] if s in self.nonterminals else {s}
+                    if s not in self.nullable:
+                        break
+                changed = changed or len(target) != before
+        starts, empty = [], []
+        for p in self.productions:
+            begins: set[str] = set()
+            for s in p.expansion:
+                begins |= first[s] if s in self.nonterminals else {s}
+                if s not in self.nullable:
+                    break
+            starts.append(frozenset(begins))
+            empty.append(all(s in self.nullable for s in p.expansion))
+        return starts, empty
 
     def _closure(self, symbol: str) -> tuple[int, ...]:
         """Every production predicted when `symbol` is expected: its own, and those of the
@@ -101,12 +128,14 @@ class EarleyParser:
         """Every (nonterminal, start, end) the tokens derive, as reached from the start symbol."""
         n = len(tokens)
         productions, nonterminals, nullable = self.productions, self.nonterminals, self.nullable
+        first, empty = self.first, self.empty
         chart: list[set[tuple[int, int, int]]] = [set() for _ in range(n + 1)]
         waiting: list[dict[str, list[tuple[int, int, int]]]] = [defaultdict(list) for _ in range(n + 1)]
         complete: set[tuple[str, int, int]] = set()
         chart[0].update((index, 0, 0) for index in self.predicted[self.start])
         for position in range(n + 1):
             items = chart[position]
+            token = tokens[position] if position < n else frozenset()
             agenda = list(items)
             expecting = waiting[position]
             predicted_here: set[str] = set()
@@ -131,6 +160,8 @@ class EarleyParser:
                     if symbol not in predicted_here:
                         predicted_here.add(symbol)
                         for p in self.predicted[symbol]:
+                            if not empty[p] and first[p].isdisjoint(token):
+                                continue  # it cannot begin here
                             new = (p, 0, position)
                             if new not in items:
                                 items.add(new)
