@@ -560,7 +560,38 @@ COMMANDS_AS_SAID = [
 ]
 
 
+# more forms of rules: "it should A only", "nothing that isn't X", "sort X out", "anywhere near",
+# "right at", a vocative "ya X" at the end, a filler opening one clause of several, a rule said twice
+MORE_RULE_FORMS = [
+    ("taxi", "in the bottom row it should go north only", apply("permit: in_bottom_row(s) → north(a)")),
+    ("kitchen", "nothing that isn't fruity", apply("permit: fruity(a)")),
+    (
+        "kitchen",
+        "you sort the oatmeal out and I'll sort the pastry out",
+        apply(
+            "transfer: alternative(a1, a2) ∧ ((making_oatmeal(a1) ∧ do(a1)) ∨ (making_pastry(a1) ∧ say(a1)))"
+        ),
+    ),
+    (
+        "taxi",
+        "I don't want you going anywhere near the bottom row",
+        apply("prohibit: enters_bottom_row(s, a)"),
+    ),
+    (
+        "taxi",
+        "only drop off when you're right at the destination",
+        apply("prohibit: ¬at_destination(s) → dropoff(a)"),
+    ),
+    ("mountaincar", "don't push left, ya numpty", apply("prohibit: push_left(a)")),
+    ("mountaincar", "never coast in the valley, you muppet", apply("prohibit: in_valley(s) → coast(a)")),
+    ("kitchen", "I'm off dairy, so yeah, no milk", apply("prohibit: dairy(a)", "prohibit: uses_milk(a)")),
+    ("kitchen", "no salt, I can't have salt", apply("prohibit: uses_salt(a)")),
+    ("taxi", "could you scrap the rule about going north", remove("position", 1)),
+]
+
+
 BATTERIES = (
+    MORE_RULE_FORMS +
     THINGS_AS_SAID + COMMANDS_AS_SAID +
     IDIOMS_AND_SOFTENING + EVERYDAY_NAMES + CONDITIONS_AND_REASONS + QUESTIONS_AS_SAID +
     PREFERENCES + CONDITIONS_NOT_COMMENTS +

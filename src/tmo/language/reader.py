@@ -510,6 +510,13 @@ class Reader:
             kept.pop(0)
             while kept and kept[0].classes <= {"COMMA"}:
                 kept.pop(0)
+        if (  # "…, ya galah": "you" and a name the person calls the robot, set off at the end
+            len(kept) >= 3
+            and "UNKNOWN" in kept[-1].classes
+            and kept[-2].classes <= {"YOU"}
+            and kept[-3].classes <= {"COMMA"}
+        ):
+            kept = kept[:-3]
         if (
             len(kept) >= 2
             and "UNKNOWN" in kept[-1].classes
@@ -581,6 +588,8 @@ class Reader:
         readings, unread, read = [], [], []
         for piece in pieces:
             meanings = self._parse(piece, context)
+            if meanings is None and len(_unfilled(piece)) < len(piece) and _unfilled(piece):
+                meanings = self._parse(_unfilled(piece), context)  # "yeah, nothing that isn't vegan"
             said = " ".join(t.text for t in piece)
             if meanings is None:
                 unread.append((said, piece))

@@ -510,11 +510,16 @@ def contradicts(readings: list[NewOverlays]) -> Ambiguous | None:
 
 def merge(readings: list[NewOverlays]) -> NewOverlays:
     """A directive of several clauses: each clause's rules, revoked together as one group."""
+    kept: list[NewOverlays] = []
+    for r in readings:  # a rule said twice ("avoid dairy, I'm lactose intolerant") is one rule
+        if not any(set(r.overlays) <= set(k.overlays) for k in kept):
+            kept.append(r)
+    readings = kept
     if len(readings) == 1:
         return readings[0]
     goals = [r.goal for r in readings if r.goal]
     return NewOverlays(
-        tuple(o for r in readings for o in r.overlays),
+        tuple(dict.fromkeys(o for r in readings for o in r.overlays)),
         "; ".join(r.description for r in readings),
         goal=goals[0] if goals else None,
         keywords=frozenset().union(*(r.keywords for r in readings)),

@@ -75,7 +75,8 @@ CLASSES: dict[str, tuple[str, ...]] = {
              "that often", "a lot", "less", "fewer", "not so much", "not too much", "a little less",
              "a bit less often", "a little less often", "less often", "not as much", "not as often",
              "way too", "far too", "a bit too", "a little too", "hardly", "barely", "rarely", "seldom",
-             "scarcely", "go lighter on", "lighter on", "go a bit lighter on", "go a little lighter on", "go easier on",
+             "scarcely", "go lighter on", "lighter on", "go a bit lighter on", "go a little lighter on", "go easier on", "going easier on", "going a little easier on", "going a bit easier on",
+             "going lighter on", "going a little lighter on", "going a bit lighter on",
              "easier on", "go a bit easier on", "go a little easier on", "wee bit less", "a wee bit less",
              "a tad less", "tad less", "bit less", "a touch less", "usually", "mostly", "generally", "normally", "mainly", "often", "sometimes",
              "occasionally", "frequently", "almost", "nearly", "somewhat"),
@@ -171,7 +172,8 @@ CLASSES: dict[str, tuple[str, ...]] = {
               "go onto", "drive onto", "in to", "wander into", "head into", "entering", "going into",
               "driving into", "get near", "go near", "near", "go to", "drive to", "reach", "touch",
               "hit", "bump into", "crash into", "bash into", "smash into", "slam into", "run into", "ram into",
-              "plough into", "plow into", "bang into", "go back down into", "roll back down into", "go back down to",
+              "plough into", "plow into", "go anywhere near", "going anywhere near", "get anywhere near",
+              "come anywhere near", "anywhere near", "bang into", "go back down into", "roll back down into", "go back down to",
               "head back into", "head back down into", "drive back down into", "go back into", "go back to", "get back into", "back into", "drive back into",
               "roll into", "roll back into", "slide into", "end up in", "wander onto", "stray into"),
     "CAN": ("can", "may", "could", "should", "must", "will", "would", "shall", "might", "allowed to",
@@ -384,6 +386,9 @@ PARAPHRASES = {
     "stay put": "do not move", "stay still": "do not move", "hold still": "do not move",
     "keep still": "do not move", "stay where you are": "do not move", "stay right there": "do not move",
     "stand still": "do not move", "sit tight": "do not move",
+    # "right at the passenger", "right by the flag": "right" only says how close
+    "is right at": "is at", "are right at": "are at", "is right by": "is by", "are right by": "are by",
+    "is right next to": "is next to", "are right next to": "are next to",
 }  # fmt: skip
 
 # Spellings of function words in other Englishes and in speech, read as the standard ones.
