@@ -590,7 +590,17 @@ MORE_RULE_FORMS = [
 ]
 
 
+# commands and names said in speech; a typo never drops two letters
+SPOKEN_COMMANDS_AND_PLACES = [
+    ("taxi", "let her rip", {"expect": "command", "command": "run", "count": None}),
+    ("mountaincar", "let it rip till the end", {"expect": "command", "command": "run", "count": None}),
+    ("mountaincar", "when it's near the bottom, push left", apply("permit: in_valley(s) → push_left(a)")),
+    ("kitchen", "no milk, that's my choice", apply("prohibit: uses_milk(a)")),
+]
+
+
 BATTERIES = (
+    SPOKEN_COMMANDS_AND_PLACES +
     MORE_RULE_FORMS +
     THINGS_AS_SAID + COMMANDS_AS_SAID +
     IDIOMS_AND_SOFTENING + EVERYDAY_NAMES + CONDITIONS_AND_REASONS + QUESTIONS_AS_SAID +

@@ -123,14 +123,14 @@ def _correct(
     domain's names before grammar words); short words and numbers are left alone."""
     if word in known or len(word) < 4 or word.isdigit() or word in BREAKS:
         return word
-    # a slip keeps the word's first letter, and a short word is one slip away ("late" is no
-    # "plate", "state" no "start")
+    # a slip keeps the word's first letter, a short word is one slip away ("late" is no "plate",
+    # "state" no "start"), and two slips never drop two letters ("choice" is no "choc")
     matches = [
         m
         for m in process.extract(word, vocabulary, scorer=fuzz.ratio, score_cutoff=cutoff, limit=5)
         if not _turned(word, m[0])
         and m[0][:1] == word[:1]
-        and (len(word) >= 6 or Levenshtein.distance(word, m[0]) == 1)
+        and (Levenshtein.distance(word, m[0]) == 1 or (len(word) >= 6 and abs(len(word) - len(m[0])) <= 1))
     ]
     if not matches:  # "dorp": two letters swapped, which the ratio counts as two edits
         swaps = [v for v in vocabulary if _swapped(word, v)]

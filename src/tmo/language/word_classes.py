@@ -233,7 +233,7 @@ CLASSES: dict[str, tuple[str, ...]] = {
              "more steps", "go ahead", "on you go", "next one"),
     "ACTIVE": ("in force", "in effect", "active", "in place", "on", "set", "given", "gave", "made",
                "following", "using", "applying", "have", "got", "are there", "do you have"),
-    "RUN": ("run", "steps", "do", "take", "run for", "play", "let it run"),
+    "RUN": ("run", "steps", "do", "take", "run for", "play", "let it run", "let it rip", "let her rip"),
     "TILL_END": ("to the end", "till the end", "until the end", "until done", "till done",
                  "until it is done", "until finished", "all the way", "to completion", "until you are done",
                  "till you are done", "till it is over", "until the end of the episode", "to the finish",
