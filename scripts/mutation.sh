@@ -28,13 +28,14 @@ case "$PACKAGE" in
     MUTATE=(src/tmo/overlays/stack.py src/tmo/overlays/sources.py)
     TESTS=(tests/test_overlays.py tests/test_algorithm1_exact.py tests/test_algorithm1_known.py
            tests/test_relations_by_key.py tests/test_overlay_mask.py tests/test_overlay_mask_known.py
-           tests/test_policy_batches.py) ;;
+           tests/test_policy_batches.py tests/test_stack_known.py) ;;
   session)  # the journal, and what every session does with a line (journaled, gated, replayed)
     MUTATE=(src/tmo/session/journal.py src/tmo/session/conversation.py)
     TESTS=(tests/test_journal.py tests/test_conversation.py tests/test_resume.py) ;;
-  session-task)  # the session over a task, and the terminal's start, resume and scripts
+  session-task)  # the session over a task, and the terminal's start, resume and scripts, on Taxi
+    # (no training: test_session.py trains a kitchen model per mutant, ~4 s each)
     MUTATE=(src/tmo/session/session.py src/tmo/session/terminal.py)
-    TESTS=(tests/test_session.py tests/test_resume.py tests/test_tasks.py tests/test_heard_gate.py) ;;
+    TESTS=(tests/test_resume.py tests/test_tasks.py tests/test_session_known.py) ;;
   policies)  # a policy's output as a distribution, SB3 models steered, the Gymnasium wrapper
     MUTATE=(src/tmo/policies/policy.py src/tmo/policies/distributions.py src/tmo/policies/sb3.py
             src/tmo/wrappers.py)
