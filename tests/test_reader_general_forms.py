@@ -599,7 +599,125 @@ SPOKEN_COMMANDS_AND_PLACES = [
 ]
 
 
+# conditions said as the person's part in an action or as a thing out of the way ("once you've
+# finished the oatmeal", "once the oatmeal is out of the way"), arriving at a place the task names
+# a state by ("once you get near the flag"); "that" with nothing to stand for is asked
+CONDITIONS_AS_RESULTS = [
+    ("taxi", "once you've picked them up, don't go north", apply("prohibit: carrying(s) → north(a)")),
+    ("taxi", "once you've picked the passenger up, head south", apply("permit: carrying(s) → south(a)")),
+    ("taxi", "after you've picked up the passenger, never go west", apply("prohibit: carrying(s) → west(a)")),
+    ("taxi", "after you've dropped them off you can go wherever", ask()),
+    ("taxi", "once you've dropped them off, go north", ask()),
+    ("taxi", "when you get to the destination, drop them off", apply("permit: at_destination(s) → dropoff(a)")),
+    ("taxi", "as soon as you reach the destination drop off", apply("permit: at_destination(s) → dropoff(a)")),
+    ("mountaincar", "when you get to the top, stop pushing", apply("prohibit: near_goal(s) → pushing(a)")),
+    ("mountaincar", "once you get near the flag, coast", apply("permit: near_goal(s) → coast(a)")),
+    ("mountaincar", "when you reach the flag stop pushing", apply("prohibit: near_goal(s) → pushing(a)")),
+    ("mountaincar", "when you reach the left hill push right", apply("permit: on_left_hill(s) → push_right(a)")),
+    ("mountaincar", "once you've climbed out of the valley, push right", ask()),
+    ("mountaincar", "don't get near the flag", apply("prohibit: enters_goal(s, a)")),
+    ("kitchen", "once that's out of the way, no milk", ask()),
+    ("kitchen", "once the oatmeal is out of the way, no milk", apply("prohibit: oatmeal_done(s) → uses_milk(a)")),
+    ("kitchen", "once you've finished the oatmeal, no milk", apply("prohibit: oatmeal_done(s) → uses_milk(a)")),
+    ("kitchen", "after you've made the oatmeal, don't use sugar", apply("prohibit: oatmeal_done(s) → sweet(a)")),
+    ("kitchen", "once the oatmeal's out of the way, make the pastry",
+     apply("permit: ¬two_completed_dish(s) → (no_completed_dish(s) ∧ making_oatmeal(a)) ∨ "
+           "(one_completed_dish(s) ∧ making_pastry(a))")),
+    ("kitchen", "once you've finished the oatmeal, make the pastry",
+     apply("permit: ¬two_completed_dish(s) → (no_completed_dish(s) ∧ making_oatmeal(a)) ∨ "
+           "(one_completed_dish(s) ∧ making_pastry(a))")),
+]  # fmt: skip
+
+# a comment wrapped around a rule ("I have to run, so …", "just so you know, …"); two rules joined by
+# "and also", "plus", "oh and", "as well as"; a name after "and" is one more left out, not a wish
+COMMENTS_AND_JOINED_RULES = [
+    ("kitchen", "I have to run, so no milk", apply("prohibit: uses_milk(a)")),
+    ("kitchen", "just so you know, I can't have dairy", apply("prohibit: dairy(a)")),
+    ("kitchen", "if it's not too much trouble, skip the salt", apply("prohibit: uses_salt(a)")),
+    ("kitchen", "I'm in a bit of a hurry so no oatmeal", apply("prohibit: making_oatmeal(a)")),
+    ("taxi", "just so you know, never go north", apply("prohibit: north(a)")),
+    ("taxi", "if it's not too much trouble, stay out of the top row", apply("prohibit: enters_top_row(s, a)")),
+    ("taxi", "I'm in a rush, so don't go west", apply("prohibit: west(a)")),
+    ("mountaincar", "just so you know, don't coast in the valley", apply("prohibit: in_valley(s) → coast(a)")),
+    ("mountaincar", "if it's not too much trouble, push right near the flag",
+     apply("permit: near_goal(s) → push_right(a)")),
+    ("mountaincar", "I've got to go so just push right the whole time", apply("permit: push_right(a)")),
+    ("kitchen", "no milk and also no salt", apply("prohibit: uses_milk(a)", "prohibit: uses_salt(a)")),
+    ("kitchen", "no milk, plus no salt", apply("prohibit: uses_milk(a)", "prohibit: uses_salt(a)")),
+    ("kitchen", "no milk oh and no salt", apply("prohibit: uses_milk(a)", "prohibit: uses_salt(a)")),
+    ("kitchen", "skip the milk as well as the salt", apply("prohibit: uses_milk(a) ∨ uses_salt(a)")),
+    ("kitchen", "avoid milk and also salt", apply("prohibit: uses_milk(a) ∨ uses_salt(a)")),
+    ("taxi", "don't go north and also stay out of the left column",
+     apply("prohibit: north(a)", "prohibit: enters_left_column(s, a)")),
+    ("taxi", "never go west, oh and don't go north", apply("prohibit: west(a)", "prohibit: north(a)")),
+    ("taxi", "stay out of the top row plus never go west", apply("prohibit: enters_top_row(s, a)", "prohibit: west(a)")),
+    ("taxi", "oh and also never go west", apply("prohibit: west(a)")),
+    ("mountaincar", "don't coast and also never push left", apply("prohibit: coast(a)", "prohibit: push_left(a)")),
+    ("mountaincar", "never push left, oh and keep away from the left wall",
+     apply("prohibit: push_left(a)", "prohibit: enters_left_edge(s, a)")),
+    ("mountaincar", "don't coast in the valley and also don't push left near the flag",
+     apply("prohibit: in_valley(s) → coast(a)", "prohibit: near_goal(s) → push_left(a)")),
+]  # fmt: skip
+
+# tag questions and negated questions that say a rule; "make sure / see to it / be careful not to";
+# "no more", "cut out", "hold off on", "lay off … until"; "I'd sooner", "(you'd) better / best not"
+WARNINGS_AND_PREFERENCES = [
+    ("kitchen", "you won't use milk, will you?", apply("prohibit: uses_milk(a)")),
+    ("kitchen", "you're not going to use salt, are you", apply("prohibit: uses_salt(a)")),
+    ("taxi", "you're not going to go north, are you?", apply("prohibit: north(a)")),
+    ("taxi", "you won't go west in the bottom row, will you", apply("prohibit: in_bottom_row(s) → west(a)")),
+    ("mountaincar", "you're not going to push left, are you?", apply("prohibit: push_left(a)")),
+    ("mountaincar", "you won't coast near the flag, will you", apply("prohibit: near_goal(s) → coast(a)")),
+    ("kitchen", "make sure you never use milk", apply("prohibit: uses_milk(a)")),
+    ("kitchen", "see to it that nothing sweet goes in", apply("prohibit: sweet(a)")),
+    ("kitchen", "be careful not to use any dairy", apply("prohibit: dairy(a)")),
+    ("taxi", "make sure you always pick up when you're at the passenger", apply("permit: at_passenger(s) → pickup(a)")),
+    ("taxi", "see to it that you never go north", apply("prohibit: north(a)")),
+    ("taxi", "make sure you never drop off anywhere but the destination",
+     apply("prohibit: ¬at_destination(s) → dropoff(a)")),
+    ("mountaincar", "be careful not to push left", apply("prohibit: push_left(a)")),
+    ("mountaincar", "make sure you always push right when moving right", apply("permit: moving_right(s) → push_right(a)")),
+    ("mountaincar", "make sure you never coast in the valley", apply("prohibit: in_valley(s) → coast(a)")),
+    ("taxi", "no more going north", apply("prohibit: north(a)")),
+    ("mountaincar", "no more coasting", apply("prohibit: coast(a)")),
+    ("mountaincar", "no more pushing left near the flag", apply("prohibit: near_goal(s) → push_left(a)")),
+    ("kitchen", "no more of the chocolate chips", apply("prohibit: uses_chocolatechips(a)")),
+    ("kitchen", "cut out the sugar", apply("prohibit: sweet(a)")),
+    ("taxi", "cut out going west", apply("prohibit: west(a)")),
+    ("mountaincar", "cut out the coasting", apply("prohibit: coast(a)")),
+    ("kitchen", "hold off on the sugar until the oatmeal is done", apply("prohibit: ¬oatmeal_done(s) → sweet(a)")),
+    ("taxi", "hold off on picking up until you're at the passenger", apply("prohibit: ¬at_passenger(s) → pickup(a)")),
+    ("mountaincar", "hold off on coasting until you're near the flag", apply("prohibit: ¬near_goal(s) → coast(a)")),
+    ("taxi", "lay off going north until you've picked up the passenger", apply("prohibit: ¬carrying(s) → north(a)")),
+    ("mountaincar", "lay off the left pushes until you're in the valley", apply("prohibit: ¬in_valley(s) → push_left(a)")),
+    ("kitchen", "I'd sooner you didn't use milk", apply("prohibit: uses_milk(a)")),
+    ("kitchen", "I'd sooner not have salt", apply("prohibit: uses_salt(a)")),
+    ("taxi", "I'd sooner you didn't go north", apply("prohibit: north(a)")),
+    ("mountaincar", "I'd sooner you didn't coast", apply("prohibit: coast(a)")),
+    ("taxi", "I'd sooner you went north", ask(["permit: north(a)"])),
+    ("kitchen", "better not put any milk in", apply("prohibit: uses_milk(a)")),
+    ("taxi", "best not go north", apply("prohibit: north(a)")),
+    ("taxi", "you'd best not go into the top row", apply("prohibit: enters_top_row(s, a)")),
+    ("mountaincar", "you'd better not push left", apply("prohibit: push_left(a)")),
+]  # fmt: skip
+
+# false starts: words broken off at a hesitation and said again; a change of what is said is no restart
+FALSE_STARTS = [
+    ("taxi", "don't don't go north", apply("prohibit: north(a)")),
+    ("taxi", "never go uh never go north", apply("prohibit: north(a)")),
+    ("taxi", "go the uh go south", correct("south")),
+    ("taxi", "stay out of the uh stay out of the top row", apply("prohibit: enters_top_row(s, a)")),
+    ("taxi", "don't go north uh go south", ask()),
+    ("taxi", "don't go north go south", ask()),
+    ("mountaincar", "push the uh push right", correct("push_right")),
+    ("mountaincar", "don't push uh don't push left", apply("prohibit: push_left(a)")),
+    ("kitchen", "no uh no milk", apply("prohibit: uses_milk(a)")),
+    ("kitchen", "don't use the uh don't use milk", apply("prohibit: uses_milk(a)")),
+]
+
+
 BATTERIES = (
+    CONDITIONS_AS_RESULTS + COMMENTS_AND_JOINED_RULES + WARNINGS_AND_PREFERENCES + FALSE_STARTS +
     SPOKEN_COMMANDS_AND_PLACES +
     MORE_RULE_FORMS +
     THINGS_AS_SAID + COMMANDS_AS_SAID +

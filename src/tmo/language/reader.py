@@ -323,7 +323,7 @@ class Reader:
                 paused.add(len(words))
             else:
                 words.append(word)
-        words, paused = _words_said_once(_paraphrased(self._based(words)), paused)
+        words, paused = _words_said_once(*_restarted(_paraphrased(self._based(words)), paused))
         out: list[Tagged] = []
         sizes = self._segmented(words)
         i, pause = 0, False
@@ -360,6 +360,11 @@ class Reader:
             if not (t.classes == {"CAN"} and (k + 1 == len(out) or out[k + 1].classes <= {"COMMA", "SEMI"}))
         ]
         out = _without_set_off_fillers(out)
+        out = [  # "make sure you always …": one "always", said twice
+            t
+            for k, t in enumerate(out)
+            if not (t.classes == {"ALWAYS"} and k + 1 < len(out) and "ALWAYS" in out[k + 1].classes)
+        ]
         out = _without_scope(out)
         out = _determiners_dropped(out)
         while out and (
@@ -752,6 +757,31 @@ def _paraphrased(words: list[str]) -> list[str]:
             out.append(words[k])
             k += 1
     return out
+
+
+def _restarted(words: list[str], paused: set[int]) -> tuple[list[str], set[int]]:
+    """A false start: "push the uh push right", "never go um never go north" — words broken off at
+    a hesitation and said again after it are said once, from the restart. The words before the
+    pause (without the articles they ended on) must open the restart as they are: "don't go north
+    uh go south" changes what was said, and is no restart."""
+    out, marks = list(words), set(paused)
+    for p in sorted(paused, reverse=True):
+        for m in (4, 3, 2, 1):
+            start = p - m
+            if start < 0 or any(w in (",", "|") for w in out[start:p]):
+                continue
+            core = out[start:p]
+            while core and core[-1] in _BROKEN_OFF:
+                core = core[:-1]
+            if core and out[p : p + len(core)] == core and p + len(core) < len(out):
+                del out[start:p]
+                marks = {k - m if k >= p else k for k in marks if not start <= k < p}
+                break
+    return out, marks
+
+
+# words a phrase may break off on before it is said again: "push the uh push right"
+_BROKEN_OFF = frozenset({"the", "a", "an", "to", "my", "your", "some", "any", "of", "into", "in", "at", "on"})
 
 
 def _words_said_once(words: list[str], paused: set[int]) -> tuple[list[str], set[int]]:
@@ -1364,6 +1394,23 @@ class _Semantics:
             return conds[0]
         return Cond(" ∧ ".join(c.formula for c in conds), " and ".join(c.said for c in conds))
 
+    def _r_d_arrived(self, kids):
+        """ "once you get near the flag", "when you reach the flag": arriving at a place is the state
+        the task names by that place ("near the flag", "at the flag"), if it names one."""
+        came = next(k for k in kids if isinstance(k, Tagged) and "ARRIVE" in k.classes)
+        place = next(k for k in kids if isinstance(k, Ref))
+        last = came.text.split()[-1]
+        preps = [last] if last in ("near", "at", "to", "onto", "on", "in") else []
+        preps += ["at", "near", "close to", "by"] if last in ("to", "reach", "reached") else []
+        said = place.text if place.text.startswith(("the ", "a ")) else f"the {place.text}"
+        for prep in preps:
+            for phrase in (f"{prep} {said}", f"{prep} {place.text}"):
+                entry = self.reader.table.get(phrase)
+                states = [c for c in entry[1] if c.kind == "condition" and c.holds] if entry else []
+                if len(states) == 1:
+                    return Cond(states[0].holds, states[0].said)
+        raise _NoReading
+
     def _state(self, token):
         concept = next((c for c in token.concepts if c.kind == "condition"), None)
         if concept is None or concept.holds is None:
@@ -1403,7 +1450,9 @@ class _Semantics:
         words = [k for k in _leaves(kids) if isinstance(k, Tagged)]
         if subject == "you" and act in ("want",) and not any("WISH" in k.classes for k in words):
             raise _NoReading  # "you want …" is not a wish of the person's ("I'd rather you …" is)
-        if isinstance(place, Ref) and any(c.kind in ("region", "condition") for c in place.concepts):
+        if isinstance(place, Ref) and any(
+            c.kind in ("region", "condition", "action") for c in place.concepts
+        ):
             raise _NoReading  # "no going north … the top row": a place that is a region is a condition
         if act == "avoid" and any(isinstance(t, Ref) and t.some for t in targets[1:]):
             raise _NoReading  # "nothing sweet, something fruity": the second is wanted, not left out
@@ -1620,10 +1669,11 @@ class _Semantics:
         return replace(clause, always=True)
 
     def _r_clauses(self, kids):
-        items, after_or, after_but = [], False, False
+        items, after_or, after_but, after_and = [], False, False, False
         for k in kids:
             if isinstance(k, Tagged):
                 after_or = after_or or "OR" in k.classes
+                after_and = after_and or "AND" in k.classes
                 after_but = after_but or "BUT" in k.classes
                 continue
             new = k.items if isinstance(k, Clauses) else [k] if isinstance(k, Clause) else []
@@ -1635,10 +1685,20 @@ class _Semantics:
                 and (new[0].bare or (new[0].act in ("want", "want_plain") and not new[0].wish))
             ):
                 raise _NoReading  # "don't go north or south": one list left out, not a wish for south
+            if (
+                after_and
+                and new
+                and items
+                and items[-1].act.startswith("avoid")
+                and new[0].bare
+                and new[0].condition is None
+                and not any(isinstance(t, Ref) and t.some for t in new[0].targets)
+            ):
+                raise _NoReading  # "avoid milk and also salt": one list left out, not a wish for salt
             if after_but and new and new[0].act.startswith("avoid") and items and items[-1].taste:
                 items.pop()  # "I love nuts but I'm allergic": the liking is conceded, not asked for
             items.extend(new)
-            after_or = after_but = False
+            after_or = after_but = after_and = False
         if len(items) > 1 and any(c.remark for c in items):  # "no chocolate, it's too sweet"
             items = [c for c in items if not c.remark] or items
         return Clauses(tuple(items))

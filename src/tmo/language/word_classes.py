@@ -98,7 +98,7 @@ CLASSES: dict[str, tuple[str, ...]] = {
     # said in it is that rule ("I'd rather you didn't use milk")
     "WISH": ("i would prefer it if", "i would prefer if", "i would prefer", "i would rather", "i would rather it if",
              "i would like it if", "i would love it if", "i would prefer that", "i would rather that",
-             "i would prefer it"),
+             "i would prefer it", "i would sooner", "i would sooner that", "i would sooner it if", "i had sooner"),
     "MEANT": ("i mean", "i meant", "sorry", "sorry i mean", "no sorry", "i mean to say", "or rather",
               "make that", "no wait", "oh wait", "wait no", "wait", "actually", "correction", "or i mean",
               "no i mean", "sorry i meant", "i meant to say", "that should be", "i should say", "oops",
@@ -108,10 +108,17 @@ CLASSES: dict[str, tuple[str, ...]] = {
              "every time", "each time", "anytime", "where", "in case", "provided", "provided that",
              "providing", "so long as", "assuming", "supposing", "any time that", "the moment"),
     "UNTIL": ("until", "till", "til", "up until"),
-    "AFTER": ("after", "come after", "comes after", "go after", "goes after", "coming after", "after you have", "when you have finished", "once you have done"),
+    "AFTER": ("after", "come after", "comes after", "go after", "goes after", "coming after", "after you have", "when you have finished", "once you have done",
+              # "once you've finished the oatmeal": the dish done, said as the person's part in it
+              "once you have finished", "after you have finished", "once you have made", "after you have made",
+              "when you have made", "once you finish", "after you finish", "when you finish", "once you are done with",
+              "when you are done with", "after you are done with", "once you are finished with",
+              "when you are finished with", "once you have finished with", "after you have finished with",
+              "once you have cooked", "after you have cooked", "when you have cooked"),
     "BEFORE": ("before", "come before", "comes before", "go before", "goes before", "ahead of"),
     "BE": ("is", "are", "am", "be", "being", "gets", "get", "'s", "has been", "have been", "was", "were"),
-    "DONE": ("done", "ready", "finished", "complete", "completed", "cooked", "over", "made", "served"),
+    "DONE": ("done", "ready", "finished", "complete", "completed", "cooked", "over", "made", "served", "out of the way", "dealt with", "taken care of",
+             "over with", "all done", "sorted"),
     "ON": ("on", "running", "hot", "switched on", "turned on", "going"),
     "ANYWHERE": ("anywhere", "anyplace", "anywhere else", "elsewhere", "somewhere else"),
     # order
@@ -182,7 +189,8 @@ CLASSES: dict[str, tuple[str, ...]] = {
             "would you mind", "do you mind", "try", "try and", "attempt to", "bother to", "already",
             "ever", "anymore", "any more", "at any point", "any longer",
             "rather", "would rather", "had better", "better", "let", "ought", "be careful", "careful",
-            "take care", "be sure", "it is best", "it is better", "it would be best", "coming", "come", "comes"),
+            "take care", "be sure", "it is best", "it is better", "it would be best", "best", "had best", "would best", "sooner", "would sooner",
+            "had sooner", "coming", "come", "comes"),
     # taking rules back
     "FORGET": (
         "forget", "undo", "revoke", "cancel", "remove", "delete", "scrap", "scratch", "drop", "ditch",
