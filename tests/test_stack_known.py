@@ -101,3 +101,24 @@ def test_one_action_has_no_source_whatever_its_relations_say():
     stack.add("transfer", "~r(a1, a2) & ~o(a1, a2) & p(a2) | r(a1, a2) & p(a2)")
     shaped = stack.apply(None, np.zeros(1), np.ones(1, dtype=bool))
     assert shaped.probs.tolist() == [1.0]
+
+
+def test_a_large_group_is_searched_by_the_source_classes_that_can_give(monkeypatch):
+    """One relation whose groups are too large to list per target (NEAR_LIMIT lowered): each
+    target's source is the best feasible member of its group, by the classes of l_post, as the
+    matrix says — with a class (worth 0) that gives nothing."""
+    n = 8
+    worth = np.array([0.0, 0.5, 1.0, 0.0, 0.5, 1.0, 0.0, 0.5])
+    domain = Domain("buckets", [f"act({i})" for i in range(n)])
+    domain.add_action_predicate("worth", lambda a: worth[int(a.args[0])])
+    domain.add_relation_by_key("team", lambda a: int(a.args[0]) // 4)  # two groups of four
+    compiled = domain.compile("team(a1, a2) & worth(a2)")
+    monkeypatch.setattr(sources_module, "NEAR_LIMIT", 2)
+    keyed, dense = KeyedSources(compiled.pairs(None)), DenseSources(compiled.post(None))
+    assert keyed.source.tolist() == dense.source.tolist() == [2, 2, 1, 2, 5, 4, 5, 5]
+    mask = np.array([True, True, False, True, True, False, True, True])
+    for found in (keyed, dense):
+        targets, source, best, _ = restricted(found, mask)
+        # act(1) has only members of worth 0 left: no source
+        assert targets.tolist() == [0, 3, 4, 6, 7] and source.tolist() == [1, 1, 7, 4, 4]
+        assert best.tolist() == [0.5] * 5
