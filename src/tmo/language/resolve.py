@@ -511,7 +511,7 @@ def contradicts(readings: list[NewOverlays]) -> Ambiguous | None:
 def merge(readings: list[NewOverlays]) -> NewOverlays:
     """A directive of several clauses: each clause's rules, revoked together as one group."""
     kept: list[NewOverlays] = []
-    for r in readings:  # a rule said twice ("avoid dairy, I'm lactose intolerant") is one rule
+    for r in readings:  # a rule said twice ("avoid nuts, I'm allergic to them") is one rule
         if not any(set(r.overlays) <= set(k.overlays) for k in kept):
             kept.append(r)
     readings = kept

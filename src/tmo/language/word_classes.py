@@ -95,7 +95,7 @@ CLASSES: dict[str, tuple[str, ...]] = {
     # a speaker correcting themselves: "A, I mean B" says B in place of the part of A it matches
     # a preference said around a clause: "I'd prefer it if you went east" — a wish, not a request, so
     # a step said in it may be for now or from now on (asked, as "I'd like to go east" is); a rule
-    # said in it is that rule ("I'd rather you didn't use milk")
+    # said in it is that rule ("I'd rather you didn't use salt")
     "WISH": ("i would prefer it if", "i would prefer if", "i would prefer", "i would rather", "i would rather it if",
              "i would like it if", "i would love it if", "i would prefer that", "i would rather that",
              "i would prefer it", "i would sooner", "i would sooner that", "i would sooner it if", "i had sooner"),
@@ -109,7 +109,7 @@ CLASSES: dict[str, tuple[str, ...]] = {
              "providing", "so long as", "assuming", "supposing", "any time that", "the moment"),
     "UNTIL": ("until", "till", "til", "up until"),
     "AFTER": ("after", "come after", "comes after", "go after", "goes after", "coming after", "after you have", "when you have finished", "once you have done",
-              # "once you've finished the oatmeal": the dish done, said as the person's part in it
+              # "once you've finished the sauce": the subgoal done, said as the person's part in it
               "once you have finished", "after you have finished", "once you have made", "after you have made",
               "when you have made", "once you finish", "after you finish", "when you finish", "once you are done with",
               "when you are done with", "after you are done with", "once you are finished with",
