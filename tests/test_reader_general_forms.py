@@ -716,7 +716,39 @@ FALSE_STARTS = [
 ]
 
 
+# typos: a letter dropped from a word of the task or a rule word, where no other word has it
+# dropped, is that word (also a word that turns a rule around: "unles", "exept", "forgt" — never
+# a letter added, "quite" is no "quit"); two letters swapped are asked
+TYPOS_OF_RULE_WORDS = [
+    ("kitchen", "no fruit exept bananas", apply("prohibit: fruity(a) ∧ ¬uses_banana(a)")),
+    ("kitchen", "forgt all the rules", remove("all")),
+    ("kitchen", "avod the milk", apply("prohibit: uses_milk(a)")),
+    ("kitchen", "nevr use milk", apply("prohibit: uses_milk(a)")),
+    ("kitchen", "nothign sweet", ask(["prohibit: sweet(a)"])),
+    ("kitchen", "I'm quite hungry, no milk", apply("prohibit: uses_milk(a)")),
+    ("taxi", "dont go rigt", apply("prohibit: east(a)")),
+    ("taxi", "never go souh", apply("prohibit: south(a)")),
+    ("taxi", "dont go noth", apply("prohibit: north(a)")),
+    ("taxi", "dont go north unles you have a passenger", apply("prohibit: ¬carrying(s) → north(a)")),
+    ("taxi", "nevr go west", apply("prohibit: west(a)")),
+    ("taxi", "stay out of the rihgt column", ask(["prohibit: enters_right_column(s, a)"])),
+    (
+        "mountaincar",
+        "dont push rigt when your moving left",
+        apply("prohibit: moving_left(s) → push_right(a)"),
+    ),
+    ("mountaincar", "never coast in the valey", apply("prohibit: in_valley(s) → coast(a)")),
+    (
+        "mountaincar",
+        "dont push left unles you're moving left",
+        apply("prohibit: ¬moving_left(s) → push_left(a)"),
+    ),
+    ("mountaincar", "forgt the last rule", remove("last")),
+]
+
+
 BATTERIES = (
+    TYPOS_OF_RULE_WORDS +
     CONDITIONS_AS_RESULTS + COMMENTS_AND_JOINED_RULES + WARNINGS_AND_PREFERENCES + FALSE_STARTS +
     SPOKEN_COMMANDS_AND_PLACES +
     MORE_RULE_FORMS +

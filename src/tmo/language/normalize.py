@@ -3,7 +3,7 @@
 A semicolon ends a clause: it becomes the token "|"; a comma becomes "," (tmo.language.negation
 splits there when the polarity changes across it). Every
 typo correction is kept with whether it is certain (one edit away, in a word of five letters or
-more), so the interpreter can ask back about those that are not.
+more; or a four-letter word with a letter dropped that no other word has dropped), so the interpreter can ask back about those that are not.
 """
 
 from __future__ import annotations
@@ -69,13 +69,16 @@ def normalize(
     preferred: frozenset[str] = frozenset(),
     targets: set[str] | None = None,
     inflections: dict[str, str] | None = None,
+    dropped_only: set[str] | frozenset[str] = frozenset(),
 ) -> Tokens:
     """Lowercase, expand contractions, drop punctuation and filler, read an inflected form of a
     known word as the word (`inflections`: "pushed" → "push", certain), correct typos of known
-    words (into one of `targets`, if given: the known words a typo may be read as)."""
+    words (into one of `targets`, if given: the known words a typo may be read as, and into one of
+    `dropped_only` — the words that turn a rule around — only when a letter was dropped: "unles" is
+    "unless", but "quite" is no "quit")."""
     cleaned = text.lower().replace("’", "'").replace("`", "'").replace(";", " | ").replace(",", " , ")
     question = "?" in cleaned
-    # a sentence ended and another begun ("gluten-free. dairy-free."): a clause ends there, as at a
+    # a sentence ended and another begun ("gluten-free. nut-free."): a clause ends there, as at a
     # semicolon
     cleaned = re.sub(r"(?<=[a-z])[.!?]+\s+(?=[a-z])", " | ", cleaned)
     for thanks in ("thank you so much", "thank you very much", "thanks so much", "thanks a lot",
@@ -109,8 +112,20 @@ def normalize(
             corrected.append(inflections[word])  # a form of the word, not a typo: nothing to ask
             continue
         fixed = _correct(word, known_words, vocabulary, fuzzy_cutoff, preferred)
+        if fixed == word and word not in known_words:
+            fixed = _dropped(word, dropped_only)
+            swaps = [v for v in dropped_only if _swapped(word, v)] if fixed == word else []
+            fixed = swaps[0] if len(swaps) == 1 else fixed  # "nothign": asked, as every swap is
         if fixed != word:
             certain = len(word) >= 5 and Levenshtein.distance(word, fixed) == 1  # a swap is asked
+            # a four-letter word with one letter dropped, where no other word has it dropped
+            certain = certain or (
+                len(word) == 4
+                and len(fixed) == 5
+                and Levenshtein.distance(word, fixed) == 1
+                and _dropped(word, {*vocabulary, *dropped_only}, any_first=True) == fixed
+            )
+            corrections.append((word, fixed, certain))
             corrections.append((word, fixed, certain))
         corrected.append(fixed)
     return Tokens(tuple(corrected), question, " ".join(corrected), tuple(corrections))
@@ -138,6 +153,22 @@ def _correct(
     best = matches[0][1]
     closest = [m[0] for m in matches if m[1] == best]
     return next((m for m in closest if m in preferred), closest[0])
+
+
+def _dropped(word: str, vocabulary: set[str] | frozenset[str] | list[str], any_first: bool = False) -> str:
+    """The one word of `vocabulary` that `word` is with a letter dropped ("forgt", "unles"), keeping
+    its first letter; `word` itself when there is none or more than one (with `any_first`, a word
+    with another first letter counts too)."""
+    if len(word) < 4 or not word.isalpha():
+        return word
+    found = {
+        v
+        for v in vocabulary
+        if len(v) == len(word) + 1
+        and (any_first or v[:1] == word[:1])
+        and any(v[:k] + v[k + 1 :] == word for k in range(len(v)))
+    }
+    return next(iter(found)) if len(found) == 1 else word
 
 
 NEGATING_PREFIXES = ("un", "non", "dis", "in", "im", "ir", "il", "anti", "de")

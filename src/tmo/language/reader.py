@@ -153,6 +153,8 @@ class Reader:
         # a typo is read as a name or a rule word, never as a filler ("change" is no "chance"),
         # and never as a word that turns a wish around ("quite" is no "quit")
         polar = {phrase for name in _POLAR for phrase in wc.CLASSES[name] if " " not in phrase}
+        # "rigt": a word of the task's names is no filler there ("right" in "push right")
+        task_words = {w for phrase in lexicon.words() for w in phrase.split()}
         self.correctable = (
             {
                 w
@@ -160,9 +162,11 @@ class Reader:
                 if classes and not classes & _POLAR
                 for w in phrase.split()
             }
-            - {w for phrase in wc.FILLERS for w in phrase.split()}
+            - ({w for phrase in wc.FILLERS for w in phrase.split()} - task_words)
             - polar
         )
+        # a typo is read as a word that turns a rule around only where a letter was dropped
+        self.dropped_only = frozenset(w for w in polar if len(w) >= 5 and w.isalpha())
         self.names = frozenset(lexicon.words())
         self.spellings = {**wc.SPELLINGS, **lexicon.spellings}
         self.inflections = inflections(self.known_words)
@@ -315,6 +319,7 @@ class Reader:
             preferred=self.names,
             targets=self.correctable,
             inflections=self.inflections,
+            dropped_only=self.dropped_only,
         )
         # hesitations go first, so that "push um right" is "push right"; the pause stays marked
         words, paused = [], set()
@@ -847,7 +852,7 @@ def _doubts_in(doubts: list[str], tokens: Sequence[Tagged]) -> list[str]:
 
 
 def _determiners_dropped(tokens: list[Tagged]) -> list[Tagged]:
-    """ "avoid all dairy items", "anything else sweet": "all" before a name and "else" between
+    """ "avoid all sugary items", "anything else sweet": "all" before a name and "else" between
     "anything" and a name only say how much of it, which the rule already covers."""
     return [
         t
@@ -1694,7 +1699,7 @@ class _Semantics:
                 and new[0].condition is None
                 and not any(isinstance(t, Ref) and t.some for t in new[0].targets)
             ):
-                raise _NoReading  # "avoid milk and also salt": one list left out, not a wish for salt
+                raise _NoReading  # "avoid sugar and also salt": one list left out, not a wish for salt
             if after_but and new and new[0].act.startswith("avoid") and items and items[-1].taste:
                 items.pop()  # "I love nuts but I'm allergic": the liking is conceded, not asked for
             items.extend(new)
@@ -1755,7 +1760,7 @@ class _Semantics:
         return form
 
     def _r_d_wished(self, kids):
-        """ "I'd rather you didn't use milk": a rule said as a preference is that rule."""
+        """ "I'd rather you didn't use salt": a rule said as a preference is that rule."""
         return next(k for k in kids if not isinstance(k, Tagged))
 
     def _r_d_two_removals(self, kids):
