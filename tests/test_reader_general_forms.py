@@ -747,8 +747,25 @@ TYPOS_OF_RULE_WORDS = [
 ]
 
 
+# "whichever way you're already moving": the action in each direction the task both acts and moves
+# in, when moving that way; under a negation it is not said twice (asked)
+WAY_MOVING = [
+    ("mountaincar", "always push the way you're already going",
+     apply("permit: moving_left(s) → push_left(a)", "permit: moving_right(s) → push_right(a)")),
+    ("mountaincar", "push whichever way you're moving",
+     apply("permit: moving_left(s) → push_left(a)", "permit: moving_right(s) → push_right(a)")),
+    ("mountaincar", "keep pushing in the direction the car is moving",
+     apply("permit: moving_left(s) → push_left(a)", "permit: moving_right(s) → push_right(a)")),
+    ("mountaincar", "just push the same way you're rolling, left when going left and right when going right",
+     apply("permit: moving_left(s) → push_left(a)", "permit: moving_right(s) → push_right(a)")),
+    ("mountaincar", "don't push the way you're moving", ask()),
+    ("mountaincar", "never push the way you're going", ask()),
+    ("taxi", "keep going the way you're heading", ask()),
+]  # fmt: skip
+
+
 BATTERIES = (
-    TYPOS_OF_RULE_WORDS +
+    WAY_MOVING + TYPOS_OF_RULE_WORDS +
     CONDITIONS_AS_RESULTS + COMMENTS_AND_JOINED_RULES + WARNINGS_AND_PREFERENCES + FALSE_STARTS +
     SPOKEN_COMMANDS_AND_PLACES +
     MORE_RULE_FORMS +

@@ -328,6 +328,7 @@ class Reader:
                 paused.add(len(words))
             else:
                 words.append(word)
+        words = self._way_moving(words)
         words, paused = _words_said_once(*_restarted(_paraphrased(self._based(words)), paused))
         out: list[Tagged] = []
         sizes = self._segmented(words)
@@ -380,6 +381,43 @@ class Reader:
         while out and (out[0].classes <= {"COMMA", "SEMI", "AND", "BUT"} or out[0].text == "so"):
             out.pop(0)
         return out, normalized.corrections
+
+    def _way_moving(self, words: list[str]) -> list[str]:
+        """ "push whichever way you're already moving", "always push the way you're going": the action
+        in each direction the task both acts in and moves in, when moving that way ("push left when
+        moving left, and push right when moving right")."""
+        for k in range(1, len(words)):
+            for way in _WAYS:
+                n = len(way)
+                if words[k : k + n] != list(way):
+                    continue
+                j = k + n
+                while j < len(words) and words[j] in _WAY_SUBJECTS:
+                    j += 1
+                if j == k + n or j >= len(words) or words[j] not in _MOTIONS:
+                    continue
+                verb = words[k - 1]
+                opened = max((i + 1 for i in range(k - 1) if words[i] in (",", "|")), default=0)
+                if any(w not in _WAY_OPENERS for w in words[opened : k - 1]):
+                    continue  # "don't push the way you're moving": a negation of both is not said twice
+                ways = [
+                    d
+                    for d in _DIRECTIONS
+                    if self._names(f"{verb} {d}", "action") and self._names(f"moving {d}", "condition")
+                ]
+                if len({self._names(f"{verb} {d}", "action") for d in ways}) < 2:
+                    continue
+                said: list[str] = []
+                for d in ways:
+                    said += [*([",", "and"] if said else []), verb, d, "when", "moving", d]
+                rest = words[j + 1 :]
+                return [*words[: k - 1], *said, *([","] if rest and rest[0] not in (",", "|") else []), *rest]
+        return words
+
+    def _names(self, phrase: str, kind: str) -> str | None:
+        entry = self.table.get(phrase)
+        keys = sorted({c.key for c in entry[1] if c.kind == kind}) if entry else []
+        return keys[0] if len(keys) == 1 else None
 
     def _based(self, words: list[str]) -> list[str]:
         """ "never goes north": a form of a word ("goes") that no phrase here takes as it is, read as
@@ -762,6 +800,22 @@ def _paraphrased(words: list[str]) -> list[str]:
             out.append(words[k])
             k += 1
     return out
+
+
+# "(push) whichever way you're already moving": a direction said as the one of the motion
+_WAYS = (
+    ("whichever", "way"), ("which", "ever", "way"), ("whatever", "way"), ("the", "way"), ("the", "same", "way"),
+    ("in", "whichever", "direction"), ("in", "the", "direction"), ("in", "the", "same", "direction"),
+    ("in", "whatever", "direction"), ("the", "direction"), ("the", "same", "direction"), ("towards", "wherever"),
+)  # fmt: skip
+_WAY_SUBJECTS = frozenset(
+    {"you", "are", "it", "is", "the", "car", "already", "currently", "we", "were", "was"}
+)
+_MOTIONS = frozenset(
+    {"moving", "going", "rolling", "heading", "headed", "travelling", "traveling", "sliding"}
+)
+_WAY_OPENERS = frozenset({"always", "keep", "just", "you", "should", "must", "and", "then", "so", "simply"})
+_DIRECTIONS = ("left", "right", "up", "down", "north", "south", "east", "west", "forwards", "backwards")
 
 
 def _restarted(words: list[str], paused: set[int]) -> tuple[list[str], set[int]]:
