@@ -699,3 +699,15 @@ def test_a_why_not_says_first_what_the_person_corrected(kitchen_model):
     transcript = session.transcript()
     assert transcript["preference"] == 7 and transcript["errors"] == {"wrong": 1, "wrong_support": 0}
     assert session.handle("step")["actions"][0]["forced"] is True  # the correction, taken next
+
+
+def test_a_correction_is_confirmed_in_the_words_the_task_says_it_with(monkeypatch):
+    import dataclasses
+
+    import tmo.session.terminal as term
+
+    taxi_task = term._task(TAXI)
+    says = dataclasses.replace(taxi_task, robot_says=lambda name: f"Heading {name} now.")
+    monkeypatch.setattr(term, "_task", lambda spec: says)
+    session = taxi()
+    assert session.handle("go east")["reply"] == "OK: next, heading east now."  # not "Heading"
