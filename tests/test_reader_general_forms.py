@@ -764,8 +764,17 @@ WAY_MOVING = [
 ]  # fmt: skip
 
 
+# a thing wanted in a dish is wanted as "something with" it: a wish for the meal, not a request now
+WANTED_IN_A_DISH = [
+    ("kitchen", "I want blueberries in my oatmeal", apply("permit: uses_blueberry(a)")),
+    ("kitchen", "I'd like some strawberries in the porridge", apply("permit: uses_strawberry(a)")),
+    ("kitchen", "I don't want milk in my cereal", apply("prohibit: uses_milk(a)")),
+    ("kitchen", "I want the bowl in the oatmeal", ask()),
+]
+
+
 BATTERIES = (
-    WAY_MOVING + TYPOS_OF_RULE_WORDS +
+    WANTED_IN_A_DISH + WAY_MOVING + TYPOS_OF_RULE_WORDS +
     CONDITIONS_AS_RESULTS + COMMENTS_AND_JOINED_RULES + WARNINGS_AND_PREFERENCES + FALSE_STARTS +
     SPOKEN_COMMANDS_AND_PLACES +
     MORE_RULE_FORMS +

@@ -1588,6 +1588,19 @@ class _Semantics:
     def _r_d_want(self, kids):
         return self._clause("want", kids)
 
+    def _r_d_want_in(self, kids):
+        """ "I want blueberries in my oatmeal": a thing wanted in a dish is wanted as "something with"
+        it is — a wish for the meal, not a request for now."""
+        place = next((k[1] for k in kids if isinstance(k, tuple) and k[:1] == ("place",)), None)
+        if not isinstance(place, Ref) or not all(c.kind == "subgoal" for c in place.concepts):
+            raise _NoReading
+        clause = self._clause("want", [k for k in kids if not (isinstance(k, tuple) and k[:1] == ("place",))])
+        if not clause.targets or not all(
+            isinstance(t, Ref) and all(c.kind == "thing" for c in t.concepts) for t in clause.targets
+        ):
+            raise _NoReading
+        return replace(clause, targets=tuple(replace(t, some=True) for t in clause.targets))
+
     def _r_d_want_more(self, kids):
         """ "more fruit", "a bit more sugar": a wish whose strength is not said — proposed, like "less"."""
         return self._clause("want_more", kids)
