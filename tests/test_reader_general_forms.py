@@ -773,8 +773,31 @@ WANTED_IN_A_DISH = [
 ]
 
 
+# removals said as taking away, as a change of mind, with a comment around them, by the words of
+# the rule ("the bit about the pastry going first", "about the order")
+REMOVALS_AS_SAID = [
+    ("kitchen", "take that rule away", remove("last")),
+    ("kitchen", "take the dairy rule off", remove("position", 2)),
+    ("kitchen", "take away the last rule", remove("last")),
+    ("kitchen", "I've changed my mind, so forget the last rule", remove("last")),
+    ("kitchen", "forget the last rule, I've changed my mind", remove("last")),
+    ("kitchen", "drop the bit about the pastry going first", remove("position", 1)),
+    ("kitchen", "ignore what I said about the pastry going first", remove("position", 1)),
+    ("kitchen", "forget about the order", remove("position", 1)),
+    ("kitchen", "forget the order rule", remove("position", 1)),
+    ("kitchen", "scrap the dairy rule, I'm fine with milk now", remove("position", 2)),
+    ("kitchen", "I changed my mind about the dairy, forget that rule", remove("position", 2)),
+    ("kitchen", "I've changed my mind about the dairy", remove("position", 2)),
+    ("taxi", "take the stand rule off", remove("position", 3)),
+    ("taxi", "take off the rule about the top row", remove("position", 2)),
+    ("taxi", "I've changed my mind about the top row", remove("position", 2)),
+    ("mountaincar", "take that one away", remove("last")),
+    ("mountaincar", "I've changed my mind about the left wall, get rid of that rule", remove("position", 3)),
+]
+
+
 BATTERIES = (
-    WANTED_IN_A_DISH + WAY_MOVING + TYPOS_OF_RULE_WORDS +
+    REMOVALS_AS_SAID + WANTED_IN_A_DISH + WAY_MOVING + TYPOS_OF_RULE_WORDS +
     CONDITIONS_AS_RESULTS + COMMENTS_AND_JOINED_RULES + WARNINGS_AND_PREFERENCES + FALSE_STARTS +
     SPOKEN_COMMANDS_AND_PLACES +
     MORE_RULE_FORMS +

@@ -1830,6 +1830,21 @@ class _Semantics:
         """ "I'd rather you didn't use salt": a rule said as a preference is that rule."""
         return next(k for k in kids if not isinstance(k, Tagged))
 
+    def _r_d_taken_away(self, kids):
+        """ "take that rule away", "take the dairy rule off": a removal said with its particle last."""
+        verb = next((k for k in kids if isinstance(k, Tagged) and "MAKE" in k.classes), None)
+        out = next((k for k in kids if isinstance(k, Tagged) and "OUT" in k.classes), None)
+        form = next((k for k in kids if isinstance(k, RemoveForm)), None)
+        if (
+            verb is None
+            or verb.text != "take"
+            or out is None
+            or out.text not in ("away", "off")
+            or form is None
+        ):
+            raise _NoReading
+        return form
+
     def _r_d_two_removals(self, kids):
         """ "never mind, undo that", "you can go north again, drop that rule": one removal said
         twice; the one that names its rule says which."""

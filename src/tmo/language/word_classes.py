@@ -84,7 +84,8 @@ CLASSES: dict[str, tuple[str, ...]] = {
              "grand", "great", "nice", "lovely", "cool", "no problem", "not a problem", "welcome",
              "does not matter", "no longer matters", "not matter", "fine by me"),
     "MIND_NOT": ("do not mind", "not mind", "not bothered about", "no problem with", "do not care about",
-                 "not care about"),
+                 "not care about", "i am fine with", "i am ok with", "i am okay with", "i am happy with",
+                 "i am alright with", "i am all right with", "fine with", "okay with", "happy with"),
     "EXCEPT": ("except", "except for", "other than", "apart from", "aside from", "besides", "save for",
                "anywhere that is not", "anywhere which is not", "any place that is not", "anyplace that is not",
                "bar", "barring", "excluding", "but"),
@@ -201,6 +202,8 @@ CLASSES: dict[str, tuple[str, ...]] = {
         "stop worrying about", "no need to worry about", "can go", "can be dropped", "is cancelled",
         "wipe the slate clean", "clean the slate",
         "take it back", "i take it back", "i take that back", "take that back",
+        "take away", "take off", "i have changed my mind about", "i changed my mind about", "changed my mind about",
+        "i have changed my mind on", "i changed my mind on", "i have gone off the idea of",
     ),
     "RULE": ("rule", "rules", "one", "instruction", "instructions", "request", "bit", "part",
              "overlay", "thing", "order", "directive", "restriction", "what i said", "what i told you",
@@ -365,6 +368,7 @@ FILLERS = frozenset(
         "what i want is", "what i need is", "all i want is", "all i ask is", "what i would like is for you to",
         "what i want is for you to", "the thing is", "here is the thing", "here is what i want",
         "this is what i want", "you know what", "tell you what", "i will tell you what",
+        "i have changed my mind", "i changed my mind", "changed my mind", "i have had a change of heart",
     }
 )  # fmt: skip
 
