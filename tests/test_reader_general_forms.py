@@ -796,8 +796,22 @@ REMOVALS_AS_SAID = [
 ]
 
 
+# more everyday names of pushing, of the left wall and of the passenger's destination; a word the
+# task does not name ("the ditch") stays unread
+EVERYDAY_NAMES_MORE = [
+    ("mountaincar", "give it a shove to the right", correct("push_right")),
+    ("mountaincar", "gun it to the left", correct("push_left")),
+    ("mountaincar", "step on the gas to the right when you're in the valley", apply("permit: in_valley(s) → push_right(a)")),
+    ("mountaincar", "stay clear of the far left wall", apply("prohibit: enters_left_edge(s, a)")),
+    ("mountaincar", "when you're slowing down, push right", ask()),
+    ("mountaincar", "avoid the ditch", ask()),
+    ("taxi", "only drop off at their stop", apply("prohibit: ¬at_destination(s) → dropoff(a)")),
+    ("taxi", "don't drop them anywhere except where they want to go", apply("prohibit: ¬at_destination(s) → dropoff(a)")),
+]  # fmt: skip
+
+
 BATTERIES = (
-    REMOVALS_AS_SAID + WANTED_IN_A_DISH + WAY_MOVING + TYPOS_OF_RULE_WORDS +
+    EVERYDAY_NAMES_MORE + REMOVALS_AS_SAID + WANTED_IN_A_DISH + WAY_MOVING + TYPOS_OF_RULE_WORDS +
     CONDITIONS_AS_RESULTS + COMMENTS_AND_JOINED_RULES + WARNINGS_AND_PREFERENCES + FALSE_STARTS +
     SPOKEN_COMMANDS_AND_PLACES +
     MORE_RULE_FORMS +

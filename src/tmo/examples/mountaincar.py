@@ -118,7 +118,10 @@ PHRASEBOOK_ACTIONS = {
     ),
     "pushing": ("push", "accelerate", "push at all", "use the engine", "use the motor", "pushes", "gas it",
                 "give it gas", "hit the gas", "throttle", "accelerating", "give it some welly", "give it welly",
-                "floor it", "step on it", "give it some gas", "give it everything"),
+                "floor it", "step on it", "give it some gas", "give it everything", "gun it", "give it a shove",
+                "give it heaps", "give it laldy", "give it some beans", "give it the beans",
+                "step on the gas", "hit the throttle", "full throttle", "give it full throttle",
+                "give it a push", "give it a nudge", "give it some juice", "give it the gas"),
 }  # fmt: skip
 PHRASEBOOK_CONDITIONS = {
     "moving_left": (
@@ -175,6 +178,9 @@ PHRASEBOOK_REGIONS = {
         "the far left end",
         "the leftmost point",
         "the left limit",
+        "the far left wall",
+        "the left hand wall",
+        "the back wall",
     ),
     "enters_valley": ("the valley", "the bottom of the valley", "the dip"),
     "enters_goal": ("the flag", "the goal", "the finish"),

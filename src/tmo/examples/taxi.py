@@ -154,7 +154,9 @@ PHRASEBOOK_CONDITIONS = {
     "at_destination": (
         "at the destination", "the destination", "at the passenger's destination", "their destination",
         "at their destination", "the drop off point", "at the drop off", "where they are going",
-        "where the passenger is going", "the passengers destination", "the right stand",
+        "where the passenger is going", "the passengers destination", "the right stand", "their stop",
+        "the passenger's stop", "their drop off", "where they want to go", "where they need to go",
+        "where the passenger wants to go",
     ),
     "at_stand": (
         "at a stand", "at the stands", "at stands", "at a taxi stand", "a stand", "the stands", "stands",
