@@ -810,8 +810,18 @@ EVERYDAY_NAMES_MORE = [
 ]  # fmt: skip
 
 
+# a run of steps said with "for": "go for ten steps", "run it for 20 steps"
+RUNS_FOR = [
+    ("taxi", "go for ten steps", {"expect": "command", "command": "run", "count": 10}),
+    ("mountaincar", "run it for 20 steps", {"expect": "command", "command": "run", "count": 20}),
+    ("mountaincar", "keep going for 5 steps", {"expect": "command", "command": "run", "count": 5}),
+    ("taxi", "let it run for 3 steps", {"expect": "command", "command": "run", "count": 3}),
+    ("kitchen", "go for the oatmeal", apply("permit: no_completed_dish(s) → making_oatmeal(a)")),
+]
+
+
 BATTERIES = (
-    EVERYDAY_NAMES_MORE + REMOVALS_AS_SAID + WANTED_IN_A_DISH + WAY_MOVING + TYPOS_OF_RULE_WORDS +
+    RUNS_FOR + EVERYDAY_NAMES_MORE + REMOVALS_AS_SAID + WANTED_IN_A_DISH + WAY_MOVING + TYPOS_OF_RULE_WORDS +
     CONDITIONS_AS_RESULTS + COMMENTS_AND_JOINED_RULES + WARNINGS_AND_PREFERENCES + FALSE_STARTS +
     SPOKEN_COMMANDS_AND_PLACES +
     MORE_RULE_FORMS +
