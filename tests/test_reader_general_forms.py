@@ -820,8 +820,26 @@ RUNS_FOR = [
 ]
 
 
+# verdicts of need ("milk is not required"), an emphatic "itself", the brakes, pushing said forwards
+# and backwards
+NEED_AND_BRAKES = [
+    ("kitchen", "kindly do not add milk itself", apply("prohibit: uses_milk(a)")),
+    ("kitchen", "milk is not required", apply("prohibit: uses_milk(a)")),
+    ("kitchen", "sugar is not needed", apply("prohibit: sweet(a)")),
+    ("taxi", "going north is not necessary", apply("prohibit: north(a)")),
+    ("mountaincar", "do not apply the brakes", apply("prohibit: coast(a)")),
+    ("mountaincar", "stay off the brakes", apply("prohibit: coast(a)")),
+    ("mountaincar", "push backwards when rolling back", apply("permit: moving_left(s) → push_left(a)")),
+    (
+        "mountaincar",
+        "push forwards when you're on the right hill",
+        apply("permit: on_right_hill(s) → push_right(a)"),
+    ),
+]
+
+
 BATTERIES = (
-    RUNS_FOR + EVERYDAY_NAMES_MORE + REMOVALS_AS_SAID + WANTED_IN_A_DISH + WAY_MOVING + TYPOS_OF_RULE_WORDS +
+    NEED_AND_BRAKES + RUNS_FOR + EVERYDAY_NAMES_MORE + REMOVALS_AS_SAID + WANTED_IN_A_DISH + WAY_MOVING + TYPOS_OF_RULE_WORDS +
     CONDITIONS_AS_RESULTS + COMMENTS_AND_JOINED_RULES + WARNINGS_AND_PREFERENCES + FALSE_STARTS +
     SPOKEN_COMMANDS_AND_PLACES +
     MORE_RULE_FORMS +

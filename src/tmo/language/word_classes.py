@@ -59,7 +59,8 @@ CLASSES: dict[str, tuple[str, ...]] = {
                 "a no no", "does not agree with me", "do not agree with me", "disagrees with me", "makes me sick",
                 "make me sick", "is bad for me", "are bad for me", "upsets my stomach", "upset my stomach",
                 "prohibited", "not permitted", "disallowed", "out of bounds", "a bad idea", "not a good idea", "not ok", "not okay", "not an option",
-                "not acceptable", "unacceptable", "not my thing", "not really my thing", "not my cup of tea", "verboten", "gross", "disgusting", "horrible", "awful", "nasty", "vile", "the worst", "not nice"),
+                "not acceptable", "unacceptable", "not required", "not needed", "not necessary", "unnecessary",
+                "not wanted", "unwanted", "not my thing", "not really my thing", "not my cup of tea", "verboten", "gross", "disgusting", "horrible", "awful", "nasty", "vile", "the worst", "not nice"),
     "DISLIKE": (
         "hate", "hates", "dislike", "dislikes", "detest", "loathe", "cannot stand", "can not stand",
         "allergic to", "allergic", "intolerant to", "intolerant of", "sick of", "tired of", "not a fan of",
@@ -310,7 +311,7 @@ IGNORED = frozenset(
         "by any means", "for any reason", "ever again", "one bit", "in the slightest", "at any stage",
         "you are following", "are you following", "on earth", "over there", "over here", "so far", "ever so",
         "as hard as you can", "as hard as possible", "as fast as you can", "as fast as possible", "flat out",
-        "goes in", "goes into it", "going into it",
+        "goes in", "goes into it", "going into it", "itself",
     }
 )  # fmt: skip
 # Read and ignored: greetings, thanks, vocatives, hedges, discourse markers, reactions.
