@@ -1589,8 +1589,8 @@ class _Semantics:
         return self._clause("want", kids)
 
     def _r_d_want_in(self, kids):
-        """ "I want blueberries in my oatmeal": a thing wanted in a dish is wanted as "something with"
-        it is — a wish for the meal, not a request for now."""
+        """ "I want sugar in my tea": a thing wanted in a subgoal is wanted as "something with" it
+        is — a wish for what is made, not a request for now."""
         place = next((k[1] for k in kids if isinstance(k, tuple) and k[:1] == ("place",)), None)
         if not isinstance(place, Ref) or not all(c.kind == "subgoal" for c in place.concepts):
             raise _NoReading
@@ -1831,7 +1831,7 @@ class _Semantics:
         return next(k for k in kids if not isinstance(k, Tagged))
 
     def _r_d_taken_away(self, kids):
-        """ "take that rule away", "take the dairy rule off": a removal said with its particle last."""
+        """ "take that rule away", "take the salt rule off": a removal said with its particle last."""
         verb = next((k for k in kids if isinstance(k, Tagged) and "MAKE" in k.classes), None)
         out = next((k for k in kids if isinstance(k, Tagged) and "OUT" in k.classes), None)
         form = next((k for k in kids if isinstance(k, RemoveForm)), None)
