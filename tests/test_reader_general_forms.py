@@ -838,8 +838,17 @@ NEED_AND_BRAKES = [
 ]
 
 
+# a task's own words said another way (a phrasebook's spellings): Taxi's "customer", "client"
+TASK_SPELLINGS = [
+    ("taxi", "while you have a customer don't go north", apply("prohibit: carrying(s) → north(a)")),
+    ("taxi", "pick up the customer", correct("pickup")),
+    ("taxi", "when the client is in the car don't go north", apply("prohibit: carrying(s) → north(a)")),
+    ("taxi", "only drop the customer off at their destination", apply("prohibit: ¬at_destination(s) → dropoff(a)")),
+]  # fmt: skip
+
+
 BATTERIES = (
-    NEED_AND_BRAKES + RUNS_FOR + EVERYDAY_NAMES_MORE + REMOVALS_AS_SAID + WANTED_IN_A_DISH + WAY_MOVING + TYPOS_OF_RULE_WORDS +
+    TASK_SPELLINGS + NEED_AND_BRAKES + RUNS_FOR + EVERYDAY_NAMES_MORE + REMOVALS_AS_SAID + WANTED_IN_A_DISH + WAY_MOVING + TYPOS_OF_RULE_WORDS +
     CONDITIONS_AS_RESULTS + COMMENTS_AND_JOINED_RULES + WARNINGS_AND_PREFERENCES + FALSE_STARTS +
     SPOKEN_COMMANDS_AND_PLACES +
     MORE_RULE_FORMS +

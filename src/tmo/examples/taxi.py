@@ -220,6 +220,14 @@ def taxi_phrasebook():
         PHRASEBOOK_REGIONS,
         EXAMPLES,
         agent=("the taxi", "taxi", "the cab", "cab"),
+        spellings={
+            "customer": "passenger",
+            "customers": "passengers",
+            "client": "passenger",
+            "clients": "passengers",
+            "rider": "passenger",
+            "riders": "passengers",
+        },
     )
 
 

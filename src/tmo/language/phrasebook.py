@@ -23,3 +23,5 @@ class Phrasebook:
     regions: dict[str, tuple[str, ...]] = field(default_factory=dict)  # enters_<x> predicate -> phrases
     examples: tuple[str, ...] = ()  # sentences it understands, offered when one is not
     agent: tuple[str, ...] = ()  # what people call the one that acts ("the taxi", "the car"): read as "you"
+    # the task's own words said another way, read as the word the phrases use ({"customer": "passenger"})
+    spellings: dict[str, str] = field(default_factory=dict)

@@ -164,6 +164,7 @@ def from_phrasebook(book, task: str, action_names: Sequence[str] = ()) -> Lexico
         actions=tuple(action_names),
         examples=tuple(book.examples),
         agent=tuple(getattr(book, "agent", ())),
+        spellings=dict(getattr(book, "spellings", {})),
     )
 
 
