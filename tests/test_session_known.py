@@ -243,18 +243,18 @@ def test_rules_saved_to_a_file_load_as_the_persons_numbered_after_theirs(tmp_pat
     assert other.rule_log[1]["source"] == "(mine, rule 1)"
 
 
+def taxi_rules_file(*rules) -> dict:
+    """A rules file (tmo.overlays.saved) for Taxi with these entries."""
+    return {"format": "tmo-rules/1", "domain": "Taxi-v4", "n_actions": 6, "rules": list(rules)}
+
+
 def test_a_file_of_grouped_rules_without_readings_loads_one_rule_per_group():
     session = taxi()
-    data = {
-        "format": "tmo-rules/1",
-        "domain": "Taxi-v4",
-        "n_actions": 6,
-        "rules": [
-            {"number": 7, "kind": "prohibit", "rule": "north(a)", "group": 5},
-            {"number": 5, "kind": "prohibit", "rule": "south(a)", "group": 5},
-            {"number": 9, "kind": "permit", "rule": "moving(a)"},
-        ],
-    }
+    data = taxi_rules_file(
+        {"number": 7, "kind": "prohibit", "rule": "north(a)", "group": 5},
+        {"number": 5, "kind": "prohibit", "rule": "south(a)", "group": 5},
+        {"number": 9, "kind": "permit", "rule": "moving(a)"},
+    )
     added = session.load_rules(data)
     assert [(g.number, g.rules, g.description, g.source) for g in added] == [
         (5, ["prohibit: south(a)", "prohibit: north(a)"], "prohibit: south(a); prohibit: north(a)",
@@ -270,15 +270,10 @@ def test_a_file_with_a_rule_that_does_not_compile_adds_none_of_its_rules():
     from tmo.overlays.saved import RulesFileError
 
     session = taxi()
-    data = {
-        "format": "tmo-rules/1",
-        "domain": "Taxi-v4",
-        "n_actions": 6,
-        "rules": [
-            {"number": 1, "kind": "prohibit", "rule": "north(a)"},
-            {"number": 2, "kind": "prohibit", "rule": "flying(a)"},
-        ],
-    }
+    data = taxi_rules_file(
+        {"number": 1, "kind": "prohibit", "rule": "north(a)"},
+        {"number": 2, "kind": "prohibit", "rule": "flying(a)"},
+    )
     with pytest.raises(RulesFileError) as bad:
         session.load_rules(data, "my file")
     assert str(bad.value).startswith("my file: rule 2 ('flying(a)'): ")
