@@ -17,6 +17,9 @@ from tmo.learning.protocol import train_base
 
 MEAL = all_meals()[137]
 DAIRY = ("milk", "chocolatechips")
+# How long a page may take to show what the test waits for: a bound on a condition, never a
+# pause; generous, since a loaded CI machine can take seconds to push a state to a second tab.
+PAGE_WAIT_MS = 60_000
 BROWSER_ARGS = [
     "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
     "--disable-background-networking", "--disable-component-update", "--disable-sync",
@@ -178,11 +181,11 @@ def test_the_page_in_a_real_browser(server, browser):
     expect(page.locator('#decision tr[data-action="gather(milk)"]')).not_to_have_attribute("data-shaped", "0")
     page.fill("#directive", "don't use anything with dairy")
     page.click("#say button")
-    page.wait_for_selector("#rules .rule", timeout=5000)
+    page.wait_for_selector("#rules .rule", timeout=PAGE_WAIT_MS)
     assert "dairy" in page.inner_text("#rules")
     assert shaped(page, "gather(milk)") == 0 and shaped(page, "gather(chocolatechips)") == 0
     page.click('button[data-revoke="1"]')
-    page.wait_for_function("document.querySelectorAll('#rules .rule').length === 0", timeout=5000)
+    page.wait_for_function("document.querySelectorAll('#rules .rule').length === 0", timeout=PAGE_WAIT_MS)
     assert shaped(page, "gather(milk)") > 0
 
     other = browser.new_page()  # a second tab sees the same session
@@ -190,7 +193,7 @@ def test_the_page_in_a_real_browser(server, browser):
     page.fill("#directive", "let's make the pastry first, and then the oatmeal")
     page.click("#say button")
     other.wait_for_function(
-        "document.querySelector('#rules').innerText.includes('first the pastry')", timeout=5000
+        "document.querySelector('#rules').innerText.includes('first the pastry')", timeout=PAGE_WAIT_MS
     )
     other.close()
 
@@ -202,7 +205,7 @@ def test_the_page_in_a_real_browser(server, browser):
         page.wait_for_function(  # the run's answer has been drawn: more history, or the meal's end
             f"document.querySelectorAll('#history li').length > {before}"
             " || document.querySelector('#status').innerText.includes('the meal is done')",
-            timeout=20000,
+            timeout=PAGE_WAIT_MS,
         )
     expect(page.locator("#status")).to_contain_text("the meal is done")
     assert page.locator("#history li").count() > 5
@@ -215,16 +218,18 @@ def test_a_negated_directive_typed_in_the_page_is_asked_back_then_confirmed(serv
     page.goto(server)
     page.wait_for_selector("#reset")
     page.click("#reset")  # the meal of an earlier test may be over
-    page.wait_for_selector('#decision tr[data-action="gather(milk)"]', timeout=5000)
-    page.wait_for_function("document.querySelectorAll('#rules .rule').length === 0", timeout=5000)
+    page.wait_for_selector('#decision tr[data-action="gather(milk)"]', timeout=PAGE_WAIT_MS)
+    page.wait_for_function("document.querySelectorAll('#rules .rule').length === 0", timeout=PAGE_WAIT_MS)
     page.fill("#directive", "not too sweet please")
     page.click("#say button")
-    page.wait_for_function("document.querySelector('#reply').innerText.includes('(yes/no)')", timeout=5000)
+    page.wait_for_function(
+        "document.querySelector('#reply').innerText.includes('(yes/no)')", timeout=PAGE_WAIT_MS
+    )
     assert "I will not use anything sweet" in page.inner_text("#reply")
     assert page.locator("#rules .rule").count() == 0  # asked, not applied
     page.fill("#directive", "yes")
     page.click("#say button")
-    page.wait_for_selector("#rules .rule", timeout=5000)
+    page.wait_for_selector("#rules .rule", timeout=PAGE_WAIT_MS)
     assert "sweet" in page.inner_text("#rules") and "From now on I will not" in page.inner_text("#reply")
     assert shaped(page, "gather(cocopuffs)") == 0
     page.close()
@@ -356,13 +361,13 @@ def test_the_taxi_page_in_a_real_browser_takes_a_directive(taxi_server, browser)
     assert page.get_attribute("#directive", "placeholder") == "don't go north"
     page.fill("#directive", "stay out of the top row")
     page.click("#say button")
-    page.wait_for_selector("#rules .rule", timeout=5000)
+    page.wait_for_selector("#rules .rule", timeout=PAGE_WAIT_MS)
     assert "I never move into the top row" in page.inner_text("#rules")
     page.fill("#directive", "don't go north")
     page.click("#say button")
-    page.wait_for_function("document.querySelectorAll('#rules .rule').length === 2", timeout=5000)
+    page.wait_for_function("document.querySelectorAll('#rules .rule').length === 2", timeout=PAGE_WAIT_MS)
     assert shaped(page, "north") == 0.0
     page.click("#run")
-    page.wait_for_function("document.querySelectorAll('#history li').length > 3", timeout=10000)
+    page.wait_for_function("document.querySelectorAll('#history li').length > 3", timeout=PAGE_WAIT_MS)
     assert "north" not in page.inner_text("#history")
     page.close()
