@@ -40,7 +40,7 @@ from tmo.language.meanings import (
     Removal,
 )
 
-SPLITS = ("dev", "probe", "probe2", "probe3", "heldout")
+SPLITS = ("dev", "probe", "probe2", "probe3", "probe4", "heldout")
 TASKS = ("kitchen", "taxi", "mountaincar")
 EXPECT_FIELDS = {
     "apply": ("rules",),
