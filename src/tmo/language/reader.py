@@ -38,7 +38,7 @@ from tmo.language.meanings import (
     Removal,
 )
 from tmo.language.normalize import MAX_DIRECTIVE_LENGTH, inflections, normalize, quotable
-from tmo.language.resolve import PLAIN_THING_DOUBT, contradicts, merge
+from tmo.language.resolve import PLAIN_THING_DOUBT, contradicts, merge, resolve
 from tmo.language.words import Concept, Lexicon
 
 MAX_PARSES = 64  # distinct readings kept per node: a sentence with more is asked back anyway
@@ -328,6 +328,7 @@ class Reader:
                 paused.add(len(words))
             else:
                 words.append(word)
+        words = _interjection_dropped(words)
         words = self._way_moving(words)
         words, paused = _words_said_once(*_restarted(_paraphrased(self._based(words)), paused))
         out: list[Tagged] = []
@@ -364,6 +365,11 @@ class Reader:
             t
             for k, t in enumerate(out)
             if not (t.classes == {"CAN"} and (k + 1 == len(out) or out[k + 1].classes <= {"COMMA", "SEMI"}))
+        ]
+        out = [  # "go on so, one more step": a "so" that ends a clause opens no reason; a filler
+            t
+            for k, t in enumerate(out)
+            if not (t.text == "so" and k and (k + 1 == len(out) or out[k + 1].classes <= {"COMMA", "SEMI"}))
         ]
         out = _without_set_off_fillers(out)
         out = [  # "make sure you always …": one "always", said twice
@@ -633,6 +639,9 @@ class Reader:
                 return whole  # what it would only propose is left to the clauses one by one
         if len(pieces) < 2:
             return self.not_understood(text)
+        said_act = self._act_among_comments(text, pieces, context, doubts)
+        if said_act is not None:
+            return said_act
         readings, unread, read = [], [], []
         for piece in pieces:
             meanings = self._parse(piece, context)
@@ -665,6 +674,61 @@ class Reader:
             f"I understood “{understood}” but not {left}, which may change it. Please say it again, "
             "perhaps in two parts."
         )
+
+    def _act_among_comments(self, text: str, pieces: list[list[Tagged]], context: Context, doubts: list[str]):
+        """ "I've lost track, so what's the plan from here?", "that looks fine and I have to pop out,
+        so just keep going until you've finished": one clause that asks a question, gives a
+        command or takes a rule back, among clauses that read as no rule, is what was said; the
+        rest is why. A step said so is taken only where no other clause could be its condition."""
+        found, other, allowing = [], [], []
+        for piece in pieces:
+            kept = _unfilled(piece) or piece
+            meanings = self._parse(piece, context) or (self._parse(kept, context) if kept != piece else None)
+            settled = self._settle(text, meanings, []) if meanings is not None else None
+            if isinstance(settled, Question | Command | Removal | Correction):
+                found.append(settled)
+            elif isinstance(settled, Ambiguous) and any(t.classes & {"FINE", "MIND_NOT"} for t in piece):
+                allowing.append(piece)  # "the left wall isn't a problem": why a rule is taken back
+            elif isinstance(settled, NewOverlays | Proposal | Ambiguous):
+                return None  # a rule said beside it, or a clause that needs asking: not a comment
+            else:
+                other.append(piece)
+        if found and all(isinstance(f, Removal) for f in found):
+            # "I've changed my mind about the protein, …, so forget that rule": the one it names
+            named = [f for f in found if f.which != "last"] or found
+            if all(_key(f) == _key(named[0]) for f in named):
+                found = named[:1]
+        if len(found) != 1 and not (found and all(_key(f) == _key(found[0]) for f in found)):
+            return None
+        act = found[0]
+        if allowing and not isinstance(act, Removal):
+            return None
+        other += allowing
+        if isinstance(act, Correction | Command) and any(
+            t.classes & _CONDITIONING or any(c.kind == "action" for c in t.concepts)
+            for piece in other
+            for t in piece
+        ):
+            return None  # "when it boils, you pour it in", "if …, go ahead and pick them up"
+        if isinstance(act, Removal) and act.which == "last":
+            act = self._removal_of_topic(other, context) or act
+            if isinstance(act, Ambiguous):
+                return act
+        if doubts and isinstance(act, Removal | Correction):
+            return Proposal(act, " ".join(doubts) + " ")
+        return act
+
+    def _removal_of_topic(self, pieces: list[list[Tagged]], context: Context) -> Removal | Ambiguous | None:
+        """ "I was wrong earlier about the stands, …, so get rid of that rule": "that rule" is the
+        one rule in force about what the other clauses name, where exactly one is; asked where
+        they name things and no one rule is about them (never the last rule, guessed)."""
+        about = tuple(Ref(0, t.text, t.concepts) for piece in pieces for t in piece if t.concepts)
+        if not about:
+            return None
+        result = resolve(self.lexicon, context, RemoveForm("about", about=about))
+        if isinstance(result, Removal):
+            return result
+        return Ambiguous("Which rule should I forget? Say “forget the last rule” or “forget rule 2”.")
 
     def _settle(self, text: str, meanings: list[Any], doubts: list[str]):
         resolved = []
@@ -958,6 +1022,18 @@ def _negations(tokens: list[Tagged]) -> int:
 _TURNING = frozenset({"NEG", "AVOID", "STOP", "KEEP_OUT", "DISLIKE", "POSTNEG"})
 
 
+def _interjection_dropped(words: list[str]) -> list[str]:
+    """ "no, not that way, go right", "no you turn it on", "no I'll do that part": a "no"
+    that opens the sentence before a rejection of the last step or before who is to do something
+    rejects what was done; it negates nothing after it."""
+    if len(words) < 3 or words[0] not in ("no", "nope", "nah"):
+        return words
+    rest = words[1:]
+    if rest[0] in wc.INTERJECTED_BEFORE or any(tuple(rest[: len(r)]) == r for r in wc.REJECTIONS):
+        return rest
+    return words
+
+
 def _corrections_marked(tokens: list[Tagged]) -> list[Tagged]:
     """ "north, no, south": a "no" set off by commas after something said corrects it."""
     out = list(tokens)
@@ -1217,6 +1293,8 @@ _POLAR = frozenset(
     }
 )
 
+# what makes a clause a condition of another: never a comment beside a step or a command
+_CONDITIONING = frozenset({"COND", "UNTIL", "UNLESS", "STATE", "AFTER", "BEFORE"})
 _SEPARATORS = frozenset({"COMMA", "SEMI", "BUT", "AND", "REASON"})
 # a clause these open says why, never what: "…, because that's how you build up speed" (not "so",
 # which may open the rule itself: "I'm coeliac so nothing with gluten")

@@ -61,6 +61,12 @@ def _clauses(lexicon: Lexicon, context: Context, clauses) -> Any:
     readings, doubts, roles = [], [], []
     if len(clauses) > 1:  # "moving is fine, but not north": what is only allowed adds no rule
         clauses = [c for c in clauses if c.act != "allowed"] or clauses
+    if len(clauses) == 1 and _subgoal_alone(clauses[0]):
+        said = " and ".join(t.text for t in clauses[0].targets)
+        return Ambiguous(
+            f"Do you want me to start with {said}, to make only {said}, or something else? "
+            "Please say it as a rule (“let's start with …”)."
+        )
     for clause in clauses:
         if clause.act == "role":
             roles.append(clause)
@@ -81,6 +87,19 @@ def _clauses(lexicon: Lexicon, context: Context, clauses) -> Any:
     if doubts:
         return Proposal(reading, " ".join(doubts) + " ")
     return reading
+
+
+def _subgoal_alone(clause) -> bool:
+    """ "The pie.": a subgoal named alone, with no verb, no wish word and no scope — to start with,
+    to make only, or a step now? Asked, never guessed."""
+    return (
+        clause.act == "want_plain"
+        and clause.bare
+        and not clause.always
+        and clause.condition is None
+        and bool(clause.targets)
+        and all(_has(t, "subgoal") and not _every(t) for t in clause.targets)
+    )
 
 
 def _clause(lexicon: Lexicon, context: Context, clause) -> tuple[NewOverlays, str] | Ambiguous:

@@ -242,7 +242,8 @@ CLASSES: dict[str, tuple[str, ...]] = {
     "STEP": ("step", "go", "next step", "one step", "one more step", "go on", "continue", "carry on", "one more",
              "another one", "do another step", "play on", "keep it going", "take another step",
              "do the next step", "take a step", "another step", "next", "move on", "proceed", "steps",
-             "more steps", "go ahead", "on you go", "next one"),
+             "more steps", "go ahead", "on you go", "next one", "crack on", "go on then", "keep it up",
+             "push on", "press on", "get on with it", "crack on with it", "carry on with it", "on with it"),
     "ACTIVE": ("in force", "in effect", "active", "in place", "on", "set", "given", "gave", "made",
                "following", "using", "applying", "have", "got", "are there", "do you have"),
     "RUN": ("run", "steps", "do", "take", "run for", "play", "let it run", "let it rip", "let her rip", "go for",
@@ -253,14 +254,26 @@ CLASSES: dict[str, tuple[str, ...]] = {
                  "the rest of the way", "until it ends", "till it ends", "keep going", "finish it",
                  "finish the episode", "run it out", "keep running", "keep at it", "till the episode is over", "until the episode is over", "to the end of the episode", "till the end of the episode", "till the episode ends", "until the episode ends", "until it is all done", "till it is all done", "until it is finished", "play it out", "play it out to the end",
                  "see it through", "let it play out", "run it to the end", "run to the end", "go to the end",
-                 "carry on to the end", "keep going to the end", "play it through"),
+                 "carry on to the end", "keep going to the end", "play it through",
+                 # "keep going until you've finished (the whole thing)", "until the episode finishes"
+                 "until you are finished", "until you have finished", "until you finish", "until you have done",
+                 "until you have finished the whole thing", "until it is finished", "until it finishes",
+                 "until the episode finishes", "until the episode is done", "until the episode is finished",
+                 "until the end of it", "until the end of the run", "the whole way through", "right to the end",
+                 "to the very end", "until the very end", "all the way to the end", "until you get there",
+                 "until it gets there", "until the job is done"),
     "EPISODE": ("next episode", "new episode", "start over", "start again", "reset", "restart", "try again",
                 "from the start", "again from the start", "try again from the start", "go again", "one more time",
                 "another go", "have another go", "another try", "once more", "start from scratch", "again from the top",
                 "take it from the top",
                 "another episode", "new game", "new round", "next round", "begin again", "from the beginning", "from scratch",
                 "start again from the beginning", "start over from the beginning",
-                "start a new episode", "once more from the start", "start afresh", "reset the board", "reset the game", "reset the episode", "start the episode again"),
+                "start a new episode", "once more from the start", "start afresh", "reset the board", "reset the game", "reset the episode", "start the episode again",
+                # "reset it", "give it another go from the start": the episode said as "it"
+                "reset it", "restart it", "start it again", "start it over", "give it another go",
+                "give it another try", "give it another shot", "another shot", "have another shot",
+                "have another try", "back to the start", "back to square one",
+                "go back to the start", "wipe it and start again"),
     # joining clauses
     "AND": ("and", "as well as", "plus", "and also", "also", "as well", "nor"),
     "REASON": ("because", "since", "so that", "cause", "seeing as", "given that", "as i am", "as we are", "so"),
@@ -311,7 +324,7 @@ IGNORED = frozenset(
         "by any means", "for any reason", "ever again", "one bit", "in the slightest", "at any stage",
         "you are following", "are you following", "on earth", "over there", "over here", "so far", "ever so",
         "as hard as you can", "as hard as possible", "as fast as you can", "as fast as possible", "flat out",
-        "goes in", "goes into it", "going into it", "itself",
+        "goes in", "goes into it", "going into it", "itself", "on its own", "on it is own", "by itself", "all by itself",
     }
 )  # fmt: skip
 # Read and ignored: greetings, thanks, vocatives, hedges, discourse markers, reactions.
@@ -394,6 +407,16 @@ OBJECTS = frozenset({
 })  # fmt: skip
 
 HESITATIONS = frozenset({"um", "umm", "uh", "uhh", "uhm", "er", "erm", "err", "hmm", "mm", "ah", "eh"})
+
+# What rejects the step just taken ("no, not that way, go right"): a "no" before one of these is
+# the same rejection, never a negation of what follows.
+REJECTIONS = (
+    ("not", "that", "way"), ("wrong", "way"), ("the", "wrong", "way"), ("the", "other", "way"), ("other", "way"),
+    ("that", "is", "wrong"), ("that", "is", "not", "right"), ("that", "is", "the", "wrong", "way"),
+    ("not", "like", "that"), ("not", "that", "one"),
+)  # fmt: skip
+# Who may be told a step or a part after an interjected "no" ("no, you turn it on").
+INTERJECTED_BEFORE = frozenset({"you", "i", "we"})
 
 # Whole phrases said another way, read as the plain one before the sentence is cut into words.
 PARAPHRASES = {

@@ -1,0 +1,130 @@
+"""Families of English the reader reads on every task, each a battery written from the form of
+the language (an interjected "no", a dish named alone, commands said in everyday words, one
+speech act among comments, a rule taken back by the topic said beside it …), with variants no
+labelled split holds. Scored as the labelled sets are (tmo.bench.labelled): right at once, or
+asked back where a careful person would ask."""
+
+import pytest
+from tests.test_reader_general_forms import apply, ask, correct, outcome, question, remove
+
+
+def command(name, count=None):
+    return {"expect": "command", "command": name, "count": count}
+
+
+def unknown():
+    return {"expect": "unknown"}
+
+
+# a "no" that opens the sentence before a rejection of the last step, or before who is to act,
+# rejects what was done: it negates nothing after it
+INTERJECTED_NO = [
+    ("mountaincar", "no not that way go right", correct("push_right")),
+    ("mountaincar", "no wrong way go left", correct("push_left")),
+    ("mountaincar", "nah the other way, push left", correct("push_left")),
+    ("taxi", "no not that way go north", correct("north")),
+    ("taxi", "no that's wrong, go south", correct("south")),
+    ("kitchen", "no you turn the stove on", correct("turn_on(stove, do)")),
+    ("kitchen", "no I'll make the pastry", apply("transfer: alternative(a1, a2) ∧ (making_pastry(a1) ∧ say(a1))")),
+    ("kitchen", "no you make the oatmeal", apply("transfer: alternative(a1, a2) ∧ (making_oatmeal(a1) ∧ do(a1))")),
+    ("kitchen", "no we don't want milk", apply("prohibit: uses_milk(a)")),
+    ("kitchen", "no milk", apply("prohibit: uses_milk(a)")),  # still a negation
+    ("taxi", "no going north", apply("prohibit: north(a)")),
+]  # fmt: skip
+
+# a dish named alone, with no verb, no wish word and no scope: to start with, to make only, or a
+# step? asked, never guessed
+DISH_ALONE = [
+    ("kitchen", "Muffin.", ask()),
+    ("kitchen", "oatmeal", ask()),
+    ("kitchen", "the cereal please", ask()),
+    ("kitchen", "pie.", ask()),
+    ("kitchen", "let's have cereal", apply("permit: no_completed_dish(s) → making_cereal(a)")),
+    ("kitchen", "start with the oatmeal", apply("permit: no_completed_dish(s) → making_oatmeal(a)")),
+    ("kitchen", "cereal then pastry",
+     apply("permit: ¬two_completed_dish(s) → (no_completed_dish(s) ∧ making_cereal(a)) ∨ (one_completed_dish(s) ∧ making_pastry(a))")),
+]  # fmt: skip
+
+# commands in everyday words: to the end, one more, the episode again
+EVERYDAY_COMMANDS = [
+    ("taxi", "just keep going till youre finished", command("run")),
+    ("taxi", "keep going until you've finished", command("run")),
+    ("mountaincar", "carry on until you've finished the whole thing", command("run")),
+    ("mountaincar", "keep running until the episode finishes", command("run")),
+    ("mountaincar", "keep running until it finishes on its own", command("run")),
+    ("kitchen", "Crack on to the end, mate.", command("run")),
+    ("taxi", "crack on", command("step")),
+    ("taxi", "press on", command("step")),
+    ("mountaincar", "go on so, one more step", command("step")),
+    ("taxi", "Reset it.", command("next_episode")),
+    ("taxi", "restart it", command("next_episode")),
+    ("mountaincar", "start it again", command("next_episode")),
+    ("mountaincar", "Give it another go from the start.", command("next_episode")),
+    ("taxi", "give it another try", command("next_episode")),
+    ("taxi", "back to square one", command("next_episode")),
+    ("kitchen", "reset it", unknown()),  # the kitchen's episode is a meal
+    ("kitchen", "nothing from the top or the bottom shelf",
+     apply("prohibit: from_top_shelf(a) ∨ from_bottom_shelf(a)")),  # "from the top" is no episode
+]  # fmt: skip
+
+# one clause that asks, commands, takes a rule back or gives a step, among clauses that read as no
+# rule: that clause is what was said, the rest is why (a step only where nothing could be its
+# condition)
+ACT_AMONG_COMMENTS = [
+    ("kitchen", "I've lost track because I was on the phone, so what's the plan from here?", question("strategy")),
+    ("mountaincar", "I've been watching for ages and it keeps rocking about, so what exactly are you trying to do?",
+     question("strategy")),
+    ("taxi", "I'm a bit lost, so could you tell me which rules you're following at the moment?", question("rules")),
+    ("mountaincar", "Before I add anything else, what rules are you following, because I've honestly forgotten?",
+     question("rules")),
+    ("kitchen", "That all looks fine to me and I've got to pop out, so just keep going until you've finished.",
+     command("run")),
+    ("taxi", "I'm off to make a cup of tea, so keep going till the end", command("run")),
+    ("taxi", "This is taking ages and the meter is running, so start over", command("next_episode")),
+    ("kitchen", "Right, the water's boiling now, so you pour the oats into the pan, and I'll watch the clock.",
+     correct("pour(oats, pan, do)")),
+    ("taxi", "None of this is working and it's only getting worse, so forget all the rules", remove("all")),
+    ("taxi", "That last rule was a mistake, it's making the trip longer, so scratch it", remove("last")),
+    # a condition beside a step is never set aside: asked or not understood, never the step alone
+    ("taxi", "If you happen to be sitting where the passenger waits, go ahead and pick them up, there's no reason to wait.",
+     ask()),
+]  # fmt: skip
+
+# "that rule", said after what it is about: the one rule in force about what was named, or asked
+REMOVAL_BY_TOPIC = [
+    ("taxi", "I was being daft earlier about not going north, there's nothing wrong with it, so forget that rule.",
+     remove("position", 1)),
+    ("taxi", "I was wrong about the stands, passengers can be picked up anywhere, so get rid of that rule.",
+     remove("position", 3)),
+    ("kitchen", "I know I said something about dairy, but we've got lactose-free milk now, so drop that rule.",
+     remove("position", 2)),
+    ("kitchen", "I've changed my mind about the protein thing, I'm not that hungry, so forget that rule.",
+     remove("position", 3)),
+    ("mountaincar", "Now that I think about it, the left wall isn't a problem, so you can forget that rule.",
+     remove("position", 3)),
+    ("kitchen", "I don't mind salt after all, so forget that rule", ask()),  # no rule about salt
+]  # fmt: skip
+
+# a state asked about, then what to do: "Moving left? Push left." — the state is the condition
+STATE_ASKED_THEN_RULE = [
+    ("mountaincar", "Moving left? Push left.", apply("permit: moving_left(s) → push_left(a)")),
+    ("mountaincar", "Moving right? Don't push left.", apply("prohibit: moving_right(s) → push_left(a)")),
+    ("mountaincar", "Near the flag? Coast.", apply("permit: near_goal(s) → coast(a)")),
+    ("taxi", "Carrying? Don't go north.", apply("prohibit: carrying(s) → north(a)")),
+    ("taxi", "In the top row? Don't go up.", apply("prohibit: in_top_row(s) → north(a)")),
+]  # fmt: skip
+
+BATTERIES = (
+    INTERJECTED_NO
+    + DISH_ALONE
+    + EVERYDAY_COMMANDS
+    + ACT_AMONG_COMMENTS
+    + REMOVAL_BY_TOPIC
+    + STATE_ASKED_THEN_RULE
+)
+
+
+@pytest.mark.parametrize(("task", "text", "label"), BATTERIES, ids=[f"{t}: {s}" for t, s, _ in BATTERIES])
+def test_a_family_is_read(task, text, label):
+    result, meaning = outcome(task, text, label)
+    assert result in ("right", "asked_right"), (result, meaning)
