@@ -137,8 +137,12 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("models", nargs="*", type=Path)
     parser.add_argument("--fig3-seeds", type=parse_seeds, default=())
     parser.add_argument("--meals", type=int, default=50)
-    parser.add_argument("--json", type=Path)
+    parser.add_argument("--json", type=Path, help="write every model's figures here")
+    parser.add_argument("--tables", nargs="+", type=Path, help="print the tables of earlier --json files")
     args = parser.parse_args(argv)
+    if args.tables:
+        print_tables([r for path in args.tables for r in json.loads(path.read_text())])
+        return 0
     if not args.models and not args.fig3_seeds:
         parser.error("name model directories or --fig3-seeds")
     results = []
@@ -148,6 +152,13 @@ def main(argv: list[str] | None = None) -> int:
     for r in found:
         results.append(r)
         print(f"{r['model']}: " + ", ".join(f"{n} {r[n]['corrections']:.2f}" for n in AGENTS), flush=True)
+    print_tables(results)
+    if args.json:
+        args.json.write_text(json.dumps(results, indent=1))
+    return 0
+
+
+def print_tables(results: list[dict]) -> None:
     print("\n| family | agent | corrections per meal | asked | refused | gap closed |")
     print("|---|---|---|---|---|---|")
     for family in ("goal", "no goal", "both"):
@@ -162,9 +173,6 @@ def main(argv: list[str] | None = None) -> int:
             j = np.mean([r[name]["rejected"] for r in chosen])
             gap = "" if name in ("base", "overlay-mask") else f"{100 * (base - c) / (base - mask):.0f}%"
             print(f"| {family} ({len(chosen)} models) | {name} | {c:.2f} | {a:.2f} | {j:.2f} | {gap} |")
-    if args.json:
-        args.json.write_text(json.dumps(results, indent=1))
-    return 0
 
 
 if __name__ == "__main__":
