@@ -35,7 +35,8 @@ case "$PACKAGE" in
   session-task)  # the session over a task, and the terminal's start, resume and scripts, on Taxi
     # (no training: test_session.py trains a kitchen model per mutant, ~4 s each)
     MUTATE=(src/tmo/session/session.py src/tmo/session/terminal.py)
-    TESTS=(tests/test_resume.py tests/test_tasks.py tests/test_session_known.py) ;;
+    TESTS=(tests/test_resume.py tests/test_tasks.py tests/test_session_known.py
+           tests/test_suggestion_words.py) ;;
   policies)  # a policy's output as a distribution, SB3 models steered, the Gymnasium wrapper
     MUTATE=(src/tmo/policies/policy.py src/tmo/policies/distributions.py src/tmo/policies/sb3.py
             src/tmo/wrappers.py)

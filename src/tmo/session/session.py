@@ -547,12 +547,11 @@ TIMES = {2: "twice", 3: "three times", 4: "four times", 5: "five times"}
 
 def suggestion(candidate: Candidate, lexicon: Any, domain: Any) -> Suggestion:
     """The candidate as a question in the task's words, and the reading a yes applies."""
-    said = _said(lexicon, f"{candidate.property}(a)", _doc(domain, candidate.property, state=False))
+    said = _said(lexicon, f"{candidate.property}(a)", _steps_named(candidate.property))
     times = TIMES.get(candidate.explains, f"{candidate.explains} times")
     when = ""
     if candidate.condition is not None:  # a state in the domain's own words ("the engine is on")
-        name = candidate.condition.lstrip("¬")
-        state = _doc(domain, name)
+        state = _state_words(lexicon, domain, candidate.condition.lstrip("¬"))
         when = f" when {state}" if not candidate.condition.startswith("¬") else f" unless {state}"
     if candidate.kind == "prohibit":
         question = f"You moved me away from {said} {times}. Shall I stop using {said}{when}?"
@@ -577,7 +576,7 @@ def _transfer_words(
     roles call `say` (the person does it, told how) or `do` (the robot does it), or, for a task
     without roles, to the alternative its form's predicate describes."""
     form, part = _transfer_parts(candidate.rule)
-    steps = _said(lexicon, f"{part}(a)", _doc(domain, part, state=False)) if part else "the steps"
+    steps = _said(lexicon, f"{part}(a)", _steps_named(part)) if part else "the steps"
     roles = getattr(lexicon, "roles", None)
     if roles is not None and form == roles.say:
         return (
@@ -591,7 +590,7 @@ def _transfer_words(
             f"tell you how{when}?",
             f"I do {steps} myself{when}",
         )
-    how = _doc(domain, form) if form else "the other way"
+    how = _state_words(lexicon, domain, form) if form else "the other way"
     return (
         f"You moved me {times} from a step to its alternative where {how}. Shall I take that "
         f"alternative for {steps}{when}?",
@@ -614,12 +613,23 @@ def _said(lexicon: Any, formula: str, fallback: str) -> str:
     return fallback
 
 
-def _doc(domain: Any, name: str, state: bool = True) -> str:
-    """A predicate in words: a state by its doc ("the engine is on"), an action property with no
-    word of the task's for it by its name, quoted."""
+def _state_words(lexicon: Any, domain: Any, name: str) -> str:
+    """A predicate in words, to follow "when" or "where": its doc ("the engine is on"), else the
+    lexicon's words for it as a state (a subgoal it marks done, a condition), else its name,
+    quoted ("“door open” holds")."""
     predicate = domain.predicate(name)
     doc = getattr(predicate, "doc", "") if predicate is not None else ""
-    return doc.rstrip(".") if state and doc else f"“{name.replace('_', ' ')}” steps"
+    if doc:
+        return doc.rstrip(".")
+    for concept in lexicon.concepts:
+        if concept.holds == f"{name}(s)":
+            return f"{concept.said} is done" if concept.kind == "subgoal" else concept.said
+    return f"“{name.replace('_', ' ')}” holds"
+
+
+def _steps_named(name: str) -> str:
+    """An action property with no word of the task's for it, by its name, quoted."""
+    return f"“{name.replace('_', ' ')}” steps"
 
 
 def _bare(phrase: str) -> str:
