@@ -122,3 +122,41 @@ def test_a_large_group_is_searched_by_the_source_classes_that_can_give(monkeypat
         # act(1) has only members of worth 0 left: no source
         assert targets.tolist() == [0, 3, 4, 6, 7] and source.tolist() == [1, 1, 7, 4, 4]
         assert best.tolist() == [0.5] * 5
+
+
+def test_a_large_group_without_a_source_class_looks_in_its_own_buckets_only(monkeypatch):
+    """A large group (NEAR_LIMIT lowered) with no member of a class the other group has — here
+    the last group and the last class, beyond every bucket the groups hold: its targets find
+    their sources in their own group, never in a bucket of another."""
+    n = 8
+    worth = np.array([0.5, 1.0, 0.5, 1.0, 0.5, 0.5, 0.5, 0.0])  # act(4)–act(7): no member of worth 1
+    domain = Domain("buckets", [f"act({i})" for i in range(n)])
+    domain.add_action_predicate("worth", lambda a: worth[int(a.args[0])])
+    domain.add_relation_by_key("team", lambda a: int(a.args[0]) // 4)
+    compiled = domain.compile("team(a1, a2) & worth(a2)")
+    monkeypatch.setattr(sources_module, "NEAR_LIMIT", 2)
+    keyed, dense = KeyedSources(compiled.pairs(None)), DenseSources(compiled.post(None))
+    assert keyed.source.tolist() == dense.source.tolist() == [1, 3, 1, 1, 5, 4, 4, 4]
+    assert keyed.best.tolist() == dense.best.tolist() == [1.0, 1.0, 1.0, 1.0, 0.5, 0.5, 0.5, 0.5]
+    mask = np.array([True, False, True, True, True, True, False, True])
+    for found in (keyed, dense):
+        targets, source, best, _ = restricted(found, mask)
+        assert targets.tolist() == [0, 2, 3, 4, 5, 7] and source.tolist() == [3, 3, 0, 5, 4, 4]
+        assert best.tolist() == [1.0, 1.0, 0.5, 0.5, 0.5, 0.5]
+
+
+def test_with_no_relation_each_target_takes_the_best_other_action_of_any_class():
+    """A transfer relating a1 and a2 by no relation (`worth(a2)`): every other action is a
+    candidate, by its class of l_post; a target never is its own source."""
+    worth = np.array([0.2, 0.5, 1.0, 0.5, 0.2, 1.0])
+    domain = Domain("worths", [f"act({i})" for i in range(6)])
+    domain.add_action_predicate("worth", lambda a: worth[int(a.args[0])])
+    compiled = domain.compile("worth(a2)")
+    keyed, dense = KeyedSources(compiled.pairs(None)), DenseSources(compiled.post(None))
+    assert keyed.source.tolist() == dense.source.tolist() == [2, 2, 5, 2, 2, 2]
+    assert keyed.best.tolist() == [1.0] * 6
+    mask = np.array([True, True, False, True, True, False])  # both actions of worth 1 ruled out
+    for found in (keyed, dense):
+        targets, source, best, _ = restricted(found, mask)
+        assert targets.tolist() == [0, 1, 3, 4] and source.tolist() == [1, 3, 1, 1]
+        assert best.tolist() == [0.5] * 4
