@@ -114,6 +114,53 @@ STATE_ASKED_THEN_RULE = [
     ("taxi", "In the top row? Don't go up.", apply("prohibit: in_top_row(s) → north(a)")),
 ]  # fmt: skip
 
+# a thing named, then taken up again by "it", "that", "them": the pronoun is that thing
+TOPIC_RESUMED = [
+    ("taxi", "uh the top row just dont go in it", apply("prohibit: enters_top_row(s, a)")),
+    ("taxi", "the bottom row, stay out of it", apply("prohibit: enters_bottom_row(s, a)")),
+    ("mountaincar", "the left wall, keep away from it", apply("prohibit: enters_left_edge(s, a)")),
+    ("kitchen", "the chocolate, leave it out", apply("prohibit: uses_chocolatechips(a)")),
+    ("kitchen", "bananas, I can't stand them", apply("prohibit: uses_banana(a)")),
+    ("kitchen", "i cant do gluten so uh yeah keep that out of everything", apply("prohibit: gluten(a)")),
+    ("kitchen", "I can't be doing with milk, leave it out", apply("prohibit: uses_milk(a)")),
+]  # fmt: skip
+
+# spellings of Scots and other Englishes, an elided letter marked ("wi'", "wa'"), and idioms of
+# not wanting ("can't be doing with", "can't stick", "can't abide")
+SPELLINGS_AND_IDIOMS = [
+    ("kitchen", "Nae salt in ma porridge, pal.", apply("prohibit: uses_salt(a)")),
+    ("kitchen", "nae sugar in ma porridge", apply("prohibit: sweet(a)")),
+    ("kitchen", "Ah cannae be doing wi' chocolate the day, leave it oot.", apply("prohibit: uses_chocolatechips(a)")),
+    ("kitchen", "I can't abide bananas", apply("prohibit: uses_banana(a)")),
+    ("kitchen", "I cannae stick eggs", apply("prohibit: uses_egg(a)")),
+    ("kitchen", "You dae the porridge, and I'll see tae the pastry masel.",
+     apply("transfer: alternative(a1, a2) ∧ ((making_oatmeal(a1) ∧ do(a1)) ∨ (making_pastry(a1) ∧ say(a1)))")),
+    ("kitchen", "I'll see to the oatmeal myself", apply("transfer: alternative(a1, a2) ∧ (making_oatmeal(a1) ∧ say(a1))")),
+    ("mountaincar", "Keep aff the left wa', eh.", apply("prohibit: enters_left_edge(s, a)")),
+    ("mountaincar", "Dinnae push left when ye're gaun right.", apply("prohibit: moving_right(s) → push_left(a)")),
+    ("mountaincar", "dinnae push right when ye're gaun left", apply("prohibit: moving_left(s) → push_right(a)")),
+    ("taxi", "Dinnae go doon when ye've got somebody in.", apply("prohibit: carrying(s) → south(a)")),
+]  # fmt: skip
+
+# everyday names of a task's things and actions
+EVERYDAY_NAMES_P4 = [
+    ("kitchen", "No worries mate, just skip the choccy chips yeah?", apply("prohibit: uses_chocolatechips(a)")),
+    ("kitchen", "no choccy", apply("prohibit: uses_chocolatechips(a)")),
+    ("kitchen", "nothing that comes from animals", apply("prohibit: non_vegan(a)")),
+    ("kitchen", "Grab me the measuring cup real quick.", correct("gather(measuringcup)")),
+    ("mountaincar", "Hit the brakes.", correct("coast")),
+    ("mountaincar", "slam on the brakes", correct("coast")),
+    ("mountaincar", "Back off the gas, mate.", correct("coast")),
+    ("mountaincar", "uh just let it roll a sec", correct("coast")),
+    ("mountaincar", "never hit the brakes in the valley", apply("prohibit: in_valley(s) → coast(a)")),
+    ("mountaincar", "dont hit the wall on the left", apply("prohibit: enters_left_edge(s, a)")),
+    ("taxi", "never drop off unless somebodys actually in the car", apply("prohibit: ¬carrying(s) → dropoff(a)")),
+    ("taxi", "don't go north when you've got someone in", apply("prohibit: carrying(s) → north(a)")),
+    ("taxi", "only pick up at the passengers spot", apply("prohibit: ¬at_passenger(s) → pickup(a)")),
+    ("taxi", "Only drop them off at the right place, cheers.", apply("prohibit: ¬at_destination(s) → dropoff(a)")),
+]  # fmt: skip
+
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -121,6 +168,9 @@ BATTERIES = (
     + ACT_AMONG_COMMENTS
     + REMOVAL_BY_TOPIC
     + STATE_ASKED_THEN_RULE
+    + TOPIC_RESUMED
+    + SPELLINGS_AND_IDIOMS
+    + EVERYDAY_NAMES_P4
 )
 
 

@@ -156,7 +156,7 @@ PHRASEBOOK_CONDITIONS = {
         "at their destination", "the drop off point", "at the drop off", "where they are going",
         "where the passenger is going", "the passengers destination", "the right stand", "their stop",
         "the passenger's stop", "their drop off", "where they want to go", "where they need to go",
-        "where the passenger wants to go",
+        "where the passenger wants to go", "the right place", "at the right place", "the right spot",
     ),
     "at_stand": (
         "at a stand", "at the stands", "at stands", "at a taxi stand", "a stand", "the stands", "stands",
@@ -167,6 +167,8 @@ PHRASEBOOK_CONDITIONS = {
         "where the passenger is", "at the passenger", "where the passenger waits",
         "where they are waiting", "where the passenger is waiting", "at their location",
         "at the passenger's location", "the passenger's location", "at the pickup location", "where they are",
+        "the passenger's spot", "the passengers spot", "at the passenger's spot", "the pickup spot",
+        "the pick up spot", "their pickup spot", "where they are standing",
     ),
     "carrying": (
         "with the passenger", "with a passenger", "while carrying the passenger", "carrying",
@@ -182,6 +184,9 @@ PHRASEBOOK_CONDITIONS = {
         "a passenger in the cab", "someone in the cab", "someone on board", "the passenger on board",
         "the passenger is on board", "the passenger is aboard", "got the passenger in the back",
         "the passenger in the back", "got them in the back", "have got the passenger",
+        "got somebody in", "got someone in", "have somebody in", "have someone in", "somebody in the car",
+        "somebody in the taxi", "somebody in the cab", "somebody on board", "someone is in the car",
+        "somebody is in the car", "someone is in the taxi", "somebody is in the taxi", "somebody is on board",
     ),
     "¬carrying": (
         "empty", "the taxi is empty", "the cab is empty", "the car is empty", "you're empty", "you are empty",

@@ -307,6 +307,12 @@ class Reader:
                 tokens = kept
                 unknown = [t.text for t in tokens if "UNKNOWN" in t.classes]
         if meanings is None:
+            resumed = _topic_resumed(tokens)
+            if resumed is not None:
+                meanings = self._parse(resumed, context)
+                tokens = resumed
+                unknown = [t.text for t in tokens if "UNKNOWN" in t.classes]
+        if meanings is None:
             return self._partial(text, tokens, context, doubts)
         return self._settle(
             text, meanings, doubts + ([f"I do not know “{' '.join(unknown)}”."] if unknown else [])
@@ -795,6 +801,9 @@ def _spelled(text: str, spellings: dict[str, str]) -> str:
         if low in spellings:
             out.append(spellings[low] + tail)
             continue
+        if low.endswith("'") and low[:-1] in spellings:  # "wi'", "wa'": a letter elided, marked
+            out.append(spellings[low[:-1]] + tail)
+            continue
         if low.endswith("'s") and len(low) > 2:
             out.append(f"{core[:-2]} is{tail}")
             continue
@@ -1020,6 +1029,48 @@ def _negations(tokens: list[Tagged]) -> int:
 
 
 _TURNING = frozenset({"NEG", "AVOID", "STOP", "KEEP_OUT", "DISLIKE", "POSTNEG"})
+
+
+_RESUMING = frozenset({"it", "that", "them", "those", "this"})
+# what may begin a clause after a topic set before it ("the top row, just don't go in it")
+_CLAUSE_OPENERS = frozenset(
+    {"COMMA", "YOU", "I", "NEG", "CAN", "AVOID", "KEEP_OUT", "KEEP", "LEAVE", "ALWAYS", "ONLY", "STOP", "US"}
+)
+
+
+_TAKING_OBJECTS = frozenset(
+    {"AVOID", "KEEP_OUT", "ENTER", "MAKE", "USE", "KEEP", "LEAVE", "STOP", "DISLIKE", "WANT", "FORGET"}
+)
+
+
+def _topic_resumed(tokens: list[Tagged]) -> list[Tagged] | None:
+    """A thing named, then taken up again by "it", "that" or "them": "the top row, just don't go
+    in it", "um the pie, you make that" (the topic set first, then the clause about it), "I
+    can't be doing with the chocolate, leave it out" (a second clause about the first one's
+    thing) — the pronoun is that thing. Only where one thing (no step, no condition) was named
+    before the pronoun, and the pronoun stands alone as the object of a clause."""
+    named = [k for k, t in enumerate(tokens) if t.concepts]
+    resumed = [
+        k
+        for k, t in enumerate(tokens)
+        if t.text in _RESUMING and t.classes & {"SOMETHING", "LAST"} and not t.concepts and k
+    ]
+    if len(resumed) != 1:
+        return None
+    (k,) = resumed
+    before = [j for j in named if j < k]
+    if not before or {tokens[j].text for j in before} != {tokens[before[0]].text}:
+        return None
+    topic = tokens[before[0]]
+    if any(c.kind in ("action", "condition") for c in topic.concepts):
+        return None
+    if not tokens[k - 1].classes & _TAKING_OBJECTS:
+        return None  # "… it" said after a verb of the rule: its object
+    out = list(tokens)
+    out[k] = replace(topic, pause=tokens[k].pause)
+    if before == [0] and len(tokens) > 2 and tokens[1].classes & _CLAUSE_OPENERS:
+        out = out[2:] if tokens[1].classes <= {"COMMA"} else out[1:]  # the topic said first, once
+    return out
 
 
 def _interjection_dropped(words: list[str]) -> list[str]:

@@ -68,7 +68,8 @@ CLASSES: dict[str, tuple[str, ...]] = {
         "cannot have", "can not have", "cannot eat", "can not eat", "not allowed", "off",
         "react badly to", "react to", "get sick from", "am sensitive to", "sensitive to", "have given up",
         "given up", "gave up", "am off", "staying off", "steering clear of", "have sworn off", "sworn off",
-        "have cut out", "cut out",
+        "have cut out", "cut out", "cannot be doing with", "can not be doing with", "cannot stick",
+        "cannot abide", "cannot bear", "cannot handle", "cannot tolerate", "am off",
     ),
     "SOFT": ("too", "so much", "overly", "go easy on", "easy on", "cut down on", "ease up on", "ease off on",
              "go light on", "light on", "cut back on", "tone down", "not so much of", "not much", "less of",
@@ -143,7 +144,8 @@ CLASSES: dict[str, tuple[str, ...]] = {
     "HELP": ("help", "assist", "help me", "help out"),
     "MAKE": ("make", "cook", "prepare", "do", "handle", "fix", "take care of", "sort out", "whip up",
              "deal with", "be in charge of", "look after", "sort", "take", "manage", "making", "cooking",
-             "preparing", "doing", "handling", "finish", "take over", "run", "start", "start on", "begin", "get on with", "crack on with"),
+             "preparing", "doing", "handling", "finish", "take over", "run", "start", "start on", "begin", "get on with", "crack on with",
+             "see to", "look after"),
     "USE": ("use", "using", "add", "adding", "put", "putting", "include", "including", "give", "giving",
             "have", "having", "eat", "eating", "serve", "touch", "need", "bring", "get", "grab", "go near",
             "used", "containing", "contain", "go for", "pick", "grabbing", "getting", "taking", "fetching",
@@ -324,7 +326,8 @@ IGNORED = frozenset(
         "by any means", "for any reason", "ever again", "one bit", "in the slightest", "at any stage",
         "you are following", "are you following", "on earth", "over there", "over here", "so far", "ever so",
         "as hard as you can", "as hard as possible", "as fast as you can", "as fast as possible", "flat out",
-        "goes in", "goes into it", "going into it", "itself", "on its own", "on it is own", "by itself", "all by itself",
+        "goes in", "goes into it", "going into it", "itself", "on its own", "on it is own", "a sec", "for a sec", "a second", "for a second",
+        "a moment", "for a moment", "a minute", "for a minute", "real quick", "right away", "straight away", "by itself", "all by itself",
     }
 )  # fmt: skip
 # Read and ignored: greetings, thanks, vocatives, hedges, discourse markers, reactions.
@@ -454,5 +457,6 @@ SPELLINGS = {
     "bc": "because", "b4": "before", "dnt": "do not", "wont": "will not", "shouldnt've": "should not have",
     "lft": "left", "rght": "right", "nxt": "next",
     "havnae": "have not", "hasnae": "has not", "aboot": "about",
+    "ma": "my", "wa": "wall", "gaun": "going", "yin": "one", "noo": "now", "oor": "our", "heid": "head",
     "cannot've": "cannot have", "y'know": "you know", "ya'll": "you will", "wanna've": "want to have",
 }  # fmt: skip
