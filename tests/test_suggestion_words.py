@@ -96,3 +96,35 @@ def test_a_property_or_state_the_task_has_no_words_for_is_named_by_its_predicate
         proposal.reading.description
         == "for the steps, the alternative where “by robot” holds when “raining” holds"
     )
+
+
+def lab():
+    """A domain of the test's own whose predicates' docs and names try each way of saying a
+    state: a doc ending in a full stop, one ending in a capital X, a name beginning with X, a
+    state with no doc that the lexicon calls a condition, a property with underscores."""
+    from tmo import Domain
+    from tmo.language.words import Concept
+
+    domain = Domain("lab", ["scan", "wait"])
+    domain.add_state_predicate("Xray_on", lambda s: 0.0, doc="the X-ray is on.")
+    domain.add_state_predicate("in_room_x", lambda s: 0.0, doc="the robot is in room X")
+    domain.add_state_predicate("evening", lambda s: 0.0)
+    domain.add_action_predicate("deep_scan", lambda a: a.functor == "scan")
+    evening = Concept("evening", "condition", ("in the evening",), "it is evening", holds="evening(s)")
+    return domain, Lexicon(task="lab", concepts=(evening,))
+
+
+@pytest.mark.parametrize(
+    "condition, question",
+    [
+        ("Xray_on", "Shall I stop using “deep scan” steps when the X-ray is on?"),  # its doc, no stop
+        ("¬in_room_x", "Shall I stop using “deep scan” steps unless the robot is in room X?"),
+        ("evening", "Shall I stop using “deep scan” steps when it is evening?"),  # a condition's words
+        ("dusk", "Shall I stop using “deep scan” steps when “dusk” holds?"),  # no predicate of the domain
+    ],
+)
+def test_a_state_is_said_by_its_doc_or_the_lexicons_words_and_a_property_by_its_name(condition, question):
+    domain, words = lab()
+    rule = f"{condition}(s) → deep_scan(a)"
+    proposal = suggestion(Candidate("prohibit", rule, "deep_scan", condition, 2, 0, 1), words, domain)
+    assert proposal.question == "You moved me away from “deep scan” steps twice. " + question
