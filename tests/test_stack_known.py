@@ -2,12 +2,15 @@
 lookup, the errors that name what the stack holds), sampling, the messages of a bad base
 distribution, and line 12's finders on domains too small for the random tests to reach."""
 
+from contextlib import contextmanager
+
 import numpy as np
 import pytest
 
 from tmo import Domain, OverlayStack
 from tmo.errors import OverlayError, PolicyInputError
 from tmo.overlays import sources as sources_module
+from tmo.overlays import stack as stack_module
 from tmo.overlays.sources import DenseSources, KeyedSources, restricted
 from tmo.overlays.stack import Shaped
 
@@ -160,3 +163,118 @@ def test_with_no_relation_each_target_takes_the_best_other_action_of_any_class()
         targets, source, best, _ = restricted(found, mask)
         assert targets.tolist() == [0, 1, 3, 4] and source.tolist() == [1, 3, 1, 1]
         assert best.tolist() == [0.5] * 4
+
+
+def rainy_line(n: int = 4) -> Domain:
+    """go(0) … go(n − 1), paired (0, 1), (2, 3), …; a state is {"raining": degree}."""
+    domain = line_domain(n)
+    domain.add_relation_by_key("pair", lambda a: int(a.args[0]) // 2)
+    domain.add_state_predicate("raining", lambda s: s["raining"])
+    domain.add_action_predicate("small", lambda a: int(a.args[0]) < 4)
+    return domain
+
+
+RAIN, DRY = {"raining": 1.0}, {"raining": 0.0}
+GIVE = "pair(a1, a2) & even(a2)"  # a transfer: each even action gives to the odd one of its pair
+BASE = np.log([0.1, 0.2, 0.3, 0.4])  # every action possible: only the mask rules some out
+
+
+def test_a_batch_takes_its_mask_as_booleans_a_list_or_0_and_1_integers_and_refuses_others():
+    """A pair with an action the mask rules out moves nothing (the base is left as it is)."""
+    stack = OverlayStack(rainy_line())
+    stack.add("transfer", GIVE)
+    assert stack.apply_batch([DRY], BASE[None, :]).probs.tolist() == [[0.0, 0.3, 0.0, 0.7]]
+    mask = [[True, True, False, True], [False, True, True, True]]
+    for given in (np.array(mask), mask, np.array(mask, dtype=np.int8), np.array(mask, dtype=int).tolist()):
+        shaped = stack.apply_batch([DRY, DRY], np.tile(BASE, (2, 1)), given)
+        np.testing.assert_allclose(shaped.probs, [[0.0, 0.3, 0.3, 0.4], [0.1, 0.2, 0.0, 0.7]], rtol=1e-15)
+    with pytest.raises(PolicyInputError) as floats:
+        stack.apply_batch([DRY, DRY], np.zeros((2, 4)), np.array(mask, dtype=float))
+    assert (
+        str(floats.value)
+        == "the feasible-action mask must be Boolean (or integers 0 and 1), got dtype float64"
+    )
+    with pytest.raises(PolicyInputError) as short:
+        stack.apply_batch([DRY, DRY], np.zeros((2, 4)), np.ones((2, 3), dtype=bool))
+    assert str(short.value) == "feasible mask has shape (2, 3), expected (2, 4)"
+    with pytest.raises(PolicyInputError) as short_list:
+        stack.apply_batch([DRY, DRY], np.zeros((2, 4)), [[True] * 3] * 2)
+    assert str(short_list.value) == "the feasible-action mask has shape (2, 3), expected (2, 4)"
+
+
+def test_a_batch_names_the_row_whose_base_distribution_is_refused():
+    stack = OverlayStack(rainy_line())
+    stack.add("prohibit", "even(a)")
+    none = np.zeros((3, 4))
+    none[1] = -np.inf
+    with pytest.raises(PolicyInputError) as nothing:
+        stack.apply_batch([DRY] * 3, none)
+    assert str(nothing.value) == (
+        "row 1: no feasible action: every action has probability 0 before any overlay "
+        "(the feasible-action mask rules out every action, or every probability is 0)"
+    )
+    infinite = np.zeros((3, 4))
+    infinite[2, 1] = np.inf
+    with pytest.raises(PolicyInputError) as inf:
+        stack.apply_batch([DRY] * 3, infinite)
+    assert str(inf.value) == "row 2: log-weight 1 is inf; log-weights must be finite or -inf"
+
+
+def test_few_states_over_many_actions_are_shaped_state_by_state():
+    """Two states over 64 actions and no mask: the batch goes state by state (row-major
+    weights), and says which overlays acted where, as Booleans."""
+    stack = OverlayStack(rainy_line(64))
+    stack.add("prohibit", "raining(s) -> even(a)")
+    stack.add("permit", "small(a)")
+    shaped = stack.apply_batch([RAIN, DRY], np.zeros((2, 64)))
+    expected = np.zeros((2, 64))
+    expected[0, [1, 3]] = 0.5
+    expected[1, :4] = 0.25
+    np.testing.assert_allclose(shaped.probs, expected, rtol=1e-15)
+    assert shaped.overlay_ids == (1, 2) and shaped.dropped == {}
+    assert shaped.active.dtype == bool and shaped.active.tolist() == [[True, True], [False, True]]
+
+
+class DecidingBackend:
+    """A backend of one's own that says when each decision begins (as the Prolog one does)."""
+
+    def __init__(self, domain: Domain):
+        self.domain = domain
+        self.decisions = 0
+
+    def compile(self, rule):
+        return self.domain.compile(rule)
+
+    @contextmanager
+    def decision(self):
+        self.decisions += 1
+        yield
+
+
+def test_a_backend_that_marks_its_decisions_shapes_a_batch_as_the_compiled_one_does(monkeypatch):
+    """Blocks of two rows (BLOCK_ENTRIES lowered), each one decision of the backend, under a mask
+    that calls a transfer's pairs off; in the rainy states two prohibits conflict and the newest is
+    dropped, each such row redone as a decision of its own."""
+    monkeypatch.setattr(stack_module, "BLOCK_ENTRIES", 8)
+    backend = DecidingBackend(rainy_line())
+    deciding, compiled = OverlayStack(backend.domain, backend=backend), OverlayStack(backend.domain)
+    for stack in (deciding, compiled):
+        stack.add("transfer", GIVE)
+        stack.add("prohibit", "raining(s) -> even(a)")
+        stack.add("prohibit", "raining(s) -> ~even(a)")
+    states = [RAIN, DRY, DRY, RAIN, DRY, DRY]
+    feasible = np.ones((6, 4), dtype=bool)
+    feasible[np.arange(6), np.arange(6) % 4] = False
+    shaped = deciding.apply_batch(states, np.tile(BASE, (6, 1)), feasible)
+    assert backend.decisions == 3 + 2 and deciding.backend == "DecidingBackend"
+    np.testing.assert_allclose(
+        shaped.probs[:3],
+        [[0.0, 0.2 / 0.9, 0.0, 0.7 / 0.9], [0.1, 0.2, 0.0, 0.7], [0.0, 0.3, 0.3, 0.4]],
+        rtol=1e-15,
+    )
+    same = compiled.apply_batch(states, np.tile(BASE, (6, 1)), feasible)
+    np.testing.assert_allclose(shaped.probs, same.probs, rtol=1e-15)
+    assert shaped.dropped == same.dropped == {0: (3,), 3: (3,)}
+    assert shaped.overlay_ids == same.overlay_ids == (1, 2, 3)
+    rainy = [True, False, False, True, False, False]
+    assert shaped.active.tolist() == same.active.tolist() == [[True, r, False] for r in rainy]
