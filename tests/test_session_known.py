@@ -280,6 +280,26 @@ def test_a_file_with_a_rule_that_does_not_compile_adds_none_of_its_rules():
     assert session.groups == [] and len(session.stack) == 0
 
 
+def test_a_file_for_another_domain_or_with_a_bad_transfer_mode_is_refused_naming_its_source():
+    from tmo.overlays.saved import RulesFileError
+
+    session = taxi()
+    north = {"number": 1, "kind": "prohibit", "rule": "north(a)"}
+    other = {**taxi_rules_file(north), "domain": "CartPole-v1", "n_actions": 2}
+    with pytest.raises(RulesFileError) as wrong:
+        session.load_rules(other, "my file")
+    assert str(wrong.value) == (
+        "my file holds rules for the domain 'CartPole-v1' (2 actions), not for 'Taxi-v4' (6 actions)"
+    )
+    sideways = {"number": 2, "kind": "prohibit", "rule": "south(a)", "transfer_mode": "sideways"}
+    with pytest.raises(RulesFileError) as bad:
+        session.load_rules(taxi_rules_file(north, sideways), "my file")
+    assert str(bad.value) == (
+        "my file: rule 2 ('south(a)'): unknown transfer mode 'sideways'; use one of: move, copy, replace"
+    )
+    assert session.groups == [] and len(session.stack) == 0
+
+
 # -- the terminal ------------------------------------------------------------------------------
 
 
@@ -597,6 +617,34 @@ def test_the_actions_a_why_not_asks_about():
     assert session._actions_named("") == [] and session._actions_named("dropoff") == [5]
     assert session._actions_named("in_top_row") == []  # a condition names no action
     assert session._actions_named("pickup") == [4]
+
+
+def test_the_only_rule_is_forgotten_by_its_number():
+    session = taxi()
+    session.handle("don't go east")
+    assert session.handle("forget rule 1")["reply"] == "OK: I forget “I never go east”."
+    assert session.groups == [] and len(session.stack) == 0 and session.rule_log[0]["removed_at"] == 1
+    assert session.handle("forget rule 1")["reply"] == "There are no rules to forget."
+
+
+def test_a_rule_proposed_from_two_corrections_is_applied_on_a_yes():
+    session = taxi(suggest=True)
+    ask = lambda q: session.handle(q)["reply"]  # noqa: E731
+    assert ask("go south") == ask("go south") == "OK: next, I go south."  # the robot would go east
+    assert ask("step") == (
+        "You moved me away from go east twice. Shall I stop using go east when the taxi is in the top "
+        "row? (yes/no)"
+    )
+    assert ask("yes") == "OK. From now on I will not use go east when the taxi is in the top row."
+    assert session.rules() == [
+        {
+            "number": 1,
+            "says": "I do not use go east when the taxi is in the top row",
+            "rules": ["prohibit: in_top_row(s) → east(a)"],
+        }
+    ]
+    # the corrections it explains are settled: only the accepted steps are left
+    assert [(c.taken, c.wanted) for c in session.suggester.cases] == [(0, None)]
 
 
 def test_a_correction_is_the_next_step_when_it_can_be_taken():
