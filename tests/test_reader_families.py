@@ -161,6 +161,59 @@ EVERYDAY_NAMES_P4 = [
 ]  # fmt: skip
 
 
+# a condition set off between "don't" and its verb is the rule's condition
+CONDITION_BETWEEN = [
+    ("mountaincar", "Please don't, as long as you're moving right, push left.", apply("prohibit: moving_right(s) → push_left(a)")),
+    ("mountaincar", "don't, when you're near the flag, push", apply("prohibit: near_goal(s) → pushing(a)")),
+    ("taxi", "Don't, while there's a passenger on board, drive into the top row.",
+     apply("prohibit: carrying(s) → enters_top_row(s, a)")),
+    ("taxi", "never, while you're carrying someone, go north", apply("prohibit: carrying(s) → north(a)")),
+    ("kitchen", "don't, once the oatmeal is done, use the stove", apply("prohibit: oatmeal_done(s) → uses_stove(a)")),
+]  # fmt: skip
+
+# a clause of reason — because … and …, otherwise … (naming nothing) — after a rule is a comment
+REASONS_SET_ASIDE = [
+    ("taxi", "Never go north except when you're down in the bottom row, because the top is a nightmare and I want you low.",
+     apply("prohibit: ¬in_bottom_row(s) → north(a)")),
+    ("kitchen", "keep anything with gluten out, and otherwise just make whatever you like", apply("prohibit: gluten(a)")),
+    ("mountaincar", "don't push left when moving right, otherwise you'll just waste time",
+     apply("prohibit: moving_right(s) → push_left(a)")),
+    ("mountaincar", "push right near the flag, otherwise coast", ask()),  # "otherwise" with a name: a rule of its own
+]  # fmt: skip
+
+# a particle of place between "is/are" and a place says only where
+LOCATIVES = [
+    ("taxi", "don't go west when you're over in the left column", apply("prohibit: in_left_column(s) → west(a)")),
+    ("taxi", "never go north except when you're down in the bottom row", apply("prohibit: ¬in_bottom_row(s) → north(a)")),
+    ("mountaincar", "coast when you're down in the valley", apply("permit: in_valley(s) → coast(a)")),
+]  # fmt: skip
+
+# rule forms: "A all the time except when C", "A only after C", a wish about a clause, "less … than usual"
+RULE_FORMS_P4 = [
+    ("mountaincar", "Push right all the time except when you're near the flag.", apply("permit: ¬near_goal(s) → push_right(a)")),
+    ("mountaincar", "push left the whole time unless you're on the right hill", apply("permit: ¬on_right_hill(s) → push_left(a)")),
+    ("mountaincar", "Sure just push right the whole way, it'll be grand.", apply("permit: push_right(a)")),
+    ("kitchen", "Stove only after the pastry's done.", apply("prohibit: ¬pastry_done(s) → uses_stove(a)")),
+    ("kitchen", "the microwave only after the oatmeal is done", apply("prohibit: ¬oatmeal_done(s) → uses_microwave(a)")),
+    ("taxi", "dropoff only when you're at the destination", apply("prohibit: ¬at_destination(s) → dropoff(a)")),
+    ("kitchen", "It would be lovely if we could have something healthy today, please.", apply("permit: making_healthy(a)")),
+    ("kitchen", "it would be nice if we had something fruity", apply("permit: making_fruity(a)")),
+    ("taxi", "It would be great if you only dropped people off at their destination.",
+     apply("prohibit: ¬at_destination(s) → dropoff(a)")),
+    ("kitchen", "Could we perhaps have a little less sugar than usual?", ask(["prohibit: sweet(a)"])),
+]  # fmt: skip
+
+# questions and removals as said
+QUESTIONS_AND_REMOVALS_P4 = [
+    ("kitchen", "what rules have we got going", question("rules")),
+    ("taxi", "which rules are on the go", question("rules")),
+    ("mountaincar", "could you run through the rules you're working with", question("rules")),
+    ("taxi", "go over the rules again", question("rules")),
+    ("kitchen", "forget what i said about the order of things", remove("position", 1)),
+    ("kitchen", "Bin the bit about the pastry coming first.", remove("position", 1)),
+    ("kitchen", "scrap the part about the pastry going first", remove("position", 1)),
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -171,6 +224,11 @@ BATTERIES = (
     + TOPIC_RESUMED
     + SPELLINGS_AND_IDIOMS
     + EVERYDAY_NAMES_P4
+    + CONDITION_BETWEEN
+    + REASONS_SET_ASIDE
+    + LOCATIVES
+    + RULE_FORMS_P4
+    + QUESTIONS_AND_REMOVALS_P4
 )
 
 

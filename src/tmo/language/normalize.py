@@ -200,7 +200,7 @@ def _swapped(typed: str, word: str) -> bool:
 IRREGULAR = {
     "went": "go", "gone": "go", "drove": "drive", "driven": "drive", "took": "take", "taken": "take",
     "gave": "give", "given": "give", "made": "make", "ran": "run", "got": "get", "gotten": "get",
-    "brought": "bring", "kept": "keep", "told": "tell", "put": "put", "did": "do", "done": "do",
+    "brought": "bring", "kept": "keep", "told": "tell", "put": "put", "did": "do", "done": "do", "had": "have",
 }  # fmt: skip
 
 

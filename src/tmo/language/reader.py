@@ -307,6 +307,12 @@ class Reader:
                 tokens = kept
                 unknown = [t.text for t in tokens if "UNKNOWN" in t.classes]
         if meanings is None:
+            fronted = _condition_fronted(tokens)
+            if fronted is not None:
+                meanings = self._parse(fronted, context)
+                if meanings is not None:
+                    tokens = fronted
+        if meanings is None:
             resumed = _topic_resumed(tokens)
             if resumed is not None:
                 meanings = self._parse(resumed, context)
@@ -329,12 +335,12 @@ class Reader:
         )
         # hesitations go first, so that "push um right" is "push right"; the pause stays marked
         words, paused = [], set()
-        for word in _particles_joined(list(normalized.words), self.table, self.objects):
+        for word in _particles_joined(list(normalized.words), self.table, self.objects, self.base_forms):
             if word in wc.HESITATIONS:
                 paused.add(len(words))
             else:
                 words.append(word)
-        words = _interjection_dropped(words)
+        words = _interjection_dropped(_locatives_dropped(words))
         words = self._way_moving(words)
         words, paused = _words_said_once(*_restarted(_paraphrased(self._based(words)), paused))
         out: list[Tagged] = []
@@ -598,6 +604,7 @@ class Reader:
         proposed, naming the clause that could not be read; nothing is applied."""
         pieces, current, spans, start = [], [], [], 0
         explained = set()  # the starts of clauses that say why ("because that's how you build speed")
+        because = False
         for k, token in enumerate(tokens):
             # never "while", "except", "only": they modify a clause; "so" ends one ("I'm coeliac
             # so nothing with gluten"), but not after a negation ("not so sweet")
@@ -621,11 +628,22 @@ class Reader:
                 current, start = [], k + 1
                 if reason and token.text in _BECAUSE:
                     explained.add(k + 1)
+                    because = True
+                elif token.classes <= {"COMMA", "SEMI"} or reason:
+                    because = False
+                elif because:  # "because the map is a nightmare and I want you low": one reason
+                    explained.add(k + 1)
             else:
                 current.append(token)
         if current:
             pieces.append(current)
             spans.append((start, len(tokens)))
+        # "…, otherwise you'll overshoot", "otherwise just make whatever you like": a clause of
+        # what would follow, naming nothing of the task, is a comment (one that names something may
+        # be a rule of its own: "otherwise coast")
+        for (begin, _), piece in zip(spans, pieces, strict=True):
+            if begin and tokens[begin - 1].text == "otherwise" and not any(t.concepts for t in piece):
+                explained.add(begin)
         # the rest read whole, without its comments ("while you're in the top row, don't go west,
         # it's too busy")
         comments = [
@@ -1031,6 +1049,22 @@ def _negations(tokens: list[Tagged]) -> int:
 _TURNING = frozenset({"NEG", "AVOID", "STOP", "KEEP_OUT", "DISLIKE", "POSTNEG"})
 
 
+def _condition_fronted(tokens: list[Tagged]) -> list[Tagged] | None:
+    """ "Please don't, as long as you're moving right, push left", "Don't, while there's a
+    passenger on board, drive into the top row": a condition set off between "don't" and its verb
+    is the rule's condition, as said first."""
+    for k in range(len(tokens) - 3):
+        if not ("NEG" in tokens[k].classes and tokens[k + 1].classes <= {"COMMA"}):
+            continue
+        if not tokens[k + 2].classes & {"COND", "UNTIL", "UNLESS"}:
+            return None
+        j = next((j for j in range(k + 3, len(tokens)) if tokens[j].classes <= {"COMMA"}), None)
+        if j is None or j + 1 >= len(tokens):
+            return None
+        return [*tokens[k + 2 : j], _COMMA, *tokens[: k + 1], *tokens[j + 1 :]]
+    return None
+
+
 _RESUMING = frozenset({"it", "that", "them", "those", "this"})
 # what may begin a clause after a topic set before it ("the top row, just don't go in it")
 _CLAUSE_OPENERS = frozenset(
@@ -1071,6 +1105,25 @@ def _topic_resumed(tokens: list[Tagged]) -> list[Tagged] | None:
     if before == [0] and len(tokens) > 2 and tokens[1].classes & _CLAUSE_OPENERS:
         out = out[2:] if tokens[1].classes <= {"COMMA"} else out[1:]  # the topic said first, once
     return out
+
+
+_LOCATIVE_PARTICLES = frozenset({"down", "over", "out", "up"})
+
+
+def _locatives_dropped(words: list[str]) -> list[str]:
+    """ "when you're down in the bottom row", "while it's over on the right hill": a particle of
+    place between "is/are" and a place ("in", "on", "at", "by") only says where, as the place does."""
+    return [
+        w
+        for k, w in enumerate(words)
+        if not (
+            w in _LOCATIVE_PARTICLES
+            and 0 < k < len(words) - 1
+            and words[k - 1] in ("is", "are", "am", "re", "was", "were")
+            and words[k + 1] in ("in", "at", "by", "on")
+            and not (w == "up" and words[k + 1] == "on")  # "up on the right": a place of its own
+        )
+    ]
 
 
 def _interjection_dropped(words: list[str]) -> list[str]:
@@ -1115,16 +1168,21 @@ def _unfilled(tokens: list[Tagged]) -> list[Tagged]:
 _COMMA = Tagged(frozenset({"COMMA"}), ",")
 
 
-def _particles_joined(words: list[str], table: dict, objects: frozenset[str] = wc.OBJECTS) -> list[str]:
+def _particles_joined(
+    words: list[str], table: dict, objects: frozenset[str] = wc.OBJECTS, bases: dict | None = None
+) -> list[str]:
     """ "pick anyone up", "drop them off", "push the car to the left": a phrase of the task's, with
     its object between the verb and the rest, read as the verb and the rest (the object is who it
-    is done to). So is an object after the whole phrase ("pick up passengers")."""
+    is done to). So is an object after the whole phrase ("pick up passengers"), and a verb in
+    another form ("dropped people off": "drop off")."""
     out, k = [], 0
     while k < len(words):
         for size, tail in ((2, 3), (2, 2), (2, 1), (1, 3), (1, 2), (1, 1)):
             if k + size + tail >= len(words) or " ".join(words[k + 1 : k + 1 + size]) not in objects:
                 continue
             phrase = " ".join([words[k], *words[k + size + 1 : k + size + 1 + tail]])
+            if phrase not in table and bases and words[k] in bases:
+                phrase = " ".join([bases[words[k]], *words[k + size + 1 : k + size + 1 + tail]])
             if phrase in table and table[phrase][1]:
                 out += phrase.split()
                 k += size + 1 + tail
@@ -1998,7 +2056,8 @@ class _Semantics:
         return RemoveForm("about", about=(Ref(0, token.text, token.concepts),))
 
     def _r_d_about_word(self, kids):
-        word = kids[-1].text  # "forget the rule about the order": a rule's own word for itself
+        # "forget the rule about the order (of things)": a rule's own word for itself
+        word = [k for k in kids if isinstance(k, Tagged) and "RULE" in k.classes][-1].text
         return RemoveForm("about", about=(Ref(0, word, ()),))
 
     def _r_d_rule_only(self, kids):

@@ -101,7 +101,10 @@ CLASSES: dict[str, tuple[str, ...]] = {
     # said in it is that rule ("I'd rather you didn't use salt")
     "WISH": ("i would prefer it if", "i would prefer if", "i would prefer", "i would rather", "i would rather it if",
              "i would like it if", "i would love it if", "i would prefer that", "i would rather that",
-             "i would prefer it", "i would sooner", "i would sooner that", "i would sooner it if", "i had sooner"),
+             "i would prefer it", "i would sooner", "i would sooner that", "i would sooner it if", "i had sooner",
+             # "it would be lovely if we could have …": a wish said about a clause
+             "it would be lovely if", "it would be great if", "it would be nice if", "it would be good if",
+             "it would be grand if", "it would be ideal if", "it would be better if", "it would be brilliant if"),
     "MEANT": ("i mean", "i meant", "sorry", "sorry i mean", "no sorry", "i mean to say", "or rather",
               "make that", "no wait", "oh wait", "wait no", "wait", "actually", "correction", "or i mean",
               "no i mean", "sorry i meant", "i meant to say", "that should be", "i should say", "oops",
@@ -169,7 +172,7 @@ CLASSES: dict[str, tuple[str, ...]] = {
                "from here on", "from here on out", "from this point on", "from now", "for the rest of the trip",
                "for the rest of the episode", "for good", "the whole time", "the entire time", "throughout",
                "all along", "every chance you get", "at every step", "each and every time", "make sure",
-               "ensure", "ensure that", "see that"),
+               "ensure", "ensure that", "see that", "the whole way", "the entire way", "the whole way there"),
     "MOVE": ("go", "move", "drive", "head", "steer", "travel", "get", "roll", "going", "moving",
              "driving", "heading"),
     "ARRIVE": ("get to", "reach", "arrive at", "come to", "pull up at", "pull up to", "make it to",
@@ -234,6 +237,7 @@ CLASSES: dict[str, tuple[str, ...]] = {
             "what was that about", "what is that about",
             "explain that", "explain yourself", "explain why", "what is the reason", "whats the reason"),
     "WHAT": ("what", "which", "what is", "what are", "whats", "tell me", "list", "show", "show me",
+             "run through", "run me through", "go through", "go over", "go over again", "recap", "remind me of",
              "explain", "remind me", "describe", "say"),
     "DOING": ("doing", "plan", "strategy", "up to", "thinking", "next", "planning", "going to do",
               "trying to do", "working on", "about to do", "game plan", "where are you going with this",
@@ -247,7 +251,8 @@ CLASSES: dict[str, tuple[str, ...]] = {
              "more steps", "go ahead", "on you go", "next one", "crack on", "go on then", "keep it up",
              "push on", "press on", "get on with it", "crack on with it", "carry on with it", "on with it"),
     "ACTIVE": ("in force", "in effect", "active", "in place", "on", "set", "given", "gave", "made",
-               "following", "using", "applying", "have", "got", "are there", "do you have"),
+               "following", "using", "applying", "have", "got", "are there", "do you have", "got going", "going",
+               "on the go", "in play", "working with", "working to", "sticking to", "running with"),
     "RUN": ("run", "steps", "do", "take", "run for", "play", "let it run", "let it rip", "let her rip", "go for",
             "run it for", "keep going for", "play for", "do it for", "continue for", "go on for", "let it run for"),
     "TILL_END": ("to the end", "till the end", "until the end", "until done", "till done",
@@ -278,7 +283,8 @@ CLASSES: dict[str, tuple[str, ...]] = {
                 "go back to the start", "wipe it and start again"),
     # joining clauses
     "AND": ("and", "as well as", "plus", "and also", "also", "as well", "nor"),
-    "REASON": ("because", "since", "so that", "cause", "seeing as", "given that", "as i am", "as we are", "so"),
+    "REASON": ("because", "since", "so that", "cause", "seeing as", "given that", "as i am", "as we are", "so",
+               "otherwise", "or else"),
     "YES": ("yes", "yeah", "yep", "please", "by all means", "sure"),
     "OR": ("or", "and or", "nor"),
     "BUT": ("but", "though", "although", "however", "whereas", "while", "except that"),
@@ -327,7 +333,8 @@ IGNORED = frozenset(
         "you are following", "are you following", "on earth", "over there", "over here", "so far", "ever so",
         "as hard as you can", "as hard as possible", "as fast as you can", "as fast as possible", "flat out",
         "goes in", "goes into it", "going into it", "itself", "on its own", "on it is own", "a sec", "for a sec", "a second", "for a second",
-        "a moment", "for a moment", "a minute", "for a minute", "real quick", "right away", "straight away", "by itself", "all by itself",
+        "a moment", "for a moment", "a minute", "for a minute",
+        "than usual", "than normal", "than last time", "than before", "than you usually do", "real quick", "right away", "straight away", "by itself", "all by itself",
     }
 )  # fmt: skip
 # Read and ignored: greetings, thanks, vocatives, hedges, discourse markers, reactions.
