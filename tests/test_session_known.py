@@ -754,3 +754,27 @@ def test_a_correction_is_confirmed_in_the_words_the_task_says_it_with(monkeypatc
     monkeypatch.setattr(term, "_task", lambda spec: says)
     session = taxi()
     assert session.handle("go east")["reply"] == "OK: next, heading east now."  # not "Heading"
+
+
+def test_a_goal_is_said_by_its_subgoal_not_by_a_thing_of_the_same_key(kitchen_model):
+    import dataclasses
+
+    from tmo.kitchen.lexicon import kitchen_words
+    from tmo.kitchen.task import DQNPolicy
+    from tmo.kitchen.task import task as kitchen_task
+    from tmo.language.words import Concept
+    from tmo.session.session import Session
+
+    def words():  # a lexicon whose first concept keyed "oatmeal" is a thing, not the subgoal
+        own = kitchen_words()
+        oats = Concept("oatmeal", "thing", ("the oats",), "the oats", avoid="making_oatmeal(a)")
+        return dataclasses.replace(own, concepts=(oats, *own.concepts))
+
+    task = dataclasses.replace(kitchen_task, lexicon=words)
+    session = Session(task, DQNPolicy(kitchen_model), preference=7)
+    session.handle("let's make the oatmeal")
+    assert session.goal == ("oatmeal",)
+    assert session.strategy() == (
+        "The goal: the oatmeal. Right now: I start with the oatmeal. "
+        "Next I would get the blueberry from the shelf."
+    )
