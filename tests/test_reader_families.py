@@ -214,6 +214,34 @@ QUESTIONS_AND_REMOVALS_P4 = [
     ("kitchen", "scrap the part about the pastry going first", remove("position", 1)),
 ]  # fmt: skip
 
+# a name said at the end of a question or a command is someone spoken to
+VOCATIVE_AT_THE_END = [
+    ("kitchen", "so whats the plan robbie", question("strategy")),
+    ("taxi", "what are the rules jimmy", question("rules")),
+    ("mountaincar", "why did you do that sunny", question("why")),
+    ("taxi", "don't go north jimmy", ask()),  # at the end of a rule: a place or a thing it may name
+]  # fmt: skip
+
+# "tell me why …", "can you tell me why you picked that step"
+WHY_TOLD = [
+    ("kitchen", "can you tell me why you picked that step", question("why")),
+    ("taxi", "tell me why you did that", question("why")),
+    ("mountaincar", "Before you go on, can you tell me why you did that?", question("why")),
+]  # fmt: skip
+
+# roles said with what is left ("everything else", "the whole lot"), and a second clause begun
+# by "I" or a "yeah" after what went before
+ROLES_AS_SAID = [
+    ("kitchen", "uh just talk me through all of it i wanna do it myself today", apply("transfer: alternative(a1, a2) ∧ say(a1)")),
+    ("kitchen", "walk me through the oatmeal yeah i wanna learn how",
+     apply("transfer: alternative(a1, a2) ∧ (making_oatmeal(a1) ∧ say(a1))")),
+    ("kitchen", "you know what you just do the whole lot today im wrecked", apply("transfer: alternative(a1, a2) ∧ do(a1)")),
+    ("kitchen", "you do the whole lot", apply("transfer: alternative(a1, a2) ∧ do(a1)")),
+    ("kitchen", "Once the oatmeal is done you can do everything else yourself, because I'll need to go out.",
+     apply("transfer: oatmeal_done(s) → alternative(a1, a2) ∧ do(a1)")),
+    ("kitchen", "once the cereal is done you do all the rest", apply("transfer: cereal_done(s) → alternative(a1, a2) ∧ do(a1)")),
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -229,6 +257,9 @@ BATTERIES = (
     + LOCATIVES
     + RULE_FORMS_P4
     + QUESTIONS_AND_REMOVALS_P4
+    + VOCATIVE_AT_THE_END
+    + WHY_TOLD
+    + ROLES_AS_SAID
 )
 
 

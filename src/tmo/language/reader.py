@@ -306,6 +306,13 @@ class Reader:
             if meanings is not None:
                 tokens = kept
                 unknown = [t.text for t in tokens if "UNKNOWN" in t.classes]
+        if meanings is None and len(tokens) > 2 and "UNKNOWN" in tokens[-1].classes:
+            # "so what's the plan robbie": a name said at the end of a question or a command is
+            # someone spoken to (never at the end of a rule, where it may be a place or a thing)
+            said = self._parse(tokens[:-1], context)
+            if said is not None and all(isinstance(m, Question | Command) for m in said):
+                meanings, tokens = said, tokens[:-1]
+                unknown = [t.text for t in tokens if "UNKNOWN" in t.classes]
         if meanings is None:
             fronted = _condition_fronted(tokens)
             if fronted is not None:
@@ -610,18 +617,21 @@ class Reader:
             # so nothing with gluten"), but not after a negation ("not so sweet")
             reason = "REASON" in token.classes and not (k and "NEG" in tokens[k - 1].classes)
             # "don't use the spoon it's filthy": a new "it is" after a name begins a comment
+            # (or "they go all mushy", "I'm wrecked" after "the whole lot")
             comment = (
-                token.text in ("it", "they", "i")
+                token.text in ("it", "they", "i", "she", "he")
                 and k + 1 < len(tokens)
-                and "BE" in tokens[k + 1].classes
+                and bool(tokens[k + 1].classes & {"BE", "MOVE"})
                 and bool(current)
-                and bool(current[-1].concepts)  # right after a name: never "when it's cold"
-            )
+                and (bool(current[-1].concepts) or "EVERYTHING" in current[-1].classes)
+            )  # right after a name: never "when it's cold"
             if comment and current:
                 pieces.append(current)
                 spans.append((start, k))
                 current, start = [], k
-            if token.classes <= _SEPARATORS or reason:
+            if (
+                token.classes <= _SEPARATORS and ("YES" not in token.classes or token.text in _YESES)
+            ) or reason:
                 if current:
                     pieces.append(current)
                     spans.append((start, k))
@@ -706,6 +716,9 @@ class Reader:
         rest is why. A step said so is taken only where no other clause could be its condition."""
         found, other, allowing = [], [], []
         for piece in pieces:
+            if piece[0].classes & _CONDITIONING:  # "before you go on, …": when, not what
+                other.append(piece)
+                continue
             kept = _unfilled(piece) or piece
             meanings = self._parse(piece, context) or (self._parse(kept, context) if kept != piece else None)
             settled = self._settle(text, meanings, []) if meanings is not None else None
@@ -1325,7 +1338,7 @@ def _run_together(tokens: list[Tagged]) -> list[Tagged]:
         elif (  # "I'll do the first part you do the rest": a new subject after a name begins a clause
             out
             and token.text in ("you", "i", "we")
-            and out[-1].concepts
+            and (out[-1].concepts or "EVERYTHING" in out[-1].classes)
             and k + 1 < len(tokens)
             and tokens[k + 1].classes & {"MAKE", "USE", "CAN", "WANT", "MOVE", "CMD", "NEG", "KEEP", "LET_ME"}
         ):
@@ -1404,7 +1417,9 @@ _POLAR = frozenset(
 
 # what makes a clause a condition of another: never a comment beside a step or a command
 _CONDITIONING = frozenset({"COND", "UNTIL", "UNLESS", "STATE", "AFTER", "BEFORE"})
-_SEPARATORS = frozenset({"COMMA", "SEMI", "BUT", "AND", "REASON"})
+# "walk me through it yeah I want to learn": a "yes" said between two clauses ends the first
+_SEPARATORS = frozenset({"COMMA", "SEMI", "BUT", "AND", "REASON", "YES"})
+_YESES = frozenset({"yes", "yeah", "yep", "yup"})  # not "sure": "sure there's nothing over there"
 # a clause these open says why, never what: "…, because that's how you build up speed" (not "so",
 # which may open the rule itself: "I'm coeliac so nothing with gluten")
 _BECAUSE = frozenset({"because", "cause", "seeing as", "given that"})
