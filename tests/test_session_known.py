@@ -85,6 +85,19 @@ def test_a_decision_shows_the_last_layers_and_counts_the_rest():
     assert all(len(r["layers"]) == 1 and r["layers_hidden"] == 0 and r["feasible"] for r in one)
 
 
+def test_a_rule_whose_layers_are_apart_shows_once_where_it_last_acted():
+    session = taxi()
+    session.handle("step")
+    for line in ("don't go south", "don't go west", "don't go north"):
+        session.handle(line)
+    shaped, action, _ = session.decide()
+    assert [step.overlay_id for step in shaped.trace.active_steps] == [1, 2, 3]
+    # overlays 1 and 3 one directive's (rule 1), overlay 2 another's: rule 1 is shown after rule 2
+    rows = decision_rows(shaped, action, session.names, session.said, None, {1: 1, 2: 2, 3: 1}.get)
+    west = next(r for r in rows if r["action"] == "west")
+    assert west["layers"] == [{"rule": 2, "p": 0.0}, {"rule": 1, "p": 0.0}] and west["layers_hidden"] == 0
+
+
 def test_the_candidates_are_the_likeliest_with_the_rules_and_without():
     session = taxi()
     session.handle("step")
@@ -143,6 +156,17 @@ def test_the_strategy_says_which_rules_act_now_and_which_do_not():
     assert session.strategy() == (
         "Right now: I never go east. Not in force at this point: "
         "I never go west when with the passenger. Next I would go south."
+    )
+
+
+def test_the_strategy_lists_several_rules_acting_and_several_not():
+    session = taxi()
+    for line in ("don't go east", "don't go west", "don't go west when carrying the passenger",
+                 "don't go north when carrying the passenger"):  # fmt: skip
+        session.handle(line)
+    assert session.strategy() == (
+        "Right now: I never go east; I never go west. Not in force at this point: I never go west "
+        "when with the passenger; I never go north when with the passenger. Next I would go south."
     )
 
 
@@ -645,6 +669,21 @@ def test_a_rule_proposed_from_two_corrections_is_applied_on_a_yes():
     ]
     # the corrections it explains are settled: only the accepted steps are left
     assert [(c.taken, c.wanted) for c in session.suggester.cases] == [(0, None)]
+
+
+def test_a_rule_proposed_and_refused_is_not_asked_again():
+    session = taxi(suggest=True)
+    ask = lambda q: session.handle(q)["reply"]  # noqa: E731
+    ask("go south"), ask("go south")
+    assert ask("step").startswith("You moved me away from go east twice. Shall I stop using go east ")
+    assert ask("no") == "OK, I leave that rule out."
+    assert session.rules() == [] and session.refused == {"prohibit: in_top_row(s) → east(a)"}
+    assert ask("go north") == "OK: next, I go north."  # back to the top row, where it would go east
+    assert ask("step") == ""
+    ask("go south"), ask("go south")
+    assert ask("step") == (  # the same corrections again: the rule refused is not what is asked
+        "You moved me to go south twice. Shall I only use go south when the taxi is in the top row? (yes/no)"
+    )
 
 
 def test_a_correction_is_the_next_step_when_it_can_be_taken():
