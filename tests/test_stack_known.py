@@ -2,15 +2,18 @@
 lookup, the errors that name what the stack holds), sampling, the messages of a bad base
 distribution, and line 12's finders on domains too small for the random tests to reach."""
 
+import warnings
+from collections import deque
 from contextlib import contextmanager
 
 import numpy as np
 import pytest
 
 from tmo import Domain, OverlayStack
-from tmo.errors import OverlayError, PolicyInputError
+from tmo.errors import ConflictError, OverlayError, PolicyInputError
 from tmo.overlays import sources as sources_module
 from tmo.overlays import stack as stack_module
+from tmo.overlays.overlay import Overlay
 from tmo.overlays.sources import DenseSources, KeyedSources, restricted
 from tmo.overlays.stack import Shaped
 
@@ -278,3 +281,111 @@ def test_a_backend_that_marks_its_decisions_shapes_a_batch_as_the_compiled_one_d
     assert shaped.overlay_ids == same.overlay_ids == (1, 2, 3)
     rainy = [True, False, False, True, False, False]
     assert shaped.active.tolist() == same.active.tolist() == [[True, r, False] for r in rainy]
+
+
+def test_a_target_with_no_positive_degree_has_source_0_in_both_finders():
+    """act(0) wants a cheap source and is the only cheap action; the others want dear ones: act(0)
+    has l* = 0, hence source 0, though the dear class offers it candidates (of degree 0)."""
+    cheap = np.array([1.0, 0.0, 0.0, 0.0])
+    domain = Domain("prices", [f"act({i})" for i in range(4)])
+    domain.add_action_predicate("cheap", lambda a: cheap[int(a.args[0])])
+    compiled = domain.compile("cheap(a1) & cheap(a2) | ~cheap(a1) & ~cheap(a2)")
+    keyed, dense = KeyedSources(compiled.pairs(None)), DenseSources(compiled.post(None))
+    assert keyed.source.tolist() == dense.source.tolist() == [0, 2, 1, 1]
+    assert keyed.best.tolist() == dense.best.tolist() == [0.0, 1.0, 1.0, 1.0]
+
+
+def test_a_batch_of_states_in_a_sequence_that_cannot_be_sliced():
+    stack = OverlayStack(rainy_line())
+    stack.add("prohibit", "raining(s) -> even(a)")
+    shaped = stack.apply_batch(deque([RAIN, DRY]), np.tile(BASE, (2, 1)))
+    np.testing.assert_allclose(shaped.probs, [[0.0, 1 / 3, 0.0, 2 / 3], [0.1, 0.2, 0.3, 0.4]], rtol=1e-15)
+
+
+def conflicting(conflicts: str = "drop_newest") -> OverlayStack:
+    stack = OverlayStack(rainy_line(), conflicts=conflicts)
+    stack.add("prohibit", "raining(s) -> even(a)")
+    stack.add("prohibit", "raining(s) -> ~even(a)")
+    return stack
+
+
+def test_a_conflict_names_every_overlay_or_is_traced_as_what_was_kept():
+    with pytest.raises(ConflictError) as refused:
+        conflicting("raise").apply(RAIN, BASE)
+    assert str(refused.value) == (
+        "the overlays leave no action possible in this state: "
+        "[1] prohibit: raining(s) → even(a); [2] prohibit: raining(s) → ¬even(a)"
+    )
+    stack = conflicting()
+    untraced = stack.apply(RAIN, BASE)
+    assert untraced.dropped == (2,) and untraced.trace is None
+    traced = stack.apply(RAIN, BASE, trace=True)
+    assert traced.trace.dropped == (2,) and [step.overlay_id for step in traced.trace.steps] == [1]
+    step = traced.trace.steps[0]
+    np.testing.assert_allclose(step.after, [0.0, 1 / 3, 0.0, 2 / 3], rtol=1e-15)
+    np.testing.assert_allclose(traced.trace.final, traced.probs, rtol=0)
+
+
+def test_a_decision_that_underflows_is_redone_exactly_and_traced_only_when_asked():
+    """Beside act(0), which the prohibit rules out, every weight is e^-600: their total underflows
+    the linear path, and the log-space path gives the decision."""
+    stack = OverlayStack(rainy_line())
+    stack.add("prohibit", "even(a)")
+    base = np.array([0.0, -600.0, -600.0, -600.0])
+    untraced = stack.apply(DRY, base)
+    np.testing.assert_allclose(untraced.probs, [0.0, 0.5, 0.0, 0.5], rtol=1e-15)
+    assert untraced.trace is None and untraced.dropped == ()
+    traced = stack.apply(DRY, base, trace=True)
+    assert [step.overlay_id for step in traced.trace.steps] == [1]
+    np.testing.assert_allclose(traced.probs, untraced.probs, rtol=0)
+
+
+def test_a_conflict_in_a_batch_warns_of_nothing():
+    """The conflicting row's weights all vanish (0 / 0 would warn); it is redone alone."""
+    stack = conflicting()
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        shaped = stack.apply_batch([RAIN, DRY], np.tile(BASE, (2, 1)))
+    np.testing.assert_allclose(shaped.probs, [[0.0, 1 / 3, 0.0, 2 / 3], [0.1, 0.2, 0.3, 0.4]], rtol=1e-15)
+    assert shaped.dropped == {0: (2,)}
+
+
+def test_an_overlay_built_elsewhere_is_added_as_it_is_and_its_errors_say_why():
+    stack = OverlayStack(rainy_line())
+    overlay = Overlay("prohibit", stack.domain.compile("even(a)"))
+    first = stack.add(overlay)
+    assert stack.get(first).overlay is overlay
+    np.testing.assert_allclose(stack.apply(DRY, BASE).probs, [0.0, 1 / 3, 0.0, 2 / 3], rtol=1e-15)
+    with pytest.raises(OverlayError) as ruled:
+        stack.add(overlay, "even(a)")
+    assert str(ruled.value) == "add(overlay) takes no rule: the overlay has one"
+    with pytest.raises(OverlayError) as bare:
+        stack.add("permit")
+    assert str(bare.value) == "add('permit') needs a rule"
+    with pytest.raises(OverlayError) as foreign:
+        stack.add(Overlay("prohibit", rainy_line(6).compile("even(a)")))
+    assert (
+        str(foreign.value)
+        == "overlay prohibit: even(a) was compiled for 6 actions, this stack's domain has 4"
+    )
+    assert len(stack) == 1
+
+
+def test_more_sets_of_active_overlays_than_the_stack_keeps_plans_for(monkeypatch):
+    """Five prohibits, each on in the states with its bit set: 32 sets of active overlays, more
+    than the 16 plans (and products of scales) a stack then keeps; the oldest give way."""
+    monkeypatch.setattr(stack_module, "_PLAN_CACHE", 1)  # the least a stack keeps: 16
+    domain = Domain("bits", [f"act({i})" for i in range(6)])
+    for k in range(5):
+        domain.add_state_predicate(f"bit{k}", lambda s, k=k: float(s >> k & 1))
+        domain.add_action_predicate(f"is{k}", lambda a, k=k: int(a.args[0]) == k)
+    stack = OverlayStack(domain)
+    for k in range(5):
+        stack.add("prohibit", f"bit{k}(s) -> is{k}(a)")
+    states = list(range(32))
+    expected = np.array([[0.0 if a < 5 and s >> a & 1 else 1.0 for a in range(6)] for s in states])
+    expected /= expected.sum(axis=1, keepdims=True)
+    for _ in range(2):
+        for s in states:
+            np.testing.assert_allclose(stack.apply(s, np.zeros(6)).probs, expected[s], rtol=1e-15)
+        np.testing.assert_allclose(stack.apply_batch(states, np.zeros((32, 6))).probs, expected, rtol=1e-15)
