@@ -817,3 +817,47 @@ def test_a_goal_is_said_by_its_subgoal_not_by_a_thing_of_the_same_key(kitchen_mo
         "The goal: the oatmeal. Right now: I start with the oatmeal. "
         "Next I would get the blueberry from the shelf."
     )
+    assert session.handle("the oatmeal is complete")["reply"] == "OK: the oatmeal is complete."
+
+
+def test_a_subgoal_marked_done_is_what_the_policy_sees_next(kitchen_model):
+    session = kitchen(kitchen_model)
+    session.handle("let's make the oatmeal")
+    assert session.handle("the oatmeal is complete")["reply"] == "OK: the oatmeal is complete."
+    assert session.strategy() == (
+        "The goal: the oatmeal. Not in force at this point: I start with the oatmeal. "
+        "Next I would get the coco puffs from the shelf."
+    )
+
+
+def test_a_task_whose_words_name_subgoals_it_does_not_have_marks_none_done(kitchen_model):
+    import dataclasses
+
+    from tmo.kitchen.task import DQNPolicy
+    from tmo.kitchen.task import task as kitchen_task
+    from tmo.session.session import Session
+
+    session = Session(dataclasses.replace(kitchen_task, goals=None), DQNPolicy(kitchen_model), preference=7)
+    assert session.handle("the oatmeal is complete")["reply"] == "This task has no parts to mark as done."
+
+
+def test_a_typed_correction_is_the_step_the_task_takes_next(kitchen_model):
+    session = kitchen(kitchen_model)
+    assert session.handle("you get the milk")["reply"] == "OK: next, I get the milk from the shelf."
+    step = session.handle("step")["actions"][0]
+    assert (step["action"], step["forced"], step["judgement"], step["robot_says"]) == (
+        "gather(milk)",
+        True,
+        "correct",
+        "I get the milk from the shelf.",
+    )
+
+
+def test_the_decision_view_of_many_actions_breaks_ties_by_their_order(kitchen_model):
+    session = kitchen(kitchen_model)
+    rows = session.decision_view()
+    shaped, _, _ = session.decide()
+    base = shaped.base_probs
+    assert len(rows) == 79 and sum(b == 0.0 for b in base) == 57  # the infeasible, all tied
+    by_base = sorted(range(len(base)), key=lambda i: (-base[i], i))
+    assert [r["action"] for r in rows] == [session.names[i] for i in by_base]
