@@ -242,6 +242,18 @@ ROLES_AS_SAID = [
     ("kitchen", "once the cereal is done you do all the rest", apply("transfer: cereal_done(s) → alternative(a1, a2) ∧ do(a1)")),
 ]  # fmt: skip
 
+# self-corrections as speech says them: two markers in a row are one ("no wait, I mean"), "no
+# actually" marks one, the thing then the whole clause again, a "none" said again at the end
+SELF_CORRECTIONS_SPOKEN = [
+    ("kitchen", "skip the strawberries no wait i mean the blueberries skip the blueberries", apply("prohibit: uses_blueberry(a)")),
+    ("kitchen", "no salt no wait i mean no sugar", apply("prohibit: sweet(a)")),
+    ("kitchen", "no milk no wait no dairy at all none", apply("prohibit: dairy(a)")),
+    ("kitchen", "no nuts at all, none", apply("prohibit: uses_peanutbutter(a)")),
+    ("kitchen", "something sweet no actually nothing sweet no hang on", ask(["prohibit: sweet(a)"], ["permit: making_sweet(a)"])),
+    ("taxi", "stay out of the top row no actually go in the top row", ask()),
+    ("taxi", "don't go north no actually don't go south", apply("prohibit: south(a)")),
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -260,6 +272,7 @@ BATTERIES = (
     + VOCATIVE_AT_THE_END
     + WHY_TOLD
     + ROLES_AS_SAID
+    + SELF_CORRECTIONS_SPOKEN
 )
 
 

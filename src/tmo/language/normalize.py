@@ -92,7 +92,7 @@ def normalize(
         w
         for i, w in enumerate(words)
         if w not in ANYWHERE_FILLER
-        or (w == "actually" and i >= 2 and words[i - 1] == "," and i + 1 < len(words))
+        or (w == "actually" and i >= 2 and words[i - 1] in (",", "no") and i + 1 < len(words))
     ]
     while len(words) > 1 and words[0] in LEADING_FILLER | BREAKS:
         words.pop(0)

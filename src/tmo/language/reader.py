@@ -263,10 +263,19 @@ class Reader:
         k = next((k for k, t in enumerate(tokens) if "MEANT" in t.classes), None)
         if k is None:
             return [tokens]
+        while k + 1 < len(tokens) and "MEANT" in tokens[k + 1].classes:  # "no wait, I mean …": one marker
+            tokens = [*tokens[: k + 1], *tokens[k + 2 :]]
         before, after = _trimmed(tokens[:k]), _trimmed(tokens[k + 1 :])
         rest = _trimmed([*tokens[:k], *tokens[k + 1 :]])
         if not _contentful(before) or not _contentful(after):
             return self._self_corrected(rest)
+        if (
+            len(after) > 2
+            and after[0].concepts
+            and _contentful(after[1:])
+            and any(t.text == after[0].text for t in after[2:])
+        ):
+            after = after[1:]  # "… I mean the east, avoid the east": the thing, then said whole
         head = after[0]
         cut = next((i for i in range(len(before) - 1, -1, -1) if _parallel(before[i], head)), None)
         said = [[*before[:cut], *after]] if cut is not None else []
@@ -398,6 +407,13 @@ class Reader:
         ]
         out = _without_scope(out)
         out = _determiners_dropped(out)
+        while (  # "no sugar at all, none": a "none" or "no" said again at the end is emphasis
+            len(out) > 2
+            and out[-1].text in ("none", "no")
+            and any("NEG" in t.classes for t in out[:-1])
+            and out[-2].classes & {"NAME", "COMMA"}
+        ):
+            out.pop()
         while out and (
             out[-1].classes <= {"COMMA", "SEMI", "AND"}  # "…, as well"
             or (out[-1].text == "too" and len(out) > 1 and out[-2].concepts)  # "no salt too": also
