@@ -44,6 +44,25 @@ class Typed:
         return False
 
 
+class Terminal:
+    """Standard input that is a terminal: the lines typed, read as text (bytes: a line that is
+    not UTF-8, which the terminal's decoding refuses)."""
+
+    def __init__(self, *lines: str | bytes):
+        self.lines = list(lines)
+
+    def isatty(self) -> bool:
+        return True
+
+    def readline(self) -> str:
+        if not self.lines:
+            return ""
+        line = self.lines.pop(0)
+        if isinstance(line, bytes):
+            raise UnicodeDecodeError("utf-8", line, 0, 1, "invalid start byte")
+        return line + "\n"
+
+
 # -- what the person sees ----------------------------------------------------------------------
 
 
@@ -369,14 +388,43 @@ def test_the_terminal_loop_ends_with_the_input_or_the_episode(monkeypatch):
         assert fresh.steps == (1 if word == "?" else 0), word
 
 
-def test_the_table_lists_the_candidates_and_the_rules():
+def test_the_terminal_loop_on_a_terminal_prompts_for_each_line(monkeypatch):
+    session = taxi()
+    monkeypatch.setattr(sys, "stdin", Terminal("don't go east", b"\xff", "", "quit"))
+    console = recorder()
+    terminal.converse(session, console, "HELP", terminal.report, terminal.show)
+    prompted = [line for line in console.export_text().splitlines() if line.startswith("you>")]
+    assert prompted == [
+        "you> robot: OK. From now on I never go east.",
+        "you> That line is not UTF-8 text; please type it again.",
+        "you>   step 1: I go south.  reward -1  south",  # Enter, after the line it could not read
+        "you> ",  # quit
+    ]
+    assert session.steps == 1 and len(session.groups) == 1
+
+
+def test_help_and_a_question_mark_show_the_help_and_do_nothing(monkeypatch):
+    session = taxi()
+    monkeypatch.setattr(sys, "stdin", Typed(b"?\nhelp\nquit\n"))
+    console = recorder()
+    terminal.converse(session, console, "HELP", terminal.report, terminal.show)
+    assert console.export_text().splitlines().count("HELP") == 3 and session.events == []
+
+
+def test_the_state_is_printed_as_it_is_not_highlighted():
+    session = taxi()
+    console = Console(record=True, width=120, color_system="standard", force_terminal=True)
+    terminal.show(session, console)
+    lines = console.export_text(styles=True).splitlines()
+    assert lines[:7] == [f"  {line}" for line in session.describe_state()] + ["  steps: 0, reward: 0"]
+
     session = taxi()
     session.handle("don't go east")
     console = recorder()
     terminal.show(session, console)
     lines = console.export_text().splitlines()
     assert lines[:7] == [f"  {line}" for line in session.describe_state()] + ["  steps: 0, reward: 0"]
-    assert lines[7].strip() == "next decision"
+    assert lines[7] == "next decision".ljust(len(lines[8]))  # the title over the table's left edge
     table = [[cell.strip() for cell in line.split("│")[1:4]] for line in lines if line.startswith("│")]
     assert table == [
         ["go south", "0.01", "1.00"],
@@ -473,10 +521,12 @@ def test_a_models_digest_covers_its_bytes_and_its_files_names(tmp_path):
     (folder / "sub" / "c.bin").write_bytes(b"twO")
     changed = terminal.model_digest(folder)
     assert changed != digest
-    single = tmp_path / "m.npy"
-    single.write_bytes(b"one")
     import hashlib
 
+    files = b"a.bin" + b"one" + b"sub/c.bin" + b"twO"  # each file by its path in the folder
+    assert changed == hashlib.sha256(files).hexdigest()
+    single = tmp_path / "m.npy"
+    single.write_bytes(b"one")
     assert terminal.model_digest(single) == hashlib.sha256(b"m.npy" + b"one").hexdigest()
 
 
@@ -783,7 +833,22 @@ def test_a_why_not_says_first_what_the_person_corrected(kitchen_model):
     assert session.handle("step")["actions"][0]["forced"] is True  # the correction, taken next
 
 
-def test_a_correction_is_confirmed_in_the_words_the_task_says_it_with(monkeypatch):
+def test_the_terminal_shows_the_persons_status_and_ends_with_their_errors(kitchen_model, monkeypatch):
+    session = kitchen(kitchen_model)
+    session.handle("let's make the oatmeal")
+    session.handle("step")  # judged wrong: the person's correction is next
+    console = recorder()
+    terminal.show(session, console)
+    lines = console.export_text().splitlines()
+    assert lines[0] == "next decision — next: the person's correction, gather(milk)".ljust(len(lines[1]))
+    assert lines[-1] == "  1. I start with the oatmeal  permit: no_completed_dish(s) → making_oatmeal(a)"
+    monkeypatch.setattr(sys, "stdin", Typed(b"quit\n"))
+    console = recorder()
+    terminal.interactive(session, console)
+    assert console.export_text().splitlines()[-1] == (
+        "Done: 1 steps, reward -0.5, errors {'wrong': 1, 'wrong_support': 0}, complete: False"
+    )
+
     import dataclasses
 
     import tmo.session.terminal as term
