@@ -418,6 +418,8 @@ def test_the_state_is_printed_as_it_is_not_highlighted():
     lines = console.export_text(styles=True).splitlines()
     assert lines[:7] == [f"  {line}" for line in session.describe_state()] + ["  steps: 0, reward: 0"]
 
+
+def test_the_table_lists_the_candidates_and_the_rules():
     session = taxi()
     session.handle("don't go east")
     console = recorder()
@@ -849,6 +851,8 @@ def test_the_terminal_shows_the_persons_status_and_ends_with_their_errors(kitche
         "Done: 1 steps, reward -0.5, errors {'wrong': 1, 'wrong_support': 0}, complete: False"
     )
 
+
+def test_a_correction_is_confirmed_in_the_words_the_task_says_it_with(monkeypatch):
     import dataclasses
 
     import tmo.session.terminal as term
