@@ -254,6 +254,18 @@ SELF_CORRECTIONS_SPOKEN = [
     ("taxi", "don't go north no actually don't go south", apply("prohibit: south(a)")),
 ]  # fmt: skip
 
+# "only" right before a "no" is a "but"; an exception said again as fine; one wish said in two
+# phrases ("we'll go with"); "start with that" after the thing
+MORE_FORMS_P4 = [
+    ("kitchen", "I'm grand with anything, only no eggs, I can't stick them.", apply("prohibit: uses_egg(a)")),
+    ("kitchen", "anything is fine, only no salt", apply("prohibit: uses_salt(a)")),
+    ("kitchen", "so no fruit except uh strawberries strawberries are fine", apply("prohibit: fruity(a) ∧ ¬uses_strawberry(a)")),
+    ("kitchen", "nothing sweet except bananas, bananas are fine", apply("prohibit: sweet(a) ∧ ¬uses_banana(a)")),
+    ("kitchen", "i think we'll go with cereal today yeah start with that", apply("permit: no_completed_dish(s) → making_cereal(a)")),
+    ("kitchen", "we'll go with the porridge", apply("permit: no_completed_dish(s) → making_oatmeal(a)")),
+    ("kitchen", "don't only use the oats", ask()),  # "only" after a negation stays two readings
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -273,6 +285,7 @@ BATTERIES = (
     + WHY_TOLD
     + ROLES_AS_SAID
     + SELF_CORRECTIONS_SPOKEN
+    + MORE_FORMS_P4
 )
 
 

@@ -399,6 +399,20 @@ class Reader:
             for k, t in enumerate(out)
             if not (t.text == "so" and k and (k + 1 == len(out) or out[k + 1].classes <= {"COMMA", "SEMI"}))
         ]
+        out = [  # "we'll go with the first one": one wish of ours, said in two phrases
+            t
+            for k, t in enumerate(out)
+            if not (t.classes == {"US"} and k + 1 < len(out) and out[k + 1].classes == {"US"})
+        ]
+        out = [  # "I'm fine with anything, only no eggs": an "only" right before a "no" is a "but"
+            Tagged(frozenset({"BUT"}), t.text, pause=t.pause)
+            if t.classes == {"ONLY"}
+            and k
+            and k + 1 < len(out)
+            and out[k + 1].text in ("no", "not", "nothing")
+            else t
+            for k, t in enumerate(out)
+        ]
         out = _without_set_off_fillers(out)
         out = [  # "make sure you always …": one "always", said twice
             t
@@ -1102,7 +1116,20 @@ _CLAUSE_OPENERS = frozenset(
 
 
 _TAKING_OBJECTS = frozenset(
-    {"AVOID", "KEEP_OUT", "ENTER", "MAKE", "USE", "KEEP", "LEAVE", "STOP", "DISLIKE", "WANT", "FORGET"}
+    {
+        "AVOID",
+        "KEEP_OUT",
+        "ENTER",
+        "MAKE",
+        "USE",
+        "KEEP",
+        "LEAVE",
+        "STOP",
+        "DISLIKE",
+        "WANT",
+        "FORGET",
+        "FIRST",
+    }
 )
 
 

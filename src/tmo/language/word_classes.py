@@ -164,7 +164,7 @@ CLASSES: dict[str, tuple[str, ...]] = {
                    "whatever is left", "the rest of it", "it all", "all the steps", "every step",
                    "all the cooking", "the whole thing", "the lot", "all", "rest", "what to do",
                    "what to do next", "how to do it", "how to do everything"),
-    "US": ("let us", "we will", "we should", "we are having", "shall we", "could we", "can we",
+    "US": ("let us", "we will", "we should", "rustle us up", "rustle up", "we are having", "shall we", "could we", "can we",
            "we can", "we are going to", "we will have", "we are", "lets", "let us have", "let us go for",
            "let us do", "we want", "we would like", "go for", "let us go with", "go with", "can i have", "i will have", "i will go for", "i will go with", "i think i will have",
            "could i have", "can i get", "could i get", "may i have", "can we have", "could we have"),
