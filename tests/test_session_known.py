@@ -684,6 +684,14 @@ def test_the_answers_name_the_rules_by_number_and_reading():
     )
 
 
+def test_a_rule_of_two_overlays_is_one_rule_with_both():
+    session = taxi()
+    session.handle("don't go east and don't go west")
+    assert session.handle("what are the rules?")["reply"] == (
+        "Rule 1: I never go east; I never go west (prohibit: east(a); prohibit: west(a))."
+    )
+
+
 def test_the_actions_a_why_not_asks_about():
     session = taxi()
     session.handle("go south")
@@ -850,6 +858,26 @@ def test_the_terminal_shows_the_persons_status_and_ends_with_their_errors(kitche
     assert console.export_text().splitlines()[-1] == (
         "Done: 1 steps, reward -0.5, errors {'wrong': 1, 'wrong_support': 0}, complete: False"
     )
+
+
+def test_what_the_console_shows_of_the_person_while_the_episode_runs_and_once_it_is_over(kitchen_model):
+    import dataclasses
+
+    from tmo.kitchen.task import DQNPolicy
+    from tmo.kitchen.task import task as kitchen_task
+    from tmo.session.session import Session
+
+    short = dataclasses.replace(kitchen_task, max_steps=2)
+    session = Session(short, DQNPolicy(kitchen_model), preference=7)
+    fields = {"title", "lines", "status", "meal", "goal", "kitchen", "dishes_done", "errors"}
+    fields.add("pending_correction")
+    shown = session.shown()
+    assert set(shown) == fields and shown["status"] == ""  # the person's words for the end are no field
+    assert shown["lines"] == session.person.shown(session.env)["lines"]
+    session.handle("run 2")
+    shown = session.shown()
+    assert session.finished and set(shown) == fields
+    assert shown["status"] == "the meal is done"  # the person's words for the end, not the session's
 
 
 def test_a_correction_is_confirmed_in_the_words_the_task_says_it_with(monkeypatch):
