@@ -135,6 +135,13 @@ def test_the_candidates_are_the_likeliest_with_the_rules_and_without():
     assert len(session.candidates(6)) == 6
 
 
+def test_with_no_rules_the_candidates_are_the_policys_likeliest_alone():
+    session = taxi()
+    shaped, _, _ = session.decide()
+    east = float(shaped.base_probs[2])
+    assert session.candidates(1) == [{"action": "east", "said": "go east", "base": east, "shaped": east}]
+
+
 def test_what_the_console_shows_of_taxi():
     session = taxi()
     assert session.shown() == {
@@ -878,6 +885,18 @@ def test_what_the_console_shows_of_the_person_while_the_episode_runs_and_once_it
     shown = session.shown()
     assert session.finished and set(shown) == fields
     assert shown["status"] == "the meal is done"  # the person's words for the end, not the session's
+
+
+def test_the_candidates_of_many_actions_break_ties_by_their_order(kitchen_model):
+    session = kitchen(kitchen_model)
+    session.handle("don't use anything with dairy")
+    shaped, _, _ = session.decide()
+
+    def likeliest(p, k):
+        return sorted(range(len(p)), key=lambda i: (-p[i], i))[:k]
+
+    expected = list(dict.fromkeys(likeliest(shaped.probs, 30) + likeliest(shaped.base_probs, 30)))
+    assert [c["action"] for c in session.candidates(30)] == [session.names[i] for i in expected]
 
 
 def test_a_correction_is_confirmed_in_the_words_the_task_says_it_with(monkeypatch):
