@@ -428,21 +428,27 @@ def test_the_state_is_printed_as_it_is_not_highlighted():
 
 def test_the_table_lists_the_candidates_and_the_rules():
     session = taxi()
-    session.handle("don't go east")
+    console = recorder()
+    terminal.show(session, console)
+    assert console.export_text().splitlines()[-1] == "  no rules"
+    session.handle("don't go east and don't go west")
     console = recorder()
     terminal.show(session, console)
     lines = console.export_text().splitlines()
     assert lines[:7] == [f"  {line}" for line in session.describe_state()] + ["  steps: 0, reward: 0"]
-    assert lines[7] == "next decision".ljust(len(lines[8]))  # the title over the table's left edge
-    table = [[cell.strip() for cell in line.split("│")[1:4]] for line in lines if line.startswith("│")]
-    assert table == [
-        ["go south", "0.01", "1.00"],
-        ["go north", "0.00", "0.00"],
-        ["go east", "0.99", "0.00"],
-        ["go west", "0.00", "0.00"],
-        ["pick the passenger up", "0.00", "0.00"],
+    assert lines[7:] == [
+        "next decision                                         ",  # over the table's left edge
+        "┏━━━━━━━━━━━━━━━━━━━━━━━┳━━━━━━━━━━━┳━━━━━━━━━━━━━━━━┓",
+        "┃ action                ┃ my policy ┃ with the rules ┃",
+        "┡━━━━━━━━━━━━━━━━━━━━━━━╇━━━━━━━━━━━╇━━━━━━━━━━━━━━━━┩",
+        "│ go south              │      0.01 │           1.00 │",
+        "│ go north              │      0.00 │           0.00 │",
+        "│ go east               │      0.99 │           0.00 │",
+        "│ go west               │      0.00 │           0.00 │",
+        "│ pick the passenger up │      0.00 │           0.00 │",
+        "└───────────────────────┴───────────┴────────────────┘",
+        "  1. I never go east; I never go west  prohibit: east(a) | prohibit: west(a)",
     ]
-    assert lines[-1] == "  1. I never go east  prohibit: east(a)"
     session.handle("run 300")
     console = recorder()
     terminal.show(session, console)
