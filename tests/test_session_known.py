@@ -646,6 +646,29 @@ def test_resume_refuses_a_model_changed_since_and_rebuilds_rules_from_the_header
     assert str(changed.value) == f"cannot resume {path}: the model at {model.resolve()} has changed since"
 
 
+def test_a_resumed_session_acts_with_the_journals_own_model(tmp_path):
+    from tmo.examples.taxi import load_policy
+
+    model = tmp_path / "q.npy"
+    np.save(model, -load_policy().table)  # a policy of its own: not the default's choices
+    path = tmp_path / "taxi.jsonl"
+    session = terminal.start(TAXI, str(model), 3, path)
+    assert [a["action"] for a in session.handle("run 3")["actions"]] == ["south", "north", "south"]
+    session.journal.close()
+    assert terminal.resume(path, spec=TAXI).transcript() == session.transcript()
+
+
+def test_a_resumed_session_has_the_journals_backend_and_proposes_rules_as_it_did(tmp_path):
+    path = tmp_path / "taxi.jsonl"
+    session = taxi(journal=path, backend="prolog", suggest=True)
+    for line in ("go south", "go south", "step", "yes", "step"):  # a rule proposed and accepted
+        session.handle(line)
+    session.journal.close()
+    resumed = terminal.resume(path, spec=TAXI)
+    assert resumed.stack.backend == "prolog" and resumed.transcript() == session.transcript()
+    assert [r["rules"] for r in resumed.rules()] == [["prohibit: in_top_row(s) → east(a)"]]
+
+
 # -- questions and corrections -----------------------------------------------------------------
 
 
