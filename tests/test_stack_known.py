@@ -389,3 +389,21 @@ def test_more_sets_of_active_overlays_than_the_stack_keeps_plans_for(monkeypatch
         for s in states:
             np.testing.assert_allclose(stack.apply(s, np.zeros(6)).probs, expected[s], rtol=1e-15)
         np.testing.assert_allclose(stack.apply_batch(states, np.zeros((32, 6))).probs, expected, rtol=1e-15)
+
+
+def test_a_decision_takes_its_mask_as_a_list_or_0_and_1_integers_too():
+    stack = OverlayStack(rainy_line())
+    stack.add("transfer", GIVE)
+    mask = [True, True, False, True]
+    for given in (np.array(mask), mask, np.array(mask, dtype=np.int8)):
+        np.testing.assert_allclose(stack.apply(DRY, BASE, given).probs, [0.0, 0.3, 0.3, 0.4], rtol=1e-15)
+
+
+def test_a_backend_that_marks_its_decisions_traces_a_decision_when_asked():
+    backend = DecidingBackend(rainy_line())
+    stack = OverlayStack(backend.domain, backend=backend)
+    stack.add("prohibit", "raining(s) -> even(a)")
+    traced = stack.apply(RAIN, BASE, trace=True)
+    assert backend.decisions == 1 and [step.overlay_id for step in traced.trace.steps] == [1]
+    np.testing.assert_allclose(traced.trace.final, [0.0, 1 / 3, 0.0, 2 / 3], rtol=1e-15)
+    assert stack.apply(DRY, BASE).trace is None and backend.decisions == 2
