@@ -1,10 +1,13 @@
 """The overlay stack's own parts on cases worked by hand: its list of overlays (ids, removal,
 lookup, the errors that name what the stack holds), sampling, the messages of a bad base
-distribution, and line 12's finders on domains too small for the random tests to reach."""
+distribution, line 12's finders on domains too small for the random tests to reach, and the
+paths of a decision or a batch the random tests never take (masks as lists or integers, few
+states over many actions, a backend that marks its decisions, conflicts, full plan caches)."""
 
 import warnings
 from collections import deque
 from contextlib import contextmanager
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -407,3 +410,108 @@ def test_a_backend_that_marks_its_decisions_traces_a_decision_when_asked():
     assert backend.decisions == 1 and [step.overlay_id for step in traced.trace.steps] == [1]
     np.testing.assert_allclose(traced.trace.final, [0.0, 1 / 3, 0.0, 2 / 3], rtol=1e-15)
     assert stack.apply(DRY, BASE).trace is None and backend.decisions == 2
+
+
+def test_a_stack_refuses_a_threshold_of_1_or_an_unknown_backend_and_names_its_backend():
+    with pytest.raises(OverlayError) as tau:
+        OverlayStack(rainy_line(), tau=1.0)
+    assert str(tau.value) == "the threshold τ must be in [0, 1), got 1.0"
+    with pytest.raises(OverlayError) as unknown:
+        OverlayStack(rainy_line(), backend="numpy")
+    assert str(unknown.value) == "unknown backend 'numpy'; use 'compiled' or 'prolog'"
+    assert OverlayStack(rainy_line()).backend == "compiled"
+    domain = rainy_line()
+    plain = OverlayStack(domain, backend=SimpleNamespace(compile=lambda rule: domain.compile(rule)))
+    plain.add("prohibit", "raining(s) -> even(a)")  # a compile that is a plain function: no decisions
+    assert plain.backend == "SimpleNamespace"
+    np.testing.assert_allclose(plain.apply(RAIN, BASE).probs, [0.0, 1 / 3, 0.0, 2 / 3], rtol=1e-15)
+
+
+def test_the_prolog_backend_is_named_and_decides_as_the_compiled_one():
+    stack = OverlayStack(rainy_line(), backend="prolog")
+    stack.add("prohibit", "raining(s) -> even(a)")
+    assert stack.backend == "prolog"
+    np.testing.assert_allclose(stack.apply(RAIN, BASE).probs, [0.0, 1 / 3, 0.0, 2 / 3], rtol=1e-15)
+
+
+def test_the_version_grows_with_every_change_of_the_list():
+    stack = OverlayStack(rainy_line())
+    seen = [stack.version]
+    first = stack.add("prohibit", "even(a)")
+    seen.append(stack.version)
+    stack.add("permit", "small(a)")
+    seen.append(stack.version)
+    stack.remove(first)
+    seen.append(stack.version)
+    stack.clear()
+    seen.append(stack.version)
+    assert all(type(v) is int for v in seen) and seen == sorted(set(seen))
+
+
+def test_a_decision_keeps_its_base_and_says_what_acted_and_what_was_dropped():
+    stack = OverlayStack(rainy_line())
+    stack.add("prohibit", "raining(s) -> even(a)")
+    shaped = stack.apply(RAIN, BASE)
+    assert shaped.active == (1,) and shaped.dropped == () and not shaped.conflict
+    assert shaped.log_weights is BASE
+    np.testing.assert_allclose(shaped.base_probs, [0.1, 0.2, 0.3, 0.4], rtol=1e-15)
+    traced = stack.apply(RAIN, BASE, trace=True)
+    assert traced.active == (1,) and type(traced.active) is tuple and traced.dropped == ()
+    np.testing.assert_allclose(traced.trace.base, [0.1, 0.2, 0.3, 0.4], rtol=1e-15)
+    assert traced.trace.dropped == ()
+
+
+def test_log_weights_far_from_0_give_the_distribution_they_give_near_0_and_no_warning():
+    stack = OverlayStack(rainy_line())
+    stack.add("prohibit", "raining(s) -> even(a)")
+    for shift in (400.0, -400.0):
+        with warnings.catch_warnings():
+            warnings.simplefilter("error")
+            shaped = stack.apply(RAIN, BASE + shift)
+        np.testing.assert_allclose(shaped.probs, [0.0, 1 / 3, 0.0, 2 / 3], rtol=1e-14)
+
+
+def test_a_decision_refuses_log_weights_of_the_wrong_shape_or_infinite():
+    stack = OverlayStack(rainy_line())
+    with pytest.raises(PolicyInputError) as short:
+        stack.apply(DRY, np.zeros(3))
+    assert str(short.value) == "log-weights have shape (3,), but the domain 'line' has 4 actions"
+    with pytest.raises(PolicyInputError) as inf:
+        stack.apply(DRY, np.array([0.0, np.inf, 0.0, 0.0]))
+    assert str(inf.value) == "log-weight 1 is inf; log-weights must be finite or -inf"
+
+
+def test_a_traced_decision_obeys_its_mask_as_an_untraced_one():
+    stack = OverlayStack(rainy_line())
+    stack.add("transfer", GIVE)
+    mask = np.array([True, True, False, True])
+    traced = stack.apply(DRY, BASE, mask, trace=True)
+    np.testing.assert_allclose(traced.probs, [0.0, 0.3, 0.3, 0.4], rtol=1e-15)
+    np.testing.assert_allclose(traced.probs, stack.apply(DRY, BASE, mask).probs, rtol=1e-15)
+
+
+def wet_line() -> Domain:
+    """rainy_line with wet(s, a): the even actions are as wet as it is raining."""
+    domain = rainy_line()
+    domain.add_state_action_predicate("wet", lambda s: np.array([s["raining"], 0.0, s["raining"], 0.0]))
+    return domain
+
+
+def test_a_transfer_whose_postcondition_reads_the_state_moves_in_each_state_what_it_says():
+    stack = OverlayStack(wet_line())
+    stack.add("transfer", "pair(a1, a2) & wet(s, a2)")  # the wet even actions give to their pair
+    for state, expected in (
+        (RAIN, [0.0, 0.3, 0.0, 0.7]),
+        (DRY, [0.1, 0.2, 0.3, 0.4]),
+        (RAIN, [0.0, 0.3, 0.0, 0.7]),
+    ):
+        np.testing.assert_allclose(stack.apply(state, BASE).probs, expected, rtol=1e-15)
+
+
+def test_a_permit_and_a_prohibit_whose_postconditions_read_the_state_scale_by_it():
+    prohibit, permit = OverlayStack(wet_line()), OverlayStack(wet_line())
+    prohibit.add("prohibit", "wet(s, a)")
+    permit.add("permit", "wet(s, a)")
+    np.testing.assert_allclose(prohibit.apply(RAIN, BASE).probs, [0.0, 1 / 3, 0.0, 2 / 3], rtol=1e-15)
+    np.testing.assert_allclose(prohibit.apply(DRY, BASE).probs, [0.1, 0.2, 0.3, 0.4], rtol=1e-15)
+    np.testing.assert_allclose(permit.apply(RAIN, BASE).probs, [0.25, 0.0, 0.75, 0.0], rtol=1e-15)
