@@ -506,6 +506,8 @@ def test_a_script_skips_blanks_and_comments_and_hears_recordings(tmp_path):
         terminal.run_script(taxi(), ["@take.wav"])
     assert str(refused.value) == "the script line '@take.wav' is a recording; hearing it needs --listen"
     assert terminal.run_script(taxi(), ["step"])["steps"] == 1  # no one told of the events
+    terminal.run_script(session, ["@next.wav"], hear=hear)
+    assert heard == ["take.wav", "next.wav"]
 
 
 def test_a_script_that_is_not_utf8_is_refused_naming_its_line(tmp_path):
@@ -594,6 +596,7 @@ def test_a_journal_header_holds_the_settings_and_resumes_with_its_defaults(tmp_p
     assert (
         terminal.resume(journal_with(tmp_path, "spec", task=TAXI), spec=TAXI).seed == 3
     )  # named by its spec
+    assert terminal.resume(journal_with(tmp_path, "zero", seed=0), spec=TAXI).seed == 0
 
 
 @pytest.mark.parametrize(
@@ -615,6 +618,7 @@ def test_a_journal_header_holds_the_settings_and_resumes_with_its_defaults(tmp_p
         ({"model": "m.npy"}, "the header names a model without its digest, or a digest without a model"),
         ({"model_sha256": "00"}, "the header names a model without its digest, or a digest without a model"),
         ({"model": 5, "model_sha256": "00"}, "the header's 'model' is 5; expected text"),
+        ({"model": "m.npy", "model_sha256": 5}, "the header's 'model_sha256' is 5; expected text"),
     ],
 )  # fmt: skip
 def test_a_damaged_journal_header_is_refused_naming_the_field(tmp_path, changes, says):
@@ -667,6 +671,42 @@ def test_a_resumed_session_has_the_journals_backend_and_proposes_rules_as_it_did
     resumed = terminal.resume(path, spec=TAXI)
     assert resumed.stack.backend == "prolog" and resumed.transcript() == session.transcript()
     assert [r["rules"] for r in resumed.rules()] == [["prohibit: in_top_row(s) → east(a)"]]
+
+
+def test_a_journal_started_with_saved_rules_resumes_with_them(tmp_path):
+    saver = taxi()
+    saver.handle("don't go north")
+    rules = saver.save_rules(tmp_path / "rules.json")
+    path = tmp_path / "taxi.jsonl"
+    session = taxi(journal=path, rules=rules)
+    session.handle("step")
+    session.journal.close()
+    resumed = terminal.resume(path, spec=TAXI)
+    assert resumed.transcript() == session.transcript()
+    assert resumed.rules() == [{"number": 1, "says": "I never go north", "rules": ["prohibit: north(a)"]}]
+    assert resumed.rule_log[0]["source"] == "(saved rules, rule 1)"
+    header, *inputs = path.read_text().splitlines()
+    damaged = json.loads(header)
+    damaged["rules"]["domain"] = 5
+    path.write_text("\n".join([json.dumps(damaged), *inputs]) + "\n")
+    with pytest.raises(JournalError) as bad:
+        terminal.resume(path, spec=TAXI)
+    assert str(bad.value) == f"{path}: the header's rules: {path}'s header: 'domain' is 5"
+
+
+def test_resuming_tells_of_a_cut_off_last_line_and_of_nothing_else(tmp_path):
+    path = journal_with(tmp_path)
+    heard = []
+    terminal.resume(path, heard.append, spec=TAXI)
+    assert heard == []  # an intact journal
+    for size in (60, 61):  # 60 characters are quoted whole; of more, the first 60 and "…"
+        cut = ('{"type": "input", "text": "' + "x" * 60)[:size]
+        with path.open("a") as journal:
+            journal.write(cut)  # a line cut off mid-write: dropped, and said so
+        terminal.resume(path, heard.append, spec=TAXI)
+        told = repr(cut) if size == 60 else repr(cut[:60]) + "…"
+        assert heard == ["the journal's last line was cut off mid-write and is dropped: " + told]
+        heard.clear()
 
 
 # -- questions and corrections -----------------------------------------------------------------
@@ -726,6 +766,18 @@ def test_a_rule_of_two_overlays_is_one_rule_with_both():
     assert session.handle("what are the rules?")["reply"] == (
         "Rule 1: I never go east; I never go west (prohibit: east(a); prohibit: west(a))."
     )
+
+
+def test_a_rule_is_named_by_its_number_or_what_it_is_about_among_those_in_force():
+    session = taxi()
+    session.handle("don't go east")
+    session.handle("don't go east when carrying the passenger")
+    assert session.handle("forget rule 3")["reply"] == "There is no rule 3; the rules in force are 1, 2."
+    assert session.handle("forget the rule about east")["reply"] == (
+        "Several rules are about east: which one? rule 1: I never go east; "
+        "rule 2: I never go east when with the passenger"
+    )
+    assert len(session.groups) == 2
 
 
 def test_the_actions_a_why_not_asks_about():
@@ -926,6 +978,14 @@ def test_the_candidates_of_many_actions_break_ties_by_their_order(kitchen_model)
 
     expected = list(dict.fromkeys(likeliest(shaped.probs, 30) + likeliest(shaped.base_probs, 30)))
     assert [c["action"] for c in session.candidates(30)] == [session.names[i] for i in expected]
+
+
+def test_a_subgoal_named_by_its_role_is_the_one_the_goal_has(kitchen_model):
+    session = kitchen(kitchen_model)
+    session.handle("first let's make the oatmeal and then the pastry")
+    assert session.handle("let's start with the main dish")["reply"] == (
+        "OK. From now on I will start with the oatmeal."
+    )
 
 
 def test_a_correction_is_confirmed_in_the_words_the_task_says_it_with(monkeypatch):
