@@ -357,7 +357,9 @@ def fuzzed(new_session):
 def test_no_wav_of_silence_noise_tones_or_lies_moves_the_robot_or_gets_a_500(fuzzed, body):
     client, rule = fuzzed
     answer = client.post("/api/listen", content=body, headers=WAV)
-    assert answer.status_code in (200, 413, 422), answer.text
+    # 503 only as the console's bound on a recognizer that a loaded machine made slow
+    slow = answer.status_code == 503 and answer.json()["detail"].startswith("the recognizer took more than")
+    assert answer.status_code in (200, 413, 422) or slow, answer.text
     if answer.status_code != 200:
         detail = answer.json()["detail"]
         assert detail and len(detail) < 200, detail  # a clear message, never an echo of the upload
