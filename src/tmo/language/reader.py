@@ -18,7 +18,7 @@ from __future__ import annotations
 import re
 from collections.abc import Sequence
 from dataclasses import dataclass, fields, is_dataclass, replace
-from functools import cache
+from functools import cache, lru_cache
 from importlib.resources import files
 from typing import Any
 
@@ -169,7 +169,9 @@ class Reader:
         self.dropped_only = frozenset(w for w in polar if len(w) >= 5 and w.isalpha())
         self.names = frozenset(lexicon.words())
         self.spellings = {**wc.SPELLINGS, **lexicon.spellings}
-        self.inflections = inflections(self.known_words)
+        self.inflections = _shared_inflections(
+            frozenset(self.known_words)
+        )  # one per vocabulary, not per session
         # a form of a one-word phrase that is itself only part of longer ones ("goes", of "goes after")
         single = {p for p in self.table if " " not in p}
         self.base_forms = {form: base for form, base in inflections(single).items() if form not in single}
@@ -2188,6 +2190,13 @@ def directive_parser() -> EarleyParser:
     classes = sorted(_CLASS_NAMES_UPPER)
     generated = "\n".join(f"{c.lower()}: {c}" for c in classes) + "\n%declare " + " ".join(classes) + "\n"
     return EarleyParser(grammar + "\n" + generated, cap=MAX_PARSES)
+
+
+@lru_cache(maxsize=16)
+def _shared_inflections(words: frozenset[str]) -> dict[str, str]:
+    """The inflected forms of a vocabulary, computed once and shared by every reader of it (a
+    console builds a reader per session: the same few thousand forms each time). Read only."""
+    return inflections(set(words))
 
 
 _NoReading = NoMeaning  # this derivation means nothing in the task (a thing where an action is needed, …)
