@@ -196,6 +196,12 @@ def test_the_strategy_lists_several_rules_acting_and_several_not():
     )
 
 
+def test_a_run_of_no_steps_does_nothing_and_says_nothing():
+    session = taxi()
+    assert session.handle("run 0") == {"input": "run 0", "actions": [], "reply": ""}
+    assert session.steps == 0 and not session.finished
+
+
 def test_a_step_records_what_was_done_and_why():
     session = taxi()
     session.handle("don't go east")
@@ -834,6 +840,23 @@ def test_a_rule_proposed_and_refused_is_not_asked_again():
     )
 
 
+def test_a_rule_in_force_is_not_proposed_again():
+    session = taxi(suggest=True, use_overlays=False)  # noted, not applied: the robot still goes east
+    session.handle("don't go east when you are in the top row")
+    session.handle("go south"), session.handle("go south")
+    assert (
+        session.handle("step")["reply"]
+        == "You moved me away from go east twice. Shall I stop using go east? (yes/no)"
+    )
+
+
+def test_a_step_judged_wrong_with_no_correction_is_no_evidence_either_way():
+    session = taxi(suggest=True)  # (the kitchen drops a correction when the meal spoils)
+    assert session._learn(session._state(), 2, {"judgement": "wrong", "correction": None}) is None
+    session._learn(session._state(), 0, {"judgement": "correct", "correction": None})
+    assert [(c.taken, c.wanted) for c in session.suggester.cases] == [(0, None)]
+
+
 def test_a_correction_is_the_next_step_when_it_can_be_taken():
     session = taxi()
     ask = lambda q: session.handle(q)["reply"]  # noqa: E731
@@ -986,6 +1009,26 @@ def test_a_subgoal_named_by_its_role_is_the_one_the_goal_has(kitchen_model):
     assert session.handle("let's start with the main dish")["reply"] == (
         "OK. From now on I will start with the oatmeal."
     )
+
+
+def test_the_persons_corrections_and_the_steps_they_accept_are_the_evidence_for_a_rule(kitchen_model):
+    session = kitchen(kitchen_model, suggest=True)
+    session.handle("let's make the oatmeal")
+    assert [session.handle("step")["reply"] for _ in range(4)] == [
+        "",
+        "",
+        "",
+        "You moved me to anything non-vegan twice. Shall I only use anything non-vegan when 0 of the "
+        "meal's dishes are done? (yes/no)",
+    ]
+    # wrong, corrected, the correction accepted; again: (taken, wanted), wanted None where accepted
+    names = [(session.names[c.taken], c.wanted and session.names[c.wanted]) for c in session.suggester.cases]
+    assert names == [
+        ("gather(blueberry)", "gather(milk)"),
+        ("gather(milk)", None),
+        ("gather(mixingspoon)", "pour(milk, pan, say)"),
+        ("pour(milk, pan, say)", None),
+    ]
 
 
 def test_a_correction_is_confirmed_in_the_words_the_task_says_it_with(monkeypatch):
