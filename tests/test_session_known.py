@@ -117,6 +117,60 @@ def test_a_rule_whose_layers_are_apart_shows_once_where_it_last_acted():
     assert west["layers"] == [{"rule": 2, "p": 0.0}, {"rule": 1, "p": 0.0}] and west["layers_hidden"] == 0
 
 
+def test_a_session_made_with_its_defaults_and_with_its_options():
+    from tmo.session.session import Session
+
+    task = terminal._task(TAXI)
+    policy = terminal._policy(task, None)
+    plain = Session(task, policy)
+    assert plain.transcript()["seed"] == 0 and plain.suggester is None
+    assert plain.stack.transfer_mode.value == "replace"
+    sharp = Session(task, policy, seed=3, temperature=0.5)  # Q-values over 0.5: east's share grows
+    assert sharp.decide()[0].base_probs[2] > Session(task, policy, seed=3).decide()[0].base_probs[2]
+    eager = Session(task, policy, seed=3, suggest=True, min_evidence=1)
+    eager.handle("go south")
+    assert eager.handle("step")["reply"].startswith("You moved me away from go east 1 times. ")
+
+
+def test_a_task_may_say_what_state_its_rules_read():
+    import dataclasses
+
+    from tmo.session.session import Session
+
+    task = terminal._task(TAXI)
+    # the rules read the state a row below the taxi's (both arguments used)
+    below = dataclasses.replace(
+        task, state_of=lambda env, obs: int(obs) + 100 if env.unwrapped.s == obs else -1
+    )
+    for rules_read, went in ((task, "south"), (below, "east")):
+        session = Session(rules_read, terminal._policy(task, None), seed=3)
+        session.handle("don't go east when you are in the top row")
+        assert session.handle("step")["actions"][0]["action"] == went
+
+
+def test_a_rule_that_changes_nothing_did_not_act():
+    session = taxi()
+    session.handle("don't go north")  # north is impossible in the top row already
+    session.handle("don't go east")
+    assert session.handle("step")["actions"][0]["active_rules"] == [2]
+
+
+def test_a_phrase_is_bare_without_its_i_and_full_stop():
+    from tmo.session.session import _bare
+
+    assert [
+        _bare(p) for p in ("I push left.", "i push left", "  go north.  ", "I", "fix box X.", "go I")
+    ] == [
+        "push left",
+        "push left",
+        "go north",
+        "I",
+        "fix box X",
+        "go I",
+    ]
+    assert _bare("I take the stairs up") == "take the stairs up" and _bare("I wait.") == "wait"
+
+
 def test_the_candidates_are_the_likeliest_with_the_rules_and_without():
     session = taxi()
     session.handle("step")
@@ -675,7 +729,8 @@ def test_a_resumed_session_has_the_journals_backend_and_proposes_rules_as_it_did
         session.handle(line)
     session.journal.close()
     resumed = terminal.resume(path, spec=TAXI)
-    assert resumed.stack.backend == "prolog" and resumed.transcript() == session.transcript()
+    assert session.stack.backend == resumed.stack.backend == "prolog"
+    assert resumed.transcript() == session.transcript()
     assert [r["rules"] for r in resumed.rules()] == [["prohibit: in_top_row(s) → east(a)"]]
 
 
@@ -713,6 +768,27 @@ def test_resuming_tells_of_a_cut_off_last_line_and_of_nothing_else(tmp_path):
         told = repr(cut) if size == 60 else repr(cut[:60]) + "…"
         assert heard == ["the journal's last line was cut off mid-write and is dropped: " + told]
         heard.clear()
+
+
+def test_a_rules_file_that_cannot_be_read_stops_the_start_naming_it(tmp_path):
+    with pytest.raises(SessionError) as missing:
+        taxi(rules=tmp_path / "none.json")
+    assert str(missing.value) == f"no rules file {tmp_path / 'none.json'}"
+
+
+def test_a_default_policy_that_cannot_load_is_named(monkeypatch):
+    import dataclasses
+
+    import tmo.session.terminal as term
+
+    def unloadable(model):
+        raise OSError("no table")
+
+    broken = dataclasses.replace(term._task(TAXI), load_policy=unloadable)
+    monkeypatch.setattr(term, "_task", lambda spec: broken)
+    with pytest.raises(SessionError) as bad:
+        taxi()
+    assert str(bad.value) == "cannot load the taxi policy: no table"
 
 
 # -- questions and corrections -----------------------------------------------------------------
@@ -1029,6 +1105,23 @@ def test_the_persons_corrections_and_the_steps_they_accept_are_the_evidence_for_
         ("gather(mixingspoon)", "pour(milk, pan, say)"),
         ("pour(milk, pan, say)", None),
     ]
+
+
+def test_a_typed_correction_is_all_the_kitchen_can_do_next(kitchen_model):
+    session = kitchen(kitchen_model)
+    session.handle("you get the milk")
+    assert [session.names[i] for i in np.flatnonzero(session.feasible())] == ["gather(milk)"]
+
+
+def test_the_kitchen_env_is_the_one_its_policy_was_made_for_and_asks_nothing_unasked(kitchen_model):
+    from tmo.learning.config import DQNConfig
+    from tmo.learning.protocol import new_model
+
+    short = kitchen(new_model(DQNConfig(goal_conditioned=True, seed=0, test_step_cap=3)))
+    assert len(short.handle("run 10")["actions"]) == 3 and short.finished  # its env's cap, 3
+    session = kitchen(kitchen_model)  # no suggest: the same four steps ask nothing
+    session.handle("let's make the oatmeal")
+    assert [session.handle("step")["reply"] for _ in range(4)] == ["", "", "", ""]
 
 
 def test_a_correction_is_confirmed_in_the_words_the_task_says_it_with(monkeypatch):
