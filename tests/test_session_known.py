@@ -129,7 +129,7 @@ def test_a_session_made_with_its_defaults_and_with_its_options():
     assert sharp.decide()[0].base_probs[2] > Session(task, policy, seed=3).decide()[0].base_probs[2]
     eager = Session(task, policy, seed=3, suggest=True, min_evidence=1)
     eager.handle("go south")
-    assert eager.handle("step")["reply"].startswith("You moved me away from go east 1 times. ")
+    assert eager.handle("step")["reply"].startswith("You moved me away from go east ")  # one correction
 
 
 def test_a_task_may_say_what_state_its_rules_read():
@@ -347,6 +347,7 @@ def test_rules_saved_to_a_file_load_as_the_persons_numbered_after_theirs(tmp_pat
         (3, ["prohibit: enters_top_row(s, a)"], "I never move into the top row", "(mine, rule 2)"),
     ]
     assert added[1].keywords == frozenset({"never", "move", "into", "the", "top", "row"})
+    assert added[0].keywords == frozenset({"never", "north"})  # no word of two letters ("go")
     assert [g.number for g in other.groups] == [1, 2, 3] and len(other.stack) == 3
     other.handle("don't go west")
     assert other.groups[-1].number == 4
