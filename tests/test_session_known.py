@@ -1125,6 +1125,34 @@ def test_the_kitchen_env_is_the_one_its_policy_was_made_for_and_asks_nothing_una
     assert [session.handle("step")["reply"] for _ in range(4)] == ["", "", "", ""]
 
 
+def test_the_next_episode_of_a_task_with_subgoals_keeps_the_goal_its_rules_set(kitchen_model):
+    import dataclasses
+
+    from tmo.kitchen.lexicon import kitchen_words
+    from tmo.kitchen.task import DQNPolicy
+    from tmo.kitchen.task import task as kitchen_task
+    from tmo.session.session import Session
+
+    # the kitchen runs one episode; made episodic, its goal must outlive the episode with its rule
+    words = lambda: dataclasses.replace(kitchen_words(), episodic=True)  # noqa: E731
+    episodic = dataclasses.replace(kitchen_task, lexicon=words)
+
+    def session(seed):
+        made = Session(episodic, DQNPolicy(kitchen_model), seed=seed, preference=7)
+        made.handle("let's make the oatmeal")
+        return made
+
+    ongoing = session(0)
+    ongoing.handle("step")
+    assert ongoing.handle("next episode")["reply"] == "OK: episode 2 begins."
+    assert ongoing.goal == ("oatmeal",)
+    assert ongoing.strategy() == (
+        "The goal: the oatmeal. Right now: I start with the oatmeal. "
+        "Next I would get the blueberry from the shelf."
+    )
+    assert np.array_equal(ongoing.obs, session(1).obs)  # the goal is in what the policy sees
+
+
 def test_a_correction_is_confirmed_in_the_words_the_task_says_it_with(monkeypatch):
     import dataclasses
 

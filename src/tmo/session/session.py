@@ -273,9 +273,10 @@ class Session(Conversation):
         if not self.lexicon.episodic:
             return "This task has no episodes to start again: its session runs one."
         self.episode += 1
+        goal = self.goal  # the goal a rule in force set: `_reset` clears it
         self._reset(self.seed + self.episode - 1)
-        if self.goal:
-            self._set_goal(self.goal)
+        if goal:
+            self._set_goal(goal)
         return f"OK: episode {self.episode} begins."
 
     # -- acting -----------------------------------------------------------------------------------
