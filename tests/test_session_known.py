@@ -1153,6 +1153,19 @@ def test_the_next_episode_of_a_task_with_subgoals_keeps_the_goal_its_rules_set(k
     assert np.array_equal(ongoing.obs, session(1).obs)  # the goal is in what the policy sees
 
 
+def test_a_transfer_loaded_with_its_own_mode_keeps_it(kitchen_model, tmp_path):
+    session = kitchen(kitchen_model)
+    assert session.stack.transfer_mode.value == "replace"
+    data = {"format": "tmo-rules/1", "domain": "kitchen", "n_actions": 79, "rules": [
+        {"number": 1, "kind": "transfer", "rule": "alternative(a1, a2) ∧ say(a1)", "transfer_mode": "move"},
+        {"number": 2, "kind": "transfer", "rule": "alternative(a1, a2) ∧ do(a1)"},
+    ]}  # fmt: skip
+    session.load_rules(data)
+    assert [entry.overlay.mode.value for entry in session.stack.entries] == ["move", "replace"]
+    saved = read_rules(session.save_rules(tmp_path / "rules.json"))
+    assert [r.get("transfer_mode") for r in saved["rules"]] == ["move", None]  # saved as loaded
+
+
 def test_a_correction_is_confirmed_in_the_words_the_task_says_it_with(monkeypatch):
     import dataclasses
 

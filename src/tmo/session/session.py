@@ -139,11 +139,12 @@ class Session(Conversation):
     def _applied_reply(self, meaning: NewOverlays) -> str:
         return meaning.reply + ("" if self.use_overlays else " (overlays are off: noted, not applied)")
 
-    def _add(self, meaning: NewOverlays, text: str) -> RuleGroup:
+    def _add(self, meaning: NewOverlays, text: str, modes: Sequence[str | None] = ()) -> RuleGroup:
+        """`modes`: each overlay's own transfer mode (a rules file's), None for the stack's."""
         ids, rules = [], []
-        for kind, rule in meaning.overlays:
+        for k, (kind, rule) in enumerate(meaning.overlays):
             if self.use_overlays:
-                ids.append(self.stack.add(kind, rule))
+                ids.append(self.stack.add(kind, rule, modes[k] if modes else None))
                 rules.append(str(self.stack.get(ids[-1]).overlay))
             else:
                 rules.append(f"{kind}: {rule}")
@@ -194,7 +195,8 @@ class Session(Conversation):
 
     def load_rules(self, data: dict[str, Any], source: str = "saved rules") -> list[RuleGroup]:
         """Rules saved before (`read_rules`'s contents), added as the person's: one numbered rule
-        per group of the file, with its reading. Checked against the task's domain first, and
+        per group of the file, with its reading (and a transfer with its own transfer mode, where
+        the file gives one). Checked against the task's domain first, and
         compiled all before any is added, so nothing is half-loaded."""
         from tmo.overlays import OverlayStack
         from tmo.overlays.saved import RulesFileError, check_domain
@@ -220,7 +222,8 @@ class Session(Conversation):
                 said,
                 keywords=frozenset(w for w in said.lower().split() if len(w) > 2),
             )
-            added.append(self._add(meaning, f"({source}, rule {number})"))
+            modes = [i.get("transfer_mode") for i in items]  # a transfer's own, as the file says
+            added.append(self._add(meaning, f"({source}, rule {number})", modes))
         return added
 
     def save_rules(self, path: Any) -> Any:
