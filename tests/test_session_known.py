@@ -129,7 +129,10 @@ def test_a_session_made_with_its_defaults_and_with_its_options():
     assert sharp.decide()[0].base_probs[2] > Session(task, policy, seed=3).decide()[0].base_probs[2]
     eager = Session(task, policy, seed=3, suggest=True, min_evidence=1)
     eager.handle("go south")
-    assert eager.handle("step")["reply"].startswith("You moved me away from go east ")  # one correction
+    assert eager.handle("step")["reply"] == (  # after one correction: "once", not "1 times"
+        "You moved me away from go east once. Shall I stop using go east when the taxi is in the top "
+        "row? (yes/no)"
+    )
 
 
 def test_a_task_may_say_what_state_its_rules_read():

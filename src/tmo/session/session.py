@@ -546,7 +546,7 @@ class Session(Conversation):
         return record
 
 
-TIMES = {2: "twice", 3: "three times", 4: "four times", 5: "five times"}
+TIMES = {1: "once", 2: "twice", 3: "three times", 4: "four times", 5: "five times"}
 
 
 def suggestion(candidate: Candidate, lexicon: Any, domain: Any) -> Suggestion:
