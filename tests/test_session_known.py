@@ -1089,6 +1089,10 @@ def test_a_subgoal_named_by_its_role_is_the_one_the_goal_has(kitchen_model):
     assert session.handle("let's start with the main dish")["reply"] == (
         "OK. From now on I will start with the oatmeal."
     )
+    # marked done by its role too: the subgoal the goal has (it had crashed: KeyError done(main))
+    assert session.handle("the main dish is complete")["reply"] == "OK: the oatmeal is complete."
+    fresh = kitchen(kitchen_model)  # no goal says which: not understood, never a crash
+    assert fresh.handle("the main dish is complete")["understood"]["kind"] != "correction"
 
 
 def test_the_persons_corrections_and_the_steps_they_accept_are_the_evidence_for_a_rule(kitchen_model):

@@ -47,8 +47,8 @@ def resolve(lexicon: Lexicon, context: Context, form: Any):
         if isinstance(form, r.StepForm):
             return _step(lexicon, form)
         if isinstance(form, r.DoneForm):
-            subgoal = _pick(form.thing, ("subgoal",))
-            return Correction(completed=subgoal.key)
+            # "the main course is done": whichever of its subgoals the goal has, as for a rule
+            return Correction(completed=_subgoal(lexicon, context, form.thing).key)
     except Unreadable:
         return None
     return None
