@@ -515,3 +515,17 @@ def test_a_permit_and_a_prohibit_whose_postconditions_read_the_state_scale_by_it
     np.testing.assert_allclose(prohibit.apply(RAIN, BASE).probs, [0.0, 1 / 3, 0.0, 2 / 3], rtol=1e-15)
     np.testing.assert_allclose(prohibit.apply(DRY, BASE).probs, [0.1, 0.2, 0.3, 0.4], rtol=1e-15)
     np.testing.assert_allclose(permit.apply(RAIN, BASE).probs, [0.25, 0.0, 0.75, 0.0], rtol=1e-15)
+
+
+@pytest.mark.parametrize("with_transfer", [False, True])
+@pytest.mark.parametrize("size", [3, 5])
+def test_a_single_decision_refuses_a_boolean_mask_of_the_wrong_shape(size, with_transfer):
+    domain = line_domain()
+    domain.add_relation_by_key("all", lambda a: 0)
+    stack = OverlayStack(domain)
+    stack.add("prohibit", "even(a)")
+    if with_transfer:
+        stack.add("transfer", "all(a1, a2) ∧ even(a1)")
+    with pytest.raises(PolicyInputError, match=rf"\({size},\).*\(4,\)|4.*{size}|{size}.*4"):
+        stack.apply({}, np.zeros(4), np.ones(size, bool))
+    assert stack.apply({}, np.zeros(4), np.ones(4, bool)).probs.sum() == pytest.approx(1.0)

@@ -211,7 +211,9 @@ class OverlayStack:
                 f"log-weights have shape {log_weights.shape}, but the domain {self.domain.name!r} has "
                 f"{self._shape[0]} actions"
             )
-        if feasible is not None and (type(feasible) is not np.ndarray or feasible.dtype != bool):
+        if feasible is not None and (
+            type(feasible) is not np.ndarray or feasible.dtype != bool or feasible.shape != self._shape
+        ):
             feasible = checked_mask(feasible, self._shape)  # an int8 mask from Gymnasium, say
         top = log_weights.max()
         if not -math.inf < top < math.inf:  # NaN, +inf, or no feasible action at all
