@@ -409,13 +409,19 @@ def test_console_resets_on_the_prolog_backend_keep_memory_flat():
     model, meal = new_model(DQNConfig(goal_conditioned=True, seed=0)), all_meals()[137]
     app = create_app(lambda: kitchen_session(model, meal, seed=0, backend="prolog"))
     client = TestClient(app, base_url="http://127.0.0.1:8765")
-    for _ in range(20):  # warm up: allocators and caches reach their working size
-        client.post("/api/reset", json={})
+
+    def reset_and_read():
+        assert client.post("/api/reset", json={}).status_code == 200
+        assert client.post("/api/directive", json={"text": "do not use the milk"}).status_code == 200
+
+    # warm up with the loop measured: allocators and caches (the reader's and the stack's among
+    # them) reach their working size — ~19 MB the first time round, flat after ~50
+    for _ in range(50):
+        reset_and_read()
     gc.collect()
     before = _rss_mb()
     for _ in range(300):
-        assert client.post("/api/reset", json={}).status_code == 200
-        assert client.post("/api/directive", json={"text": "do not use the milk"}).status_code == 200
+        reset_and_read()
     gc.collect()
     # Before knowledge bases were freed (and terms built in foreign frames, and one worker
     # thread held the one engine) the same loop grew the process by ~270 MB.
