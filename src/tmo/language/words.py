@@ -143,14 +143,16 @@ def from_phrasebook(book, task: str, action_names: Sequence[str] = ()) -> Lexico
                 )
             )  # fmt: skip
     for key, phrases in book.conditions.items():
-        # "¬carrying": phrases for the predicate not holding ("empty")
+        negated = key.startswith("¬")  # "¬carrying": phrases for the predicate not holding ("empty")
         name = key.removeprefix("¬")
-        holds, opposite = (f"{name}(s)", f"¬{name}(s)")[:: -1 if key.startswith("¬") else 1]
+        holds, opposite = f"{name}(s)", f"¬{name}(s)"
+        if negated:
+            holds, opposite = opposite, holds
         concepts.append(Concept(key, "condition", tuple(phrases), phrases[0], holds=holds))
         # "with a passenger" names the state; "without a passenger" its negation
         without = tuple(f"without {p[5:]}" for p in phrases if p.startswith("with ") and len(p) > 5)
         if without:
-            other = name if key.startswith("¬") else f"¬{name}"
+            other = name if negated else f"¬{name}"
             concepts.append(Concept(other, "condition", without, without[0], holds=opposite))
     for key, phrases in book.regions.items():
         concepts.append(Concept(key, "region", tuple(phrases), phrases[0], enters=f"{key}(s, a)"))
