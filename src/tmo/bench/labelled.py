@@ -2,8 +2,10 @@
 
 Three splits, in src/tmo/bench/sets/: `dev.jsonl`, which the reader may be tuned on;
 `probe.jsonl`, written later by someone else who saw neither the reader nor the other splits,
-measured once as it came and tuned on after; and `heldout.jsonl`, written before the reader was
-changed by someone who never saw it, which it must never be tuned on (its misreadings are not
+measured once as it came and tuned on after; `probe5.jsonl`, 360 more written the same way from
+the contract alone (leaning on second-language, formal, impatient and indirect voices), measured
+once as it came; and `heldout.jsonl`, written before the reader was changed by someone who never
+saw it, which it must never be tuned on (its misreadings are not
 printed; only its counts are). Each sentence is
 read against three rules in force for its task (the contract's "Rules in force for removals").
 
@@ -40,7 +42,7 @@ from tmo.language.meanings import (
     Removal,
 )
 
-SPLITS = ("dev", "probe", "probe2", "probe3", "probe4", "heldout")
+SPLITS = ("dev", "probe", "probe2", "probe3", "probe4", "probe5", "heldout")
 TASKS = ("kitchen", "taxi", "mountaincar")
 EXPECT_FIELDS = {
     "apply": ("rules",),
