@@ -266,6 +266,64 @@ MORE_FORMS_P4 = [
     ("kitchen", "don't only use the oats", ask()),  # "only" after a negation stays two readings
 ]  # fmt: skip
 
+# a clause that says why or despite what, never what: one opened by "even if / even when / even
+# though" (the rule holds either way), by "since" after the rule, or said first and ended by "so",
+# and a clause said of the world after the rule ("they go all mushy"); one with a state, an
+# allowance or a word against a thing it names is still asked
+REASONS_AND_CONCESSIONS = [
+    ("taxi", "stay out of the top row, even if it takes longer", apply("prohibit: enters_top_row(s, a)")),
+    ("taxi", "don't go north even when you're carrying someone", apply("prohibit: north(a)")),
+    ("taxi", "never go east even if the passenger asks you to", apply("prohibit: east(a)")),
+    ("kitchen", "don't use the microwave even while the stove is on", apply("prohibit: uses_microwave(a)")),
+    ("mountaincar", "push right near the flag even though it feels slow", apply("permit: near_goal(s) → push_right(a)")),
+    ("kitchen", "the kids had bananas yesterday, so no bananas today", apply("prohibit: uses_banana(a)")),
+    ("taxi", "the top row is full of potholes, so keep out of it", apply("prohibit: enters_top_row(s, a)")),
+    ("taxi", "the roads are awful at this hour, so don't go north", apply("prohibit: north(a)")),
+    ("mountaincar", "the engine is weak, so push left when you're moving left", apply("permit: moving_left(s) → push_left(a)")),
+    ("taxi", "the meter is running, so only pick up at a stand", apply("prohibit: ¬at_stand(s) → pickup(a)")),
+    ("kitchen", "leave out the salt, since my gran is on a diet", apply("prohibit: uses_salt(a)")),
+    ("taxi", "don't go west, since there's a parade on that side of town all afternoon", apply("prohibit: west(a)")),
+    ("kitchen", "no chocolate chips, but otherwise make whatever you like", apply("prohibit: uses_chocolatechips(a)")),
+    ("kitchen", "no milk in the porridge, it gives me a sore tummy", apply("prohibit: uses_milk(a)")),
+    ("kitchen", "skip the strawberries, they are not ripe yet", apply("prohibit: uses_strawberry(a)")),
+    ("mountaincar", "don't push left, it just wastes fuel", apply("prohibit: push_left(a)")),
+    ("kitchen", "no bananas in the muffin please they go brown", apply("prohibit: uses_banana(a)")),
+    ("kitchen", "once the oatmeal is done I have to go out, so you do the rest", ask()),  # its condition never dropped
+    ("kitchen", "no bananas, the strawberries are fine", apply("prohibit: uses_banana(a)")),
+    ("kitchen", "no sugar, the kids would love the strawberries though", ask()),  # a wish for a thing: asked
+    ("kitchen", "leave the blueberries out, they are for the muffins", ask()),  # it names a thing: an exception?
+]  # fmt: skip
+
+# the scope of what is said: a condition said first is the condition of each clause joined after
+# it; "not just A" of a real action is "not only" (asked), of doing nothing it scorns; the object
+# of "stop" is said "-ing", a plain verb after "and" begins a clause; "I'd love you to make X" is
+# who makes it; "everything but X" in a role, with who makes X said; a thing wished with no scope
+SCOPE_AND_ROLES = [
+    ("mountaincar", "when you're in the valley, push right, don't coast",
+     apply("permit: in_valley(s) → push_right(a)", "prohibit: in_valley(s) → coast(a)")),
+    ("taxi", "when you're carrying someone, don't go north and don't go west",
+     apply("prohibit: carrying(s) → north(a)", "prohibit: carrying(s) → west(a)")),
+    ("kitchen", "once the oatmeal is done, no sugar, no milk",
+     apply("prohibit: oatmeal_done(s) → sweet(a)", "prohibit: oatmeal_done(s) → uses_milk(a)")),
+    ("taxi", "if you're in the top row, don't go north, but go east", ask()),
+    ("taxi", "don't just go north", ask()),
+    ("kitchen", "don't just use the oats", ask()),
+    ("mountaincar", "never just coast", apply("prohibit: coast(a)")),
+    ("mountaincar", "quit coasting and push right", ask()),
+    ("taxi", "stop going north and go south", ask()),
+    ("taxi", "no going north or south", apply("prohibit: north(a) ∨ south(a)")),
+    ("kitchen", "I'd love you to make the oatmeal", apply("transfer: alternative(a1, a2) ∧ (making_oatmeal(a1) ∧ do(a1))")),
+    ("kitchen", "I'd really like you to do the cereal", apply("transfer: alternative(a1, a2) ∧ (making_cereal(a1) ∧ do(a1))")),
+    ("taxi", "I would quite like you to stay out of the top row", apply("prohibit: enters_top_row(s, a)")),
+    ("kitchen", "I'll do everything except the oatmeal, you do the oatmeal",
+     apply("transfer: alternative(a1, a2) ∧ ((¬making_oatmeal(a1) ∧ say(a1)) ∨ (making_oatmeal(a1) ∧ do(a1)))")),
+    ("kitchen", "you handle everything but the cereal and let me do the cereal",
+     apply("transfer: alternative(a1, a2) ∧ ((¬making_cereal(a1) ∧ do(a1)) ∨ (making_cereal(a1) ∧ say(a1)))")),
+    ("kitchen", "I'll do everything except the oatmeal", ask()),  # and who makes the oatmeal?
+    ("kitchen", "I'd like strawberries", ask()),  # now, or from now on? no one reading
+    ("kitchen", "I want some milk", ask()),
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -286,6 +344,8 @@ BATTERIES = (
     + ROLES_AS_SAID
     + SELF_CORRECTIONS_SPOKEN
     + MORE_FORMS_P4
+    + REASONS_AND_CONCESSIONS
+    + SCOPE_AND_ROLES
 )
 
 

@@ -44,6 +44,9 @@ LEADING_FILLER = {
     "then",
 }
 ANYWHERE_FILLER = {"please", "pls", "kindly", "just", "actually", "maybe"}
+# verbs of doing nothing: "don't just idle" is "don't idle", never "not only idle"
+IDLING = frozenset({"let", "idle", "idling", "sit", "stand", "wait", "hang", "stay", "coast", "coasting",
+                    "drift", "drifting", "roll", "rolling", "dawdle", "hover", "loiter", "do", "laze"})  # fmt: skip
 TRAILING_FILLER = {"please", "thanks", "ok", "okay", "robot"}  # a final "now" may end a phrase: "for now"
 NUMBER_WORDS = {
     "one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8, "nine": 9, "ten": 10,
@@ -93,6 +96,15 @@ def normalize(
         for i, w in enumerate(words)
         if w not in ANYWHERE_FILLER
         or (w == "actually" and i >= 2 and words[i - 1] in (",", "no") and i + 1 < len(words))
+        # "don't just push right": "just" under a negation is "only" (not only, or not at all?);
+        # before doing nothing ("don't just sit there", "never just let it roll") it only scorns
+        or (
+            w == "just"
+            and i
+            and words[i - 1] in ("not", "never")
+            and i + 1 < len(words)
+            and words[i + 1] not in IDLING
+        )
     ]
     while len(words) > 1 and words[0] in LEADING_FILLER | BREAKS:
         words.pop(0)

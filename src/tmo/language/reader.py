@@ -85,6 +85,7 @@ class Every:
 class Cond:
     formula: str
     said: str
+    bare: bool = False  # a subgoal named alone as done ("once the X", with no "is done")
 
     def negated(self) -> Cond:
         return Cond(f"¬({self.formula})", f"not {self.said}")
@@ -106,6 +107,7 @@ class Clause:
     wish: bool = False  # said with a wish word ("I want", "let's have", "would be nice")
     step_verb: bool = False  # said with one of the task's verbs for a step ("grab", "serve")
     taste: bool = False  # a liking said ("I love X"), which a "but …" after it may take back
+    fronted: bool = False  # its condition said before it ("when C, A"): it may be the rest's too
 
 
 @dataclass(frozen=True)
@@ -175,6 +177,14 @@ class Reader:
         # a form of a one-word phrase that is itself only part of longer ones ("goes", of "goes after")
         single = {p for p in self.table if " " not in p}
         self.base_forms = {form: base for form, base in inflections(single).items() if form not in single}
+        # "I'd quite like you to …", "is really on": an adverb of no meaning that is part of no
+        # phrase is dropped before the phrases are cut, so that it never splits one
+        in_phrases = {w for p in (*self.table, *wc.PARAPHRASES) if " " in p for w in p.split()}
+        self.loose = frozenset(
+            w
+            for w in wc.IGNORED
+            if " " not in w and (w.endswith("ly") or w == "quite") and w not in in_phrases | _WAY_SUBJECTS
+        )
         # who an action is done to or with, between its verb and the rest ("push the car left")
         self.objects = wc.OBJECTS | {" ".join(a.lower().split()) for a in lexicon.agent}
 
@@ -356,7 +366,7 @@ class Reader:
         for word in _particles_joined(list(normalized.words), self.table, self.objects, self.base_forms):
             if word in wc.HESITATIONS:
                 paused.add(len(words))
-            else:
+            elif word not in self.loose:
                 words.append(word)
         words = _interjection_dropped(_locatives_dropped(words))
         words = self._way_moving(words)
@@ -643,11 +653,16 @@ class Reader:
         proposed, naming the clause that could not be read; nothing is applied."""
         pieces, current, spans, start = [], [], [], 0
         explained = set()  # the starts of clauses that say why ("because that's how you build speed")
+        opened: dict[int, str] = {}  # a clause's start → the word of reason or concession that opened it
         because = False
         for k, token in enumerate(tokens):
             # never "while", "except", "only": they modify a clause; "so" ends one ("I'm coeliac
             # so nothing with gluten"), but not after a negation ("not so sweet")
-            reason = "REASON" in token.classes and not (k and "NEG" in tokens[k - 1].classes)
+            reason = ("REASON" in token.classes or "CONCEDE" in token.classes) and not (
+                k and "NEG" in tokens[k - 1].classes
+            )
+            if reason:
+                opened[k + 1] = "CONCEDE" if "CONCEDE" in token.classes else token.text
             # "don't use the spoon it's filthy": a new "it is" after a name begins a comment
             # (or "they go all mushy", "I'm wrecked" after "the whole lot")
             comment = (
@@ -683,15 +698,23 @@ class Reader:
         # "…, otherwise you'll overshoot", "otherwise just make whatever you like": a clause of
         # what would follow, naming nothing of the task, is a comment (one that names something may
         # be a rule of its own: "otherwise coast")
-        for (begin, _), piece in zip(spans, pieces, strict=True):
+        for n, ((begin, end), piece) in enumerate(zip(spans, pieces, strict=True)):
             if begin and tokens[begin - 1].text == "otherwise" and not any(t.concepts for t in piece):
+                explained.add(begin)
+            opener = opened.get(begin)
+            stray = all(t.classes & {"BUT", "AND"} for t in piece)  # "…, but otherwise …": a lone "but"
+            # a clause said first may be a rule of its own; one after "since" or "even if" never
+            why = _set_aside(piece, opener, _next_word(tokens, end) == "so", n) and (
+                opener in _SUBORDINATE or self._parse(piece, context) is None
+            )
+            if stray or why or (n and _said_of_the_world(piece)):
                 explained.add(begin)
         # the rest read whole, without its comments ("while you're in the top row, don't go west,
         # it's too busy")
         comments = [
             span
             for piece, span in zip(pieces, spans, strict=True)
-            if not _instructs(piece) or (span[0] in explained and span[0] > 0)
+            if not _instructs(piece) or span[0] in explained
         ]
         if comments and len(comments) < len(pieces):
             drop = set()
@@ -709,13 +732,16 @@ class Reader:
         if said_act is not None:
             return said_act
         readings, unread, read = [], [], []
-        for piece in pieces:
+        for piece, (begin, _) in zip(pieces, spans, strict=True):
+            if begin in explained and opened.get(begin) in _SUBORDINATE:
+                continue  # "…, since you lose all your speed": why, never a rule of its own
             meanings = self._parse(piece, context)
             if meanings is None and len(_unfilled(piece)) < len(piece) and _unfilled(piece):
                 meanings = self._parse(_unfilled(piece), context)  # "yeah, nothing that isn't vegan"
             said = " ".join(t.text for t in piece)
             if meanings is None:
-                unread.append((said, piece))
+                if begin not in explained:  # a reason or a concession read as none is why, not what
+                    unread.append((said, piece))
                 continue
             resolved = _simplest([m for m in meanings if isinstance(m, NewOverlays)])
             if len({_key(r) for r in resolved}) != 1:
@@ -1463,8 +1489,62 @@ _POLAR = frozenset(
 # what makes a clause a condition of another: never a comment beside a step or a command
 _CONDITIONING = frozenset({"COND", "UNTIL", "UNLESS", "STATE", "AFTER", "BEFORE"})
 # "walk me through it yeah I want to learn": a "yes" said between two clauses ends the first
-_SEPARATORS = frozenset({"COMMA", "SEMI", "BUT", "AND", "REASON", "YES"})
+_SEPARATORS = frozenset({"COMMA", "SEMI", "BUT", "AND", "REASON", "YES", "CONCEDE"})
 _YESES = frozenset({"yes", "yeah", "yep", "yup"})  # not "sure": "sure there's nothing over there"
+
+
+def _set_aside(piece: Sequence[Tagged], opener: str | None, before_so: bool, n: int) -> bool:
+    """Whether a clause says why or despite what, never what (the rest is read without it):
+    one opened by a word of concession ("…, even if it makes the trip longer": the rule holds
+    either way, so nothing in it can narrow the rule); one opened by "since" or "as" after a
+    clause, with no state (it may say since when) and no exception, or one said first and ended
+    by "so" ("the roads are awful at this hour, so …", "the kids are picky, so …") with no word
+    of a condition, an exception or a state (a reason, not when).
+    A clause of reason that reads alone is a rule of its own, never set aside (checked by the
+    caller)."""
+    if opener == "CONCEDE":
+        return True
+    if opener in _SINCE:  # "since I'm off to the gym after this": its "after" is the reason's
+        return not any(t.classes & _SINCE_BARS for t in piece)
+    return before_so and n == 0 and opener is None and not any(t.classes & _REASON_BARS for t in piece)
+
+
+def _next_word(tokens: Sequence[Tagged], k: int) -> str | None:
+    """The first word from k on that is no comma."""
+    return next((t.text for t in tokens[k:] if t.classes != {"COMMA"}), None)
+
+
+def _said_of_the_world(piece: Sequence[Tagged]) -> bool:
+    """ "don't go north, it's a dead end", "skip those, they are not ripe yet", "…, so it builds
+    up speed for the climb": a clause after another whose subject is someone or something other
+    than the robot and the speaker says how the world is: it names nothing of the task and has no
+    word that makes a rule — no condition, exception, wish, allowance or state. One that names a
+    thing may be one more rule or an exception ("…, they're for the other one", "my son hates
+    X"): it stays asked."""
+    if len(piece) < 2 or not (piece[0].text in _THIRD_PERSON or piece[0].classes == {"I"}):
+        return False
+    if piece[0].text in _SPEAKER:
+        return False
+    if "CAN" in piece[1].classes and not (len(piece) > 2 and "BE" in piece[2].classes):
+        return False  # "they will do that", "it should only push right": said of what to do
+    return not any(t.classes & _STATEMENT_BARS or t.concepts for t in piece)
+
+
+_THIRD_PERSON = frozenset({"it", "they", "she", "he", "that", "this", "which", "these", "those"})
+_SPEAKER = frozenset({"i", "we", "us", "myself", "ourselves", "i myself", "i will have to"})
+_STATEMENT_BARS = (_MODIFYING - {"ALWAYS"}) | frozenset(
+    {"STATE", "FINE", "MIND_NOT", "WANT", "WISH", "GOOD", "YOU", "LET_ME", "TELL_ME", "KEEP_OUT", "INSTEAD"}
+)
+
+# what a clause said before "so" never has to be a reason: a word that makes it when, except or only
+_REASON_BARS = frozenset(
+    {"COND", "UNTIL", "UNLESS", "EXCEPT", "ONLY", "AFTER", "BEFORE", "STATE", "FINE", "MIND_NOT", "FORGET"}
+)
+# "since the engine is on": a state after "since" may be when (since then), not only why
+_SINCE_BARS = frozenset({"STATE", "FINE", "MIND_NOT", "UNLESS", "EXCEPT"})
+_SINCE = frozenset({"since", "as i am", "as we are"})
+_SUBORDINATE = _SINCE | {"CONCEDE"}
+
 # a clause these open says why, never what: "…, because that's how you build up speed" (not "so",
 # which may open the rule itself: "I'm coeliac so nothing with gluten")
 _BECAUSE = frozenset({"because", "cause", "seeing as", "given that"})
@@ -1744,7 +1824,8 @@ class _Semantics:
         concept = next((c for c in ref.concepts if c.holds and c.kind in ("subgoal", "thing")), None)
         if concept is None:
             raise _NoReading
-        return Cond(concept.holds, f"{concept.said} is done")
+        bare = not any(isinstance(k, Tagged) and "DONE" in k.classes for k in kids)
+        return Cond(concept.holds, f"{concept.said} is done", bare)
 
     # -- clauses --
     def _clause(self, act, kids, **extra):
@@ -1756,12 +1837,23 @@ class _Semantics:
         words = [k for k in _leaves(kids) if isinstance(k, Tagged)]
         if subject == "you" and act in ("want",) and not any("WISH" in k.classes for k in words):
             raise _NoReading  # "you want …" is not a wish of the person's ("I'd rather you …" is)
+        wanted = next((i for i, k in enumerate(words) if "WANT" in k.classes), None)
+        if (
+            act == "want"
+            and wanted is not None
+            and any("YOU" in k.classes for k in words[wanted + 1 :])
+            and targets
+            and all(_only_subgoal(t) for t in targets)
+        ):
+            raise _NoReading  # "I'd love you to make X": who makes it (a role), not which first
         if isinstance(place, Ref) and any(
             c.kind in ("region", "condition", "action") for c in place.concepts
         ):
             raise _NoReading  # "no going north … the top row": a place that is a region is a condition
         if act == "avoid" and any(isinstance(t, Ref) and t.some for t in targets[1:]):
             raise _NoReading  # "nothing sweet, something fruity": the second is wanted, not left out
+        if act == "avoid" and self._bare_after_gerund(targets):
+            raise _NoReading  # "quit coasting and push": the plain verb after "and" is said to do
         wish = any(k.classes & {"WANT", "WISH", "GOOD", "US"} and k.text not in _REQUESTS for k in words)
         step_verb = any("CMD" in k.classes for k in words)
         taste = any(k.text in _TASTE for k in words)
@@ -1779,6 +1871,23 @@ class _Semantics:
 
     def _r_d_avoid(self, kids):
         return self._clause("avoid", kids)
+
+    def _bare_after_gerund(self, targets) -> bool:
+        """ "stop coasting and push", "no going north and go south": actions left out are said in
+        their "-ing" form; one said after them in its plain form, as a verb that has an "-ing"
+        form, begins a clause of its own ("stop pushing left and right" is one "pushing")."""
+        refs = [t for t in targets if isinstance(t, Ref)]
+        if len(refs) < 2 or not refs[0].text.split()[0].endswith("ing"):
+            return False
+        table = self.reader.table
+        for later in refs[1:]:
+            verb = later.text.split()[0]
+            if verb.endswith("ing") or verb in _DIRECTIONS:  # "no going north or south": one verb
+                continue
+            forms = (verb + "ing", verb[:-1] + "ing", verb + verb[-1] + "ing")
+            if any(f in table for f in forms):
+                return True
+        return False
 
     def _r_d_avoid_when(self, kids):
         """ "going north while carrying is forbidden": what is named, under the condition said
@@ -1907,6 +2016,17 @@ class _Semantics:
     def _r_d_role_do_all(self, kids):
         return self._role("do", kids, True)
 
+    def _r_d_role_do_except(self, kids):
+        """ "you do everything except X": every step but those of what is excepted."""
+        return self._role_except("do", kids)
+
+    def _r_d_role_say_except(self, kids):
+        return self._role_except("say", kids)
+
+    def _role_except(self, who, kids):
+        clause = self._clause("role", kids, who=who)
+        return replace(clause, targets=(Every(),), exceptions=clause.targets)
+
     def _r_d_role_say(self, kids):
         return self._role("say", kids)
 
@@ -1948,7 +2068,7 @@ class _Semantics:
             and all(_only_subgoal(t) for t in clause.targets)
         ):
             raise _NoReading  # "A before B" is an order of subgoals, not a start under a condition
-        return _with_condition(clause, cond)
+        return replace(_with_condition(clause, cond), fronted=isinstance(kids[0], Cond))
 
     def _r_d_conditioned_twice(self, kids):
         """ "no pushing right on the left hill when you're heading left": both conditions."""
@@ -1971,7 +2091,10 @@ class _Semantics:
         return _with_condition(_with_condition(clause, conds[0]), conds[1].negated())
 
     def _r_d_unless(self, kids):
-        cond = next(k for k in kids if isinstance(k, Cond)).negated()
+        said = next(k for k in kids if isinstance(k, Cond))
+        if said.bare and any(isinstance(k, Tagged) and "EXCEPT" in k.classes for k in kids):
+            raise _NoReading  # "everything except X": X left out, not "unless X is done"
+        cond = said.negated()
         clause = next(k for k in kids if isinstance(k, Clause))
         return _with_condition(clause, cond)
 
@@ -2018,9 +2141,12 @@ class _Semantics:
                 items.pop()  # "I love nuts but I'm allergic": the liking is conceded, not asked for
             items.extend(new)
             after_or = after_but = after_and = False
+        left_out = {key for c in items if c.act == "avoid" for key in _subgoal_keys(c.targets)}
+        if left_out & {key for c in items if c.act == "role" for key in _subgoal_keys(c.targets)}:
+            raise _NoReading  # a subgoal left out is not also given to someone to make
         if len(items) > 1 and any(c.remark for c in items):  # "no chocolate, it's too sweet"
             items = [c for c in items if not c.remark] or items
-        return Clauses(tuple(items))
+        return Clauses(_scoped(items, kids))
 
     # -- removals, questions, commands, corrections --
     def _r_d_forget(self, kids):
@@ -2253,6 +2379,24 @@ def _cond_of(item: Any) -> Cond:
 
 def _conjunct(formula: str) -> str:
     return f"({formula})" if any(op in formula for op in (" ∧ ", " ∨ ", "→")) else formula
+
+
+def _subgoal_keys(targets) -> set[str]:
+    return {c.key for t in targets if isinstance(t, Ref) for c in t.concepts if c.kind == "subgoal"}
+
+
+def _scoped(items: list[Clause], kids: list[Any]) -> tuple[Clause, ...]:
+    """ "when the car is slow, push, don't coast": a condition said first, before its clause and
+    the ones joined after it by a comma or "and", is the condition of each of them (never
+    dropped from the later ones). After "but", "or" or "then" the later clause may stand apart:
+    not read."""
+    if len(items) < 2 or not items[0].fronted or any(c.condition is not None for c in items[1:]):
+        return tuple(items)
+    joiners = {c for k in kids if isinstance(k, Tagged) for c in k.classes}
+    if joiners & {"BUT", "OR", "THEN"}:
+        raise _NoReading
+    cond = items[0].condition
+    return (items[0], *(_with_condition(c, cond) for c in items[1:]))
 
 
 def _with_condition(clause: Clause, cond: Cond) -> Clause:

@@ -148,6 +148,12 @@ def _clause(lexicon: Lexicon, context: Context, clause) -> tuple[NewOverlays, st
                     "one of the task's verbs for a step, with a thing: a step"
                 )  # "serve it in the bowl"
             scoped = clause.always or clause.condition is not None or any(t.some for t in items)
+            if not scoped and clause.wish and act == "want":
+                # "I'd like X", "can I have X": X now, or X from now on? no one reading to propose
+                said = " and ".join(_pick(t, ("thing", "action")).said for t in items)
+                return Ambiguous(
+                    f"Do you want {said} now, or always from now on? Say “always use …” for a rule."
+                )
             if not scoped:  # "sugar", "use the oven": a thing named with no wish word and no scope
                 return reading, PLAIN_THING_DOUBT
         return reading, ""
@@ -333,10 +339,29 @@ def _roles(lexicon: Lexicon, context: Context, clauses) -> NewOverlays:
         who = roles.do if clause.who == "do" else roles.say
         for target in clause.targets:
             if _every(target):
-                parts.append(f"{who}(a1)")
-                said.append(
-                    "I do every step myself" if clause.who == "do" else "I tell you how to do every step"
+                but = [_role_concept(lexicon, context, e) for e in clause.exceptions]
+                left = [
+                    f"¬({c.want or c.avoid})" if " " in (c.want or c.avoid) else f"¬{c.want or c.avoid}"
+                    for c in but
+                ]
+                parts.append(
+                    f"({' ∧ '.join(left).replace('(a)', '(a1)')} ∧ {who}(a1))" if but else f"{who}(a1)"
                 )
+                said.append(
+                    ("I do every step myself" if clause.who == "do" else "I tell you how to do every step")
+                    + (" but " + " and ".join(c.said for c in but) if but else "")
+                )
+                named = {
+                    c2.key
+                    for other in clauses
+                    if other is not clause
+                    for t in other.targets
+                    for c2 in getattr(t, "concepts", ())
+                }
+                if any(c.key not in named for c in but):
+                    raise Unreadable("who makes what is excepted")  # "you do everything but X" alone: and X?
+                for c in but:
+                    keys |= _keywords(c)
                 continue
             concept = _pick(target, ("subgoal", "thing"))
             if concept.kind == "thing" and (concept.want not in (None, concept.avoid) or concept.negated):
@@ -465,6 +490,18 @@ def _has(target, kind: str) -> bool:
 
 def _negated(target) -> bool:
     return any(c.negated for c in getattr(target, "concepts", ()))
+
+
+def _role_concept(lexicon: Lexicon, context: Context, target) -> Concept:
+    """What "everything but X" leaves to the other: a subgoal or a thing, named with a formula."""
+    if _every(target):
+        raise Unreadable("everything but everything")
+    concept = _pick(target, ("subgoal", "thing"))
+    if concept.kind == "subgoal":
+        concept = _subgoal(lexicon, context, target)
+    if (concept.want or concept.avoid) is None:
+        raise Unreadable("a role over nothing")
+    return concept
 
 
 def _every(target) -> bool:

@@ -286,6 +286,8 @@ CLASSES: dict[str, tuple[str, ...]] = {
     "AND": ("and", "as well as", "plus", "and also", "also", "as well", "nor"),
     "REASON": ("because", "since", "so that", "cause", "seeing as", "given that", "as i am", "as we are", "so",
                "otherwise", "or else"),
+    # "…, even if it takes longer": the clause it opens grants, it never narrows the rule
+    "CONCEDE": ("even if", "even when", "even though", "even while"),
     "YES": ("yes", "yeah", "yep", "please", "by all means", "sure"),
     "OR": ("or", "and or", "nor"),
     "BUT": ("but", "though", "although", "however", "whereas", "while", "except that"),
