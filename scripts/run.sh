@@ -37,7 +37,7 @@ case "$what" in
         ;;
     test)
         [ ${#apt_packages[@]} -eq 0 ] || install_apt
-        install_python "[test,ray,voice]"
+        install_python "[test,ray,voice,speech-samples]"
         "$venv/bin/ruff" check .
         "$venv/bin/ruff" format --check .
         "$venv/bin/python" -m pytest tests

@@ -606,31 +606,62 @@ def bench_directives(
 
 @bench_app.command("voice")
 def bench_voice(
-    as_json: Annotated[
-        bool, typer.Option("--json", help="print one JSON object (with every sentence)")
+    as_json: Annotated[bool, typer.Option("--json", help="print one JSON object")] = False,
+    split: Annotated[str, typer.Option(help="the labelled split said (dev, probe…, heldout)")] = "heldout",
+    voices: Annotated[str, typer.Option(help="all, tuning, test, or voice names joined by commas")] = "all",
+    noises: Annotated[
+        str, typer.Option(help="conditions joined by commas: clean, white 20, white 10, babble 20, babble 10")
+    ] = "clean,white 20,white 10,babble 20,babble 10",
+    every: Annotated[int, typer.Option(help="every N-th sentence of the split", min=1)] = 1,
+    tasks: Annotated[str, typer.Option(help="the tasks whose sentences are said, joined by commas")] = (
+        "kitchen,taxi,mountaincar"
+    ),
+    show: Annotated[bool, typer.Option("--show", help="keep every sentence's row (not for heldout)")] = False,
+    directives_only: Annotated[
+        bool, typer.Option("--directives-only", help="leave out speech not meant for the robot")
     ] = False,
-    voice: Annotated[str, typer.Option(help="the espeak-ng voice that says the sentences")] = "en-us+f5",
-    every: Annotated[int, typer.Option(help="every N-th sentence of the labelled set", min=1)] = 1,
 ) -> None:
-    """Speech in: espeak-ng says the directives, pocketsphinx hears them, the interpreter reads them."""
+    """Speech in: espeak-ng's voices say a labelled split, clean and in noise; pocketsphinx hears
+    it; the reader reads it; each voice × noise is scored, and speech not meant for the robot."""
     from tmo.bench.voice import run
     from tmo.errors import TmoError
 
     try:
-        result = run(voice, every)
+        result = run(
+            split,
+            voices,
+            tuple(n.strip() for n in noises.split(",") if n.strip()),
+            every,
+            tuple(t.strip() for t in tasks.split(",") if t.strip()),
+            show=show,
+            not_meant=not directives_only,
+        )
     except TmoError as error:
         console.print(f"[red]{escape(str(error))}[/]", highlight=False)
         raise typer.Exit(2) from None
     if as_json:
         typer.echo(json.dumps(result))
         return
-    for name, part in result.items():
-        intended = sum(row["intended"] for row in part["rows"])
+    tuning = sorted(v["name"] for v in result["voices"] if v["tuning"])
+    console.print(
+        f"[bold]voice[/] ({result['split']}, {result['sentences']} sentences; "
+        f"voices tuned on: {', '.join(tuning) or 'none of these'})",
+        highlight=False,
+    )
+    for c in result["cells"]:
         console.print(
-            f"[bold]{name}[/] ({part['sentences']} sentences, {voice}): word error rate {part['word_error_rate']:.1%}, "
-            f"intended reading {intended} ({part['rule_accuracy']:.0%}), applied at once {part['applied_at_once']}, "
-            f"applied and wrong {part['applied_wrong']}; {part['median_ms_per_utterance']} ms per utterance "
-            f"(real-time factor {part['real_time_factor']})"
+            f"  {c['voice']:<10} {c['noise']:<10} WER {c['word_error_rate']:.1%} "
+            f"(median {c['median_word_error_rate']:.1%}), intended {c['intended']} ({c['intended_rate']:.0%}), "
+            f"asked back {c['asked_back']}, applied wrong {c['applied_wrong']}, "
+            f"proposed wrong {c['proposed_wrong']}, not caught {c['not_caught']}",
+            highlight=False,
+        )
+    meant = result.get("not_meant_for_the_robot", {"prose": [], "recorded": []})
+    for p in meant["prose"] + meant["recorded"]:
+        console.print(
+            f"  not meant for the robot, {p.get('voice', 'recorded')} ({p['task']}): {p['utterances']} utterances, "
+            f"applied {p['applied']}, asked {p['asked']}, answered {p['answered']}, not caught {p['not_caught']}",
+            highlight=False,
         )
 
 
