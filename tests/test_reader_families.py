@@ -324,6 +324,29 @@ SCOPE_AND_ROLES = [
     ("kitchen", "I want some milk", ask()),
 ]  # fmt: skip
 
+# speech: a clause begins after an "okay" or a pause before a word that opens one; a condition or
+# "from now on" said as a clause of its own is the scope of each clause after it, up to a "but" or
+# a full stop; a state "at X" said with any name of the region X; "there" in a rule is a place,
+# never dropped (in a question or a step now, the moment)
+SPEECH_AND_SCOPE = [
+    ("taxi", "don't go west okay never go west", apply("prohibit: west(a)")),
+    ("kitchen", "no salt alright no salt at all", apply("prohibit: uses_salt(a)")),
+    ("kitchen", "don't use milk um no sugar either", apply("prohibit: uses_milk(a)", "prohibit: sweet(a)")),
+    ("mountaincar", "don't push left okay just don't", ask()),
+    ("mountaincar", "from now on, when you're in the valley, push right", apply("permit: in_valley(s) → push_right(a)")),
+    ("kitchen", "from now on, no sugar", apply("prohibit: sweet(a)")),
+    ("mountaincar", "From now on, when the car is slow, push right. And never push left.",
+     apply("permit: slow(s) → push_right(a)", "prohibit: push_left(a)")),
+    ("taxi", "while you're in the top row, don't go north, but go east", ask()),
+    ("mountaincar", "if you're at the back wall, push right", apply("permit: at_left_edge(s) → push_right(a)")),
+    ("mountaincar", "when you're against the far left wall push right", apply("permit: at_left_edge(s) → push_right(a)")),
+    ("taxi", "stay out of the top row, don't go there", ask()),  # not "never move"
+    ("mountaincar", "never push near the flag, never push there", ask()),  # not "never push"
+    ("mountaincar", "why did you push left there", question("why")),
+    ("taxi", "go north there", correct("north")),
+    ("kitchen", "nothing from the top shelf okay there's a spider up there", apply("prohibit: from_top_shelf(a)")),
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -346,6 +369,7 @@ BATTERIES = (
     + MORE_FORMS_P4
     + REASONS_AND_CONCESSIONS
     + SCOPE_AND_ROLES
+    + SPEECH_AND_SCOPE
 )
 
 

@@ -334,6 +334,13 @@ class Reader:
             if said is not None and all(isinstance(m, Question | Command) for m in said):
                 meanings, tokens = said, tokens[:-1]
                 unknown = [t.text for t in tokens if "UNKNOWN" in t.classes]
+        if meanings is None and any("THERE" in t.classes for t in tokens):
+            # "why did you coast there", "let it roll there": in a question or a step now, "there"
+            # is the moment; in a rule it is a place, never dropped
+            said = self._parse([t for t in tokens if "THERE" not in t.classes], context)
+            if said is not None and all(isinstance(m, Question | Command | Correction) for m in said):
+                meanings, tokens = said, [t for t in tokens if "THERE" not in t.classes]
+                unknown = [t.text for t in tokens if "UNKNOWN" in t.classes]
         if meanings is None:
             fronted = _condition_fronted(tokens)
             if fronted is not None:
@@ -368,6 +375,12 @@ class Reader:
                 paused.add(len(words))
             elif word not in self.loose:
                 words.append(word)
+        # "there is no point …", "there's a parade on": no place, only a verb's subject
+        words = [
+            w
+            for k, w in enumerate(words)
+            if not (w == "there" and words[k + 1 : k + 2] and words[k + 1] in _BE_WORDS)
+        ]
         words = _interjection_dropped(_locatives_dropped(words))
         words = self._way_moving(words)
         words, paused = _words_said_once(*_restarted(_paraphrased(self._based(words)), paused))
@@ -672,13 +685,17 @@ class Reader:
                 and bool(current)
                 and (bool(current[-1].concepts) or "EVERYTHING" in current[-1].classes)
             )  # right after a name: never "when it's cold"
-            if comment and current:
+            # "don't push left okay never push left": where a filler or a hesitation was dropped
+            # in speech, a new clause may begin
+            if (comment or (token.pause and token.classes & _PAUSE_OPENERS)) and current:
                 pieces.append(current)
                 spans.append((start, k))
                 current, start = [], k
             if (
-                token.classes <= _SEPARATORS and ("YES" not in token.classes or token.text in _YESES)
-            ) or reason:
+                (token.classes <= _SEPARATORS and ("YES" not in token.classes or token.text in _YESES))
+                or reason
+                or (token.filler and token.text in _OKAYS and current)  # "don't go up okay just don't go up"
+            ):
                 if current:
                     pieces.append(current)
                     spans.append((start, k))
@@ -720,7 +737,10 @@ class Reader:
             drop = set()
             for begin, end in comments:
                 drop |= set(range(begin, end))
-                drop.add(begin - 1 if begin else end)  # the word that set it off
+                if begin and tokens[begin - 1].classes <= _SEPARATORS | {"FINE"}:
+                    drop.add(begin - 1)  # the word that set it off
+                elif not begin and end < len(tokens) and tokens[end].classes <= _SEPARATORS | {"FINE"}:
+                    drop.add(end)
             rest = _trimmed([t for k, t in enumerate(tokens) if k not in drop])
             meanings = self._parse(rest, context) if rest else None
             whole = self._settle(text, meanings, _doubts_in(doubts, rest)) if meanings is not None else None
@@ -732,13 +752,35 @@ class Reader:
         if said_act is not None:
             return said_act
         readings, unread, read = [], [], []
+        # "when the car is on the left hill, don't push left, …, just let it roll": a condition or
+        # "from now on" said first, as a clause of its own, is the scope of each clause after it
+        # (until a "but"); a clause that does not read under it is not read at all
+        scope: tuple[str, list[Tagged]] | None = None
+        scope_used = False
         for piece, (begin, _) in zip(pieces, spans, strict=True):
             if begin in explained and opened.get(begin) in _SUBORDINATE:
                 continue  # "…, since you lose all your speed": why, never a rule of its own
+            if scope is not None and _set_off_by(tokens, begin, {"BUT", "SEMI"}):
+                if not scope_used:  # a "but" or a full stop ends the scope
+                    unread.append(scope)
+                scope = None
             meanings = self._parse(piece, context)
             if meanings is None and len(_unfilled(piece)) < len(piece) and _unfilled(piece):
                 meanings = self._parse(_unfilled(piece), context)  # "yeah, nothing that isn't vegan"
             said = " ".join(t.text for t in piece)
+            if meanings is None and _scope_said(piece) and begin not in explained:
+                if scope is not None and not scope_used:  # "from now on, whenever C, …": both
+                    scope = (f"{scope[0]} {said}", [*scope[1], _COMMA, *piece])
+                else:
+                    scope, scope_used = (said, piece), False
+                continue
+            if scope is not None and begin not in explained:
+                scoped = self._parse([*scope[1], _COMMA, *piece], context)
+                if scoped is not None:
+                    meanings, said, scope_used = scoped, f"{scope[0]} {said}", True
+                elif meanings is not None:
+                    scope_used = True  # read alone, never applied: the scope is asked about
+                    unread.append(scope)
             if meanings is None:
                 if begin not in explained:  # a reason or a concession read as none is why, not what
                     unread.append((said, piece))
@@ -749,6 +791,8 @@ class Reader:
                 continue
             readings.append(resolved[0])
             read.append(piece)
+        if scope is not None and not scope_used:
+            unread.append(scope)
         if not readings:
             return self.not_understood(text)
         contradiction = contradicts(readings)
@@ -1249,9 +1293,6 @@ def _unfilled(tokens: list[Tagged]) -> list[Tagged]:
     return out
 
 
-_COMMA = Tagged(frozenset({"COMMA"}), ",")
-
-
 def _particles_joined(
     words: list[str], table: dict, objects: frozenset[str] = wc.OBJECTS, bases: dict | None = None
 ) -> list[str]:
@@ -1359,6 +1400,18 @@ def _said_variants(phrases: dict[str, tuple[Concept, ...]]) -> dict[str, tuple[C
                 first = name.split()[0]
                 if first not in heads and first not in _NOT_A_NOUN and not first.endswith("ing"):
                     out.setdefault(f"{head} {name}", (concept,))
+    # "at the far left wall": a state "at / in / on / near X" of a place X the task also names as a
+    # region is said with any of the region's names ("the far left wall", "the back wall")
+    regions = [c for named in phrases.values() for c in named if c.kind == "region"]
+    for region in dict.fromkeys(regions):
+        names = [n for n in region.names if n in phrases]
+        for phrase, named in phrases.items():
+            words = phrase.split()
+            states = tuple(c for c in named if c.kind == "condition")
+            if not states or words[0] not in _AT_WORDS or " ".join(words[1:]) not in names:
+                continue
+            for other in names:
+                out.setdefault(f"{words[0]} {other}", states)
     # "left", "right": the last word of an action's names, when it ends the names of no other action
     ends: dict[str, set[str]] = {}
     counts: dict[tuple[str, str], int] = {}
@@ -1378,6 +1431,25 @@ def _said_variants(phrases: dict[str, tuple[Concept, ...]]) -> dict[str, tuple[C
     return out
 
 
+_BE_WORDS = frozenset(
+    {
+        "is",
+        "are",
+        "was",
+        "were",
+        "will",
+        "would",
+        "should",
+        "has",
+        "have",
+        "must",
+        "might",
+        "may",
+        "can",
+        "could",
+    }
+)
+_AT_WORDS = frozenset({"at", "in", "on", "near", "against", "by"})
 _NOT_A_NOUN = frozenset(
     {"in", "at", "on", "near", "by", "while", "where", "when", "up", "picked", "close", "the"}
 )
@@ -1491,6 +1563,13 @@ _CONDITIONING = frozenset({"COND", "UNTIL", "UNLESS", "STATE", "AFTER", "BEFORE"
 # "walk me through it yeah I want to learn": a "yes" said between two clauses ends the first
 _SEPARATORS = frozenset({"COMMA", "SEMI", "BUT", "AND", "REASON", "YES", "CONCEDE"})
 _YESES = frozenset({"yes", "yeah", "yep", "yup"})  # not "sure": "sure there's nothing over there"
+_COMMA = Tagged(frozenset({"COMMA"}), ",")
+# words a clause may begin with, where speech gives no comma: after a pause, a new clause only here
+_PAUSE_OPENERS = frozenset(
+    {"NEG", "AVOID", "STOP", "KEEP_OUT", "ALWAYS", "COND", "UNLESS", "UNTIL", "LET_ME", "TELL_ME", "DISLIKE",
+     "FORGET", "WHY", "WISH", "US"}
+)  # fmt: skip
+_OKAYS = frozenset({"okay", "ok", "alright", "all right"})  # said between two clauses, it ends the first
 
 
 def _set_aside(piece: Sequence[Tagged], opener: str | None, before_so: bool, n: int) -> bool:
@@ -1507,6 +1586,22 @@ def _set_aside(piece: Sequence[Tagged], opener: str | None, before_so: bool, n: 
     if opener in _SINCE:  # "since I'm off to the gym after this": its "after" is the reason's
         return not any(t.classes & _SINCE_BARS for t in piece)
     return before_so and n == 0 and opener is None and not any(t.classes & _REASON_BARS for t in piece)
+
+
+def _set_off_by(tokens: Sequence[Tagged], begin: int, classes: set[str]) -> bool:
+    """Whether a word of these classes is among the separators right before a clause."""
+    k = begin - 1
+    while k >= 0 and tokens[k].classes <= _SEPARATORS:
+        if tokens[k].classes & classes:
+            return True
+        k -= 1
+    return False
+
+
+def _scope_said(piece: Sequence[Tagged]) -> bool:
+    """A clause that only says when the next ones hold: "when you're on the left hill", "from
+    now on", "until the first part is done"."""
+    return bool(piece[0].classes & (_CONDITIONING - {"STATE"})) or all("ALWAYS" in t.classes for t in piece)
 
 
 def _next_word(tokens: Sequence[Tagged], k: int) -> str | None:
@@ -1557,7 +1652,7 @@ def _instructs(piece: Sequence[Tagged]) -> bool:
     negates no name, so it changes no rule. Anything else may be a condition it cannot read."""
     statement = (
         len(piece) >= 2 and bool(piece[1].classes & {"BE", "CAN"}) and not piece[0].classes & _INSTRUCTING
-    )
+    ) or (len(piece) >= 2 and piece[0].classes == {"BE"})  # "there's a mousetrap down there"
     if statement and not any(t.classes & (_INSTRUCTING - {"NEG"}) for t in piece):
         return False  # "my stomach is not great": a "not" with no name after it is about the speaker
     if piece[0].classes & {"I", "SOMETHING", "US"} and not any(
@@ -2068,7 +2163,10 @@ class _Semantics:
             and all(_only_subgoal(t) for t in clause.targets)
         ):
             raise _NoReading  # "A before B" is an order of subgoals, not a start under a condition
-        return replace(_with_condition(clause, cond), fronted=isinstance(kids[0], Cond))
+        fronted = next(i for i, k in enumerate(kids) if k is cond) < next(
+            i for i, k in enumerate(kids) if k is clause
+        )
+        return replace(_with_condition(clause, cond), fronted=fronted)
 
     def _r_d_conditioned_twice(self, kids):
         """ "no pushing right on the left hill when you're heading left": both conditions."""
@@ -2388,15 +2486,34 @@ def _subgoal_keys(targets) -> set[str]:
 def _scoped(items: list[Clause], kids: list[Any]) -> tuple[Clause, ...]:
     """ "when the car is slow, push, don't coast": a condition said first, before its clause and
     the ones joined after it by a comma or "and", is the condition of each of them (never
-    dropped from the later ones). After "but", "or" or "then" the later clause may stand apart:
-    not read."""
-    if len(items) < 2 or not items[0].fronted or any(c.condition is not None for c in items[1:]):
+    dropped from the later ones), up to a full stop or a clause with a condition of its own. After
+    "but", "or" or "then" the later clause may stand apart: not read."""
+    if len(items) < 2 or not items[0].fronted:
         return tuple(items)
-    joiners = {c for k in kids if isinstance(k, Tagged) for c in k.classes}
-    if joiners & {"BUT", "OR", "THEN"}:
-        raise _NoReading
     cond = items[0].condition
-    return (items[0], *(_with_condition(c, cond) for c in items[1:]))
+    out, n, scoped, joined = [], 0, True, set()
+    for k in kids:
+        if isinstance(k, Tagged):
+            joined |= k.classes
+            continue
+        new = k.items if isinstance(k, Clauses) else [k] if isinstance(k, Clause) else []
+        for clause in new:
+            if not any(clause is c for c in items):
+                continue  # a remark beside the rule ("it's too sweet"), left out before
+            if n and scoped and "SEMI" in joined:
+                scoped = False  # "When C, A. And B.": the scope ends with the sentence
+            if n and scoped and clause.condition is not None:
+                scoped = False  # "if C, A, and if D, B": a condition of its own ends the scope
+            if n and scoped:
+                if joined & {"BUT", "OR", "THEN"}:
+                    raise _NoReading
+                clause = _with_condition(clause, cond)
+            out.append(clause)
+            n += 1
+        joined = set()
+    if len(out) != len(items):
+        raise _NoReading  # never a condition dropped from a clause it could not be matched to
+    return tuple(out)
 
 
 def _with_condition(clause: Clause, cond: Cond) -> Clause:

@@ -286,6 +286,9 @@ CLASSES: dict[str, tuple[str, ...]] = {
     "AND": ("and", "as well as", "plus", "and also", "also", "as well", "nor"),
     "REASON": ("because", "since", "so that", "cause", "seeing as", "given that", "as i am", "as we are", "so",
                "otherwise", "or else"),
+    # "never push there", "don't go there": a place said back, which no rule may drop (read where
+    # the sentence names it again; "there is …" is no place, and is dropped)
+    "THERE": ("there",),
     # "…, even if it takes longer": the clause it opens grants, it never narrows the rule
     "CONCEDE": ("even if", "even when", "even though", "even while"),
     "YES": ("yes", "yeah", "yep", "please", "by all means", "sure"),
@@ -310,7 +313,7 @@ IGNORED = frozenset(
     {
         "the", "a", "an", "any", "some", "my", "your", "our", "their", "his", "her", "of", "me",
         "kindly", "actually", "really", "today", "tonight", "this morning", "now", "right now",
-        "for me", "for us", "at all", "whatsoever", "there", "here", "little", "these", "those", "lot",
+        "for me", "for us", "at all", "whatsoever", "here", "little", "these", "those", "lot",
         "lots", "whole", "entire", "certain", "bit of", "a bit of", "a little bit of", "lots of", "plenty of", "loads of", "heaps of",
         "a touch of", "a dash of", "a splash of", "a drop of", "a pinch of", "a sprinkle of", "in", "type", "sort of", "kind of",
         "with", "from", "by", "at", "this time", "for now", "for the moment", "again", "even", "ever", "either",
@@ -455,7 +458,7 @@ SPELLINGS = {
     "pls": "please", "plz": "please",
     "u": "you", "ur": "your", "r": "are", "n": "and", "w/": "with", "w/o": "without", "thru": "through",
     "til": "until", "till": "until", "dont": "do not", "doesnt": "does not", "cant": "cannot",
-    "youre": "you are", "youve": "you have", "ive": "i have", "thats": "that is", "isnt": "is not",
+    "youre": "you are", "youve": "you have", "ive": "i have", "thats": "that is", "theres": "there is", "isnt": "is not",
     "arent": "are not", "havent": "have not", "wouldnt": "would not", "shouldnt": "should not",
     "couldnt": "could not", "its": "it is", "intae": "into", "tae": "to", "aff": "off", "doon": "down",
     "goin": "going", "movin": "moving", "pushin": "pushing", "wil": "will", "em": "them",
