@@ -347,6 +347,28 @@ SPEECH_AND_SCOPE = [
     ("kitchen", "nothing from the top shelf okay there's a spider up there", apply("prohibit: from_top_shelf(a)")),
 ]  # fmt: skip
 
+# who does what said tersely with a colon ("you: X. me: Y."); polite and formal wrappers around a
+# question, a rule or a removal; commands said as "give it another step", "run it another N", "go
+# ahead and …", "a fresh start"; "why haven't you made X" (its "made")
+POLITE_AND_TERSE = [
+    ("kitchen", "you: the cereal. me: the oatmeal.",
+     apply("transfer: alternative(a1, a2) ∧ ((making_cereal(a1) ∧ do(a1)) ∨ (making_oatmeal(a1) ∧ say(a1)))")),
+    ("kitchen", "me: oatmeal, you: the pastry",
+     apply("transfer: alternative(a1, a2) ∧ ((making_oatmeal(a1) ∧ say(a1)) ∨ (making_pastry(a1) ∧ do(a1)))")),
+    ("mountaincar", "Near flag: coast.", apply("permit: near_goal(s) → coast(a)")),  # a colon elsewhere is said as nothing
+    ("taxi", "Might I ask why you went south?", question("why")),
+    ("kitchen", "Would you mind telling me what rules you have?", question("rules")),
+    ("taxi", "May I enquire what the plan is?", question("strategy")),
+    ("kitchen", "why haven't you made the oatmeal", question("why_not", "oatmeal")),
+    ("taxi", "I would be obliged if you stayed out of the left column.", apply("prohibit: enters_left_column(s, a)")),
+    ("taxi", "retract the last rule", remove("last")),
+    ("mountaincar", "Go ahead and run 10 steps.", command("run", 10)),
+    ("taxi", "run it another five", command("run", 5)),
+    ("mountaincar", "give it one more step", command("step")),
+    ("mountaincar", "Let's have a fresh start.", command("next_episode")),
+    ("taxi", "go ahead and drop them off", correct("dropoff")),
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -370,6 +392,7 @@ BATTERIES = (
     + REASONS_AND_CONCESSIONS
     + SCOPE_AND_ROLES
     + SPEECH_AND_SCOPE
+    + POLITE_AND_TERSE
 )
 
 

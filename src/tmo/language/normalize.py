@@ -52,7 +52,7 @@ NUMBER_WORDS = {
     "one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8, "nine": 9, "ten": 10,
     "first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6,
 }  # fmt: skip
-BREAKS = frozenset({"|", ","})  # a semicolon and a comma, kept as tokens where clauses may end
+BREAKS = frozenset({"|", ",", ":"})  # a semicolon, a comma, a colon: kept where clauses may end
 ORDINALS = frozenset({"first", "second", "third", "fourth", "fifth", "sixth"})
 MAX_DIRECTIVE_LENGTH = 500
 
@@ -88,7 +88,10 @@ def normalize(
                    "thanks a million", "thanks very much", "many thanks", "thank you"):  # fmt: skip
         cleaned = cleaned.replace(thanks, " ")
     words = []
-    for raw in re.findall(r"[a-z0-9']+|[|,]", cleaned):
+    # "you: X. me: Y.": a colon after a word sets a topic; "me" so set is who speaks
+    cleaned = re.sub(r"\bme\s*:", " i :", cleaned)
+    cleaned = re.sub(r"(?<=[a-z]):(?=\s)", " : ", cleaned)
+    for raw in re.findall(r"[a-z0-9']+|[|,:]", cleaned):
         words.extend(CONTRACTIONS.get(raw, raw.replace("'", "")).split())
     # "…, actually …" corrects what came before (the reader reads it so); anywhere else it is filler
     words = [

@@ -411,6 +411,11 @@ class Reader:
                     out.append(Tagged(frozenset({"UNKNOWN"}), word, pause=pause))
                 pause = False
             i += n
+        out = [  # "you: X. me: Y.": a colon sets who does it; elsewhere it is said as nothing
+            t
+            for k, t in enumerate(out)
+            if "COLON" not in t.classes or (k and out[k - 1].classes & {"YOU", "I"})
+        ]
         out = self._elliptical(_corrections_marked(out))
         out = _without_stutters(out)
         out = _run_together(out)
@@ -454,11 +459,11 @@ class Reader:
         ):
             out.pop()
         while out and (
-            out[-1].classes <= {"COMMA", "SEMI", "AND"}  # "…, as well"
+            out[-1].classes <= {"COMMA", "SEMI", "AND", "COLON"}  # "…, as well"
             or (out[-1].text == "too" and len(out) > 1 and out[-2].concepts)  # "no salt too": also
         ):
             out.pop()
-        while out and (out[0].classes <= {"COMMA", "SEMI", "AND", "BUT"} or out[0].text == "so"):
+        while out and (out[0].classes <= {"COMMA", "SEMI", "AND", "BUT", "COLON"} or out[0].text == "so"):
             out.pop(0)
         return out, normalized.corrections
 
@@ -1561,7 +1566,7 @@ _POLAR = frozenset(
 # what makes a clause a condition of another: never a comment beside a step or a command
 _CONDITIONING = frozenset({"COND", "UNTIL", "UNLESS", "STATE", "AFTER", "BEFORE"})
 # "walk me through it yeah I want to learn": a "yes" said between two clauses ends the first
-_SEPARATORS = frozenset({"COMMA", "SEMI", "BUT", "AND", "REASON", "YES", "CONCEDE"})
+_SEPARATORS = frozenset({"COMMA", "SEMI", "BUT", "AND", "REASON", "YES", "CONCEDE", "COLON"})
 _YESES = frozenset({"yes", "yeah", "yep", "yup"})  # not "sure": "sure there's nothing over there"
 _COMMA = Tagged(frozenset({"COMMA"}), ",")
 # words a clause may begin with, where speech gives no comma: after a pause, a new clause only here
