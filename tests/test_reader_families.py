@@ -369,6 +369,31 @@ POLITE_AND_TERSE = [
     ("taxi", "go ahead and drop them off", correct("dropoff")),
 ]  # fmt: skip
 
+# a verb of beginning or idling about before the act says only how ("don't start using", "don't
+# go turning on", "don't faff about going"), never before a particle ("go back down into"); a "no"
+# before what to do instead rejects the last step; a state with an adverb before it ("is already
+# on"); "right-hand" / "left-hand" sides; everyday names of the tasks' acts and hedges
+ASPECTS_AND_NAMES = [
+    ("kitchen", "please don't start using the pan", apply("prohibit: uses_pan(a)")),
+    ("kitchen", "don't go adding salt", apply("prohibit: uses_salt(a)")),
+    ("taxi", "don't go driving into the top row", apply("prohibit: enters_top_row(s, a)")),
+    ("taxi", "don't muck about going north when you're in the top row", apply("prohibit: in_top_row(s) → north(a)")),
+    ("mountaincar", "start pushing right once you're on the right hill", apply("permit: on_right_hill(s) → push_right(a)")),
+    ("taxi", "Dinnae go back doon intae the top row.", apply("prohibit: enters_top_row(s, a)")),
+    ("taxi", "no, go south instead", correct("south")),
+    ("mountaincar", "nope push right instead", correct("push_right")),
+    ("kitchen", "no milk, use water instead", apply("prohibit: uses_milk(a)")),
+    ("kitchen", "when the microwave is already on, don't use the stove", apply("prohibit: microwave_on(s) → uses_stove(a)")),
+    ("taxi", "stay out of the left-hand column", apply("prohibit: enters_left_column(s, a)")),
+    ("mountaincar", "never coast on the left-hand slope", apply("prohibit: on_left_hill(s) → coast(a)")),
+    ("mountaincar", "press left when you're moving left", apply("permit: moving_left(s) → push_left(a)")),
+    ("taxi", "drop them off the minute you're at the destination", apply("permit: at_destination(s) → dropoff(a)")),
+    ("taxi", "always pick up when you're at their spot", apply("permit: at_passenger(s) → pickup(a)")),
+    ("kitchen", "don't go overboard with the sugar", ask(["prohibit: sweet(a)"])),
+    ("mountaincar", "go a touch easier on the left pushes", ask(["prohibit: push_left(a)"])),
+    ("mountaincar", "Would you mind removing the second rule?", remove("position", 2)),
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -393,6 +418,7 @@ BATTERIES = (
     + SCOPE_AND_ROLES
     + SPEECH_AND_SCOPE
     + POLITE_AND_TERSE
+    + ASPECTS_AND_NAMES
 )
 
 

@@ -104,14 +104,16 @@ PHRASEBOOK_ACTIONS = {
         "accelerate to the left", "go backwards", "reverse", "leftwards",
         "push it left", "give it a push left", "gas it to the left", "floor it to the left",
         "full throttle left", "left pushes", "push the car left", "push leftwards",
-        "push backwards", "push backward", "accelerate backwards", "accelerate backward",
+        "push backwards", "push backward", "accelerate backwards", "accelerate backward", "press left",
+        "press to the left",
     ),
     "push_right": (
         "push right", "accelerate right", "go right", "drive right", "move right", "push to the right",
         "accelerate to the right", "go forwards", "go forward", "rightwards",
         "push it right", "give it a push right", "gas it to the right", "floor it to the right",
         "full throttle right", "right pushes", "push the car right", "push rightwards",
-        "push forwards", "push forward", "accelerate forwards", "accelerate forward",
+        "push forwards", "push forward", "accelerate forwards", "accelerate forward", "press right",
+        "press to the right",
     ),
     "coast": (
         "coast", "do nothing", "let it roll", "idle", "brake", "freewheel", "roll", "just roll",

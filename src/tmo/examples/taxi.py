@@ -168,7 +168,8 @@ PHRASEBOOK_CONDITIONS = {
         "where they are waiting", "where the passenger is waiting", "at their location",
         "at the passenger's location", "the passenger's location", "at the pickup location", "where they are",
         "the passenger's spot", "the passengers spot", "at the passenger's spot", "the pickup spot",
-        "the pick up spot", "their pickup spot", "where they are standing",
+        "the pick up spot", "their pickup spot", "where they are standing", "at their spot", "their spot",
+        "at them", "where they are at",
     ),
     "carrying": (
         "with the passenger", "with a passenger", "while carrying the passenger", "carrying",

@@ -185,8 +185,22 @@ class Reader:
             for w in wc.IGNORED
             if " " not in w and (w.endswith("ly") or w == "quite") and w not in in_phrases | _WAY_SUBJECTS
         )
+        # the verbs an action's names begin with, in their plain form ("go", "push", "pick"): what a
+        # command is said with
+        self.verbs = (
+            frozenset(
+                p.split()[0]
+                for p, (_, concepts, _) in self.table.items()
+                if " " in p and any(c.kind == "action" for c in concepts) and not p.split()[0].endswith("ing")
+            )
+            - wc.IGNORED
+            - wc.FILLERS
+            - set(_DIRECTIONS)
+        )
+        self.cmd_heads = frozenset(p.split()[0] for p in lexicon.verbs_phrases())
         # who an action is done to or with, between its verb and the rest ("push the car left")
         self.objects = wc.OBJECTS | {" ".join(a.lower().split()) for a in lexicon.agent}
+        self._parsed: dict = {}
 
     # -- building ---------------------------------------------------------------------------------
 
@@ -245,6 +259,7 @@ class Reader:
         context = context or Context()
         if len(text) > MAX_DIRECTIVE_LENGTH:
             return self.not_understood(text, f"longer than {MAX_DIRECTIVE_LENGTH} characters")
+        self._parsed = {}  # the parts of this sentence read so far
         tokens, corrections = self.tag(text)
         if not tokens:
             return self.not_understood(text, "it is empty" if not text.strip() else "")
@@ -381,7 +396,7 @@ class Reader:
             for k, w in enumerate(words)
             if not (w == "there" and words[k + 1 : k + 2] and words[k + 1] in _BE_WORDS)
         ]
-        words = _interjection_dropped(_locatives_dropped(words))
+        words = self._aspects_dropped(_interjection_dropped(_locatives_dropped(words), self.verbs))
         words = self._way_moving(words)
         words, paused = _words_said_once(*_restarted(_paraphrased(self._based(words)), paused))
         out: list[Tagged] = []
@@ -466,6 +481,34 @@ class Reader:
         while out and (out[0].classes <= {"COMMA", "SEMI", "AND", "BUT", "COLON"} or out[0].text == "so"):
             out.pop(0)
         return out, normalized.corrections
+
+    def _aspects_dropped(self, words: list[str]) -> list[str]:
+        """ "don't start using the oven", "don't go turning the engine on", "don't faff about going
+        south": a verb of beginning or of idling about before the verb of the act says only how;
+        the act is what is said."""
+        out, k = [], 0
+        while k < len(words):
+            n = next((len(a) for a in _ASPECTS if tuple(words[k : k + len(a)]) == a), 0)
+            if (
+                n
+                and k + n < len(words)
+                and self._verb_like(words[k + n])
+                and not (words[k] == "go" and words[k + n] in ("go", "going"))
+                and words[k + n] not in _PARTICLES  # "go back down into": a verb of its own
+            ):
+                k += n
+                continue
+            out.append(words[k])
+            k += 1
+        return out
+
+    def _verb_like(self, word: str) -> bool:
+        entry = self.table.get(word)
+        return (
+            word in self.verbs
+            or word in self.cmd_heads
+            or bool(entry and entry[0] & {"USE", "MAKE", "MOVE", "CMD"})
+        )
 
     def _way_moving(self, words: list[str]) -> list[str]:
         """ "push whichever way you're already moving", "always push the way you're going": the action
@@ -659,12 +702,18 @@ class Reader:
         return kept if len(kept) < len(tokens) and kept else None
 
     def _parse(self, tokens: Sequence[Tagged], context: Context) -> list[Any] | None:
-        """The distinct meanings of every parse, or None when the sentence does not parse."""
+        """The distinct meanings of every parse, or None when the sentence does not parse. A
+        sentence read again in parts asks for the same part more than once: read once per
+        sentence (the last sentence's parts are kept, and only for the same context)."""
+        key = (id(context), tuple(tokens))
+        if key in self._parsed:
+            found = self._parsed[key]
+            return None if found is None else list(found)
         semantics = _Semantics(self, context)
         forms = self.parser.meanings([t.classes for t in tokens], list(tokens), semantics.build)
-        if forms is None:
-            return None
-        return semantics.resolved(forms) or None
+        result = None if forms is None else (semantics.resolved(forms) or None)
+        self._parsed[key] = result
+        return None if result is None else list(result)
 
     def _partial(self, text: str, tokens: list[Tagged], context: Context, doubts: list[str]):
         """A sentence that does not parse whole: its clauses one by one. What some clauses mean is
@@ -1259,15 +1308,18 @@ def _locatives_dropped(words: list[str]) -> list[str]:
     ]
 
 
-def _interjection_dropped(words: list[str]) -> list[str]:
-    """ "no, not that way, go right", "no you turn it on", "no I'll do that part": a "no"
-    that opens the sentence before a rejection of the last step or before who is to do something
-    rejects what was done; it negates nothing after it."""
+def _interjection_dropped(words: list[str], verbs: frozenset[str] = frozenset()) -> list[str]:
+    """ "no, not that way, go right", "no you turn it on", "no I'll do that part", "no go left
+    instead": a "no" that opens the sentence before a rejection of the last step, before who is
+    to do something, or before what is to be done instead rejects what was done; it negates
+    nothing after it."""
     if len(words) < 3 or words[0] not in ("no", "nope", "nah"):
         return words
     rest = words[1:]
     if rest[0] in wc.INTERJECTED_BEFORE or any(tuple(rest[: len(r)]) == r for r in wc.REJECTIONS):
         return rest
+    if rest[-1] == "instead" and "," not in rest and rest[0] in verbs:
+        return rest  # "no, go left instead", "nope go left instead": what takes the step's place
     return words
 
 
@@ -1405,6 +1457,20 @@ def _said_variants(phrases: dict[str, tuple[Concept, ...]]) -> dict[str, tuple[C
                 first = name.split()[0]
                 if first not in heads and first not in _NOT_A_NOUN and not first.endswith("ing"):
                     out.setdefault(f"{head} {name}", (concept,))
+    # "the right-hand slope": a side named by "left" or "right" before a noun, said with "hand"
+    for phrase, named in phrases.items():
+        words = phrase.split()
+        for k, w in enumerate(words[:-1]):
+            if w in ("left", "right") and words[k + 1] not in (
+                "hand",
+                "of",
+                "at",
+                "in",
+                "on",
+                "when",
+                "while",
+            ):
+                out.setdefault(" ".join([*words[: k + 1], "hand", *words[k + 1 :]]), named)
     # "at the far left wall": a state "at / in / on / near X" of a place X the task also names as a
     # region is said with any of the region's names ("the far left wall", "the back wall")
     regions = [c for named in phrases.values() for c in named if c.kind == "region"]
@@ -1436,6 +1502,12 @@ def _said_variants(phrases: dict[str, tuple[Concept, ...]]) -> dict[str, tuple[C
     return out
 
 
+# verbs of beginning or idling about, said before the act ("start using", "go turning on")
+_ASPECTS = (("start",), ("starting",), ("begin",), ("go",), ("faff", "about"), ("faff", "around"),
+            ("muck", "about"), ("muck", "around"), ("mess", "about"), ("mess", "around"))  # fmt: skip
+_PARTICLES = frozenset(
+    {"back", "up", "down", "off", "out", "in", "on", "over", "away", "through", "into", "around", "about"}
+)
 _BE_WORDS = frozenset(
     {
         "is",

@@ -81,7 +81,10 @@ CLASSES: dict[str, tuple[str, ...]] = {
              "going lighter on", "going a little lighter on", "going a bit lighter on",
              "easier on", "go a bit easier on", "go a little easier on", "wee bit less", "a wee bit less",
              "a tad less", "tad less", "bit less", "a touch less", "usually", "mostly", "generally", "normally", "mainly", "often", "sometimes",
-             "occasionally", "frequently", "almost", "nearly", "somewhat"),
+             "occasionally", "frequently", "almost", "nearly", "somewhat", "go overboard with",
+             "go overboard on", "overdo it with", "overdo it on", "go a bit easy on",
+             "go a little easy on", "go a touch easier on", "a touch easier on", "go a touch lighter on",
+             "go handy on", "go canny with", "go canny on", "go steady on", "go steady with"),
     "FINE": ("fine", "ok", "okay", "alright", "allowed", "acceptable", "good", "all right", "permitted",
              "grand", "great", "nice", "lovely", "cool", "no problem", "not a problem", "welcome",
              "does not matter", "no longer matters", "not matter", "fine by me"),
@@ -112,7 +115,7 @@ CLASSES: dict[str, tuple[str, ...]] = {
     # conditions
     "COND": ("if", "when", "whenever", "while", "whilst", "as long as", "once", "as soon as", "any time",
              "every time", "each time", "anytime", "where", "in case", "provided", "provided that",
-             "providing", "so long as", "assuming", "supposing", "any time that", "the moment"),
+             "providing", "so long as", "assuming", "supposing", "any time that", "the moment", "the minute"),
     "UNTIL": ("until", "till", "til", "up until"),
     "AFTER": ("after", "come after", "comes after", "go after", "goes after", "coming after", "after you have", "when you have finished", "once you have done",
               # "once you've finished the sauce": the subgoal done, said as the person's part in it
