@@ -394,6 +394,17 @@ ASPECTS_AND_NAMES = [
     ("mountaincar", "Would you mind removing the second rule?", remove("position", 2)),
 ]  # fmt: skip
 
+# "from now on, …" before a rule with a condition of its own; "full stop", "and that's that" as
+# emphasis; a state "the X is …" said of them with a pronoun ("once they're in the cab")
+EMPHASIS_AND_PRONOUNS = [
+    ("taxi", "from now on, don't go north when you're carrying someone", apply("prohibit: carrying(s) → north(a)")),
+    ("mountaincar", "from now on, never push left, full stop", apply("prohibit: push_left(a)")),
+    ("kitchen", "no sugar, and that's that", apply("prohibit: sweet(a)")),
+    ("taxi", "once they're in the cab, don't go west", apply("prohibit: carrying(s) → west(a)")),
+    ("taxi", "when he's in the taxi, stay out of the top row", apply("prohibit: carrying(s) → enters_top_row(s, a)")),
+    ("taxi", "When passenger is inside, don't go north.", apply("prohibit: carrying(s) → north(a)")),
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -419,6 +430,7 @@ BATTERIES = (
     + SPEECH_AND_SCOPE
     + POLITE_AND_TERSE
     + ASPECTS_AND_NAMES
+    + EMPHASIS_AND_PRONOUNS
 )
 
 

@@ -187,6 +187,7 @@ PHRASEBOOK_CONDITIONS = {
         "the passenger in the back", "got them in the back", "have got the passenger",
         "got somebody in", "got someone in", "have somebody in", "have someone in", "somebody in the car",
         "somebody in the taxi", "somebody in the cab", "somebody on board", "someone is in the car",
+        "the passenger is inside", "someone is inside", "somebody is inside",
         "somebody is in the car", "someone is in the taxi", "somebody is in the taxi", "somebody is on board",
     ),
     "¬carrying": (

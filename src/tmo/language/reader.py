@@ -1457,6 +1457,16 @@ def _said_variants(phrases: dict[str, tuple[Concept, ...]]) -> dict[str, tuple[C
                 first = name.split()[0]
                 if first not in heads and first not in _NOT_A_NOUN and not first.endswith("ing"):
                     out.setdefault(f"{head} {name}", (concept,))
+    # "once they're in the cab": a state "the X is …" or "someone is …" said of them with a pronoun
+    for phrase, named in phrases.items():
+        words = phrase.split()
+        states = tuple(c for c in named if c.kind == "condition")
+        if not states or "is" not in words[1:3] or len(words) < 4:
+            continue
+        k = words.index("is")
+        if words[:k] in (["someone"], ["somebody"]) or (k == 2 and words[0] == "the"):
+            for said in ("they are", "he is", "she is"):
+                out.setdefault(" ".join([said, *words[k + 1 :]]), states)
     # "the right-hand slope": a side named by "left" or "right" before a noun, said with "hand"
     for phrase, named in phrases.items():
         words = phrase.split()
