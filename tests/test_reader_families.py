@@ -405,6 +405,22 @@ EMPHASIS_AND_PRONOUNS = [
     ("taxi", "When passenger is inside, don't go north.", apply("prohibit: carrying(s) → north(a)")),
 ]  # fmt: skip
 
+# speech with no commas: after a pause, "I" or "you" begins a clause; a clause "it is …" said of
+# the world right after a name is a comment (as before); a clause that asks, commands or takes a
+# rule back is never a comment beside a rule
+RUN_ON_COMMENTS = [
+    ("taxi", "never go north in the top row it is a dead end", apply("prohibit: in_top_row(s) → north(a)")),
+    ("mountaincar", "stay away from the left edge it is a waste of time", apply("prohibit: enters_left_edge(s, a)")),
+    ("taxi", "don't go north um I want to know why you did that", ask()),  # a question is never a comment
+    ("taxi", "don't go north, what are the rules", ask()),
+    ("kitchen", "no sugar um I'll make the pastry",
+     apply("prohibit: sweet(a)", "transfer: alternative(a1, a2) ∧ (making_pastry(a1) ∧ say(a1))")),
+    ("taxi", "don't go north er what are the rules", ask()),  # a rule and a question: which?
+    ("kitchen", "no milk um you make the oatmeal",
+     apply("prohibit: uses_milk(a)", "transfer: alternative(a1, a2) ∧ (making_oatmeal(a1) ∧ do(a1))")),
+    ("kitchen", "no milk it can go in the pastry though", ask()),  # it names a thing: an exception?
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -431,6 +447,7 @@ BATTERIES = (
     + POLITE_AND_TERSE
     + ASPECTS_AND_NAMES
     + EMPHASIS_AND_PRONOUNS
+    + RUN_ON_COMMENTS
 )
 
 

@@ -782,10 +782,16 @@ class Reader:
                 explained.add(begin)
         # the rest read whole, without its comments ("while you're in the top row, don't go west,
         # it's too busy")
+        # a clause that asks, commands or takes a rule back is never a comment beside a rule
+        acts = {
+            span[0]
+            for piece, span in zip(pieces, spans, strict=True)
+            if not _instructs(piece) and span[0] not in explained and self._acts_alone(piece, context)
+        }
         comments = [
             span
             for piece, span in zip(pieces, spans, strict=True)
-            if not _instructs(piece) or span[0] in explained
+            if (not _instructs(piece) or span[0] in explained) and span[0] not in acts
         ]
         if comments and len(comments) < len(pieces):
             drop = set()
@@ -852,7 +858,11 @@ class Reader:
         contradiction = contradicts(readings)
         if contradiction is not None:
             return contradiction
-        unread = [u for u, piece in unread if _instructs(piece) and not piece[0].classes & {"REASON"}]
+        unread = [
+            u
+            for u, piece in unread
+            if (_instructs(piece) or self._acts_alone(piece, context)) and not piece[0].classes & {"REASON"}
+        ]
         if not unread:  # the rest is comment ("I'm in a hurry"): no name, no rule word
             doubts = _doubts_in(doubts, [t for piece in read for t in piece])
             return merge(readings) if not doubts else Proposal(merge(readings), " ".join(doubts) + " ")
@@ -863,6 +873,16 @@ class Reader:
         return Ambiguous(
             f"I understood “{understood}” but not {left}, which may change it. Please say it again, "
             "perhaps in two parts."
+        )
+
+    def _acts_alone(self, piece: list[Tagged], context: Context) -> bool:
+        """Whether a clause read alone asks a question, gives a command or a step, or takes a rule
+        back ("… um what are the rules", "… I want to know why you did that")."""
+        if any("WHY" in t.classes for t in piece):
+            return True
+        meanings = self._parse(piece, context) or self._parse(_unfilled(piece) or piece, context)
+        return bool(meanings) and all(
+            isinstance(m, Question | Command | Removal | Correction) for m in meanings
         )
 
     def _act_among_comments(self, text: str, pieces: list[list[Tagged]], context: Context, doubts: list[str]):
@@ -1654,7 +1674,7 @@ _COMMA = Tagged(frozenset({"COMMA"}), ",")
 # words a clause may begin with, where speech gives no comma: after a pause, a new clause only here
 _PAUSE_OPENERS = frozenset(
     {"NEG", "AVOID", "STOP", "KEEP_OUT", "ALWAYS", "COND", "UNLESS", "UNTIL", "LET_ME", "TELL_ME", "DISLIKE",
-     "FORGET", "WHY", "WISH", "US"}
+     "FORGET", "WISH", "US", "I", "YOU"}
 )  # fmt: skip
 _OKAYS = frozenset({"okay", "ok", "alright", "all right"})  # said between two clauses, it ends the first
 
