@@ -10,6 +10,7 @@ or nothing, never a rule that says less or more.
 from __future__ import annotations
 
 from dataclasses import replace
+from functools import cache
 from typing import Any
 
 from tmo.language.meanings import (
@@ -520,10 +521,16 @@ def _subgoal(lexicon: Lexicon, context: Context, target) -> Concept:
 
 def _keywords(concept: Concept) -> set[str]:
     """What a rule about the concept can be called: its key and the content words of its names."""
+    function_words = _function_words()
+    return {concept.key, *(w for name in concept.names for w in name.split() if w not in function_words)}
+
+
+@cache
+def _function_words() -> frozenset[str]:
+    """The closed classes' words, the fillers and the words of no meaning: computed once."""
     from tmo.language.word_classes import CLASSES, FILLERS, IGNORED
 
-    function_words = IGNORED | FILLERS | {p for phrases in CLASSES.values() for p in phrases}
-    return {concept.key, *(w for name in concept.names for w in name.split() if w not in function_words)}
+    return frozenset(IGNORED | FILLERS | {p for phrases in CLASSES.values() for p in phrases})
 
 
 def _content(text: str) -> set[str]:
