@@ -421,6 +421,23 @@ RUN_ON_COMMENTS = [
     ("kitchen", "no milk it can go in the pastry though", ask()),  # it names a thing: an exception?
 ]  # fmt: skip
 
+# an order said with "done" ("the X done first, then Y"); a comma left beside a full stop once a
+# filler is gone ("No sugar. Oh, and …"); "only A once C, not before" (and "A once C, not before",
+# which restricts A to C: asked, never read as the wish alone)
+ORDER_AND_EMPHASIS = [
+    ("kitchen", "No sugar please. Oh, and I'd like the oatmeal first, then the pastry.",
+     apply("prohibit: sweet(a)",
+           "permit: ¬two_completed_dish(s) → (no_completed_dish(s) ∧ making_oatmeal(a)) ∨ (one_completed_dish(s) ∧ making_pastry(a))")),
+    ("kitchen", "get the oatmeal done first, then the pastry",
+     apply("permit: ¬two_completed_dish(s) → (no_completed_dish(s) ∧ making_oatmeal(a)) ∨ (one_completed_dish(s) ∧ making_pastry(a))")),
+    ("kitchen", "I'd like the cereal done first and then the pastry",
+     apply("permit: ¬two_completed_dish(s) → (no_completed_dish(s) ∧ making_cereal(a)) ∨ (one_completed_dish(s) ∧ making_pastry(a))")),
+    ("kitchen", "only use the microwave once the oatmeal is done not before",
+     apply("prohibit: ¬oatmeal_done(s) → uses_microwave(a)")),
+    ("taxi", "only drop off once you're at the destination, not before", apply("prohibit: ¬at_destination(s) → dropoff(a)")),
+    ("taxi", "pick up once you're at the passenger, not before", ask()),
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -448,6 +465,7 @@ BATTERIES = (
     + ASPECTS_AND_NAMES
     + EMPHASIS_AND_PRONOUNS
     + RUN_ON_COMMENTS
+    + ORDER_AND_EMPHASIS
 )
 
 

@@ -459,6 +459,11 @@ class Reader:
             for k, t in enumerate(out)
         ]
         out = _without_set_off_fillers(out)
+        out = [  # "No salt. Oh, and …": a comma left beside a full stop once the filler between is gone
+            t
+            for k, t in enumerate(out)
+            if not (t.classes == {"COMMA"} and k and out[k - 1].classes & {"SEMI", "COMMA"})
+        ]
         out = [  # "make sure you always …": one "always", said twice
             t
             for k, t in enumerate(out)
