@@ -438,6 +438,18 @@ ORDER_AND_EMPHASIS = [
     ("taxi", "pick up once you're at the passenger, not before", ask()),
 ]  # fmt: skip
 
+# Scots spellings of the speaker ("Ah'm", "Ah'll"); a place after "stop A-ing X" ("in everything");
+# "from start to finish" as no more than the whole; "I mean it" as emphasis (not a correction)
+DIALECT_AND_EMPHASIS = [
+    ("kitchen", "Ah'm no wantin salt the day.", apply("prohibit: uses_salt(a)")),
+    ("kitchen", "You dae the oatmeal, Ah'll dae the pastry.",
+     apply("transfer: alternative(a1, a2) ∧ ((making_oatmeal(a1) ∧ do(a1)) ∨ (making_pastry(a1) ∧ say(a1)))")),
+    ("kitchen", "stop putting salt in everything", apply("prohibit: uses_salt(a)")),
+    ("kitchen", "you handle the oatmeal from start to finish", apply("transfer: alternative(a1, a2) ∧ (making_oatmeal(a1) ∧ do(a1))")),
+    ("taxi", "don't go north, I mean it", apply("prohibit: north(a)")),
+    ("taxi", "don't go north I mean south", apply("prohibit: south(a)")),  # still a correction
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -466,6 +478,7 @@ BATTERIES = (
     + EMPHASIS_AND_PRONOUNS
     + RUN_ON_COMMENTS
     + ORDER_AND_EMPHASIS
+    + DIALECT_AND_EMPHASIS
 )
 
 
