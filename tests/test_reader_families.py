@@ -448,6 +448,8 @@ DIALECT_AND_EMPHASIS = [
     ("kitchen", "you handle the oatmeal from start to finish", apply("transfer: alternative(a1, a2) ∧ (making_oatmeal(a1) ∧ do(a1))")),
     ("taxi", "don't go north, I mean it", apply("prohibit: north(a)")),
     ("taxi", "don't go north I mean south", apply("prohibit: south(a)")),  # still a correction
+    ("taxi", "I've told you three times now, don't go north", apply("prohibit: north(a)")),
+    ("mountaincar", "in the valley let gravity do the work", apply("permit: in_valley(s) → coast(a)")),
 ]  # fmt: skip
 
 BATTERIES = (
