@@ -452,6 +452,21 @@ DIALECT_AND_EMPHASIS = [
     ("mountaincar", "in the valley let gravity do the work", apply("permit: in_valley(s) → coast(a)")),
 ]  # fmt: skip
 
+# "keep everything vegan / gluten-free", "keep it healthy": every step has the property (a thing
+# is no property: "keep it milk" is not read); the clauses said first and joined by "and", up to
+# the first "so", are its reason — never where one of them is a condition ("once X is done and
+# I'm gone, so …" may be a condition of two parts: asked)
+KEEP_AS_AND_REASONS = [
+    ("kitchen", "keep everything vegan", apply("prohibit: non_vegan(a)")),
+    ("kitchen", "please keep it healthy", apply("permit: making_healthy(a)")),
+    ("kitchen", "keep everything gluten free", apply("prohibit: gluten(a)")),
+    ("kitchen", "keep it milk", unknown()),
+    ("kitchen", "the kids are up and they are hungry, so something quick", apply("permit: making_quick(a)")),
+    ("taxi", "the bridge is shut and the roads are jammed, so stay out of the left column",
+     apply("prohibit: enters_left_column(s, a)")),
+    ("kitchen", "once the oatmeal is done and I'm gone, so you do the rest", ask()),
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -481,6 +496,7 @@ BATTERIES = (
     + RUN_ON_COMMENTS
     + ORDER_AND_EMPHASIS
     + DIALECT_AND_EMPHASIS
+    + KEEP_AS_AND_REASONS
 )
 
 

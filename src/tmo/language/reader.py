@@ -759,6 +759,8 @@ class Reader:
                     pieces.append(current)
                     spans.append((start, k))
                 current, start = [], k + 1
+                if "AND" in token.classes and not reason:
+                    opened.setdefault(k + 1, "and")  # joined to the clause before it
                 if reason and token.text in _BECAUSE:
                     explained.add(k + 1)
                     because = True
@@ -774,13 +776,23 @@ class Reader:
         # "…, otherwise you'll overshoot", "otherwise just make whatever you like": a clause of
         # what would follow, naming nothing of the task, is a comment (one that names something may
         # be a rule of its own: "otherwise coast")
+        # "I'm having friends over and one of them is vegan, so …": the clauses said first, up to the
+        # first "so", are its reason (each as below)
+        so_at = next((k for k, t in enumerate(tokens) if t.text == "so" and "REASON" in t.classes), None)
+        if so_at is not None and any(t.classes & _REASON_BARS for t in tokens[:so_at]):
+            so_at = None  # "once X is done and I'm gone, so …": a condition there may run on: none is why
         for n, ((begin, end), piece) in enumerate(zip(spans, pieces, strict=True)):
             if begin and tokens[begin - 1].text == "otherwise" and not any(t.concepts for t in piece):
                 explained.add(begin)
             opener = opened.get(begin)
             stray = all(t.classes & {"BUT", "AND"} for t in piece)  # "…, but otherwise …": a lone "but"
             # a clause said first may be a rule of its own; one after "since" or "even if" never
-            why = _set_aside(piece, opener, _next_word(tokens, end) == "so", n) and (
+            leading = (
+                so_at is not None
+                and end <= so_at
+                and all(not tokens[k].classes & {"SEMI", "BUT"} for k in range(end, so_at))
+            )
+            why = _set_aside(piece, opener, leading and (n == 0 or opener == "and"), n) and (
                 opener in _SUBORDINATE or self._parse(piece, context) is None
             )
             if stray or why or (n and _said_of_the_world(piece)):
@@ -843,8 +855,10 @@ class Reader:
                 scoped = self._parse([*scope[1], _COMMA, *piece], context)
                 if scoped is not None:
                     meanings, said, scope_used = scoped, f"{scope[0]} {said}", True
-                elif meanings is not None:
-                    scope_used = True  # read alone, never applied: the scope is asked about
+                elif meanings is not None or (not scope_used and opened.get(begin) == "and"):
+                    # read alone, never applied; or "once X is done and I'm gone": a clause said
+                    # after the scope with "and" may be more of it — the scope is asked about
+                    scope_used = True
                     unread.append(scope)
             if meanings is None:
                 if begin not in explained:  # a reason or a concession read as none is why, not what
@@ -1697,7 +1711,7 @@ def _set_aside(piece: Sequence[Tagged], opener: str | None, before_so: bool, n: 
         return True
     if opener in _SINCE:  # "since I'm off to the gym after this": its "after" is the reason's
         return not any(t.classes & _SINCE_BARS for t in piece)
-    return before_so and n == 0 and opener is None and not any(t.classes & _REASON_BARS for t in piece)
+    return before_so and opener in (None, "and") and not any(t.classes & _REASON_BARS for t in piece)
 
 
 def _set_off_by(tokens: Sequence[Tagged], begin: int, classes: set[str]) -> bool:
@@ -2151,6 +2165,14 @@ class _Semantics:
     def _r_d_want(self, kids):
         return self._clause("want", kids)
 
+    def _r_d_keep_as(self, kids):
+        """ "keep everything vegan", "keep it healthy": every step of what is made has the
+        property, as "something vegan" says; only a property (never a thing: "keep it salt")."""
+        clause = self._clause("want", kids)
+        if not clause.targets or not all(_names_property(t) for t in clause.targets):
+            raise _NoReading
+        return replace(clause, targets=tuple(replace(t, some=True) for t in clause.targets))
+
     def _r_d_want_in(self, kids):
         """ "I want sugar in my tea": a thing wanted in a subgoal is wanted as "something with" it
         is — a wish for what is made, not a request for now."""
@@ -2563,6 +2585,14 @@ _REQUESTS = frozenset(
         "could we have",
     }
 )
+
+
+def _names_property(target: Any) -> bool:
+    """A thing that is a property of steps ("sweet", "vegan"), not an item one uses."""
+    concepts = getattr(target, "concepts", ())
+    return bool(concepts) and all(
+        c.kind == "thing" and (c.negated or (c.want is not None and c.want != c.avoid)) for c in concepts
+    )
 
 
 def _names_item(target: Any) -> bool:
