@@ -467,6 +467,14 @@ KEEP_AS_AND_REASONS = [
     ("kitchen", "once the oatmeal is done and I'm gone, so you do the rest", ask()),
 ]  # fmt: skip
 
+# a filler set off by a comma at the start is a filler, though the task names its word ("Right, …")
+SET_OFF_AT_THE_START = [
+    ("taxi", "Right, stay out of the bottom row, because the potholes are awful.", apply("prohibit: enters_bottom_row(s, a)")),
+    ("mountaincar", "Right, never push left near the flag, since it is a waste of fuel.",
+     apply("prohibit: near_goal(s) → push_left(a)")),
+    ("taxi", "right", unknown()),  # alone it may be a yes
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -497,6 +505,7 @@ BATTERIES = (
     + ORDER_AND_EMPHASIS
     + DIALECT_AND_EMPHASIS
     + KEEP_AS_AND_REASONS
+    + SET_OFF_AT_THE_START
 )
 
 

@@ -485,6 +485,13 @@ class Reader:
             out.pop()
         while out and (out[0].classes <= {"COMMA", "SEMI", "AND", "BUT", "COLON"} or out[0].text == "so"):
             out.pop(0)
+        if (
+            len(out) > 2
+            and out[0].classes == {"UNKNOWN"}
+            and out[0].text in wc.FILLERS
+            and out[1].classes == {"COMMA"}
+        ):
+            out = out[2:]  # "Right, listen, …": a filler set off at the start, though the task names its word
         return out, normalized.corrections
 
     def _aspects_dropped(self, words: list[str]) -> list[str]:
