@@ -392,6 +392,8 @@ ASPECTS_AND_NAMES = [
     ("kitchen", "don't go overboard with the sugar", ask(["prohibit: sweet(a)"])),
     ("mountaincar", "go a touch easier on the left pushes", ask(["prohibit: push_left(a)"])),
     ("mountaincar", "Would you mind removing the second rule?", remove("position", 2)),
+    ("mountaincar", "don't dawdle near the flag", apply("prohibit: near_goal(s) → coast(a)")),
+    ("mountaincar", "don't hang about in the valley", apply("prohibit: in_valley(s) → coast(a)")),
 ]  # fmt: skip
 
 # "from now on, …" before a rule with a condition of its own; "full stop", "and that's that" as

@@ -122,7 +122,7 @@ PHRASEBOOK_ACTIONS = {
         "use the brake", "the brakes", "hit the brakes", "hit the brake", "slam on the brakes",
         "put the brakes on", "back off the gas", "back off", "off the gas", "foot off the gas",
         "take your foot off the gas", "lift off", "let it roll a bit", "let gravity do the work",
-        "let gravity do its thing", "let gravity take over",
+        "let gravity do its thing", "let gravity take over", "dawdle", "hang about", "hang around",
     ),
     "pushing": ("push", "accelerate", "push at all", "use the engine", "use the motor", "pushes", "gas it",
                 "give it gas", "hit the gas", "throttle", "accelerating", "give it some welly", "give it welly",
