@@ -469,6 +469,14 @@ KEEP_AS_AND_REASONS = [
     ("kitchen", "once the oatmeal is done and I'm gone, so you do the rest", ask()),
 ]  # fmt: skip
 
+# "if you happen to be …": a hedge of chance is an auxiliary; "unless C, (you should) always be A-ing"
+HAPPEN_AND_ALWAYS = [
+    ("taxi", "if you happen to be in the top row, don't go north", apply("prohibit: in_top_row(s) → north(a)")),
+    ("mountaincar", "if it happens to be moving left, push left", apply("permit: moving_left(s) → push_left(a)")),
+    ("mountaincar", "unless you're near the flag, always be pushing", apply("permit: ¬near_goal(s) → pushing(a)")),
+    ("taxi", "unless you're carrying someone, you should always go north", apply("permit: ¬carrying(s) → north(a)")),
+]  # fmt: skip
+
 # a filler set off by a comma at the start is a filler, though the task names its word ("Right, …")
 SET_OFF_AT_THE_START = [
     ("taxi", "Right, stay out of the bottom row, because the potholes are awful.", apply("prohibit: enters_bottom_row(s, a)")),
@@ -508,6 +516,7 @@ BATTERIES = (
     + DIALECT_AND_EMPHASIS
     + KEEP_AS_AND_REASONS
     + SET_OFF_AT_THE_START
+    + HAPPEN_AND_ALWAYS
 )
 
 
