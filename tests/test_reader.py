@@ -34,8 +34,8 @@ def test_no_split_has_a_reading_applied_or_proposed_wrong(figures, split):
 
 def test_the_splits_are_read_at_least_as_well_as_when_last_measured(figures):
     # floors a little under the figures of docs/language.md: a change that reads worse fails here
-    assert figures["dev"]["all"]["right_at_once"] >= 0.90
-    assert figures["heldout"]["all"]["right_at_once"] >= 0.74
+    assert figures["dev"]["all"]["right_at_once"] >= 0.93
+    assert figures["heldout"]["all"]["right_at_once"] >= 0.80
     assert figures["dev"]["all"]["needless_ask_rate"] <= 0.05
 
 
