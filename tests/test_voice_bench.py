@@ -20,7 +20,7 @@ needs_speech = pytest.mark.skipif(
 
 
 def test_the_voices_name_the_tuning_ones_apart_and_unknown_ones_are_refused():
-    assert [v.name for v in bench.voices("tuning")] == ["us-f5"]
+    assert [v.name for v in bench.voices("tuning")] == ["us-f5", "us-m3"]
     test = bench.voices("test")
     assert len(test) >= 6 and not any(v.tuning for v in test)
     assert {v.rate for v in bench.VOICES} >= {140, 200}  # the range of rates
@@ -82,13 +82,13 @@ def test_a_misspelt_noise_is_refused_before_any_sentence_is_said(monkeypatch):
 @needs_speech
 def test_the_grid_counts_every_sentence_once_per_cell_and_scores_it_as_the_typed_bench_does():
     entries = [e for e in labelled.load("dev") if e.task == "taxi"][::40]
-    result = bench.run("dev", "us-f5,us-m3", ("clean", "white 10"), every=40, tasks=("taxi",), show=True)
+    result = bench.run("dev", "us-f5,gb", ("clean", "white 10"), every=40, tasks=("taxi",), show=True)
     assert result["sentences"] == len(entries) >= 3
     assert [(c["voice"], c["noise"]) for c in result["cells"]] == [
         ("us-f5", "clean"),
         ("us-f5", "white 10"),
-        ("us-m3", "clean"),
-        ("us-m3", "white 10"),
+        ("gb", "clean"),
+        ("gb", "white 10"),
     ]
     for cell in result["cells"]:
         rows = cell["rows"]
@@ -101,7 +101,7 @@ def test_the_grid_counts_every_sentence_once_per_cell_and_scores_it_as_the_typed
     assert set(result["tuning"]) == set(result["test"]) == {"clean", "white 10"}
     assert result["tuning"]["clean"]["sentences"] == len(entries)
     prose = result["not_meant_for_the_robot"]["prose"]
-    assert [(p["voice"], p["task"]) for p in prose] == [("us-f5", "taxi"), ("us-m3", "taxi")]
+    assert [(p["voice"], p["task"]) for p in prose] == [("us-f5", "taxi"), ("gb", "taxi")]
     for part in prose:
         assert part["applied"] + part["asked"] + part["answered"] + part["not_caught"] == part["utterances"]
     # the clean tuning voice hears most of the words of these short commands right

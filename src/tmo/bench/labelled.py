@@ -127,6 +127,15 @@ def load(split: str) -> list[Labelled]:
     return out
 
 
+TUNING_SPLITS = tuple(split for split in SPLITS if split != "heldout")
+
+
+def said_sentences(task: str) -> list[str]:
+    """What people wrote to `task` in the splits that may be tuned on (never the held-out one):
+    how people talk to it, for a recognizer's language model (tmo.voice.listen)."""
+    return [e.text for split in TUNING_SPLITS for e in load(split) if e.task == task]
+
+
 def _checked(split: str, number: int, entry: Any) -> Labelled:
     where = f"{split}.jsonl line {number}"
     if not isinstance(entry, dict):

@@ -69,11 +69,13 @@ class Voice:
 
 
 # en-us+f5 at 150 wpm is the voice the recognizer's forms and the confidence bar were chosen on
-# (docs/session.md); the others were never used to choose anything.
+# (docs/session.md), and en-us+m3 the second voice the weight of people's sentences in the
+# language model was chosen on (tmo.voice.listen.SAID_WEIGHT); the others were never used to
+# choose anything.
 VOICES = (
     Voice("us-f5", "en-us+f5", 150, tuning=True),
     Voice("us-default", "en-us", 170),
-    Voice("us-m3", "en-us+m3", 140),
+    Voice("us-m3", "en-us+m3", 140, tuning=True),
     Voice("us-f2", "en-us+f2", 200),
     Voice("gb", "en-gb", 160),
     Voice("gb-rp-f4", "en-gb-x-rp+f4", 175),
@@ -219,6 +221,7 @@ def _meaning(task: str, heard: listen.Heard) -> Any:
     from tmo.session.conversation import steps_asked
 
     read, _ = recognizer(task)
+    heard = listen.agreed(heard, lambda text: read.interpret(text, labelled.context(task)))
     asked = steps_asked(heard.text, 10**6)
     if asked is not None and asked[0] != "bad run":
         command, count = asked

@@ -131,6 +131,7 @@ def create_app(new_session: Callable[[], Any], hosts: tuple[str, ...] = (), voic
 
         if not heard.text:  # no words, or no speech: nothing reaches the session
             return {"event": listen.hear(holder["session"], heard), "index": None, "state": view()}
+        heard = listen.agreed(heard, holder["session"].interpreter.interpret)
         return act(heard.text, heard.confidence)
 
     async def hearing() -> Any:

@@ -4,7 +4,10 @@ the words; otherwise it is asked back, quoting what was heard. Questions are ans
 
 MIN_CONFIDENCE was chosen on espeak-ng's voice reading the labelled directive set (docs/session.md):
 a misheard sentence was heard with confidence up to 0.39 ("never add any sodium" for "never add any
-sugar"), so the bar leaves a margin above that; it costs a question for most sentences.
+sugar"), so the bar leaves a margin above that; it costs a question for most sentences. The
+confidence it is compared with is the lower of the words' posterior and the share of the
+recognizer's n-best wordings that read the same way (tmo.voice.listen.agreed): a rule misheard at
+posterior 0.61 was shared by 3 of its 20 wordings.
 """
 
 from __future__ import annotations

@@ -17,12 +17,14 @@ depended on what it had decoded before) get a fixed dither of ±1 LSB.
 
 from __future__ import annotations
 
+import dataclasses
 import hashlib
+import itertools
 import math
 import os
 import re
 import tempfile
-from collections.abc import Iterable, Iterator
+from collections.abc import Callable, Hashable, Iterable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -39,6 +41,12 @@ DITHER_SEED = 0  # the same dither for every utterance: the same WAV is always h
 # pocketsphinx's options beyond its defaults: wider search beams (its defaults prune paths that
 # would win: on the labelled set, 77% of intended readings with them, 82% without; ~2x the time).
 DECODER: dict[str, Any] = {"beam": 1e-60, "wbeam": 1e-40, "lpbeam": 1e-60, "lponlybeam": 1e-50}
+# Each sentence people wrote to the task counts once beside the forms: how people say things
+# that no form has. Chosen on probe3, left out of the model, said by en-us+f5 and en-us+m3 (the
+# tuning voices): 41% -> 55% and 29% -> 43% intended readings, word error 57% -> 34% and 66% ->
+# 53%; weights of 10 and 50 gave no more.
+SAID_WEIGHT = 1.0
+NBEST = 20  # the wordings whose readings are compared with the words heard (`agreed`)
 
 
 class ListenError(TmoError, ValueError):
@@ -48,19 +56,56 @@ class ListenError(TmoError, ValueError):
 @dataclass(frozen=True)
 class Heard:
     text: str  # the words heard, lower case; "" when nothing was
-    confidence: float  # the posterior probability of those words, 0 to 1
+    confidence: float  # how sure the words are, 0 to 1: their posterior, and (agreed) the n-best's agreement
     seconds: float  # how long the utterance was
     speech: bool = True  # False: no speech in it (silence, noise, a tone), and it was not decoded
     why: str = ""  # when there was no speech, what there was instead
+    alternatives: tuple[str, ...] = ()  # the recognizer's n-best wordings, likeliest first
+    agreement: float | None = None  # the share of them read as `text` is (set by `agreed`)
 
     def record(self) -> dict[str, Any]:
-        record = {
+        record: dict[str, Any] = {
             "heard": self.text,
             "confidence": round(self.confidence, 4),
             "seconds": round(self.seconds, 2),
             "speech": self.speech,
         }
+        if self.agreement is not None:
+            record["agreement"] = round(self.agreement, 4)
         return record if self.speech else {**record, "no_speech": self.why}
+
+
+def reading_key(meaning: Any) -> Hashable:
+    """What a reading would do, whatever words it came from: two wordings agree when a yes to
+    either would do the same (a question back counts as what it proposes)."""
+    reading = getattr(meaning, "reading", meaning) if getattr(meaning, "kind", "") == "proposal" else meaning
+    kind = getattr(reading, "kind", type(reading).__name__)
+    fields = {
+        "overlay": ("overlays", "goal"),
+        "removal": ("which", "position", "about"),
+        "correction": ("action", "completed"),
+        "command": ("command", "count"),
+        "question": ("asks", "subject"),
+    }.get(kind, ())
+    return (kind, *(repr(getattr(reading, f, None)) for f in fields))
+
+
+def agreed(heard: Heard, read: Callable[[str], Any]) -> Heard:
+    """`heard`, its confidence lowered to the share of the n-best wordings that `read` the same
+    way as the words heard: a misheard word the recognizer was sure of rarely survives in the
+    other wordings (a reading heard at posterior 0.61 was shared by 3 of 20)."""
+    if not heard.text or not heard.alternatives:
+        return heard
+    keys: dict[str, Hashable] = {}
+
+    def key(text: str) -> Hashable:
+        if text not in keys:
+            keys[text] = reading_key(read(text))
+        return keys[text]
+
+    mine = key(heard.text)
+    share = sum(key(text) == mine for text in heard.alternatives) / len(heard.alternatives)
+    return dataclasses.replace(heard, confidence=min(heard.confidence, share), agreement=share)
 
 
 def recognizer_library() -> Any:
@@ -139,18 +184,27 @@ def sources(interpreter: Any) -> tuple[list[tuple[str, float]], set[str]]:
 
     lexicon = getattr(interpreter, "lexicon", None)
     if isinstance(lexicon, TaskLexicon):  # the directive reader
+        said = [(" ".join(spoken_words(text)), SAID_WEIGHT) for text in said_sentences(lexicon.task)]
         if lexicon.sentence_forms is not None:
             sentences, vocabulary = lexicon.sentence_forms()
-            return list(sentences), set(vocabulary)
-        made = forms.task_lexicon_forms(lexicon)
+            return [*sentences, *said], set(vocabulary) | {w for s, _ in said for w in s.split()}
+        made = [*forms.task_lexicon_forms(lexicon), *said]
         # the words of its forms and names, not every word the reader knows: a wider floor
         # of single words makes the recognizer hear more of them where there are none
-        return list(made), {w for sentence, _ in made for w in sentence.split()} | set(lexicon.words())
+        return made, {w for sentence, _ in made for w in sentence.split()} | set(lexicon.words())
     if hasattr(interpreter, "lexicon"):
         return list(forms.lexicon_forms(interpreter.lexicon)), set(interpreter.known_words)
     if hasattr(interpreter, "book"):
         return list(forms.phrasebook_forms(interpreter.book)), set(interpreter.known)
     raise ListenError(f"no sentence forms are known for a {type(interpreter).__name__}")
+
+
+def said_sentences(task: str) -> list[str]:
+    """How people talk to `task`: the labelled sets' sentences that may be tuned on (never the
+    held-out split's), for the three tasks that have them; none for any other task."""
+    from tmo.bench.labelled import said_sentences as written
+
+    return written(task)
 
 
 def _model_file(sentences: list[tuple[str, float]], vocabulary: list[str]) -> Path:
@@ -210,7 +264,17 @@ class Recognizer:
         hypothesis = self.decoder.hyp()
         text = " ".join(hypothesis.hypstr.split()) if hypothesis is not None else ""
         confidence = float(hypothesis.prob) if hypothesis is not None and text else 0.0
-        return Heard(text, min(max(confidence, 0.0), 1.0), len(pcm) / RATE)
+        wordings = (
+            (
+                " ".join(h.hypstr.split())
+                for h in itertools.islice(self.decoder.nbest(), NBEST)
+                if h is not None
+            )
+            if text
+            else ()
+        )
+        alternatives = tuple(w for w in wordings if w)
+        return Heard(text, min(max(confidence, 0.0), 1.0), len(pcm) / RATE, alternatives=alternatives)
 
     def transcribe_wav(self, source: str | Path | bytes) -> Heard:
         return self.transcribe(read_wav(source))
@@ -277,4 +341,5 @@ def hear(session: Any, heard: Heard) -> dict[str, Any]:
             "understood": {"kind": "not_heard" if heard.speech else "no_speech"},
             "reply": NOTHING_HEARD if heard.speech else NO_SPEECH.format(why=heard.why),
         }
+    heard = agreed(heard, session.interpreter.interpret)
     return session.handle(heard.text, heard.confidence)
