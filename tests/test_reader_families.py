@@ -477,6 +477,18 @@ HAPPEN_AND_ALWAYS = [
     ("taxi", "unless you're carrying someone, you should always go north", apply("permit: ¬carrying(s) → north(a)")),
 ]  # fmt: skip
 
+# a sentence that ends undecided is asked, whatever it says; "don't always A" (not always, or
+# never?) is asked; a rule named "that X rule"
+UNDECIDED_AND_OPPOSITES = [
+    ("mountaincar", "coast near the flag or maybe push, I don't know", ask()),
+    ("kitchen", "no sugar, I'm not sure", ask()),
+    ("taxi", "go north no south I can't decide", ask()),
+    ("taxi", "don't always pick up at a stand", ask()),
+    ("mountaincar", "never always push", ask()),
+    ("kitchen", "forget that dairy rule", remove("position", 2)),
+    ("taxi", "scrap that stand rule", remove("position", 3)),
+]  # fmt: skip
+
 # a filler set off by a comma at the start is a filler, though the task names its word ("Right, …")
 SET_OFF_AT_THE_START = [
     ("taxi", "Right, stay out of the bottom row, because the potholes are awful.", apply("prohibit: enters_bottom_row(s, a)")),
@@ -517,6 +529,7 @@ BATTERIES = (
     + KEEP_AS_AND_REASONS
     + SET_OFF_AT_THE_START
     + HAPPEN_AND_ALWAYS
+    + UNDECIDED_AND_OPPOSITES
 )
 
 

@@ -263,6 +263,9 @@ class Reader:
         tokens, corrections = self.tag(text)
         if not tokens:
             return self.not_understood(text, "it is empty" if not text.strip() else "")
+        if len(tokens) > 1 and "UNDECIDED" in tokens[-1].classes:
+            # "push right always um or no never push right hmm I don't know": said undecided
+            return Ambiguous("You don't sound sure. Tell me when you have decided, and I'll do it.")
         doubts = [f"I read “{typed}” as “{read}”." for typed, read, certain in corrections if not certain]
         said = self._self_corrected(tokens)
         if len(said) == 1:

@@ -296,6 +296,10 @@ CLASSES: dict[str, tuple[str, ...]] = {
     # "never push there", "don't go there": a place said back, which no rule may drop (read where
     # the sentence names it again; "there is …" is no place, and is dropped)
     "THERE": ("there",),
+    # "… or no, never push right, I don't know": a sentence that ends undecided is asked, whatever it says
+    "UNDECIDED": ("i do not know", "i cannot decide", "i can not decide", "i am not sure", "not sure",
+                  "i am torn", "i cannot make up my mind", "i can not make up my mind", "who knows",
+                  "i do not know really", "hard to say", "i am not sure really"),
     # "…, even if it takes longer": the clause it opens grants, it never narrows the rule
     "CONCEDE": ("even if", "even when", "even though", "even while"),
     "YES": ("yes", "yeah", "yep", "please", "by all means", "sure"),
