@@ -489,6 +489,15 @@ UNDECIDED_AND_OPPOSITES = [
     ("taxi", "scrap that stand rule", remove("position", 3)),
 ]  # fmt: skip
 
+# "only when C, (you) A": the "only" said before the condition, as "only A when C"; mountain car
+# "sit there / around" as idling
+ONLY_WHEN_FRONTED = [
+    ("taxi", "only when you're at the destination, drop off", apply("prohibit: ¬at_destination(s) → dropoff(a)")),
+    ("mountaincar", "only when you're moving right, push right", apply("prohibit: ¬moving_right(s) → push_right(a)")),
+    ("kitchen", "only when the oatmeal is done, use the microwave", apply("prohibit: ¬oatmeal_done(s) → uses_microwave(a)")),
+    ("mountaincar", "don't just sit there in the valley", apply("prohibit: in_valley(s) → coast(a)")),
+]  # fmt: skip
+
 # a filler set off by a comma at the start is a filler, though the task names its word ("Right, …")
 SET_OFF_AT_THE_START = [
     ("taxi", "Right, stay out of the bottom row, because the potholes are awful.", apply("prohibit: enters_bottom_row(s, a)")),
@@ -530,6 +539,7 @@ BATTERIES = (
     + SET_OFF_AT_THE_START
     + HAPPEN_AND_ALWAYS
     + UNDECIDED_AND_OPPOSITES
+    + ONLY_WHEN_FRONTED
 )
 
 
