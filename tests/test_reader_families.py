@@ -498,6 +498,13 @@ ONLY_WHEN_FRONTED = [
     ("mountaincar", "don't just sit there in the valley", apply("prohibit: in_valley(s) → coast(a)")),
 ]  # fmt: skip
 
+# "inside" as "into": a place entered, or where a thing is put
+INSIDE = [
+    ("kitchen", "put the pie inside the microwave", correct("put_in_microwave(pie, do)")),
+    ("taxi", "don't go inside the top row", apply("prohibit: enters_top_row(s, a)")),
+    ("mountaincar", "never go inside the valley", apply("prohibit: enters_valley(s, a)")),
+]  # fmt: skip
+
 # a filler set off by a comma at the start is a filler, though the task names its word ("Right, …")
 SET_OFF_AT_THE_START = [
     ("taxi", "Right, stay out of the bottom row, because the potholes are awful.", apply("prohibit: enters_bottom_row(s, a)")),
@@ -540,6 +547,7 @@ BATTERIES = (
     + HAPPEN_AND_ALWAYS
     + UNDECIDED_AND_OPPOSITES
     + ONLY_WHEN_FRONTED
+    + INSIDE
 )
 
 

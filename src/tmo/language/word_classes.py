@@ -187,6 +187,7 @@ CLASSES: dict[str, tuple[str, ...]] = {
               "turn into", "go down into", "go up into", "drive up into", "drive down into", "drive up to",
               "head up into", "head down into",
               "drive across", "enter", "go into", "drive into", "move into", "get into", "go in", "into", "onto",
+              "inside", "inside of", "go inside",
               "go onto", "drive onto", "in to", "wander into", "head into", "entering", "going into",
               "driving into", "get near", "go near", "near", "go to", "drive to", "reach", "touch",
               "hit", "bump into", "crash into", "bash into", "smash into", "slam into", "run into", "ram into",
