@@ -505,6 +505,13 @@ INSIDE = [
     ("mountaincar", "never go inside the valley", apply("prohibit: enters_valley(s, a)")),
 ]  # fmt: skip
 
+# the rules named alone, in the plural, ask what they are
+RULES_ALONE = [
+    ("taxi", "rules?", question("rules")),
+    ("mountaincar", "the rules, please", question("rules")),
+    ("kitchen", "rule", unknown()),
+]  # fmt: skip
+
 # a filler set off by a comma at the start is a filler, though the task names its word ("Right, …")
 SET_OFF_AT_THE_START = [
     ("taxi", "Right, stay out of the bottom row, because the potholes are awful.", apply("prohibit: enters_bottom_row(s, a)")),
@@ -548,6 +555,7 @@ BATTERIES = (
     + UNDECIDED_AND_OPPOSITES
     + ONLY_WHEN_FRONTED
     + INSIDE
+    + RULES_ALONE
 )
 
 

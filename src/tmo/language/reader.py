@@ -2500,6 +2500,12 @@ class _Semantics:
     def _r_d_rules(self, kids):
         return AskForm("rules")
 
+    def _r_d_rules_alone(self, kids):
+        """ "rules?", "the rules": the rules named alone, in the plural, ask what they are."""
+        if not all(isinstance(k, Tagged) and k.text in ("rules", "the rules", "your rules") for k in kids):
+            raise _NoReading
+        return AskForm("rules")
+
     def _r_d_strategy(self, kids):
         return AskForm("strategy")
 
