@@ -505,6 +505,16 @@ INSIDE = [
     ("mountaincar", "never go inside the valley", apply("prohibit: enters_valley(s, a)")),
 ]  # fmt: skip
 
+# advice wrappers ("it would be wiser (not) to", "I wonder whether it would be better to", "if I
+# may say so") are fillers around the rule, whose negation stays; "what with …" says why
+ADVICE_WRAPPERS = [
+    ("mountaincar", "it would be wiser not to push left", apply("prohibit: push_left(a)")),
+    ("kitchen", "it would be rather better not to use the stove", apply("prohibit: uses_stove(a)")),
+    ("taxi", "I wonder whether it would be better to stay out of the top row", apply("prohibit: enters_top_row(s, a)")),
+    ("taxi", "keep out of the left column, what with the bridge being shut", apply("prohibit: enters_left_column(s, a)")),
+    ("mountaincar", "If I may say so, never push left near the flag", apply("prohibit: near_goal(s) → push_left(a)")),
+]  # fmt: skip
+
 # the rules named alone, in the plural, ask what they are
 RULES_ALONE = [
     ("taxi", "rules?", question("rules")),
@@ -556,6 +566,7 @@ BATTERIES = (
     + ONLY_WHEN_FRONTED
     + INSIDE
     + RULES_ALONE
+    + ADVICE_WRAPPERS
 )
 
 

@@ -1778,7 +1778,7 @@ _SUBORDINATE = _SINCE | {"CONCEDE"}
 
 # a clause these open says why, never what: "…, because that's how you build up speed" (not "so",
 # which may open the rule itself: "I'm coeliac so nothing with gluten")
-_BECAUSE = frozenset({"because", "cause", "seeing as", "given that"})
+_BECAUSE = frozenset({"because", "cause", "seeing as", "given that", "what with"})
 
 
 def _instructs(piece: Sequence[Tagged]) -> bool:

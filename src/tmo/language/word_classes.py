@@ -293,6 +293,7 @@ CLASSES: dict[str, tuple[str, ...]] = {
     # joining clauses
     "AND": ("and", "as well as", "plus", "and also", "also", "as well", "nor"),
     "REASON": ("because", "since", "so that", "cause", "seeing as", "given that", "as i am", "as we are", "so",
+               "what with",
                "otherwise", "or else"),
     # "never push there", "don't go there": a place said back, which no rule may drop (read where
     # the sentence names it again; "there is …" is no place, and is dropped)
@@ -398,6 +399,14 @@ FILLERS = frozenset(
         "it would be helpful if you", "it would help if you", "i would appreciate it if you",
         "i would be grateful if you", "i would be ever so grateful if you",
         "i would be so grateful if you", "i would be very grateful if you", "i would be really grateful if you",
+        "it would be wiser to", "it would be wise to", "it might be wise to", "it might be wiser to",
+        "it would be rather better to", "it would be better to", "it might be sensible to",
+        "it would be sensible to", "i wonder if it would be wiser to", "i wonder whether it would be wiser to",
+        "i do wonder if it would be wiser to", "i do wonder whether it would be wiser to",
+        "i wonder if it would be better to", "i wonder whether it would be better to", "if i may say so",
+        # … and before "not to": the negation stays
+        "it would be wiser", "it would be rather better", "i wonder whether it would be wiser",
+        "i wonder if it would be wiser", "i do wonder if it would be wiser", "i do wonder whether it would be wiser",
         "full stop", "end of story", "i have told you three times", "i have told you twice",
         "i have told you a hundred times", "i have told you so many times", "i have told you before",
         "i told you before", "three times now", "i mean it", "i really mean it", "and i mean it", "and that is that", "that is that", "and that is final",
