@@ -515,6 +515,14 @@ ADVICE_WRAPPERS = [
     ("mountaincar", "If I may say so, never push left near the flag", apply("prohibit: near_goal(s) → push_left(a)")),
 ]  # fmt: skip
 
+# "if you please" read whole (its "please" is no filler of its own); "than yesterday" adds nothing
+# to a hedge
+IF_YOU_PLEASE = [
+    ("taxi", "stay out of the top row, if you please", apply("prohibit: enters_top_row(s, a)")),
+    ("kitchen", "no salt, if you please", apply("prohibit: uses_salt(a)")),
+    ("kitchen", "less sugar than yesterday", ask(["prohibit: sweet(a)"])),
+]  # fmt: skip
+
 # the rules named alone, in the plural, ask what they are
 RULES_ALONE = [
     ("taxi", "rules?", question("rules")),
@@ -567,6 +575,7 @@ BATTERIES = (
     + INSIDE
     + RULES_ALONE
     + ADVICE_WRAPPERS
+    + IF_YOU_PLEASE
 )
 
 

@@ -99,6 +99,8 @@ def normalize(
         for i, w in enumerate(words)
         if w not in ANYWHERE_FILLER
         or (w == "actually" and i >= 2 and words[i - 1] in (",", "no") and i + 1 < len(words))
+        # "if you please" is one filler, read whole
+        or (w == "please" and i >= 2 and words[i - 2 : i] == ["if", "you"])
         # "don't just push right": "just" under a negation is "only" (not only, or not at all?);
         # before doing nothing ("don't just sit there", "never just let it roll") it only scorns
         or (
@@ -115,6 +117,7 @@ def normalize(
         len(words) > 1
         and words[-1] in TRAILING_FILLER | BREAKS
         and words[-2] not in ("is", "are", "be", "was")
+        and not (words[-1] == "please" and words[-3:-1] == ["if", "you"])  # "if you please": whole
     ):
         words.pop()  # "…, ok?" is filler; "north is ok" is not
     words = [w for i, w in enumerate(words) if not (w in BREAKS and i and words[i - 1] in BREAKS)]

@@ -354,7 +354,7 @@ IGNORED = frozenset(
         "as hard as you can", "as hard as possible", "as fast as you can", "as fast as possible", "flat out",
         "goes in", "goes into it", "going into it", "itself", "on its own", "on it is own", "a sec", "for a sec", "a second", "for a second",
         "a moment", "for a moment", "a minute", "for a minute",
-        "than usual", "than normal", "than last time", "than before", "than you usually do", "real quick", "right away", "straight away", "by itself", "all by itself",
+        "than usual", "than normal", "than last time", "than yesterday", "than the other day", "than last week", "than before", "than you usually do", "real quick", "right away", "straight away", "by itself", "all by itself",
     }
 )  # fmt: skip
 # Read and ignored: greetings, thanks, vocatives, hedges, discourse markers, reactions.
