@@ -523,6 +523,12 @@ IF_YOU_PLEASE = [
     ("kitchen", "less sugar than yesterday", ask(["prohibit: sweet(a)"])),
 ]  # fmt: skip
 
+# "the preparation of X", "every step of X": X, in a role
+STEPS_OF = [
+    ("kitchen", "walk me through every step of the pastry", apply("transfer: alternative(a1, a2) ∧ (making_pastry(a1) ∧ say(a1))")),
+    ("kitchen", "you handle the preparation of the cereal", apply("transfer: alternative(a1, a2) ∧ (making_cereal(a1) ∧ do(a1))")),
+]  # fmt: skip
+
 # the rules named alone, in the plural, ask what they are
 RULES_ALONE = [
     ("taxi", "rules?", question("rules")),
@@ -576,6 +582,7 @@ BATTERIES = (
     + RULES_ALONE
     + ADVICE_WRAPPERS
     + IF_YOU_PLEASE
+    + STEPS_OF
 )
 
 
