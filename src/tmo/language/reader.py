@@ -503,7 +503,11 @@ class Reader:
         the act is what is said."""
         out, k = [], 0
         while k < len(words):
-            n = next((len(a) for a in _ASPECTS if tuple(words[k : k + len(a)]) == a), 0)
+            n = (
+                next((len(a) for a in _ASPECTS if tuple(words[k : k + len(a)]) == a), 0)
+                if words[k] in _ASPECT_HEADS
+                else 0
+            )
             if (
                 n
                 and k + n < len(words)
@@ -1564,6 +1568,7 @@ def _said_variants(phrases: dict[str, tuple[Concept, ...]]) -> dict[str, tuple[C
 # verbs of beginning or idling about, said before the act ("start using", "go turning on")
 _ASPECTS = (("start",), ("starting",), ("begin",), ("go",), ("faff", "about"), ("faff", "around"),
             ("muck", "about"), ("muck", "around"), ("mess", "about"), ("mess", "around"))  # fmt: skip
+_ASPECT_HEADS = frozenset(a[0] for a in _ASPECTS)
 _PARTICLES = frozenset(
     {"back", "up", "down", "off", "out", "in", "on", "over", "away", "through", "into", "around", "about"}
 )
