@@ -29,7 +29,6 @@ from __future__ import annotations
 
 import importlib.util
 import statistics
-import subprocess
 import tempfile
 import time
 import wave
@@ -130,18 +129,9 @@ class Speaker:
     def say(self, text: str, voice: str, rate: int) -> np.ndarray:
         key = (text, voice, rate)
         if key not in self.made:
-            from tmo.voice.speak import espeak
-
             with tempfile.TemporaryDirectory(prefix="tmo-bench-voice-") as directory:
                 wav = Path(directory) / "said.wav"
-                done = subprocess.run(
-                    [espeak(), "-v", voice, "-s", str(rate), "-w", str(wav), "--stdin"],
-                    input=text.encode("utf-8"),
-                    capture_output=True,
-                    timeout=60,
-                )
-                if done.returncode != 0:
-                    raise listen.ListenError(f"espeak-ng could not say a sentence in {voice}")
+                say(text, wav, voice=voice, rate=rate)
                 self.made[key] = listen.read_wav(wav)
         return self.made[key]
 
@@ -364,11 +354,9 @@ def recordings() -> list[tuple[str, np.ndarray]]:
 def recorded_utterances() -> list[tuple[str, np.ndarray]]:
     """The recordings cut into utterances where the endpointer hears speech start and end, as a
     microphone left on would give them to a session."""
-    size = listen.frame_bytes()
     cut = []
     for name, samples in recordings():
-        pcm = samples.tobytes()
-        frames = (pcm[i : i + size] for i in range(0, len(pcm) - size + 1, size))
+        frames = listen.pcm_frames(samples.tobytes())
         cut += [(f"{name} #{k + 1}", piece) for k, piece in enumerate(listen.utterances(frames))]
     return cut
 

@@ -184,6 +184,8 @@ def sources(interpreter: Any) -> tuple[list[tuple[str, float]], set[str]]:
 
     lexicon = getattr(interpreter, "lexicon", None)
     if isinstance(lexicon, TaskLexicon):  # the directive reader
+        from tmo.bench.labelled import said_sentences
+
         said = [(" ".join(spoken_words(text)), SAID_WEIGHT) for text in said_sentences(lexicon.task)]
         if lexicon.sentence_forms is not None:
             sentences, vocabulary = lexicon.sentence_forms()
@@ -197,14 +199,6 @@ def sources(interpreter: Any) -> tuple[list[tuple[str, float]], set[str]]:
     if hasattr(interpreter, "book"):
         return list(forms.phrasebook_forms(interpreter.book)), set(interpreter.known)
     raise ListenError(f"no sentence forms are known for a {type(interpreter).__name__}")
-
-
-def said_sentences(task: str) -> list[str]:
-    """How people talk to `task`: the labelled sets' sentences that may be tuned on (never the
-    held-out split's), for the three tasks that have them; none for any other task."""
-    from tmo.bench.labelled import said_sentences as written
-
-    return written(task)
 
 
 def _model_file(sentences: list[tuple[str, float]], vocabulary: list[str]) -> Path:
@@ -264,15 +258,8 @@ class Recognizer:
         hypothesis = self.decoder.hyp()
         text = " ".join(hypothesis.hypstr.split()) if hypothesis is not None else ""
         confidence = float(hypothesis.prob) if hypothesis is not None and text else 0.0
-        wordings = (
-            (
-                " ".join(h.hypstr.split())
-                for h in itertools.islice(self.decoder.nbest(), NBEST)
-                if h is not None
-            )
-            if text
-            else ()
-        )
+        hypotheses = itertools.islice(self.decoder.nbest(), NBEST) if text else ()
+        wordings = (" ".join(h.hypstr.split()) for h in hypotheses if h is not None)
         alternatives = tuple(w for w in wordings if w)
         return Heard(text, min(max(confidence, 0.0), 1.0), len(pcm) / RATE, alternatives=alternatives)
 
@@ -303,7 +290,12 @@ def frame_bytes() -> int:
 
 def wav_frames(source: str | Path | bytes) -> Iterator[bytes]:
     """A WAV file as the endpointer's frames, as a microphone would give them."""
-    pcm, size = read_wav(source).tobytes(), frame_bytes()
+    return pcm_frames(read_wav(source).tobytes())
+
+
+def pcm_frames(pcm: bytes) -> Iterator[bytes]:
+    """16 kHz 16-bit samples as the endpointer's frames (a last partial frame is left out)."""
+    size = frame_bytes()
     for start in range(0, len(pcm) - size + 1, size):
         yield pcm[start : start + size]
 

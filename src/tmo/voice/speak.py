@@ -35,9 +35,9 @@ def espeak() -> str:
     return found
 
 
-def say(text: str, wav: Path | None = None, voice: str = VOICE) -> None:
-    """Speak `text`: to the speaker, or into `wav`, in one of espeak-ng's voices."""
-    command = [espeak(), "-v", voice, "-s", str(WORDS_PER_MINUTE), "--stdin"]
+def say(text: str, wav: Path | None = None, voice: str = VOICE, rate: int = WORDS_PER_MINUTE) -> None:
+    """Speak `text`: to the speaker, or into `wav`, in one of espeak-ng's voices, `rate` words a minute."""
+    command = [espeak(), "-v", voice, "-s", str(rate), "--stdin"]
     if wav is not None:
         command += ["-w", str(wav)]
     done = subprocess.run(command, input=text.encode("utf-8"), capture_output=True, timeout=60)
