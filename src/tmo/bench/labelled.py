@@ -4,10 +4,12 @@ Three splits, in src/tmo/bench/sets/: `dev.jsonl`, which the reader may be tuned
 `probe.jsonl`, written later by someone else who saw neither the reader nor the other splits,
 measured once as it came and tuned on after; `probe5.jsonl`, 360 more written the same way from
 the contract alone (leaning on second-language, formal, impatient and indirect voices), measured
-once as it came; and `heldout.jsonl`, written before the reader was changed by someone who never
-saw it, which it must never be tuned on (its misreadings are not
-printed; only its counts are). Each sentence is
-read against three rules in force for its task (the contract's "Rules in force for removals").
+once as it came; `probe6.jsonl`, 360 more written by a helper from the contract alone (regional
+and dialect English, speech transcripts, long conditions with exceptions and roles, removals by
+description, questions and chit-chat), measured once as it came; and `heldout.jsonl`, written
+before the reader was changed by someone who never saw it, which it must never be tuned on
+(its misreadings are not printed; only its counts are). Each sentence is read against three
+rules in force for its task (the contract's "Rules in force for removals").
 
 Rules are compared by their effect on the task's domain over a sample of states, not by their
 spelling: the permits and prohibits of a reading multiply into one factor per state and action
@@ -42,7 +44,7 @@ from tmo.language.meanings import (
     Removal,
 )
 
-SPLITS = ("dev", "probe", "probe2", "probe3", "probe4", "probe5", "heldout")
+SPLITS = ("dev", "probe", "probe2", "probe3", "probe4", "probe5", "probe6", "heldout")
 TASKS = ("kitchen", "taxi", "mountaincar")
 EXPECT_FIELDS = {
     "apply": ("rules",),
