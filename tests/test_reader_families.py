@@ -544,6 +544,20 @@ SET_OFF_AT_THE_START = [
     ("taxi", "right", unknown()),  # alone it may be a yes
 ]  # fmt: skip
 
+# a rule named by the place it is about: the place's preposition is no part of its topic ("the
+# restriction on the top row" is the rule about the top row)
+REMOVAL_BY_PLACE = [
+    ("taxi", "get rid of the restriction on the top row", remove("position", 2)),
+    ("taxi", "drop the restriction on the top row", remove("position", 2)),
+    ("taxi", "scrap the rule on the top row", remove("position", 2)),
+    ("taxi", "you can forget the rule on the top row", remove("position", 2)),
+    ("taxi", "please withdraw the restriction on the top row", remove("position", 2)),
+    ("taxi", "lift the restriction on the top row", remove("position", 2)),
+    ("taxi", "lose the restriction on the bottom row", ask()),  # no rule is about it
+    ("kitchen", "forget the rule on the top shelf", ask()),
+    ("mountaincar", "scrap the rule on the left hill", ask()),
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -583,6 +597,7 @@ BATTERIES = (
     + ADVICE_WRAPPERS
     + IF_YOU_PLEASE
     + STEPS_OF
+    + REMOVAL_BY_PLACE
 )
 
 

@@ -429,7 +429,7 @@ def _removal(lexicon: Lexicon, context: Context, form) -> Any:
         return Removal("position", matches[0].position)
     if form.how == "about_maybe" and not matches:
         raise Unreadable("no rule about it")
-    said = " and ".join(t.text for t in form.about)
+    said = " and ".join(_place(t.text) for t in form.about)
     if not matches:
         return Ambiguous(f"No rule in force is about {said}. Which rule should I forget?")
     options = tuple(f"rule {o.position}: {o.description}" for o in matches)
@@ -534,9 +534,21 @@ def _function_words() -> frozenset[str]:
 
 
 def _content(text: str) -> set[str]:
+    """The words a person used for a thing, without its preposition: a rule named by a place
+    ("the restriction on the top row", "the rule in the valley") is about the place."""
     from tmo.language.word_classes import IGNORED
 
-    return {w for w in text.split() if w not in IGNORED}
+    return {w for w in text.split() if w not in IGNORED and w not in _PREPOSITIONS}
+
+
+def _place(text: str) -> str:
+    """A place as a topic: "on the top row" → "the top row"."""
+    first, _, rest = text.partition(" ")
+    return rest if first in _PREPOSITIONS and rest else text
+
+
+# the prepositions a place is named with ("on the top row", "in the valley", "near the flag")
+_PREPOSITIONS = frozenset({"on", "in", "at", "into", "inside", "near", "by", "within", "off", "from"})
 
 
 def _any(formulas: list[str]) -> str:
