@@ -1,7 +1,7 @@
 """The confidence of words heard is also how much the recognizer's other wordings agree on what
 they mean: a misheard rule the recognizer was sure of is asked back, not applied."""
 
-from tmo.language.meanings import NewOverlays, NotUnderstood, Proposal, Removal
+from tmo.language.meanings import NewOverlays, NotUnderstood, Proposal, Removal, meant
 from tmo.language.reader import Reader
 from tmo.language.words import task_lexicon
 from tmo.tasks import load_task
@@ -49,8 +49,8 @@ def test_a_confident_rule_the_other_wordings_do_not_share_is_asked_back_through_
     class Session:
         interpreter = reader
 
-        def handle(self, text, confidence):
-            meaning = confirm.as_heard(reader.interpret(text), text, confidence)
+        def handle(self, text, confidence, opposite=""):
+            meaning = confirm.as_heard(reader.interpret(text), text, confidence, opposite)
             return {"kind": meaning.kind, "confidence": confidence}
 
     shared = ("never go north", "never go north please", "never go north")
@@ -61,3 +61,51 @@ def test_a_confident_rule_the_other_wordings_do_not_share_is_asked_back_through_
     )
     asked = listen.hear(Session(), listen.Heard("never go north", 0.9, 1.0, alternatives=apart))
     assert asked["kind"] == "proposal" and asked["confidence"] == 0.25
+
+
+TAXI = Reader(task_lexicon(load_task("tmo.examples.taxi:task")))
+
+
+def test_a_wording_heard_the_other_way_round_is_kept_as_what_it_would_do():
+    nbest = ("never go north", "always go north", "never go north please", "go north")
+    heard = listen.agreed(listen.Heard("never go north", 0.9, 1.0, alternatives=nbest), TAXI.interpret)
+    assert heard.opposite.startswith("from now on") and "north" in heard.opposite
+    assert "not" not in heard.opposite and heard.record()["opposite"] == heard.opposite
+    same_way = ("never go north", "never go north please", "never go south")  # another rule, same way round
+    assert (
+        listen.agreed(
+            listen.Heard("never go north", 0.9, 1.0, alternatives=same_way), TAXI.interpret
+        ).opposite
+        == ""
+    )
+    assert listen.opposed(TAXI.interpret("never go north"), TAXI.interpret("always go north"))
+    assert not listen.opposed(TAXI.interpret("never go north"), TAXI.interpret("never go south"))
+    assert not listen.opposed(TAXI.interpret("never go north"), Removal("last"))
+
+
+def test_a_rule_heard_both_ways_round_is_asked_however_sure_and_the_question_says_so():
+    said = TAXI.interpret("never go north")
+    asked = confirm.as_heard(said, "never go north", 0.95, opposite="from now on I will go north")
+    assert isinstance(asked, Proposal) and asked.reading == said  # only what the words heard say
+    assert "other way round" in asked.reply and "“from now on I will go north”" in asked.reply
+    assert asked.reply.endswith(f"Do you mean: {meant(said)}? (yes/no)")
+    unsure = confirm.as_heard(Proposal(said, "the reader's doubt. "), "never go north", 0.1, "go north")
+    assert (
+        unsure.reading == said and "other way round" in unsure.reply and "the reader's doubt" in unsure.reply
+    )
+    assert confirm.as_heard(said, "never go north", None, "go north") is said  # typed text is not heard
+    assert confirm.as_heard(said, "never go north", 0.95) is said
+
+
+def test_the_session_journals_what_was_heard_the_other_way_round_and_a_resume_asks_the_same(tmp_path):
+    from tmo.session import terminal
+
+    journal = tmp_path / "j.jsonl"
+    session = terminal.start("tmo.examples.taxi:task", None, 3, journal)
+    event = session.handle("never go north", 0.95, opposite="from now on I will go north")
+    assert event["understood"]["kind"] == "proposal" and "other way round" in event["reply"]
+    assert event["heard"]["opposite"] == "from now on I will go north" and not session.rule_log
+    session.journal.close()
+    again = terminal.resume(journal, spec="tmo.examples.taxi:task")
+    assert again.pending is not None and again.events[-1]["reply"] == event["reply"]
+    assert again.handle("yes")["understood"]["rules_added"]

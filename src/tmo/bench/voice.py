@@ -218,7 +218,7 @@ def _meaning(task: str, heard: listen.Heard) -> Any:
         meaning: Any = Command(command, None if count == 10**6 else count)
     else:
         meaning = read.interpret(heard.text, labelled.context(task))
-    return confirm.as_heard(meaning, heard.text, heard.confidence)
+    return confirm.as_heard(meaning, heard.text, heard.confidence, heard.opposite)
 
 
 def outcome(entry: labelled.Labelled, heard: listen.Heard) -> tuple[str, Any]:

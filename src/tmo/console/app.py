@@ -117,9 +117,9 @@ def create_app(new_session: Callable[[], Any], hosts: tuple[str, ...] = (), voic
             "voice": voice,
         }
 
-    def act(line: str, confidence: float | None = None) -> dict[str, Any]:
+    def act(line: str, confidence: float | None = None, opposite: str = "") -> dict[str, Any]:
         session = holder["session"]
-        event = session.handle(line, confidence)
+        event = session.handle(line, confidence, opposite)
         holder["version"] += 1  # every open page hears of it (/api/stream)
         reply = event.get("reply") or ""
         if reply:
@@ -132,7 +132,7 @@ def create_app(new_session: Callable[[], Any], hosts: tuple[str, ...] = (), voic
         if not heard.text:  # no words, or no speech: nothing reaches the session
             return {"event": listen.hear(holder["session"], heard), "index": None, "state": view()}
         heard = listen.agreed(heard, holder["session"].interpreter.interpret)
-        return act(heard.text, heard.confidence)
+        return act(heard.text, heard.confidence, heard.opposite)
 
     async def hearing() -> Any:
         """The recognizer's process, made on first use from the session's sentences."""

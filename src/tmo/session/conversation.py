@@ -62,35 +62,37 @@ class Conversation:
     use_overlays: bool
     max_steps: int
 
-    def handle(self, text: str, confidence: float | None = None) -> dict[str, Any]:
+    def handle(self, text: str, confidence: float | None = None, opposite: str = "") -> dict[str, Any]:
         """One line from the person. Journaled before it is acted on, so nothing is lost — once it
         is known to be a line the session can take: what it refuses outright (not Unicode text,
         too long to be a directive) is answered, never journaled, and changes nothing, so every
         journal can be replayed. `confidence` is the recognizer's, for words heard rather than
-        typed (tmo.voice.confirm): journaled with them, and recorded in the transcript."""
+        typed (tmo.voice.confirm): journaled with them, and recorded in the transcript; `opposite`,
+        what the recognizer also heard the other way round (tmo.voice.listen.agreed), is journaled
+        and said in the question back."""
         refusal = refused_input(text)
         if refusal is not None:
             return {"input": text if isinstance(text, str) else repr(text), "refused": True, "reply": refusal}
         confidence = checked_confidence(confidence)
         if self.journal is not None:
-            self.journal.record(text, confidence)
+            self.journal.record(text, confidence, opposite)
         # Typed, "step" and "run 5" act at once; heard, they are read like any sentence, so that
         # the confidence gate sees them (a muted microphone heard as "run" runs nothing).
         asked = steps_asked(text, self.max_steps) if confidence is None else None
         if asked is None:
-            event = self._directive(text, confidence)
+            event = self._directive(text, confidence, opposite)
         elif asked[0] == "bad run":
             event = {"understood": {"kind": "not_understood"}, "reply": RUN_USAGE}
         else:
             event = self._steps(*asked)
         event["input"] = text
         if confidence is not None:
-            event["heard"] = {"confidence": confidence}
+            event["heard"] = {"confidence": confidence, **({"opposite": opposite} if opposite else {})}
         record_changes(event, self.rule_log, len(self.events))
         self.events.append(event)
         return event
 
-    def _directive(self, text: str, confidence: float | None) -> dict[str, Any]:
+    def _directive(self, text: str, confidence: float | None, opposite: str = "") -> dict[str, Any]:
         answer = " ".join(text.strip().lower().strip(".!").split())
         pending, self.pending = self.pending, None
         if pending is not None and confirm.unsure(confidence):
@@ -104,7 +106,8 @@ class Conversation:
             self._confirmed(pending)
             meaning: Any = pending.reading  # asked back and confirmed
         else:  # anything else is a new directive (an edit of the one asked about, say)
-            meaning = confirm.as_heard(self.interpreter.interpret(text, self._context()), text, confidence)
+            meaning = self.interpreter.interpret(text, self._context())
+            meaning = confirm.as_heard(meaning, text, confidence, opposite if confidence is not None else "")
         understood: dict[str, Any] = {"kind": meaning.kind}
         event: dict[str, Any] = {"input": text, "understood": understood}
         if isinstance(meaning, Proposal):

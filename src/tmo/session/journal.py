@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import json
 import os
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -39,6 +39,9 @@ class Contents:
     confidences: list[float | None]  # per input: the recognizer's confidence, None for typed text
     dropped: str | None  # a last line cut off mid-write, dropped on resume; None if there was none
     unterminated: bool  # the last entry is complete but lacks its newline
+    opposites: list[str] = field(
+        default_factory=list
+    )  # per input: what was also heard the other way round, or ""
 
 
 class Journal:
@@ -68,11 +71,14 @@ class Journal:
             raise JournalError(_cannot_write(journal.path, error)) from None
         return journal, contents
 
-    def record(self, text: str, confidence: float | None = None) -> None:
-        """One input; `confidence` is the recognizer's, for words heard rather than typed."""
+    def record(self, text: str, confidence: float | None = None, opposite: str = "") -> None:
+        """One input; `confidence` is the recognizer's, for words heard rather than typed, and
+        `opposite` what it also heard the other way round."""
         entry: dict[str, Any] = {"type": "input", "text": text}
         if confidence is not None:
             entry["confidence"] = confidence
+        if opposite:
+            entry["opposite"] = opposite
         self._write(entry)
 
     def _open(self) -> None:
@@ -146,7 +152,7 @@ def read(path: str | Path) -> Contents:
     _, header = entries[0]
     if header.get("type") != "header" or header.get("format") != FORMAT:
         raise JournalError(f"{path} is not a {FORMAT} journal")
-    inputs, confidences = [], []
+    inputs, confidences, opposites = [], [], []
     for number, entry in entries[1:]:
         if entry.get("type") != "input" or not isinstance(entry.get("text"), str):
             raise JournalError(f"{path}, line {number}: expected an input entry, got {_short(entry)}")
@@ -154,8 +160,12 @@ def read(path: str | Path) -> Contents:
             confidences.append(checked_confidence(entry.get("confidence")))
         except ValueError as error:
             raise JournalError(f"{path}, line {number}: {error}") from None
+        opposite = entry.get("opposite", "")
+        if not isinstance(opposite, str):
+            raise JournalError(f"{path}, line {number}: an input's opposite is text, got {_short(opposite)}")
         inputs.append(entry["text"])
-    return Contents(header, inputs, confidences, dropped, unterminated)
+        opposites.append(opposite)
+    return Contents(header, inputs, confidences, dropped, unterminated, opposites)
 
 
 def checked_confidence(confidence: object) -> float | None:

@@ -122,8 +122,10 @@ def resume(journal_path: Path, notify: Callable[[str], None] | None = None, *, s
             session.load_rules(saved, "saved rules")
         except RulesFileError as error:
             raise JournalError(f"{journal_path}: the header's rules: {error}") from None
-    for text, confidence in zip(contents.inputs, contents.confidences, strict=True):
-        session.handle(text, confidence)
+    for text, confidence, opposite in zip(
+        contents.inputs, contents.confidences, contents.opposites, strict=True
+    ):
+        session.handle(text, confidence, opposite)
     session.journal = journal
     if contents.dropped is not None and notify is not None:
         notify(

@@ -32,6 +32,7 @@ from typing import Any
 import numpy as np
 
 from tmo.errors import TmoError
+from tmo.language.meanings import meant
 from tmo.voice.activity import activity
 from tmo.voice.language_model import arpa
 from tmo.voice.wav import MAX_FILE_BYTES, MAX_SECONDS, WavError, parse_header
@@ -62,6 +63,7 @@ class Heard:
     why: str = ""  # when there was no speech, what there was instead
     alternatives: tuple[str, ...] = ()  # the recognizer's n-best wordings, likeliest first
     agreement: float | None = None  # the share of them read as `text` is (set by `agreed`)
+    opposite: str = ""  # what the likeliest of them read the other way round would do (`agreed`)
 
     def record(self) -> dict[str, Any]:
         record: dict[str, Any] = {
@@ -72,6 +74,8 @@ class Heard:
         }
         if self.agreement is not None:
             record["agreement"] = round(self.agreement, 4)
+        if self.opposite:
+            record["opposite"] = self.opposite
         return record if self.speech else {**record, "no_speech": self.why}
 
 
@@ -90,22 +94,39 @@ def reading_key(meaning: Any) -> Hashable:
     return (kind, *(repr(getattr(reading, f, None)) for f in fields))
 
 
+def opposed(one: Any, other: Any) -> bool:
+    """Whether two readings say opposite things of one thing: one favours what the other leaves
+    out ("make the oatmeal" and "skip the oatmeal", "coast in the valley" and "don't coast")."""
+    one, other = (
+        getattr(m, "reading", m) if getattr(m, "kind", "") == "proposal" else m for m in (one, other)
+    )
+    if getattr(one, "kind", "") != "overlay" or getattr(other, "kind", "") != "overlay":
+        return False
+    return bool(one.permits & other.avoids or one.avoids & other.permits)
+
+
 def agreed(heard: Heard, read: Callable[[str], Any]) -> Heard:
     """`heard`, its confidence lowered to the share of the n-best wordings that `read` the same
     way as the words heard: a misheard word the recognizer was sure of rarely survives in the
-    other wordings (a reading heard at posterior 0.61 was shared by 3 of 20)."""
+    other wordings (a reading heard at posterior 0.61 was shared by 3 of 20). When one of them
+    says the opposite of the words heard ("don't coast" beside "coast"), what it would do is
+    kept in `opposite`, for the question back to say what was unclear."""
     if not heard.text or not heard.alternatives:
         return heard
-    keys: dict[str, Hashable] = {}
+    readings: dict[str, Any] = {}
 
-    def key(text: str) -> Hashable:
-        if text not in keys:
-            keys[text] = reading_key(read(text))
-        return keys[text]
+    def reading(text: str) -> Any:
+        if text not in readings:
+            readings[text] = read(text)
+        return readings[text]
 
-    mine = key(heard.text)
-    share = sum(key(text) == mine for text in heard.alternatives) / len(heard.alternatives)
-    return dataclasses.replace(heard, confidence=min(heard.confidence, share), agreement=share)
+    mine = reading_key(reading(heard.text))
+    share = sum(reading_key(reading(text)) == mine for text in heard.alternatives) / len(heard.alternatives)
+    other = next((reading(t) for t in heard.alternatives if opposed(reading(heard.text), reading(t))), None)
+    opposite = meant(getattr(other, "reading", other)) if other is not None else ""
+    return dataclasses.replace(
+        heard, confidence=min(heard.confidence, share), agreement=share, opposite=opposite
+    )
 
 
 def recognizer_library() -> Any:
@@ -334,4 +355,4 @@ def hear(session: Any, heard: Heard) -> dict[str, Any]:
             "reply": NOTHING_HEARD if heard.speech else NO_SPEECH.format(why=heard.why),
         }
     heard = agreed(heard, session.interpreter.interpret)
-    return session.handle(heard.text, heard.confidence)
+    return session.handle(heard.text, heard.confidence, opposite=heard.opposite)
