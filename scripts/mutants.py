@@ -118,7 +118,7 @@ MUTANTS = (
            "            pass",
            ("tests/test_voice.py",)),
     Mutant("inputs not journaled", "session", "src/tmo/session/conversation.py",
-           "        if self.journal is not None:\n            self.journal.record(text, confidence)",
+           "        if self.journal is not None:\n            self.journal.record(text, confidence, opposite)",
            "        pass",
            ("tests/test_session.py",)),
     Mutant("journal not synced", "session", "src/tmo/session/journal.py",
