@@ -558,6 +558,21 @@ REMOVAL_BY_PLACE = [
     ("mountaincar", "scrap the rule on the left hill", ask()),
 ]  # fmt: skip
 
+# speech with no commas: a name said fine right after a name begins a clause of its own ("no
+# blueberries the strawberries are fine"); said fine after a kind of thing left out (a property, a
+# shelf), an item is its exception; beside an item, a step or a place it excepts nothing
+FINE_AFTER_A_NAME = [
+    ("kitchen", "no blueberries the strawberries are fine", apply("prohibit: uses_blueberry(a)")),
+    ("kitchen", "no milk the salt is fine", apply("prohibit: uses_milk(a)")),
+    ("kitchen", "nothing sweet the banana is fine", apply("prohibit: sweet(a) ∧ ¬uses_banana(a)")),
+    ("kitchen", "nothing sweet, the banana is fine", apply("prohibit: sweet(a) ∧ ¬uses_banana(a)")),
+    ("kitchen", "nothing from the top shelf, the salt is ok", apply("prohibit: from_top_shelf(a) ∧ ¬uses_salt(a)")),
+    ("taxi", "don't go north south is fine", apply("prohibit: north(a)")),
+    ("taxi", "never go west east is ok", apply("prohibit: west(a)")),
+    ("mountaincar", "don't push left coasting is fine", apply("prohibit: push_left(a)")),
+    ("mountaincar", "never push right near the flag coasting is fine", apply("prohibit: near_goal(s) → push_right(a)")),
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -598,6 +613,7 @@ BATTERIES = (
     + IF_YOU_PLEASE
     + STEPS_OF
     + REMOVAL_BY_PLACE
+    + FINE_AFTER_A_NAME
 )
 
 

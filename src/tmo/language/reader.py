@@ -1614,11 +1614,14 @@ def _verb_forms(gerund: str) -> list[str]:
 
 def _run_together(tokens: list[Tagged]) -> list[Tagged]:
     """Speech runs clauses together: "no salt no sugar" is "no salt, no sugar" — a "no" right
-    after a name begins a clause of its own."""
+    after a name begins a clause of its own, and so does a name said fine right after a name
+    ("no nuts the raisins are fine")."""
     out: list[Tagged] = []
     for k, token in enumerate(tokens):
         if out and token.text == "no" and out[-1].concepts and k + 1 < len(tokens) and tokens[k + 1].concepts:
             out.append(_COMMA)  # not "salt no", which says no to the salt
+        elif out and token.concepts and out[-1].concepts and _said_fine(tokens, k + 1):
+            out.append(_COMMA)  # "no nuts the raisins are fine"
         elif (  # "I'll do the first part you do the rest": a new subject after a name begins a clause
             out
             and token.text in ("you", "i", "we")
@@ -1629,6 +1632,17 @@ def _run_together(tokens: list[Tagged]) -> list[Tagged]:
             out.append(_COMMA)
         out.append(token)
     return out
+
+
+def _said_fine(tokens: Sequence[Tagged], k: int) -> bool:
+    """Whether the words from k on say the name before them is fine: "(are) fine", "is ok"."""
+    if k < len(tokens) and tokens[k].classes == {"BE"}:
+        k += 1
+    return (
+        k < len(tokens)
+        and "FINE" in tokens[k].classes
+        and (k + 1 == len(tokens) or not tokens[k + 1].concepts)
+    )
 
 
 def _without_stutters(tokens: list[Tagged]) -> list[Tagged]:
@@ -2386,6 +2400,11 @@ class _Semantics:
                 raise _NoReading  # "avoid sugar and also salt": one list left out, not a wish for salt
             if after_but and new and new[0].act.startswith("avoid") and items and items[-1].taste:
                 items.pop()  # "I love nuts but I'm allergic": the liking is conceded, not asked for
+            if new and items and _excepted_by(items[-1], new[0]):
+                # "nothing sweet, the raisins are fine": what is said fine after what is left out
+                # is an exception of it
+                items[-1] = replace(items[-1], exceptions=new[0].targets)
+                new = new[1:]
             items.extend(new)
             after_or = after_but = after_and = False
         left_out = {key for c in items if c.act == "avoid" for key in _subgoal_keys(c.targets)}
@@ -2606,6 +2625,24 @@ _REQUESTS = frozenset(
         "could we have",
     }
 )
+
+
+def _excepted_by(avoided: Clause, fine: Clause) -> bool:
+    """Whether a clause saying items are fine, right after one that leaves out a kind of thing
+    (a property, a place things are kept: never one item) with no exception and no condition of
+    its own, says its exception ("nothing sweet, the raisins are fine"). An item said fine beside
+    another item ("no nuts, the salt is fine") excepts nothing from it, and a place or a state said fine may
+    be where the rule holds: neither is read as an exception."""
+    if avoided.act != "avoid" or avoided.exceptions or fine.act != "allowed" or fine.condition is not None:
+        return False
+    kinds = [c.kind for t in avoided.targets for c in getattr(t, "concepts", ())]
+    return (
+        bool(kinds)
+        and all(k == "thing" for k in kinds)
+        and not any(_names_item(t) for t in avoided.targets)
+        and bool(fine.targets)
+        and all(_names_item(t) for t in fine.targets)
+    )
 
 
 def _names_property(target: Any) -> bool:
