@@ -573,6 +573,26 @@ FINE_AFTER_A_NAME = [
     ("mountaincar", "never push right near the flag coasting is fine", apply("prohibit: near_goal(s) → push_right(a)")),
 ]  # fmt: skip
 
+# a clause opened by "no matter what", "whatever happens", "under any circumstances" … holds
+# whatever was said before it: the scope of a condition said first ends there; elsewhere the
+# phrase only insists
+REGARDLESS = [
+    ("kitchen", "when the stove is on don't use the milk, and no matter what keep the salt out",
+     apply("prohibit: stove_on(s) → uses_milk(a)", "prohibit: uses_salt(a)")),
+    ("kitchen", "if the oatmeal is done, nothing sweet, and whatever happens no salt",
+     apply("prohibit: oatmeal_done(s) → sweet(a)", "prohibit: uses_salt(a)")),
+    ("taxi", "when you're carrying someone don't go north, and no matter what stay out of the top row",
+     apply("prohibit: carrying(s) → north(a)", "prohibit: enters_top_row(s, a)")),
+    ("taxi", "while you have the passenger never go west, and under any circumstances don't go south",
+     apply("prohibit: carrying(s) → west(a)", "prohibit: south(a)")),
+    ("mountaincar", "when you're near the flag don't push, and no matter what stay away from the left wall",
+     apply("prohibit: near_goal(s) → pushing(a)", "prohibit: enters_left_edge(s, a)")),
+    ("mountaincar", "if it's in the valley push right, and regardless don't ever push left",
+     apply("permit: in_valley(s) → push_right(a)", "prohibit: push_left(a)")),
+    ("taxi", "don't go north in the top row no matter what", apply("prohibit: in_top_row(s) → north(a)")),
+    ("kitchen", "no matter what, no salt", apply("prohibit: uses_salt(a)")),
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -614,6 +634,7 @@ BATTERIES = (
     + STEPS_OF
     + REMOVAL_BY_PLACE
     + FINE_AFTER_A_NAME
+    + REGARDLESS
 )
 
 

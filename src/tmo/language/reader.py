@@ -472,7 +472,7 @@ class Reader:
             for k, t in enumerate(out)
             if not (t.classes == {"ALWAYS"} and k + 1 < len(out) and "ALWAYS" in out[k + 1].classes)
         ]
-        out = _without_scope(out)
+        out = _without_scope(_regardless(out))
         out = _determiners_dropped(out)
         while (  # "no sugar at all, none": a "none" or "no" said again at the end is emphasis
             len(out) > 2
@@ -1206,6 +1206,22 @@ def _without_scope(tokens: list[Tagged]) -> list[Tagged]:
 _PRONOUNS = frozenset({"it", "that", "them", "this", "something", "anything", "it all", "all of it"})
 
 
+def _regardless(tokens: list[Tagged]) -> list[Tagged]:
+    """ "when the engine is on, no nuts, and no matter what no salt": a clause opened by "no matter
+    what", "whatever happens" … holds whatever was said before it — the sentence's scope ends
+    there, as at a full stop. Anywhere else such a phrase is an intensifier, and says nothing."""
+    out: list[Tagged] = []
+    for token in tokens:
+        if token.classes != {"REGARDLESS"}:
+            out.append(token)
+            continue
+        if out and out[-1].classes <= _SEPARATORS and any(t.concepts for t in out):
+            while out and out[-1].classes <= _SEPARATORS:
+                out.pop()
+            out.append(_SEMI)
+    return out
+
+
 def _doubts_in(doubts: list[str], tokens: Sequence[Tagged]) -> list[str]:
     """The doubts about typos that bear on these tokens: a word read another way in a comment set
     aside ("we're running late" read as "later") changes nothing, so it is not asked about."""
@@ -1719,6 +1735,7 @@ _CONDITIONING = frozenset({"COND", "UNTIL", "UNLESS", "STATE", "AFTER", "BEFORE"
 _SEPARATORS = frozenset({"COMMA", "SEMI", "BUT", "AND", "REASON", "YES", "CONCEDE", "COLON"})
 _YESES = frozenset({"yes", "yeah", "yep", "yup"})  # not "sure": "sure there's nothing over there"
 _COMMA = Tagged(frozenset({"COMMA"}), ",")
+_SEMI = Tagged(frozenset({"SEMI"}), "|")
 # words a clause may begin with, where speech gives no comma: after a pause, a new clause only here
 _PAUSE_OPENERS = frozenset(
     {"NEG", "AVOID", "STOP", "KEEP_OUT", "ALWAYS", "COND", "UNLESS", "UNTIL", "LET_ME", "TELL_ME", "DISLIKE",

@@ -177,6 +177,11 @@ CLASSES: dict[str, tuple[str, ...]] = {
                "for the rest of the episode", "for good", "the whole time", "the entire time", "throughout",
                "all along", "every chance you get", "at every step", "each and every time", "make sure",
                "ensure", "ensure that", "see that", "the whole way", "the entire way", "the whole way there"),
+    # "…, and no matter what keep the salt out": a clause these open holds unconditionally, whatever
+    # was said before it; elsewhere they are intensifiers, read and dropped
+    "REGARDLESS": ("no matter what", "whatever happens", "whatever you do", "under any circumstances",
+                   "in any case", "regardless", "in all cases", "no matter when", "at all costs",
+                   "at any cost"),
     "MOVE": ("go", "move", "drive", "head", "steer", "travel", "get", "roll", "going", "moving",
              "driving", "heading"),
     "ARRIVE": ("get to", "reach", "arrive at", "come to", "pull up at", "pull up to", "make it to",
