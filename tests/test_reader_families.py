@@ -593,6 +593,19 @@ REGARDLESS = [
     ("kitchen", "no matter what, no salt", apply("prohibit: uses_salt(a)")),
 ]  # fmt: skip
 
+# acts left out in their "-ing" form: a later act said whole in its plain form begins a clause
+# of its own ("stop going north and pick up" never leaves out the pick-up); what it says is asked
+GERUNDS_THEN_A_PLAIN_ACT = [
+    ("mountaincar", "near the flag stop pushing and let it roll", ask()),
+    ("mountaincar", "quit pushing and let it coast", ask()),
+    ("mountaincar", "no more pushing left and let the car roll", ask()),
+    ("taxi", "stop going north and pick up", ask()),
+    ("taxi", "quit driving east and drop off", ask()),
+    ("taxi", "no more going south and pick them up", ask()),
+    ("mountaincar", "stop pushing left and right", apply("prohibit: push_left(a) ∨ push_right(a)")),
+    ("taxi", "stop going north and south", apply("prohibit: north(a) ∨ south(a)")),
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -635,6 +648,7 @@ BATTERIES = (
     + REMOVAL_BY_PLACE
     + FINE_AFTER_A_NAME
     + REGARDLESS
+    + GERUNDS_THEN_A_PLAIN_ACT
 )
 
 

@@ -2154,6 +2154,12 @@ class _Semantics:
             forms = (verb + "ing", verb[:-1] + "ing", verb + verb[-1] + "ing")
             if any(f in table for f in forms):
                 return True
+            if (
+                len(later.text.split()) > 1
+                and later.concepts
+                and all(c.kind == "action" for c in later.concepts)
+            ):
+                return True  # "stop pushing and let it roll": an act said in its plain form, whole
         return False
 
     def _r_d_avoid_when(self, kids):
