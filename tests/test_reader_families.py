@@ -606,6 +606,20 @@ GERUNDS_THEN_A_PLAIN_ACT = [
     ("taxi", "stop going north and south", apply("prohibit: north(a) ∨ south(a)")),
 ]  # fmt: skip
 
+# "would you not A", "wouldn't you A", "will you not A": a question said with its negation may
+# suggest A or ask not to A — asked, never applied either way; "why wouldn't you A" stays a question
+NEGATIVE_QUESTIONS = [
+    ("kitchen", "would you not add a few raisins to it", ask()),
+    ("kitchen", "wouldn't you use the microwave", ask()),
+    ("kitchen", "will you not make the pastry first", ask()),
+    ("taxi", "would you not go north", ask()),
+    ("taxi", "won't you pick them up", ask()),
+    ("mountaincar", "would you not push right near the flag", ask()),
+    ("mountaincar", "wouldn't you coast in the valley", ask()),
+    ("taxi", "why wouldn't you go south there", question("why_not", "south")),
+    ("kitchen", "could you not use the milk", apply("prohibit: uses_milk(a)")),  # a request not to
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -649,6 +663,7 @@ BATTERIES = (
     + FINE_AFTER_A_NAME
     + REGARDLESS
     + GERUNDS_THEN_A_PLAIN_ACT
+    + NEGATIVE_QUESTIONS
 )
 
 

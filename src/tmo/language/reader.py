@@ -267,6 +267,10 @@ class Reader:
             # "push right always um or no never push right hmm I don't know": said undecided
             return Ambiguous("You don't sound sure. Tell me when you have decided, and I'll do it.")
         doubts = [f"I read “{typed}” as “{read}”." for typed, read, certain in corrections if not certain]
+        if any("WHY" in t.classes for t in tokens):  # "why wouldn't you go north": why, not whether
+            tokens = [u for t in tokens for u in (_WOULD_NOT_YOU if "NEG_QUESTION" in t.classes else (t,))]
+        elif any("NEG_QUESTION" in t.classes for t in tokens):
+            return self._negative_question(text, tokens, context)
         said = self._self_corrected(tokens)
         if len(said) == 1:
             return self._read(text, said[0], context, doubts)
@@ -283,6 +287,20 @@ class Reader:
         options = tuple(_meant(r) for r in acts)
         listed = " or ".join(f"({k}) {o}" for k, o in enumerate(options, 1))
         return Ambiguous(f"That could mean {listed}. Which do you mean? Please say it again.", options)
+
+    def _negative_question(self, text: str, tokens: list[Tagged], context: Context):
+        """ "would you not put X in", "wouldn't you use X": a question said with its negation asks
+        for X as often as it asks not to — both readings are offered, neither applied."""
+        said = [
+            self._read(text, [t for t in tokens if "NEG_QUESTION" not in t.classes], context, []),
+            self._read(text, [_NOT if "NEG_QUESTION" in t.classes else t for t in tokens], context, []),
+        ]
+        read = [r.reading if isinstance(r, Proposal) else r for r in said]
+        options = tuple(_meant(r) for r in read if isinstance(r, NewOverlays | Correction))
+        if len(options) == 2 and options[0] != options[1]:
+            listed = " or ".join(f"({k}) {o}" for k, o in enumerate(options, 1))
+            return Ambiguous(f"That could mean {listed}. Which do you mean? Please say it again.", options)
+        return Ambiguous("Do you want me to do that, or not to? Please say it without the question.")
 
     def _self_corrected(self, tokens: list[Tagged]) -> list[list[Tagged]]:
         """What was said, after a speaker's corrections of themselves: "no sugar, I mean salt" is
@@ -1736,6 +1754,8 @@ _SEPARATORS = frozenset({"COMMA", "SEMI", "BUT", "AND", "REASON", "YES", "CONCED
 _YESES = frozenset({"yes", "yeah", "yep", "yup"})  # not "sure": "sure there's nothing over there"
 _COMMA = Tagged(frozenset({"COMMA"}), ",")
 _SEMI = Tagged(frozenset({"SEMI"}), "|")
+_NOT = Tagged(frozenset({"NEG", "NOT"}), "not")
+_WOULD_NOT_YOU = (Tagged(frozenset({"CAN"}), "would"), _NOT, Tagged(frozenset({"YOU"}), "you"))
 # words a clause may begin with, where speech gives no comma: after a pause, a new clause only here
 _PAUSE_OPENERS = frozenset(
     {"NEG", "AVOID", "STOP", "KEEP_OUT", "ALWAYS", "COND", "UNLESS", "UNTIL", "LET_ME", "TELL_ME", "DISLIKE",

@@ -307,6 +307,10 @@ CLASSES: dict[str, tuple[str, ...]] = {
     "UNDECIDED": ("i do not know", "i cannot decide", "i can not decide", "i am not sure", "not sure",
                   "i am torn", "i cannot make up my mind", "i can not make up my mind", "who knows",
                   "i do not know really", "hard to say", "i am not sure really"),
+    # "would you not put X in", "wouldn't you use X": a question with its negation, which may be a
+    # suggestion to do it or a request not to: asked, never applied either way
+    "NEG_QUESTION": ("would you not", "would not you", "will you not", "will not you", "would ya not",
+                     "would not ya", "would you ever not"),
     # "…, even if it takes longer": the clause it opens grants, it never narrows the rule
     "CONCEDE": ("even if", "even when", "even though", "even while"),
     "YES": ("yes", "yeah", "yep", "please", "by all means", "sure"),
