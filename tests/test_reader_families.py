@@ -620,6 +620,19 @@ NEGATIVE_QUESTIONS = [
     ("kitchen", "could you not use the milk", apply("prohibit: uses_milk(a)")),  # a request not to
 ]  # fmt: skip
 
+# a "maybe" or "perhaps" said last leaves the sentence undecided: asked; said before the rule it
+# only softens the request
+TENTATIVE_AT_THE_END = [
+    ("kitchen", "no fruit except the banana maybe", ask()),
+    ("kitchen", "nothing with dairy today maybe", ask()),
+    ("taxi", "stay out of the top row maybe", ask()),
+    ("taxi", "only pick up at a stand perhaps", ask()),
+    ("mountaincar", "push right near the flag maybe", ask()),
+    ("mountaincar", "never coast in the valley, perhaps", ask()),
+    ("taxi", "could you maybe not drive into the bottom row", apply("prohibit: enters_bottom_row(s, a)")),
+    ("mountaincar", "perhaps don't push left near the flag", apply("prohibit: near_goal(s) → push_left(a)")),
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -664,6 +677,7 @@ BATTERIES = (
     + REGARDLESS
     + GERUNDS_THEN_A_PLAIN_ACT
     + NEGATIVE_QUESTIONS
+    + TENTATIVE_AT_THE_END
 )
 
 

@@ -101,6 +101,8 @@ def normalize(
         or (w == "actually" and i >= 2 and words[i - 1] in (",", "no") and i + 1 < len(words))
         # "if you please" is one filler, read whole
         or (w == "please" and i >= 2 and words[i - 2 : i] == ["if", "you"])
+        # "no nuts except the raisins maybe": a "maybe" said last leaves the sentence undecided
+        or (w == "maybe" and i >= 2 and all(x in BREAKS for x in words[i + 1 :]))
         # "don't just push right": "just" under a negation is "only" (not only, or not at all?);
         # before doing nothing ("don't just sit there", "never just let it roll") it only scorns
         or (

@@ -411,6 +411,10 @@ class Reader:
                 paused.add(len(words))
             elif word not in self.loose:
                 words.append(word)
+        # "no nuts except the raisins maybe": a "maybe" or "perhaps" said last leaves the sentence
+        # undecided (said before, it only softens: "could you maybe not …")
+        if len(words) > 2 and words[-1] in _TENTATIVE:
+            words = [*words[:-1], "not", "sure"]
         # "there is no point …", "there's a parade on": no place, only a verb's subject
         words = [
             w
@@ -1755,6 +1759,7 @@ _YESES = frozenset({"yes", "yeah", "yep", "yup"})  # not "sure": "sure there's n
 _COMMA = Tagged(frozenset({"COMMA"}), ",")
 _SEMI = Tagged(frozenset({"SEMI"}), "|")
 _NOT = Tagged(frozenset({"NEG", "NOT"}), "not")
+_TENTATIVE = frozenset({"maybe", "perhaps", "possibly"})
 _WOULD_NOT_YOU = (Tagged(frozenset({"CAN"}), "would"), _NOT, Tagged(frozenset({"YOU"}), "you"))
 # words a clause may begin with, where speech gives no comma: after a pause, a new clause only here
 _PAUSE_OPENERS = frozenset(
