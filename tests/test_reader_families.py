@@ -633,6 +633,20 @@ TENTATIVE_AT_THE_END = [
     ("mountaincar", "perhaps don't push left near the flag", apply("prohibit: near_goal(s) → push_left(a)")),
 ]  # fmt: skip
 
+# "after you've reached X": since arriving there, which the state of being there does not keep
+# (the car may have left it since) — read as that state, and asked; "after you reach X" and what
+# is done ("after you've picked them up") are read as before
+AFTER_ARRIVING = [
+    ("mountaincar", "after you've reached the right hill, push right", ask(["permit: on_right_hill(s) → push_right(a)"])),
+    ("mountaincar", "after it's climbed onto the right hill, push right", ask(["permit: on_right_hill(s) → push_right(a)"])),
+    ("mountaincar", "after you've got to the valley, don't coast", ask(["prohibit: in_valley(s) → coast(a)"])),
+    ("taxi", "after you've reached the passenger, pick them up", ask(["permit: at_passenger(s) → pickup(a)"])),
+    ("taxi", "after you've got to the destination, drop them off", ask(["permit: at_destination(s) → dropoff(a)"])),
+    ("taxi", "after you have arrived at a stand, don't go north", ask(["prohibit: at_stand(s) → north(a)"])),
+    ("mountaincar", "after you reach the valley push right", apply("permit: in_valley(s) → push_right(a)")),
+    ("taxi", "after you've picked up the passenger don't go north", apply("prohibit: carrying(s) → north(a)")),
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -678,6 +692,7 @@ BATTERIES = (
     + GERUNDS_THEN_A_PLAIN_ACT
     + NEGATIVE_QUESTIONS
     + TENTATIVE_AT_THE_END
+    + AFTER_ARRIVING
 )
 
 

@@ -86,9 +86,11 @@ class Cond:
     formula: str
     said: str
     bare: bool = False  # a subgoal named alone as done ("once the X", with no "is done")
+    doubt: str = ""  # what a "yes" would have to settle: "after you've reached X" read as "on X"
+    arrived: bool = False  # said as arriving there ("you reach X"), not as being there
 
     def negated(self) -> Cond:
-        return Cond(f"¬({self.formula})", f"not {self.said}")
+        return Cond(f"¬({self.formula})", f"not {self.said}", doubt=self.doubt)
 
 
 @dataclass(frozen=True)
@@ -1760,6 +1762,13 @@ _COMMA = Tagged(frozenset({"COMMA"}), ",")
 _SEMI = Tagged(frozenset({"SEMI"}), "|")
 _NOT = Tagged(frozenset({"NEG", "NOT"}), "not")
 _TENTATIVE = frozenset({"maybe", "perhaps", "possibly"})
+
+
+def _perfect(arrive: Tagged) -> bool:
+    """Whether a verb of arriving is said done ("you've reached", "it has got to"): since then."""
+    return arrive.text.split()[0] in ("reached", "got", "arrived", "made", "climbed")
+
+
 _WOULD_NOT_YOU = (Tagged(frozenset({"CAN"}), "would"), _NOT, Tagged(frozenset({"YOU"}), "you"))
 # words a clause may begin with, where speech gives no comma: after a pause, a new clause only here
 _PAUSE_OPENERS = frozenset(
@@ -2055,7 +2064,12 @@ class _Semantics:
         return _cond_of(kids[-1]).negated()
 
     def _r_d_after(self, kids):
-        return _cond_of(kids[-1])
+        """ "after you've reached the right hill": since arriving there, which the state of being
+        there does not keep (it may have left it since) — read as that state, and asked."""
+        cond = _cond_of(kids[-1])
+        if not cond.arrived:
+            return cond
+        return replace(cond, doubt=f"I read “after you get there” as “when {cond.said}”.")
 
     def _r_d_before(self, kids):
         return _cond_of(kids[-1]).negated()
@@ -2069,7 +2083,8 @@ class _Semantics:
     def _r_d_holds(self, kids):
         conds = [self._state(k) for k in kids if isinstance(k, Tagged) and "STATE" in k.classes]
         if len(conds) == 1:
-            return conds[0]
+            arrived = any(isinstance(k, Tagged) and "ARRIVE" in k.classes and _perfect(k) for k in kids)
+            return replace(conds[0], arrived=arrived)
         return Cond(" ∧ ".join(c.formula for c in conds), " and ".join(c.said for c in conds))
 
     def _r_d_arrived(self, kids):
@@ -2086,7 +2101,7 @@ class _Semantics:
                 entry = self.reader.table.get(phrase)
                 states = [c for c in entry[1] if c.kind == "condition" and c.holds] if entry else []
                 if len(states) == 1:
-                    return Cond(states[0].holds, states[0].said)
+                    return Cond(states[0].holds, states[0].said, arrived=_perfect(came))
         raise _NoReading
 
     def _state(self, token):
@@ -2767,7 +2782,9 @@ def _scoped(items: list[Clause], kids: list[Any]) -> tuple[Clause, ...]:
 def _with_condition(clause: Clause, cond: Cond) -> Clause:
     if clause.condition is not None:
         cond = Cond(
-            f"({clause.condition.formula}) ∧ ({cond.formula})", f"{clause.condition.said} and {cond.said}"
+            f"({clause.condition.formula}) ∧ ({cond.formula})",
+            f"{clause.condition.said} and {cond.said}",
+            doubt=" ".join(d for d in (clause.condition.doubt, cond.doubt) if d),
         )
     return replace(clause, condition=cond)
 

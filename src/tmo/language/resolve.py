@@ -79,6 +79,8 @@ def _clauses(lexicon: Lexicon, context: Context, clauses) -> Any:
         readings.append(reading)
         if doubt:
             doubts.append(doubt)
+        if getattr(clause.condition, "doubt", ""):  # "after you've reached X": since, or while there?
+            doubts.append(clause.condition.doubt)
     if roles:
         readings.append(_roles(lexicon, context, roles))
     contradiction = contradicts(readings)
