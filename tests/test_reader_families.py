@@ -647,6 +647,26 @@ AFTER_ARRIVING = [
     ("taxi", "after you've picked up the passenger don't go north", apply("prohibit: carrying(s) → north(a)")),
 ]  # fmt: skip
 
+# "when C, push whichever way you're moving": a condition said first is the condition of each way
+# (only a task that both acts and moves in directions has the form: mountain car)
+WAY_MOVING_UNDER_A_CONDITION = [
+    ("mountaincar", "in the valley, push the way you're going",
+     apply("permit: in_valley(s) ∧ moving_left(s) → push_left(a)", "permit: in_valley(s) ∧ moving_right(s) → push_right(a)")),
+    ("mountaincar", "on the left hill, push whichever way you're moving",
+     apply("permit: on_left_hill(s) ∧ moving_left(s) → push_left(a)", "permit: on_left_hill(s) ∧ moving_right(s) → push_right(a)")),
+    ("mountaincar", "while it's slow, push the way you're going",
+     apply("permit: slow(s) ∧ moving_left(s) → push_left(a)", "permit: slow(s) ∧ moving_right(s) → push_right(a)")),
+    ("mountaincar", "as long as you're on the right hill, push in whichever direction you're moving",
+     apply("permit: on_right_hill(s) ∧ moving_left(s) → push_left(a)", "permit: on_right_hill(s) ∧ moving_right(s) → push_right(a)")),
+    ("mountaincar", "if you're going fast, push the same way you're heading",
+     apply("permit: fast(s) ∧ moving_left(s) → push_left(a)", "permit: fast(s) ∧ moving_right(s) → push_right(a)")),
+    ("mountaincar", "when the car is in the valley, push whichever way it's rolling",
+     apply("permit: in_valley(s) ∧ moving_left(s) → push_left(a)", "permit: in_valley(s) ∧ moving_right(s) → push_right(a)")),
+    ("mountaincar", "whenever it's slow, push in the direction it's travelling",
+     apply("permit: slow(s) ∧ moving_left(s) → push_left(a)", "permit: slow(s) ∧ moving_right(s) → push_right(a)")),
+    ("mountaincar", "push whichever way you're moving", apply("permit: moving_left(s) → push_left(a)", "permit: moving_right(s) → push_right(a)")),
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -693,6 +713,7 @@ BATTERIES = (
     + NEGATIVE_QUESTIONS
     + TENTATIVE_AT_THE_END
     + AFTER_ARRIVING
+    + WAY_MOVING_UNDER_A_CONDITION
 )
 
 

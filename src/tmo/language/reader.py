@@ -576,14 +576,42 @@ class Reader:
                     for d in _DIRECTIONS
                     if self._names(f"{verb} {d}", "action") and self._names(f"moving {d}", "condition")
                 ]
-                if len({self._names(f"{verb} {d}", "action") for d in ways}) < 2:
+                acts = {self._names(f"{verb} {d}", "action"): d for d in reversed(ways)}
+                if len(acts) < 2:
                     continue
+                ways = [d for d in ways if d in acts.values()]  # one way per act ("right", not "forwards")
+                # "whenever you're slow, push whichever way you're moving": a condition said first
+                # is the condition of each way, said again before each
+                began = max((i + 1 for i in range(opened - 1) if words[i] in (",", "|")), default=0)
+                scope = (
+                    words[began : opened - 1]
+                    if opened and self._conditions(words[began : opened - 1])
+                    else []
+                )
                 said: list[str] = []
                 for d in ways:
-                    said += [*([",", "and"] if said else []), verb, d, "when", "moving", d]
+                    openers = words[opened : k - 1]  # "always", "just": said again with the condition
+                    said += [
+                        *(
+                            [",", "and", *scope, ",", *openers]
+                            if said and scope
+                            else [",", "and"]
+                            if said
+                            else []
+                        )
+                    ]
+                    said += [verb, d, "when", "moving", d]
                 rest = words[j + 1 :]
                 return [*words[: k - 1], *said, *([","] if rest and rest[0] not in (",", "|") else []), *rest]
         return words
+
+    def _conditions(self, words: list[str]) -> bool:
+        """Whether a clause says when: it begins with a word of condition ("whenever", "as long
+        as", "if") or is a state alone ("in the valley")."""
+        return "STATE" in self.table.get(" ".join(words), (frozenset(),))[0] or any(
+            "COND" in self.table.get(" ".join(words[:n]), (frozenset(),))[0]
+            for n in range(1, min(4, len(words)) + 1)
+        )
 
     def _names(self, phrase: str, kind: str) -> str | None:
         entry = self.table.get(phrase)
@@ -1149,7 +1177,7 @@ _WAY_SUBJECTS = frozenset(
     {"you", "are", "it", "is", "the", "car", "already", "currently", "we", "were", "was"}
 )
 _MOTIONS = frozenset(
-    {"moving", "going", "rolling", "heading", "headed", "travelling", "traveling", "sliding"}
+    {"moving", "going", "rolling", "heading", "headed", "travelling", "traveling", "travel", "sliding"}
 )
 _WAY_OPENERS = frozenset({"always", "keep", "just", "you", "should", "must", "and", "then", "so", "simply"})
 _DIRECTIONS = ("left", "right", "up", "down", "north", "south", "east", "west", "forwards", "backwards")
