@@ -667,6 +667,18 @@ WAY_MOVING_UNDER_A_CONDITION = [
     ("mountaincar", "push whichever way you're moving", apply("permit: moving_left(s) → push_left(a)", "permit: moving_right(s) → push_right(a)")),
 ]  # fmt: skip
 
+# "only something X", "something X only": a dish that is X, as "something X" asks for; "only X
+# things" still has every step so (only the kitchen names dishes by what they are)
+ONLY_SOMETHING = [
+    ("kitchen", "only something healthy", apply("permit: making_healthy(a)")),
+    ("kitchen", "something quick only", apply("permit: making_quick(a)")),
+    ("kitchen", "only make something fruity", apply("permit: making_fruity(a)")),
+    ("kitchen", "just something sweet, nothing else", apply("permit: making_sweet(a)")),
+    ("kitchen", "only something with protein please", apply("permit: making_protein(a)")),
+    ("kitchen", "make me something healthy only, thanks", apply("permit: making_healthy(a)")),
+    ("kitchen", "only healthy things", apply("permit: healthy(a)")),
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -714,6 +726,7 @@ BATTERIES = (
     + TENTATIVE_AT_THE_END
     + AFTER_ARRIVING
     + WAY_MOVING_UNDER_A_CONDITION
+    + ONLY_SOMETHING
 )
 
 

@@ -2083,7 +2083,7 @@ class _Semantics:
             return ("subject", "us")
         if isinstance(token, Tagged) and token.classes & {"I"}:
             return ("subject", "i")
-        return ("subject", "it")
+        return ("subject", "something" if isinstance(token, Tagged) and token.text == "something" else "it")
 
     def _r_d_when(self, kids):
         return _cond_of(kids[-1])
@@ -2340,7 +2340,12 @@ class _Semantics:
         return replace(self._clause("want_plain", kids), bare=bare)
 
     def _r_d_only(self, kids):
-        return self._clause("only", kids)
+        clause = self._clause("only", kids)
+        if any((isinstance(k, Tagged) and k.text == "something") or k == "something" for k in _leaves(kids)):
+            # "only make something healthy": something made that is so, however "something" was parsed
+            targets = tuple(replace(t, some=True) if isinstance(t, Ref) else t for t in clause.targets)
+            clause = replace(clause, targets=targets)
+        return clause
 
     def _r_d_only_where(self, kids):
         clause = self._clause("only", kids)

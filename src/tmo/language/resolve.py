@@ -244,7 +244,11 @@ def _want(lexicon: Lexicon, context: Context, clause) -> NewOverlays:
             continue
         if concept.kind == "action" and not standing:
             raise Unreadable("a plain action is a step, not a rule")
-        wanted = concept.avoid if clause.act == "only" else concept.want  # "only X": X itself
+        # "only X": X itself; "only something X", "something X only": what is made is X, as
+        # "something X" asks for
+        wanted = (
+            concept.avoid if clause.act == "only" and not getattr(target, "some", False) else concept.want
+        )
         if wanted is None:
             raise Unreadable(f"{concept.key} cannot be asked for")
         formulas.append(wanted)
