@@ -679,6 +679,23 @@ ONLY_SOMETHING = [
     ("kitchen", "only healthy things", apply("permit: healthy(a)")),
 ]  # fmt: skip
 
+# a thing or a place named alone as a question ("salt?", "the top row?") asks about it: to use
+# it, to leave it out, whether there is any — asked open, no rule proposed; said plainly it is
+# proposed as before
+ASKED_ABOUT = [
+    ("kitchen", "strawberries?", ask()),
+    ("kitchen", "the milk?", ask()),
+    ("kitchen", "salt?", ask()),
+    ("kitchen", "bananas?", ask()),
+    ("kitchen", "eggs?", ask()),
+    ("kitchen", "the chocolate chips?", ask()),
+    ("taxi", "the top row?", ask()),
+    ("taxi", "the left column?", ask()),
+    ("mountaincar", "the valley?", ask()),
+    ("mountaincar", "the left wall?", ask()),
+    ("kitchen", "strawberries", ask(["permit: uses_strawberry(a)"])),
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -727,6 +744,7 @@ BATTERIES = (
     + AFTER_ARRIVING
     + WAY_MOVING_UNDER_A_CONDITION
     + ONLY_SOMETHING
+    + ASKED_ABOUT
 )
 
 

@@ -269,6 +269,11 @@ class Reader:
             # "push right always um or no never push right hmm I don't know": said undecided
             return Ambiguous("You don't sound sure. Tell me when you have decided, and I'll do it.")
         doubts = [f"I read “{typed}” as “{read}”." for typed, read, certain in corrections if not certain]
+        if _asked_about(text, tokens):
+            said = tokens[0].concepts[0].said
+            return Ambiguous(
+                f"What about {said}? Say what I should do with it, for instance “no …” or “use …”."
+            )
         if any("WHY" in t.classes for t in tokens):  # "why wouldn't you go north": why, not whether
             tokens = [u for t in tokens for u in (_WOULD_NOT_YOU if "NEG_QUESTION" in t.classes else (t,))]
         elif any("NEG_QUESTION" in t.classes for t in tokens):
@@ -1790,6 +1795,17 @@ _COMMA = Tagged(frozenset({"COMMA"}), ",")
 _SEMI = Tagged(frozenset({"SEMI"}), "|")
 _NOT = Tagged(frozenset({"NEG", "NOT"}), "not")
 _TENTATIVE = frozenset({"maybe", "perhaps", "possibly"})
+
+
+def _asked_about(text: str, tokens: Sequence[Tagged]) -> bool:
+    """ "raisins?", "the top row?": a thing or a place named alone as a question asks about it —
+    to use it, to leave it out, whether there is any — and proposes no rule."""
+    return (
+        len(tokens) == 1
+        and text.rstrip().endswith("?")
+        and bool(tokens[0].concepts)
+        and all(c.kind in ("thing", "region") for c in tokens[0].concepts)
+    )
 
 
 def _perfect(arrive: Tagged) -> bool:
