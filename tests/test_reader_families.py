@@ -696,6 +696,22 @@ ASKED_ABOUT = [
     ("kitchen", "strawberries", ask(["permit: uses_strawberry(a)"])),
 ]  # fmt: skip
 
+# "you do everything except X", "I'll make everything but X": who does what (and X? asked),
+# never X left out; with no one named, or with "use", X is left out as before (only the kitchen
+# has roles)
+EVERYTHING_BUT_BY_WHOM = [
+    ("kitchen", "you make everything except the pastry", ask()),
+    ("kitchen", "I'll make everything except the oatmeal", ask()),
+    ("kitchen", "you do everything except the stove bits", ask()),
+    ("kitchen", "you handle everything except the cereal", ask()),
+    ("kitchen", "I'll do everything but the cereal", ask()),
+    ("kitchen", "you take care of everything except the pastry", ask()),
+    ("kitchen", "you do everything but the pastry, I'll make the pastry",
+     apply("transfer: alternative(a1, a2) ∧ ((¬making_pastry(a1) ∧ do(a1)) ∨ (making_pastry(a1) ∧ say(a1)))")),
+    ("kitchen", "you can use everything except the milk", apply("prohibit: uses_milk(a)")),
+    ("kitchen", "make anything but the cereal", apply("prohibit: making_cereal(a)")),
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -745,6 +761,7 @@ BATTERIES = (
     + WAY_MOVING_UNDER_A_CONDITION
     + ONLY_SOMETHING
     + ASKED_ABOUT
+    + EVERYTHING_BUT_BY_WHOM
 )
 
 

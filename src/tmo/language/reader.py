@@ -2255,7 +2255,23 @@ class _Semantics:
     def _r_d_avoid_except(self, kids):
         return self._clause("avoid", kids)
 
-    _r_d_avoid_but = _r_d_avoid
+    def _r_d_avoid_but(self, kids):
+        """ "use any nuts but the almonds": the kind named, but the one excepted. "You do
+        everything except X", "I'll make everything but X" say who does what (a role), not what is
+        left out ("make everything but X", with no one named, still leaves X out)."""
+        leaves = _leaves(kids)
+        everything = any(isinstance(k, Ref | Tagged) and k.text in wc.CLASSES["EVERYTHING"] for k in leaves)
+        said_who = any(k in ("you", "i") for k in leaves) or any(
+            isinstance(k, Tagged) and "LET_ME" in k.classes for k in leaves
+        )
+        made = any(
+            isinstance(k, Tagged) and k.classes & {"MAKE", "LET_ME"} and "USE" not in k.classes
+            for k in leaves
+        )
+        who = said_who and made
+        if everything and who:
+            raise _NoReading
+        return self._clause("avoid", kids)
 
     def _r_d_avoid_second(self, kids):
         """ "east instead of north": north is left out; east asks for nothing."""
@@ -2510,6 +2526,8 @@ class _Semantics:
                 and not any(isinstance(t, Ref) and t.some for t in new[0].targets)
             ):
                 raise _NoReading  # "avoid sugar and also salt": one list left out, not a wish for salt
+            if after_but and new and items and new[0].bare and new[0].condition is None:
+                raise _NoReading  # "I'll do everything but the soup": a name alone after "but" excepts it
             if after_but and new and new[0].act.startswith("avoid") and items and items[-1].taste:
                 items.pop()  # "I love nuts but I'm allergic": the liking is conceded, not asked for
             if new and items and _excepted_by(items[-1], new[0]):
