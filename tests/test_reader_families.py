@@ -712,6 +712,19 @@ EVERYTHING_BUT_BY_WHOM = [
     ("kitchen", "make anything but the cereal", apply("prohibit: making_cereal(a)")),
 ]  # fmt: skip
 
+# in a clause of time the present says the act done: "until you pick up the passenger" is "until
+# you have picked them up", the state the task names by the past participle (where it names one)
+DONE_IN_TIME_CLAUSES = [
+    ("taxi", "until you pick up the passenger, don't go north", apply("prohibit: ¬carrying(s) → north(a)")),
+    ("taxi", "till you pick them up stay out of the top row", apply("prohibit: ¬carrying(s) → enters_top_row(s, a)")),
+    ("taxi", "before you pick someone up, don't go into the bottom row", apply("prohibit: ¬carrying(s) → enters_bottom_row(s, a)")),
+    ("taxi", "once you pick up the passenger, never go west", apply("prohibit: carrying(s) → west(a)")),
+    ("taxi", "as soon as you pick them up, don't go south", apply("prohibit: carrying(s) → south(a)")),
+    ("taxi", "until we pick up a passenger don't go east", apply("prohibit: ¬carrying(s) → east(a)")),
+    ("taxi", "until you've picked up the passenger don't go east", apply("prohibit: ¬carrying(s) → east(a)")),
+    ("mountaincar", "until you reach the flag keep pushing right", apply("permit: ¬near_goal(s) → push_right(a)")),
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -762,6 +775,7 @@ BATTERIES = (
     + ONLY_SOMETHING
     + ASKED_ABOUT
     + EVERYTHING_BUT_BY_WHOM
+    + DONE_IN_TIME_CLAUSES
 )
 
 

@@ -429,7 +429,7 @@ class Reader:
             if not (w == "there" and words[k + 1 : k + 2] and words[k + 1] in _BE_WORDS)
         ]
         words = self._aspects_dropped(_interjection_dropped(_locatives_dropped(words), self.verbs))
-        words = self._way_moving(words)
+        words = self._done_in_time_clauses(self._way_moving(words))
         words, paused = _words_said_once(*_restarted(_paraphrased(self._based(words)), paused))
         out: list[Tagged] = []
         sizes = self._segmented(words)
@@ -609,6 +609,29 @@ class Reader:
                 rest = words[j + 1 :]
                 return [*words[: k - 1], *said, *([","] if rest and rest[0] not in (",", "|") else []), *rest]
         return words
+
+    def _done_in_time_clauses(self, words: list[str]) -> list[str]:
+        """ "until you pick up the passenger", "before you get to the stand": in a clause of time,
+        the present says the act done — read as the state the task names by its past participle
+        ("until you have picked up …"), where it names one."""
+        out = list(words)
+        for k in range(len(out) - 1):
+            n = next((len(o) for o in _TIME_OPENERS if tuple(out[k : k + len(o)]) == o), 0)
+            if not n:
+                continue
+            j = k + n
+            while j < len(out) and out[j] in _TIME_SUBJECTS:
+                j += 1
+            if j >= len(out) or out[j] in _TIME_SUBJECTS:
+                continue
+            for done in _participles(out[j]):
+                if any(
+                    "STATE" in self.table.get(" ".join([done, *out[j + 1 : j + m]]), (frozenset(),))[0]
+                    for m in range(1, min(self.longest, len(out) - j) + 1)
+                ):
+                    out[j] = done
+                    break
+        return out
 
     def _conditions(self, words: list[str]) -> bool:
         """Whether a clause says when: it begins with a word of condition ("whenever", "as long
@@ -1806,6 +1829,21 @@ def _asked_about(text: str, tokens: Sequence[Tagged]) -> bool:
         and bool(tokens[0].concepts)
         and all(c.kind in ("thing", "region") for c in tokens[0].concepts)
     )
+
+
+# the words that open a clause of time, and who may be its subject before the verb
+_TIME_OPENERS = (("until",), ("till",), ("til",), ("before",), ("once",), ("after",), ("as", "soon", "as"))
+_TIME_SUBJECTS = frozenset({"you", "we", "i", "it", "they", "the", "car", "taxi", "cab"})
+
+
+def _participles(verb: str) -> list[str]:
+    """The past participles a plain verb may have ("pick" → "picked", "get" → "got")."""
+    from tmo.language.normalize import IRREGULAR
+
+    irregular = [past for past, base in IRREGULAR.items() if base == verb]
+    if irregular or not verb.isalpha() or len(verb) < 2 or verb.endswith("ed"):
+        return irregular
+    return [verb + "d"] if verb.endswith("e") else [verb + "ed", verb + verb[-1] + "ed"]
 
 
 def _perfect(arrive: Tagged) -> bool:
