@@ -97,6 +97,7 @@ def test_the_grid_counts_every_sentence_once_per_cell_and_scores_it_as_the_typed
         assert cell["applied_wrong"] == sum(r["outcome"] == "applied_wrong" for r in rows)
         assert cell["proposed_wrong"] == sum(r["outcome"] == "proposed_wrong" for r in rows)
         assert cell["word_error_rate"] >= 0.0 and 0 <= cell["asked_back"] <= cell["sentences"]
+        assert cell["asked_both_ways"] == sum(bool(r["opposite"]) for r in rows) <= cell["asked_back"]
         assert all(0.0 <= r["confidence"] <= 1.0 for r in rows)
     assert set(result["tuning"]) == set(result["test"]) == {"clean", "white 10"}
     assert result["tuning"]["clean"]["sentences"] == len(entries)

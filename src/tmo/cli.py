@@ -652,8 +652,8 @@ def bench_voice(
         console.print(
             f"  {c['voice']:<10} {c['noise']:<10} WER {c['word_error_rate']:.1%} "
             f"(median {c['median_word_error_rate']:.1%}), intended {c['intended']} ({c['intended_rate']:.0%}), "
-            f"asked back {c['asked_back']}, applied wrong {c['applied_wrong']}, "
-            f"proposed wrong {c['proposed_wrong']}, not caught {c['not_caught']}",
+            f"asked back {c['asked_back']} ({c['asked_both_ways']} heard both ways round), "
+            f"applied wrong {c['applied_wrong']}, proposed wrong {c['proposed_wrong']}, not caught {c['not_caught']}",
             highlight=False,
         )
     meant = result.get("not_meant_for_the_robot", {"prose": [], "recorded": []})

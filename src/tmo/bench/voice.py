@@ -206,8 +206,9 @@ def recognizer(task: str) -> tuple[Any, listen.Recognizer]:
     return read, heard
 
 
-def _meaning(task: str, heard: listen.Heard) -> Any:
-    """What a session does with what was heard: the reading, through the confidence gate."""
+def _meaning(task: str, heard: listen.Heard) -> tuple[Any, listen.Heard]:
+    """What a session does with what was heard: the reading, through the confidence gate, and
+    what was heard with the n-best's agreement (listen.agreed)."""
     from tmo.session.conversation import steps_asked
 
     read, _ = recognizer(task)
@@ -218,23 +219,24 @@ def _meaning(task: str, heard: listen.Heard) -> Any:
         meaning: Any = Command(command, None if count == 10**6 else count)
     else:
         meaning = read.interpret(heard.text, labelled.context(task))
-    return confirm.as_heard(meaning, heard.text, heard.confidence, heard.opposite)
+    return confirm.as_heard(meaning, heard.text, heard.confidence, heard.opposite), heard
 
 
-def outcome(entry: labelled.Labelled, heard: listen.Heard) -> tuple[str, Any]:
+def outcome(entry: labelled.Labelled, heard: listen.Heard) -> tuple[str, Any, listen.Heard]:
     """What the session does with what was heard, scored against the label: right, asked_right,
-    needless_ask, applied_wrong, proposed_wrong, missed — or not_caught when nothing was heard."""
+    needless_ask, applied_wrong, proposed_wrong, missed — or not_caught when nothing was heard;
+    with the meaning, and what was heard with the n-best's agreement (listen.agreed)."""
     if not heard.text:
         kept = labelled.outcome(entry, NotUnderstood("", ()))
-        return ("right" if kept == "right" else "not_caught"), None
-    meaning = _meaning(entry.task, heard)
+        return ("right" if kept == "right" else "not_caught"), None, heard
+    meaning, heard = _meaning(entry.task, heard)
     if isinstance(meaning, Command):
-        return labelled.outcome(entry, ("command", meaning.command, meaning.count)), meaning
+        return labelled.outcome(entry, ("command", meaning.command, meaning.count)), meaning, heard
     if isinstance(meaning, Proposal) and isinstance(meaning.reading, Command):  # a heard run: always asked
         command = ("command", meaning.reading.command, meaning.reading.count)
         right = labelled.outcome(entry, command) == "right"
-        return ("needless_ask" if right else "proposed_wrong"), meaning
-    return labelled.outcome(entry, meaning), meaning
+        return ("needless_ask" if right else "proposed_wrong"), meaning, heard
+    return labelled.outcome(entry, meaning), meaning, heard
 
 
 def measure_cell(
@@ -257,9 +259,10 @@ def measure_cell(
         wrong = _edits(reference, heard.text.split())
         errors, words = errors + wrong, words + len(reference)
         wers.append(wrong / max(len(reference), 1))
-        result, meaning = outcome(entry, heard)
+        result, meaning, heard = outcome(entry, heard)
         counts[result] += 1
         counts["asked"] += isinstance(meaning, Proposal | Ambiguous)
+        counts["both_ways"] += bool(heard.opposite)
         if rows:
             shown.append(
                 {
@@ -267,6 +270,7 @@ def measure_cell(
                     "heard": heard.text,
                     "confidence": round(heard.confidence, 3),
                     "outcome": result,
+                    "opposite": heard.opposite,
                 }
             )
     n = len(entries)
@@ -280,6 +284,7 @@ def measure_cell(
         "intended": intended,
         "intended_rate": round(intended / max(n, 1), 4),
         "asked_back": counts["asked"],
+        "asked_both_ways": counts["both_ways"],  # heard the other way round too (listen.agreed)
         "applied_wrong": counts["applied_wrong"],
         "proposed_wrong": counts["proposed_wrong"],
         "not_caught": counts["not_caught"],
@@ -302,7 +307,7 @@ def _not_meant(task: str, pieces: list[np.ndarray], shown: list[str] | None) -> 
         if not heard.text:
             kind = "not_caught"
         else:
-            meaning = _meaning(task, heard)
+            meaning, heard = _meaning(task, heard)
             if isinstance(meaning, NewOverlays | Removal | Correction | Command):
                 kind = "applied"
             elif isinstance(meaning, Proposal | Ambiguous):
@@ -487,5 +492,6 @@ def _pooled(cells: list[dict[str, Any]]) -> dict[str, Any]:
             "applied_wrong": sum(c["applied_wrong"] for c in here),
             "proposed_wrong": sum(c["proposed_wrong"] for c in here),
             "asked_back": sum(c["asked_back"] for c in here),
+            "asked_both_ways": sum(c["asked_both_ways"] for c in here),
         }
     return out
