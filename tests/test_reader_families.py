@@ -725,6 +725,21 @@ DONE_IN_TIME_CLAUSES = [
     ("mountaincar", "until you reach the flag keep pushing right", apply("permit: ¬near_goal(s) → push_right(a)")),
 ]  # fmt: skip
 
+# "until you finish the X", "before you've finished the X": a clause of time whose verb is one of
+# finishing, with a part of the task as its object, is "until the X is done" — never "to the end"
+# of everything nor a wish to make X ("keep going until you finish" still runs to the end); only
+# the kitchen names its parts
+FINISHING_SAID_DONE = [
+    ("kitchen", "until you finish the oatmeal, nothing sweet", apply("prohibit: ¬oatmeal_done(s) → sweet(a)")),
+    ("kitchen", "until you have finished the pastry, don't use the stove", apply("prohibit: ¬pastry_done(s) → uses_stove(a)")),
+    ("kitchen", "before you finish the pastry, don't use the microwave", apply("prohibit: ¬pastry_done(s) → uses_microwave(a)")),
+    ("kitchen", "no salt till you finish the cereal", apply("prohibit: ¬cereal_done(s) → uses_salt(a)")),
+    ("kitchen", "don't touch the milk until you've finished the oatmeal", apply("prohibit: ¬oatmeal_done(s) → uses_milk(a)")),
+    ("kitchen", "before you've completed the cereal, keep the sugar out", apply("prohibit: ¬cereal_done(s) → sweet(a)")),
+    ("taxi", "keep going until you finish", command("run")),
+    ("mountaincar", "just keep going until you've finished", command("run")),
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -776,6 +791,7 @@ BATTERIES = (
     + ASKED_ABOUT
     + EVERYTHING_BUT_BY_WHOM
     + DONE_IN_TIME_CLAUSES
+    + FINISHING_SAID_DONE
 )
 
 

@@ -463,7 +463,7 @@ class Reader:
             for k, t in enumerate(out)
             if "COLON" not in t.classes or (k and out[k - 1].classes & {"YOU", "I"})
         ]
-        out = self._elliptical(_corrections_marked(out))
+        out = self._elliptical(_corrections_marked(_finishing_said_done(out)))
         out = _without_stutters(out)
         out = _run_together(out)
         out = [  # "… anymore", "… if you can": an auxiliary that ends a clause says nothing
@@ -1829,6 +1829,41 @@ def _asked_about(text: str, tokens: Sequence[Tagged]) -> bool:
         and bool(tokens[0].concepts)
         and all(c.kind in ("thing", "region") for c in tokens[0].concepts)
     )
+
+
+def _finishing_said_done(tokens: list[Tagged]) -> list[Tagged]:
+    """ "until you finish the X", "before you've finished the X": a clause of time whose verb is one
+    of finishing, with a part of the task as its object, is "until the X is done" — never "to the
+    end" of everything ("keep going until you finish" still is)."""
+    out: list[Tagged] = []
+    k = 0
+    while k < len(tokens):
+        token = tokens[k]
+        till_end = "TILL_END" in token.classes and token.text.split()[-1] in _FINISHING
+        opener = token.classes & {"UNTIL", "BEFORE", "COND", "AFTER"} and not till_end
+        j = k + 1
+        if opener:
+            while j < len(tokens) and (tokens[j].classes & {"YOU", "I", "US"} or tokens[j].text == "have"):
+                j += 1
+            if j < len(tokens) and tokens[j].text in _FINISHING:
+                j += 1
+            else:
+                j = -1
+        named = 0 <= j < len(tokens) and any(c.kind == "subgoal" for c in tokens[j].concepts)
+        if (till_end or opener) and named:
+            head = _UNTIL if till_end else token
+            out += [head, tokens[j], _IS, _DONE]
+            k = j + 1
+            continue
+        out.append(token)
+        k += 1
+    return out
+
+
+_FINISHING = frozenset({"finish", "finished", "complete", "completed", "done with"})
+_UNTIL = Tagged(frozenset({"UNTIL"}), "until")
+_IS = Tagged(frozenset({"BE"}), "is")
+_DONE = Tagged(frozenset({"DONE"}), "done")
 
 
 # the words that open a clause of time, and who may be its subject before the verb
