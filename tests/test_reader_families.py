@@ -740,6 +740,17 @@ FINISHING_SAID_DONE = [
     ("mountaincar", "just keep going until you've finished", command("run")),
 ]  # fmt: skip
 
+# "when C, (you should / you must) always A": who and how said between the condition and "always"
+CONDITION_THEN_YOU_SHOULD_ALWAYS = [
+    ("mountaincar", "in the valley you should always push", apply("permit: in_valley(s) → pushing(a)")),
+    ("mountaincar", "when you're near the flag you should always coast", apply("permit: near_goal(s) → coast(a)")),
+    ("mountaincar", "if it's moving left you must always push left", apply("permit: moving_left(s) → push_left(a)")),
+    ("taxi", "in the top row you should always go east", apply("permit: in_top_row(s) → east(a)")),
+    ("taxi", "when you're at the passenger, you must always pick up", apply("permit: at_passenger(s) → pickup(a)")),
+    ("kitchen", "once the oatmeal is done you should always use the microwave", apply("permit: oatmeal_done(s) → uses_microwave(a)")),
+    ("taxi", "when you're carrying someone you should never go north", apply("prohibit: carrying(s) → north(a)")),
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -792,6 +803,7 @@ BATTERIES = (
     + EVERYTHING_BUT_BY_WHOM
     + DONE_IN_TIME_CLAUSES
     + FINISHING_SAID_DONE
+    + CONDITION_THEN_YOU_SHOULD_ALWAYS
 )
 
 
