@@ -751,6 +751,18 @@ CONDITION_THEN_YOU_SHOULD_ALWAYS = [
     ("taxi", "when you're carrying someone you should never go north", apply("prohibit: carrying(s) → north(a)")),
 ]  # fmt: skip
 
+# after "only A at X / when C", a last clause that says no more than "not anywhere else", "and
+# nowhere else", "not at any other time" says the "only" again
+ONLY_NOT_ELSEWHERE = [
+    ("taxi", "only pick up at a stand, not anywhere else", apply("prohibit: ¬at_stand(s) → pickup(a)")),
+    ("taxi", "only drop off at the destination and nowhere else", apply("prohibit: ¬at_destination(s) → dropoff(a)")),
+    ("taxi", "pick up only at a stand, not at any other place", apply("prohibit: ¬at_stand(s) → pickup(a)")),
+    ("mountaincar", "only push right in the valley, not anywhere else", apply("prohibit: ¬in_valley(s) → push_right(a)")),
+    ("mountaincar", "only coast near the flag and nowhere else", apply("prohibit: ¬near_goal(s) → coast(a)")),
+    ("kitchen", "only use the microwave once the oatmeal is done, not at any other time",
+     apply("prohibit: ¬oatmeal_done(s) → uses_microwave(a)")),
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -804,6 +816,7 @@ BATTERIES = (
     + DONE_IN_TIME_CLAUSES
     + FINISHING_SAID_DONE
     + CONDITION_THEN_YOU_SHOULD_ALWAYS
+    + ONLY_NOT_ELSEWHERE
 )
 
 

@@ -501,7 +501,7 @@ class Reader:
             for k, t in enumerate(out)
             if not (t.classes == {"ALWAYS"} and k + 1 < len(out) and "ALWAYS" in out[k + 1].classes)
         ]
-        out = _without_scope(_regardless(out))
+        out = _without_scope(_regardless(_nowhere_else_dropped(out)))
         out = _determiners_dropped(out)
         while (  # "no sugar at all, none": a "none" or "no" said again at the end is emphasis
             len(out) > 2
@@ -1284,6 +1284,34 @@ def _without_scope(tokens: list[Tagged]) -> list[Tagged]:
 
 
 _PRONOUNS = frozenset({"it", "that", "them", "this", "something", "anything", "it all", "all of it"})
+
+
+def _nowhere_else_dropped(tokens: list[Tagged]) -> list[Tagged]:
+    """ "only drop off at the destination, not just anywhere", "… and nowhere else", "…, not at
+    any other time": after "only A at X / when C", a last clause that says no more than "not
+    anywhere else" says the "only" again."""
+    k = len(tokens)
+    while k and (tokens[k - 1].classes & _ELSEWHERE_CLASSES or tokens[k - 1].text in _ELSEWHERE_WORDS):
+        k -= 1
+    tail = tokens[k:]
+    if not tail or k < 2 or not tokens[k - 1].classes <= {"COMMA", "AND", "SEMI"}:
+        return tokens
+    said = {t.text for t in tail} | {c for t in tail for c in t.classes}
+    placed = bool(said & {"ANYWHERE", "nowhere", "place", "places", "spot", "time", "times"})
+    denied = bool(said & {"NEG", "nowhere"})
+    before = tokens[: k - 1]
+    where = any(t.classes & {"STATE", "COND", "DONE"} for t in before)
+    if not (placed and denied and where and any("ONLY" in t.classes for t in before)):
+        return tokens
+    while before and before[-1].classes <= {"COMMA", "AND", "SEMI"}:
+        before.pop()
+    return before
+
+
+_ELSEWHERE_CLASSES = frozenset({"NEG", "ANYWHERE", "ELSE"})
+_ELSEWHERE_WORDS = frozenset(
+    {"nowhere", "place", "places", "spot", "spots", "time", "times", "other", "just", "at"}
+)
 
 
 def _regardless(tokens: list[Tagged]) -> list[Tagged]:
