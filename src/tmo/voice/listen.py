@@ -40,8 +40,11 @@ from tmo.voice.wav import MAX_FILE_BYTES, MAX_SECONDS, WavError, parse_header
 RATE = 16000  # what the bundled acoustic model was trained on
 DITHER_SEED = 0  # the same dither for every utterance: the same WAV is always heard the same way
 # pocketsphinx's options beyond its defaults: wider search beams (its defaults prune paths that
-# would win: on the labelled set, 77% of intended readings with them, 82% without; ~2x the time).
-DECODER: dict[str, Any] = {"beam": 1e-60, "wbeam": 1e-40, "lpbeam": 1e-60, "lponlybeam": 1e-50}
+# would win: on the labelled set, 77% of intended readings with them, 82% without; ~2x the time),
+# and 8 Gaussians per frame's senone scores rather than 4 (chosen on probe3, left out of the
+# model, said by the tuning voices: 102 -> 106 of 222 intended, as many wrong, ~1.3x the time;
+# 16 and 32 gave 106 and 110 with 18 and 16 wrong, at ~2x and ~2.4x).
+DECODER: dict[str, Any] = {"beam": 1e-60, "wbeam": 1e-40, "lpbeam": 1e-60, "lponlybeam": 1e-50, "topn": 8}
 # Each sentence people wrote to the task counts once beside the forms: how people say things
 # that no form has. Chosen on probe3, left out of the model, said by en-us+f5 and en-us+m3 (the
 # tuning voices): 41% -> 55% and 29% -> 43% intended readings, word error 57% -> 34% and 66% ->
