@@ -763,6 +763,22 @@ ONLY_NOT_ELSEWHERE = [
      apply("prohibit: ¬oatmeal_done(s) → uses_microwave(a)")),
 ]  # fmt: skip
 
+# "A when C, I mean when D": a condition said after "I mean" takes the place of the condition
+# before it (a "when" for an "until", or for a state said alone), and never stands alone; "sorry,
+# I mean" is one marker
+CONDITION_CORRECTED = [
+    ("mountaincar", "never push left in the valley, sorry, I mean when it's moving right",
+     apply("prohibit: moving_right(s) → push_left(a)")),
+    ("mountaincar", "don't coast when it's slow, I mean when it's fast", apply("prohibit: fast(s) → coast(a)")),
+    ("taxi", "don't go north when you're in the top row, I mean when you're carrying someone",
+     apply("prohibit: carrying(s) → north(a)")),
+    ("taxi", "never go west until you pick up, no wait, I mean while you're at a stand", apply("prohibit: at_stand(s) → west(a)")),
+    ("taxi", "only pick up when you're at a stand, I mean when you're at the passenger",
+     apply("prohibit: ¬at_passenger(s) → pickup(a)")),
+    ("kitchen", "no milk when the stove is on, sorry, I mean once the oatmeal is done", apply("prohibit: oatmeal_done(s) → uses_milk(a)")),
+    ("kitchen", "don't use the milk, sorry, I mean the salt", apply("prohibit: uses_salt(a)")),
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -817,6 +833,7 @@ BATTERIES = (
     + FINISHING_SAID_DONE
     + CONDITION_THEN_YOU_SHOULD_ALWAYS
     + ONLY_NOT_ELSEWHERE
+    + CONDITION_CORRECTED
 )
 
 

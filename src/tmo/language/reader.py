@@ -320,6 +320,8 @@ class Reader:
             return [tokens]
         while k + 1 < len(tokens) and "MEANT" in tokens[k + 1].classes:  # "no wait, I mean …": one marker
             tokens = [*tokens[: k + 1], *tokens[k + 2 :]]
+        while k + 2 < len(tokens) and tokens[k + 1].classes == {"COMMA"} and "MEANT" in tokens[k + 2].classes:
+            tokens = [*tokens[: k + 1], *tokens[k + 3 :]]  # "sorry, I mean …": one marker too
         before, after = _trimmed(tokens[:k]), _trimmed(tokens[k + 1 :])
         rest = _trimmed([*tokens[:k], *tokens[k + 1 :]])
         if not _contentful(before) or not _contentful(after):
@@ -333,8 +335,16 @@ class Reader:
             after = after[1:]  # "… I mean the east, avoid the east": the thing, then said whole
         head = after[0]
         cut = next((i for i in range(len(before) - 1, -1, -1) if _parallel(before[i], head)), None)
+        if head.classes & _TIME_WORDS:  # "A until C, I mean while D": a condition for a condition
+            cut = next(
+                (i for i in range(len(before) - 1, 0, -1) if before[i].classes & _TIME_WORDS),
+                next((i for i in range(len(before) - 1, 0, -1) if "STATE" in before[i].classes), cut),
+            )
         said = [[*before[:cut], *after]] if cut is not None else []
-        if self._stands_alone(after) and all(after != s for s in said):
+        # "A when C, I mean when D": a condition said again takes the place of the one before it,
+        # and never stands alone (it is no directive of its own)
+        conditional = cut is not None and bool(head.classes & _TIME_WORDS)
+        if not conditional and self._stands_alone(after) and all(after != s for s in said):
             said.append(after)
         if not said:  # nothing in A it can stand for: read as a filler, as before
             return self._self_corrected(rest)
@@ -1839,6 +1849,7 @@ _POLAR = frozenset(
 
 # what makes a clause a condition of another: never a comment beside a step or a command
 _CONDITIONING = frozenset({"COND", "UNTIL", "UNLESS", "STATE", "AFTER", "BEFORE"})
+_TIME_WORDS = _CONDITIONING - {"STATE"}  # the words a condition is said with ("when", "until", …)
 # "walk me through it yeah I want to learn": a "yes" said between two clauses ends the first
 _SEPARATORS = frozenset({"COMMA", "SEMI", "BUT", "AND", "REASON", "YES", "CONCEDE", "COLON"})
 _YESES = frozenset({"yes", "yeah", "yep", "yup"})  # not "sure": "sure there's nothing over there"
