@@ -779,6 +779,24 @@ CONDITION_CORRECTED = [
     ("kitchen", "don't use the milk, sorry, I mean the salt", apply("prohibit: uses_salt(a)")),
 ]  # fmt: skip
 
+# "if C, A, otherwise B": B holds where C does not (before, C was put on B too); an "otherwise"
+# that names nothing of the task says what would follow, a comment
+OTHERWISE_UNLESS = [
+    ("mountaincar", "when it's in the valley, push right, otherwise coast",
+     apply("permit: in_valley(s) → push_right(a)", "permit: ¬in_valley(s) → coast(a)")),
+    ("mountaincar", "if it's moving left, push left, otherwise never push left",
+     apply("permit: moving_left(s) → push_left(a)", "prohibit: ¬moving_left(s) → push_left(a)")),
+    ("taxi", "if you're carrying someone, don't go north, otherwise don't go south",
+     apply("prohibit: carrying(s) → north(a)", "prohibit: ¬carrying(s) → south(a)")),
+    ("taxi", "while you're in the top row, go east, but otherwise go west",
+     apply("permit: in_top_row(s) → east(a)", "permit: ¬in_top_row(s) → west(a)")),
+    ("kitchen", "if the stove is on, no milk, otherwise no salt",
+     apply("prohibit: stove_on(s) → uses_milk(a)", "prohibit: ¬stove_on(s) → uses_salt(a)")),
+    ("taxi", "when you're at a stand, don't go west, or else don't go east",
+     apply("prohibit: at_stand(s) → west(a)", "prohibit: ¬at_stand(s) → east(a)")),
+    ("mountaincar", "when you're near the flag, don't push, otherwise you'll overshoot", apply("prohibit: near_goal(s) → pushing(a)")),
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -834,6 +852,7 @@ BATTERIES = (
     + CONDITION_THEN_YOU_SHOULD_ALWAYS
     + ONLY_NOT_ELSEWHERE
     + CONDITION_CORRECTED
+    + OTHERWISE_UNLESS
 )
 
 

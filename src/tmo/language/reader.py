@@ -511,7 +511,7 @@ class Reader:
             for k, t in enumerate(out)
             if not (t.classes == {"ALWAYS"} and k + 1 < len(out) and "ALWAYS" in out[k + 1].classes)
         ]
-        out = _without_scope(_regardless(_nowhere_else_dropped(out)))
+        out = _without_scope(_regardless(_nowhere_else_dropped(_otherwise_unless(out))))
         out = _determiners_dropped(out)
         while (  # "no sugar at all, none": a "none" or "no" said again at the end is emphasis
             len(out) > 2
@@ -1296,6 +1296,27 @@ def _without_scope(tokens: list[Tagged]) -> list[Tagged]:
 _PRONOUNS = frozenset({"it", "that", "them", "this", "something", "anything", "it all", "all of it"})
 
 
+def _otherwise_unless(tokens: list[Tagged]) -> list[Tagged]:
+    """ "if C, A, otherwise B": B holds where C does not — "if C, A; unless C, B" (an "otherwise"
+    that names nothing of the task says what would follow, and is left as it is)."""
+    if not tokens or not tokens[0].classes & {"COND"} or "ONCE" in tokens[0].classes:
+        return tokens
+    first = next((k for k, t in enumerate(tokens) if t.classes == {"COMMA"}), None)
+    at = next((k for k, t in enumerate(tokens) if t.text in ("otherwise", "or else")), None)
+    if first is None or at is None or at < first + 2 or not tokens[at - 1].classes & {"COMMA", "BUT"}:
+        return tokens
+    rest = tokens[at + 1 :]
+    said = tokens[1:first]
+    if not any(t.concepts for t in rest) or any(t.text in ("otherwise", "or else") for t in rest):
+        return tokens
+    if any(t.classes & _TIME_WORDS for t in said):
+        return tokens  # "if C when D, …": which of them does "otherwise" turn around? as said
+    done = tokens[:at]
+    while done and done[-1].classes & {"COMMA", "BUT"}:
+        done.pop()
+    return [*done, _SEMI, _UNLESS, *said, _COMMA, *rest]
+
+
 def _nowhere_else_dropped(tokens: list[Tagged]) -> list[Tagged]:
     """ "only drop off at the destination, not just anywhere", "… and nowhere else", "…, not at
     any other time": after "only A at X / when C", a last clause that says no more than "not
@@ -1901,6 +1922,7 @@ def _finishing_said_done(tokens: list[Tagged]) -> list[Tagged]:
 
 _FINISHING = frozenset({"finish", "finished", "complete", "completed", "done with"})
 _UNTIL = Tagged(frozenset({"UNTIL"}), "until")
+_UNLESS = Tagged(frozenset({"UNLESS"}), "unless")
 _IS = Tagged(frozenset({"BE"}), "is")
 _DONE = Tagged(frozenset({"DONE"}), "done")
 

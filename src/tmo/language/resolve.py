@@ -585,8 +585,23 @@ def contradicts(readings: list[NewOverlays]) -> Ambiguous | None:
     avoided = frozenset().union(*(r.avoids for r in readings))
     if not wanted & avoided:
         return None
+    if all(_apart(r, o) for r in readings for o in readings if r.permits & o.avoids):
+        return None  # "if C, push left; otherwise, don't": for it where C holds, against it elsewhere
     said = ", ".join(sorted(wanted & avoided))
     return Ambiguous(f"You asked both for {said} and against it. Which do you want?")
+
+
+def _apart(one: NewOverlays, other: NewOverlays) -> bool:
+    """Whether two readings hold under conditions that never hold together: "C → …" and
+    "¬(C) → …"."""
+    first, second = _condition_of(one), _condition_of(other)
+    return bool(first and second) and (second == f"¬({first})" or first == f"¬({second})")
+
+
+def _condition_of(reading: NewOverlays) -> str:
+    """The one condition every rule of a reading holds under ("" where there is none)."""
+    conditions = {rule.split(" → ", 1)[0] if " → " in rule else "" for _, rule in reading.overlays}
+    return next(iter(conditions)) if len(conditions) == 1 else ""
 
 
 def merge(readings: list[NewOverlays]) -> NewOverlays:
