@@ -797,6 +797,18 @@ OTHERWISE_UNLESS = [
     ("mountaincar", "when you're near the flag, don't push, otherwise you'll overshoot", apply("prohibit: near_goal(s) → pushing(a)")),
 ]  # fmt: skip
 
+# "…, as it / as they / as that …": "as" opening a clause said of something after the rule says
+# why, as "since" does (one with a state may say when: "push left as it rolls left" is not read)
+AS_SAYS_WHY = [
+    ("mountaincar", "never coast when it's moving left, as it just wastes the swing", apply("prohibit: moving_left(s) → coast(a)")),
+    ("mountaincar", "don't push left, as that just wastes fuel", apply("prohibit: push_left(a)")),
+    ("taxi", "stay out of the top row, as it is always jammed", apply("prohibit: enters_top_row(s, a)")),
+    ("taxi", "don't go west, as they are digging up the road", apply("prohibit: west(a)")),
+    ("kitchen", "no sugar, as it gives me a headache", apply("prohibit: sweet(a)")),
+    ("kitchen", "no nuts, as they make me ill", apply("prohibit: uses_peanutbutter(a)")),
+    ("mountaincar", "push left as it rolls left", unknown()),
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -853,6 +865,7 @@ BATTERIES = (
     + ONLY_NOT_ELSEWHERE
     + CONDITION_CORRECTED
     + OTHERWISE_UNLESS
+    + AS_SAYS_WHY
 )
 
 

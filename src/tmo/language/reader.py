@@ -2021,7 +2021,7 @@ _REASON_BARS = frozenset(
 )
 # "since the engine is on": a state after "since" may be when (since then), not only why
 _SINCE_BARS = frozenset({"STATE", "FINE", "MIND_NOT", "UNLESS", "EXCEPT"})
-_SINCE = frozenset({"since", "as i am", "as we are"})
+_SINCE = frozenset({"since", "as i am", "as we are", "as it", "as they", "as that", "as this", "as there"})
 _SUBORDINATE = _SINCE | {"CONCEDE"}
 
 # a clause these open says why, never what: "…, because that's how you build up speed" (not "so",

@@ -298,6 +298,7 @@ CLASSES: dict[str, tuple[str, ...]] = {
     # joining clauses
     "AND": ("and", "as well as", "plus", "and also", "also", "as well", "nor"),
     "REASON": ("because", "since", "so that", "cause", "seeing as", "given that", "as i am", "as we are", "so",
+               "as it", "as they", "as that", "as this", "as there",
                "what with",
                "otherwise", "or else"),
     # "never push there", "don't go there": a place said back, which no rule may drop (read where
