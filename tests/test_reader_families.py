@@ -809,6 +809,22 @@ AS_SAYS_WHY = [
     ("mountaincar", "push left as it rolls left", unknown()),
 ]  # fmt: skip
 
+# "there's X up / down / back there": "up there" points at a place, no direction is said — a
+# clause said of the world, a comment beside the rule ("go up there" still says one, and one that
+# names a thing of the task stays asked); only where "up" and "down" are names (taxi) it mattered
+THERE_IS_UP_THERE = [
+    ("taxi", "stay out of the top row, there's roadworks up there", apply("prohibit: enters_top_row(s, a)")),
+    ("taxi", "don't go north, sure there's nothing up there", apply("prohibit: north(a)")),
+    ("taxi", "don't go south, there's a flood down there", apply("prohibit: south(a)")),
+    ("taxi", "stay out of the bottom row, there are potholes down there", apply("prohibit: enters_bottom_row(s, a)")),
+    ("taxi", "don't go north in the top row, there's nothing up there", apply("prohibit: in_top_row(s) → north(a)")),
+    ("taxi", "never drive south, there are roadworks down there", apply("prohibit: south(a)")),
+    ("mountaincar", "don't push right on the right hill, there's a cliff up there", apply("prohibit: on_right_hill(s) → push_right(a)")),
+    ("mountaincar", "don't push left on the left hill, there's a wall back there", ask()),  # it names the wall
+    ("mountaincar", "stay out of the valley, there's nothing down there", apply("prohibit: enters_valley(s, a)")),
+    ("taxi", "stay out of the top row, go up there", ask()),
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -866,6 +882,7 @@ BATTERIES = (
     + CONDITION_CORRECTED
     + OTHERWISE_UNLESS
     + AS_SAYS_WHY
+    + THERE_IS_UP_THERE
 )
 
 

@@ -2034,6 +2034,12 @@ def _instructs(piece: Sequence[Tagged]) -> bool:
     oneself or the world ("I'm wrecked", "it's all expired", "doctor's orders", "my stomach's not
     great") with no name, no state and no rule word of its own is a comment: a negation in it
     negates no name, so it changes no rule. Anything else may be a condition it cannot read."""
+    # "there's roadworks up there": "up there", "down there" point at a place; no direction is said
+    piece = [
+        t
+        for k, t in enumerate(piece)
+        if not (t.text in _DEICTIC and k + 1 < len(piece) and "THERE" in piece[k + 1].classes)
+    ]
     statement = (
         len(piece) >= 2 and bool(piece[1].classes & {"BE", "CAN"}) and not piece[0].classes & _INSTRUCTING
     ) or (len(piece) >= 2 and piece[0].classes == {"BE"})  # "there's a mousetrap down there"
@@ -2048,6 +2054,9 @@ def _instructs(piece: Sequence[Tagged]) -> bool:
     if not any("UNKNOWN" in t.classes for t in piece):
         return False
     return not statement
+
+
+_DEICTIC = frozenset({"up", "down", "over", "back", "out"})
 
 
 def _simplest(readings: list[Any]) -> list[Any]:
