@@ -825,6 +825,19 @@ THERE_IS_UP_THERE = [
     ("taxi", "stay out of the top row, go up there", ask()),
 ]  # fmt: skip
 
+# "(when you're) anywhere other than / anywhere but / anywhere except X": not at X — the state the
+# task names by being there, turned around
+ANYWHERE_BUT_A_PLACE = [
+    ("mountaincar", "as long as you're anywhere other than the left hill, never push left",
+     apply("prohibit: ¬on_left_hill(s) → push_left(a)")),
+    ("mountaincar", "when you're anywhere but the valley, push right", apply("permit: ¬in_valley(s) → push_right(a)")),
+    ("mountaincar", "as long as it's anywhere other than the right hill, coast", apply("permit: ¬on_right_hill(s) → coast(a)")),
+    ("taxi", "while you're anywhere other than a stand, don't pick up", apply("prohibit: ¬at_stand(s) → pickup(a)")),
+    ("taxi", "if you're anywhere except the top row, go north", apply("permit: ¬in_top_row(s) → north(a)")),
+    ("taxi", "while you're anywhere other than the bottom row, don't go south", apply("prohibit: ¬in_bottom_row(s) → south(a)")),
+    ("taxi", "don't drop off anywhere but the destination", apply("prohibit: ¬at_destination(s) → dropoff(a)")),
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -883,6 +896,7 @@ BATTERIES = (
     + OTHERWISE_UNLESS
     + AS_SAYS_WHY
     + THERE_IS_UP_THERE
+    + ANYWHERE_BUT_A_PLACE
 )
 
 

@@ -2291,6 +2291,18 @@ class _Semantics:
                     return Cond(states[0].holds, states[0].said, arrived=_perfect(came))
         raise _NoReading
 
+    def _r_d_not_in(self, kids):
+        """ "anywhere but the valley": not in the place, the state the task names by being in it."""
+        place = next(k for k in kids if isinstance(k, Ref))
+        said = place.text if place.text.startswith(("the ", "a ")) else f"the {place.text}"
+        for prep in ("in", "on", "at"):
+            for phrase in (f"{prep} {said}", f"{prep} {place.text}"):
+                entry = self.reader.table.get(phrase)
+                states = [c for c in entry[1] if c.kind == "condition" and c.holds] if entry else []
+                if len(states) == 1:
+                    return Cond(states[0].holds, states[0].said).negated()
+        raise _NoReading
+
     def _state(self, token):
         concept = next((c for c in token.concepts if c.kind == "condition"), None)
         if concept is None or concept.holds is None:
