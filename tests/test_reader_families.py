@@ -838,6 +838,18 @@ ANYWHERE_BUT_A_PLACE = [
     ("taxi", "don't drop off anywhere but the destination", apply("prohibit: ¬at_destination(s) → dropoff(a)")),
 ]  # fmt: skip
 
+# a thing set first as the topic, then named again in the clause after it ("uh the X, I don't want
+# the X today") is said once, where the clause says it — never a wish of its own beside it
+TOPIC_NAMED_AGAIN = [
+    ("kitchen", "uh the pastry i don't want the pastry today", apply("prohibit: making_pastry(a)")),
+    ("kitchen", "the milk, don't use the milk", apply("prohibit: uses_milk(a)")),
+    ("kitchen", "salt, no salt please", apply("prohibit: uses_salt(a)")),
+    ("kitchen", "the oatmeal um you make the oatmeal", apply("transfer: alternative(a1, a2) ∧ (making_oatmeal(a1) ∧ do(a1))")),
+    ("taxi", "the top row, stay out of the top row", apply("prohibit: enters_top_row(s, a)")),
+    ("taxi", "the bottom row you keep out of the bottom row", apply("prohibit: enters_bottom_row(s, a)")),
+    ("mountaincar", "the left wall, keep away from the left wall", apply("prohibit: enters_left_edge(s, a)")),
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -897,6 +909,7 @@ BATTERIES = (
     + AS_SAYS_WHY
     + THERE_IS_UP_THERE
     + ANYWHERE_BUT_A_PLACE
+    + TOPIC_NAMED_AGAIN
 )
 
 

@@ -511,7 +511,7 @@ class Reader:
             for k, t in enumerate(out)
             if not (t.classes == {"ALWAYS"} and k + 1 < len(out) and "ALWAYS" in out[k + 1].classes)
         ]
-        out = _without_scope(_regardless(_nowhere_else_dropped(_otherwise_unless(out))))
+        out = _without_scope(_regardless(_nowhere_else_dropped(_otherwise_unless(_topic_said_again(out)))))
         out = _determiners_dropped(out)
         while (  # "no sugar at all, none": a "none" or "no" said again at the end is emphasis
             len(out) > 2
@@ -1294,6 +1294,27 @@ def _without_scope(tokens: list[Tagged]) -> list[Tagged]:
 
 
 _PRONOUNS = frozenset({"it", "that", "them", "this", "something", "anything", "it all", "all of it"})
+
+
+def _topic_said_again(tokens: list[Tagged]) -> list[Tagged]:
+    """ "uh the X, I don't want the X today": a thing set first as the topic, then named again in
+    the clause that follows, is said once — where the clause says it (never a wish of its own)."""
+    if (
+        len(tokens) < 4
+        or not tokens[0].concepts
+        or any(c.kind in ("action", "condition") for c in tokens[0].concepts)
+    ):
+        return tokens
+    k = 2 if tokens[1].classes <= {"COMMA"} else 1
+    if not tokens[k].classes & (_CLAUSE_OPENERS - {"COMMA"}) or "MEANT" in tokens[k].classes:
+        return tokens
+    if not any(_same_concepts(tokens[0], t) for t in tokens[k + 1 :]):
+        return tokens
+    return tokens[k:]
+
+
+def _same_concepts(one: Tagged, other: Tagged) -> bool:
+    return bool(one.concepts) and {c.key for c in one.concepts} == {c.key for c in other.concepts}
 
 
 def _otherwise_unless(tokens: list[Tagged]) -> list[Tagged]:
