@@ -107,7 +107,7 @@ class Conversation:
             meaning: Any = pending.reading  # asked back and confirmed
         else:  # anything else is a new directive (an edit of the one asked about, say)
             meaning = self.interpreter.interpret(text, self._context())
-            meaning = confirm.as_heard(meaning, text, confidence, opposite if confidence is not None else "")
+            meaning = confirm.as_heard(meaning, text, confidence, opposite)
         understood: dict[str, Any] = {"kind": meaning.kind}
         event: dict[str, Any] = {"input": text, "understood": understood}
         if isinstance(meaning, Proposal):

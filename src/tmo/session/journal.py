@@ -39,9 +39,8 @@ class Contents:
     confidences: list[float | None]  # per input: the recognizer's confidence, None for typed text
     dropped: str | None  # a last line cut off mid-write, dropped on resume; None if there was none
     unterminated: bool  # the last entry is complete but lacks its newline
-    opposites: list[str] = field(
-        default_factory=list
-    )  # per input: what was also heard the other way round, or ""
+    # per input: what the recognizer also heard the other way round (tmo.voice.listen.agreed), or ""
+    opposites: list[str] = field(default_factory=list)
 
 
 class Journal:
