@@ -636,7 +636,7 @@ class Reader:
                 continue
             for done in _participles(out[j]):
                 if any(
-                    "STATE" in self.table.get(" ".join([done, *out[j + 1 : j + m]]), (frozenset(),))[0]
+                    self._phrase_of([done, *out[j + 1 : j + m]], "STATE")
                     for m in range(1, min(self.longest, len(out) - j) + 1)
                 ):
                     out[j] = done
@@ -646,10 +646,14 @@ class Reader:
     def _conditions(self, words: list[str]) -> bool:
         """Whether a clause says when: it begins with a word of condition ("whenever", "as long
         as", "if") or is a state alone ("in the valley")."""
-        return "STATE" in self.table.get(" ".join(words), (frozenset(),))[0] or any(
-            "COND" in self.table.get(" ".join(words[:n]), (frozenset(),))[0]
-            for n in range(1, min(4, len(words)) + 1)
+        return self._phrase_of(words, "STATE") or any(
+            self._phrase_of(words[:n], "COND") for n in range(1, min(4, len(words)) + 1)
         )
+
+    def _phrase_of(self, words: list[str], word_class: str) -> bool:
+        """Whether the words, as one phrase of the task's table, are of `word_class` ("STATE")."""
+        entry = self.table.get(" ".join(words))
+        return entry is not None and word_class in entry[0]
 
     def _names(self, phrase: str, kind: str) -> str | None:
         entry = self.table.get(phrase)
