@@ -850,6 +850,19 @@ TOPIC_NAMED_AGAIN = [
     ("mountaincar", "the left wall, keep away from the left wall", apply("prohibit: enters_left_edge(s, a)")),
 ]  # fmt: skip
 
+# a "so" after a clause and before an act said plain says why (a step now), never how much ("so
+# sweet"): "you're on it so drop them off" had proposed never to drop off
+SO_BEFORE_AN_ACT = [
+    ("taxi", "you're on it so drop them off", correct("dropoff")),
+    ("taxi", "that's it so go south", correct("south")),
+    ("taxi", "you're with them so drop off", correct("dropoff")),
+    ("taxi", "they're on it so go east", correct("east")),
+    ("taxi", "you're at it so go north", correct("north")),
+    ("mountaincar", "it's that so push left", correct("push_left")),
+    ("mountaincar", "that's them so push right", correct("push_right")),
+    ("mountaincar", "don't push left so much", ask(["prohibit: push_left(a)"])),  # still how much
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -910,6 +923,7 @@ BATTERIES = (
     + THERE_IS_UP_THERE
     + ANYWHERE_BUT_A_PLACE
     + TOPIC_NAMED_AGAIN
+    + SO_BEFORE_AN_ACT
 )
 
 

@@ -486,6 +486,17 @@ class Reader:
             for k, t in enumerate(out)
             if not (t.text == "so" and k and (k + 1 == len(out) or out[k + 1].classes <= {"COMMA", "SEMI"}))
         ]
+        out = [  # "you're right by them, so pick them up": before an act said plain, "so" says why, never how much
+            Tagged(t.classes - {"SOFT"}, t.text, t.concepts, t.number, t.filler, t.pause)
+            if t.text == "so"
+            and "SOFT" in t.classes
+            and "REASON" in t.classes
+            and 0 < k < len(out) - 1
+            and not out[k - 1].classes & (_VERB_CLASSES | _TURNING)
+            and any(c.kind == "action" for c in out[k + 1].concepts)
+            else t
+            for k, t in enumerate(out)
+        ]
         out = [  # "we'll go with the first one": one wish of ours, said in two phrases
             t
             for k, t in enumerate(out)
