@@ -863,6 +863,18 @@ SO_BEFORE_AN_ACT = [
     ("mountaincar", "don't push left so much", ask(["prohibit: push_left(a)"])),  # still how much
 ]  # fmt: skip
 
+# a removal by "that one" beside a comment that names a rule by its own word ("the order"): that
+# rule, not the last one
+RULE_WORD_IN_A_COMMENT = [
+    ("kitchen", "the order is not important now, drop that rule", remove("position", 1)),
+    ("kitchen", "that order thing was silly, forget it", remove("position", 1)),
+    ("kitchen", "the order's no big deal anymore, scrap that one", remove("position", 1)),
+    ("kitchen", "I was wrong about the order, get rid of that one", remove("position", 1)),
+    ("kitchen", "the order doesn't bother me now, forget that", remove("position", 1)),
+    ("kitchen", "honestly the order was a bad call, undo that one", remove("position", 1)),
+    ("kitchen", "I'm in a hurry, forget that one", remove("last")),  # names no rule: the last
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -924,6 +936,7 @@ BATTERIES = (
     + ANYWHERE_BUT_A_PLACE
     + TOPIC_NAMED_AGAIN
     + SO_BEFORE_AN_ACT
+    + RULE_WORD_IN_A_COMMENT
 )
 
 

@@ -940,6 +940,12 @@ class Reader:
             rest = _trimmed([t for k, t in enumerate(tokens) if k not in drop])
             meanings = self._parse(rest, context) if rest else None
             whole = self._settle(text, meanings, _doubts_in(doubts, rest)) if meanings is not None else None
+            if isinstance(whole, Removal) and whole.which == "last":
+                # "the order doesn't matter anymore, forget that one": "that one" is the rule the
+                # comment is about, where it names one
+                topic = self._removal_of_topic([tokens[b:e] for b, e in comments], context)
+                if topic is not None:
+                    return topic
             if isinstance(whole, NewOverlays | Removal | Correction | Question):
                 return whole  # what it would only propose is left to the clauses one by one
         if len(pieces) < 2:
@@ -1075,7 +1081,12 @@ class Reader:
         they name things and no one rule is about them (never the last rule, guessed)."""
         about = tuple(Ref(0, t.text, t.concepts) for piece in pieces for t in piece if t.concepts)
         if not about:
-            return None
+            # "the order doesn't matter anymore, forget that one": a rule named by its own word
+            words = tuple(Ref(0, t.text, ()) for piece in pieces for t in piece if "RULE" in t.classes)
+            if not words:
+                return None
+            named = resolve(self.lexicon, context, RemoveForm("rule_only", about=words))
+            return named if isinstance(named, Removal) and named.which != "last" else None
         result = resolve(self.lexicon, context, RemoveForm("about", about=about))
         if isinstance(result, Removal):
             return result
