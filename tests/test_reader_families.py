@@ -875,6 +875,28 @@ RULE_WORD_IN_A_COMMENT = [
     ("kitchen", "I'm in a hurry, forget that one", remove("last")),  # names no rule: the last
 ]  # fmt: skip
 
+# "tell me how to do the oatmeal and I'll do it": "it" after "I'll do" / "let me do" is the one
+# dish named before it (not every step); one dish given both to the robot and to the person is
+# asked
+ONE_PART_WHO_DOES = [
+    ("kitchen", "show me how to make the pastry, I'll do it myself",
+     apply("transfer: alternative(a1, a2) ∧ (making_pastry(a1) ∧ say(a1))")),
+    ("kitchen", "walk me through the cereal and I'll do it",
+     apply("transfer: alternative(a1, a2) ∧ (making_cereal(a1) ∧ say(a1))")),
+    ("kitchen", "talk me through the oatmeal, let me do it",
+     apply("transfer: alternative(a1, a2) ∧ (making_oatmeal(a1) ∧ say(a1))")),
+    ("kitchen", "explain how to do the cereal and I'll handle it",
+     apply("transfer: alternative(a1, a2) ∧ (making_cereal(a1) ∧ say(a1))")),
+    ("kitchen", "coach me through the oatmeal and I can do it",
+     apply("transfer: alternative(a1, a2) ∧ (making_oatmeal(a1) ∧ say(a1))")),
+    ("kitchen", "tell me how to do the cereal, I'll do that",
+     apply("transfer: alternative(a1, a2) ∧ (making_cereal(a1) ∧ say(a1))")),
+    ("kitchen", "tell me how to make the pastry and you make the pastry", ask()),
+    ("kitchen", "you make the oatmeal and I'll make the oatmeal", ask()),
+    ("kitchen", "you make the oatmeal and I'll make the pastry",
+     apply("transfer: alternative(a1, a2) ∧ ((making_oatmeal(a1) ∧ do(a1)) ∨ (making_pastry(a1) ∧ say(a1)))")),
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -937,6 +959,7 @@ BATTERIES = (
     + TOPIC_NAMED_AGAIN
     + SO_BEFORE_AN_ACT
     + RULE_WORD_IN_A_COMMENT
+    + ONE_PART_WHO_DOES
 )
 
 

@@ -365,6 +365,7 @@ class Reader:
         return entry is not None and bool(entry[0] & _VERB_CLASSES or entry[1])
 
     def _read(self, text: str, tokens: list[Tagged], context: Context, doubts: list[str]):
+        tokens = _done_by_resumed(tokens)
         unknown = [t.text for t in tokens if "UNKNOWN" in t.classes]
         # as said; then without the words that may be fillers; then without a name set off as
         # someone spoken to (with or without those fillers)
@@ -1541,6 +1542,27 @@ def _topic_resumed(tokens: list[Tagged]) -> list[Tagged] | None:
     out[k] = replace(topic, pause=tokens[k].pause)
     if before == [0] and len(tokens) > 2 and tokens[1].classes & _CLAUSE_OPENERS:
         out = out[2:] if tokens[1].classes <= {"COMMA"} else out[1:]  # the topic said first, once
+    return out
+
+
+def _done_by_resumed(tokens: list[Tagged]) -> list[Tagged]:
+    """ "just tell me how to do X and I'll do it": "it" after "I'll do" / "let me do", with one
+    subgoal named before it, is that subgoal (never everything)."""
+    out = list(tokens)
+    for k in range(1, len(out)):
+        t = out[k]
+        done_by = "LET_ME" in out[k - 1].classes or (
+            k > 1 and "MAKE" in out[k - 1].classes and "LET_ME" in out[k - 2].classes  # "let me do it"
+        )
+        if not (t.text in _RESUMING and t.classes & {"SOMETHING", "LAST"} and done_by):
+            continue
+        if k + 1 < len(out) and not out[k + 1].classes <= _SEPARATORS | {"I"}:
+            continue
+        named = {u.text: u for u in out[:k] if u.concepts}
+        if len(named) == 1 and not any("YOU" in u.classes for u in out[:k]):
+            (topic,) = named.values()
+            if all(c.kind == "subgoal" for c in topic.concepts):
+                out[k] = replace(topic, pause=t.pause)
     return out
 
 

@@ -9,6 +9,7 @@ or nothing, never a rule that says less or more.
 
 from __future__ import annotations
 
+import re
 from dataclasses import replace
 from functools import cache
 from typing import Any
@@ -378,7 +379,13 @@ def _roles(lexicon: Lexicon, context: Context, clauses) -> NewOverlays:
             formula = concept.want or concept.avoid
             if formula is None:
                 raise Unreadable("a role over nothing")
-            parts.append(f"({formula.replace('(a)', '(a1)')} ∧ {who}(a1))")
+            part = f"({formula.replace('(a)', '(a1)')} ∧ {who}(a1))"
+            given = {p for p in parts if p.startswith(f"({formula.replace('(a)', '(a1)')} ∧ ")}
+            if part in given:
+                continue  # "tell me how to do X and I'll do it": one role, said twice
+            if given:
+                raise Unreadable("one subgoal given to both")
+            parts.append(part)
             said.append(
                 f"I make {concept.said}"
                 if clause.who == "do"
@@ -578,9 +585,20 @@ def _when(description: str, condition) -> str:
     return f"{description} {'unless ' + said.removeprefix('not ') if said.startswith('not ') else 'when ' + said}"
 
 
+_ROLE_PART = re.compile(r"\((\w+\(a1\)) ∧ (\w+)\(a1\)\)")  # "(P(a1) ∧ who(a1))"
+
+
 def contradicts(readings: list[NewOverlays]) -> Ambiguous | None:
     """Readings that ask for a thing and leave it out ("something sweet, no wait, nothing sweet"):
     which does the person want?"""
+    given: dict[tuple[str, str], set[str]] = {}
+    for _, rule in (o for r in readings for o in r.overlays if o[0] == "transfer"):
+        condition = rule.split(" → ", 1)[0] if " → " in rule else ""
+        for formula, who in _ROLE_PART.findall(rule):
+            given.setdefault((condition, formula), set()).add(who)
+    if any(len(whom) > 1 for whom in given.values()):
+        # "tell me how to make X and you make X": who makes it?
+        return Ambiguous("You gave one part both to me and to yourself. Who should make it?")
     wanted = frozenset().union(*(r.permits for r in readings))
     avoided = frozenset().union(*(r.avoids for r in readings))
     if not wanted & avoided:
