@@ -897,6 +897,25 @@ ONE_PART_WHO_DOES = [
      apply("transfer: alternative(a1, a2) ∧ ((making_oatmeal(a1) ∧ do(a1)) ∨ (making_pastry(a1) ∧ say(a1)))")),
 ]  # fmt: skip
 
+# in speech with no comma: a new clause begins where a subject ("it", "they", "I", "my son" …) and
+# a finite verb of its own follow a directive that reads whole; read as if a comma stood there,
+# and kept where that clause is then a comment. A clause with a state, a name or a rule word of its
+# own stays asked; "that" / "which" (which may narrow the name before them), a noun the task does
+# not know, and "might", "should", "can" … (unsure, or said of what to do) never begin one
+RUN_ON_AFTER_A_WHOLE_DIRECTIVE = [
+    ("mountaincar", "stay clear of the left wall it will bounce off", apply("prohibit: enters_left_edge(s, a)")),
+    ("mountaincar", "don't push left in the valley it will get stuck", apply("prohibit: in_valley(s) → push_left(a)")),
+    ("mountaincar", "stop coasting it will never get up", apply("prohibit: coast(a)")),
+    ("mountaincar", "avoid the left wall my kids hate it", apply("prohibit: enters_left_edge(s, a)")),
+    ("kitchen", "keep the bananas out they've gone brown", apply("prohibit: uses_banana(a)")),
+    ("kitchen", "skip the eggs I'm off them", apply("prohibit: uses_egg(a)")),
+    ("kitchen", "nothing salty please my husband's got high blood pressure", apply("prohibit: sodium(a)")),
+    ("taxi", "don't go west in the bottom row it'll take ages", apply("prohibit: in_bottom_row(s) → west(a)")),
+    ("mountaincar", "don't push left it's moving right", ask()),  # a state: maybe when
+    ("taxi", "never drop off at the stand I will tell you where", ask()),  # a rule word of its own
+    ("taxi", "don't go north they're in the cab", apply("prohibit: carrying(s) → north(a)")),  # a condition
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -960,6 +979,7 @@ BATTERIES = (
     + SO_BEFORE_AN_ACT
     + RULE_WORD_IN_A_COMMENT
     + ONE_PART_WHO_DOES
+    + RUN_ON_AFTER_A_WHOLE_DIRECTIVE
 )
 
 

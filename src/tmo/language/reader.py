@@ -408,6 +408,11 @@ class Reader:
                 tokens = resumed
                 unknown = [t.text for t in tokens if "UNKNOWN" in t.classes]
         if meanings is None:
+            run_on = self._run_on(tokens, context)
+            if run_on is not None:
+                said = self._partial(text, run_on, context, doubts)
+                if isinstance(said, NewOverlays):
+                    return said
             return self._partial(text, tokens, context, doubts)
         return self._settle(
             text, meanings, doubts + ([f"I do not know “{' '.join(unknown)}”."] if unknown else [])
@@ -1019,6 +1024,24 @@ class Reader:
             f"I understood “{understood}” but not {left}, which may change it. Please say it again, "
             "perhaps in two parts."
         )
+
+    def _run_on(self, tokens: list[Tagged], context: Context) -> list[Tagged] | None:
+        """ "keep away from the left wall it'll just bounce off", "no X at all my son's got an
+        allergy": in speech, with no comma, a new clause begins where a subject and a
+        finite verb of its own follow a directive that reads whole. The sentence is read as if a
+        comma stood there, and kept only where the later clause is then a comment (the caller)."""
+        for k in range(1, len(tokens) - 1):
+            token, verb = tokens[k], tokens[k + 1]
+            if tokens[k - 1].classes <= _SEPARATORS or token.classes & _CONDITIONING:
+                continue
+            # never "that", "which": they may open a clause that narrows the name before them
+            subject = token.text in _PERSONAL or token.classes == {"I"}
+            if not subject or not verb.classes & _FINITE or verb.text in _MAY_OR_MUST:
+                continue  # "it might help", "it should coast": unsure, or said of what to do
+            meanings = self._parse(tokens[:k], context)
+            if meanings is not None and isinstance(self._settle("", meanings, []), NewOverlays):
+                return [*tokens[:k], _COMMA, *tokens[k:]]
+        return None
 
     def _acts_alone(self, piece: list[Tagged], context: Context) -> bool:
         """Whether a clause read alone asks a question, gives a command or a step, or takes a rule
@@ -2080,6 +2103,10 @@ def _said_of_the_world(piece: Sequence[Tagged]) -> bool:
 
 _THIRD_PERSON = frozenset({"it", "they", "she", "he", "that", "this", "which", "these", "those"})
 _SPEAKER = frozenset({"i", "we", "us", "myself", "ourselves", "i myself", "i will have to"})
+# the verb of a clause of its own said right after its subject ("it'll just bounce off", "my son's got …")
+_FINITE = frozenset({"BE", "CAN", "DISLIKE", "WANT", "MOVE", "ACTIVE"})
+_PERSONAL = frozenset({"it", "they", "she", "he", "i", "we"})
+_MAY_OR_MUST = frozenset({"can", "could", "may", "might", "must", "should", "shall"})
 _STATEMENT_BARS = (_MODIFYING - {"ALWAYS"}) | frozenset(
     {"STATE", "FINE", "MIND_NOT", "WANT", "WISH", "GOOD", "YOU", "LET_ME", "TELL_ME", "KEEP_OUT", "INSTEAD"}
 )
