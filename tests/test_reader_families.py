@@ -916,6 +916,26 @@ RUN_ON_AFTER_A_WHOLE_DIRECTIVE = [
     ("taxi", "don't go north they're in the cab", apply("prohibit: carrying(s) → north(a)")),  # a condition
 ]  # fmt: skip
 
+# negative concord: after a "not" or "never" in a clause, "no X", "nothing", "nobody", "none", a
+# "never" right after it and a "no more" that ends the clause say the one negation again ("ain't
+# no X" is "no X"); "don't pick nobody up less you …": "less" before who is "unless". A second
+# "not" still turns the rule around (asked), and "do nothing" stays an act of its own
+NEGATIVE_CONCORD = [
+    ("kitchen", "don't use no milk in the porridge", apply("prohibit: uses_milk(a)")),
+    ("kitchen", "we don't want nothing salty", apply("prohibit: sodium(a)")),
+    ("kitchen", "don't give me no eggs", apply("prohibit: uses_egg(a)")),
+    ("kitchen", "ain't no sugar going in my cereal", apply("prohibit: sweet(a)")),
+    ("kitchen", "I don't want none of the blueberries", apply("prohibit: uses_blueberry(a)")),
+    ("taxi", "don't drop nobody off less you at the destination", apply("prohibit: ¬(at_destination(s)) → dropoff(a)")),
+    ("taxi", "don't never go north", apply("prohibit: north(a)")),
+    ("taxi", "don't go north no more", apply("prohibit: north(a)")),
+    ("mountaincar", "don't push left no more", apply("prohibit: push_left(a)")),
+    ("mountaincar", "don't never coast in the valley", apply("prohibit: in_valley(s) → coast(a)")),
+    ("taxi", "never not go north", ask()),  # two negations: opposites, asked
+    ("kitchen", "no sugar no milk", apply("prohibit: sweet(a)", "prohibit: uses_milk(a)")),  # two rules
+    ("mountaincar", "when it's slow don't do nothing", apply("prohibit: slow(s) → coast(a)")),
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -980,6 +1000,7 @@ BATTERIES = (
     + RULE_WORD_IN_A_COMMENT
     + ONE_PART_WHO_DOES
     + RUN_ON_AFTER_A_WHOLE_DIRECTIVE
+    + NEGATIVE_CONCORD
 )
 
 

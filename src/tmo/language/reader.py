@@ -429,7 +429,8 @@ class Reader:
         )
         # hesitations go first, so that "push um right" is "push right"; the pause stays marked
         words, paused = [], set()
-        for word in _particles_joined(list(normalized.words), self.table, self.objects, self.base_forms):
+        said = _negative_concord(list(normalized.words), self._name_at)
+        for word in _particles_joined(said, self.table, self.objects, self.base_forms):
             if word in wc.HESITATIONS:
                 paused.add(len(words))
             elif word not in self.loose:
@@ -671,6 +672,14 @@ class Reader:
         """Whether the words, as one phrase of the task's table, are of `word_class` ("STATE")."""
         entry = self.table.get(" ".join(words))
         return entry is not None and word_class in entry[0]
+
+    def _name_at(self, words: list[str], k: int) -> bool:
+        """Whether a phrase that names something of the task begins at words[k]."""
+        for n in range(1, 5):
+            entry = self.table.get(" ".join(words[k : k + n])) if k + n <= len(words) else None
+            if entry is not None and entry[1]:
+                return True
+        return False
 
     def _names(self, phrase: str, kind: str) -> str | None:
         entry = self.table.get(phrase)
@@ -1565,6 +1574,66 @@ def _topic_resumed(tokens: list[Tagged]) -> list[Tagged] | None:
     out[k] = replace(topic, pause=tokens[k].pause)
     if before == [0] and len(tokens) > 2 and tokens[1].classes & _CLAUSE_OPENERS:
         out = out[2:] if tokens[1].classes <= {"COMMA"} else out[1:]  # the topic said first, once
+    return out
+
+
+_CONCORD = {"nothing": ("anything",), "nobody": ("anybody",), "none": ("any",), "never": ()}
+_CONCORD_ENDS = frozenset(
+    {",", "|", "but", "and", "or", "if", "when", "whenever", "while", "unless", "until", "because", "so",
+     "except", "then", "once", "mean", "wait", "sorry", "actually", "rather", "instead"}
+)  # fmt: skip
+_AT_THE_START = frozenset({"is", "are"})
+_WHO_AFTER_LESS = frozenset({"you", "they", "it", "we", "i", "he", "she", "someone", "somebody"})
+
+
+def _negative_concord(words: list[str], names) -> list[str]:
+    """ "don't put no X in that", "I don't want nothing sweet", "don't pick nobody up", "don't never
+    touch X", "ain't no X going in my Y", "don't go south no more": in many Englishes a negation is
+    said again on every word it reaches, and means one negation. After a "not" or "never" in a
+    clause, "nothing", "nobody", "none" are "anything", "anybody", "any"; "never" right after
+    the negation and a "no" before the clause names anything are said once; "no more" ending the
+    clause is "anymore". A second "not" stays (asked: "never not go north")."""
+    # "don't pick nobody up less you at a stand": "less" said before who is "unless"
+    words = [
+        "unless" if w == "less" and words[k + 1 : k + 2] and words[k + 1] in _WHO_AFTER_LESS else w
+        for k, w in enumerate(words)
+    ]
+    out: list[str] = []
+    negated = False  # a "not" or "never" said in this clause
+    named = False  # a name said since it
+    k = 0
+    while k < len(words):
+        w = words[k]
+        if w in _CONCORD_ENDS:
+            negated = named = False
+        elif (
+            negated
+            and w in _CONCORD
+            and (w != "never" or out[-1:] == ["not"])
+            and not (k and names([f"{words[k - 1]} {w}"], 0))  # "don't do nothing": idling
+        ):
+            out.extend(_CONCORD[w])
+            k += 1
+            continue
+        elif (
+            negated
+            and w == "no"
+            and words[k + 1 : k + 2] == ["more"]
+            and (k + 2 == len(words) or words[k + 2] in _CONCORD_ENDS)
+        ):
+            k += 2  # "don't go south no more"
+            continue
+        elif negated and not named and w == "no" and names(words, k + 1):
+            if len(out) == 2 and out[0] in _AT_THE_START and out[1] == "not":
+                out = ["no"]  # "ain't no X going in …": there is no X
+            k += 1
+            continue
+        elif w in ("not", "never"):
+            negated = True
+        elif negated and names(words, k):
+            named = True
+        out.append(w)
+        k += 1
     return out
 
 
