@@ -936,6 +936,23 @@ NEGATIVE_CONCORD = [
     ("mountaincar", "when it's slow don't do nothing", apply("prohibit: slow(s) → coast(a)")),
 ]  # fmt: skip
 
+# spoken tags and vocatives: "fr", "for real", "period", "no cap", "hear?", Nigerian "abeg"
+# (please) and "no dey" (don't) are said of how the rule is meant, never of what; "keep right out
+# of" is "keep out of"; "you X" at the end is someone spoken to, with or without a comma
+SPOKEN_TAGS_AND_VOCATIVES = [
+    ("kitchen", "no salt fr", apply("prohibit: uses_salt(a)")),
+    ("kitchen", "nothing sweet for real", apply("prohibit: sweet(a)")),
+    ("taxi", "never go west no cap", apply("prohibit: west(a)")),
+    ("taxi", "never go north period", apply("prohibit: north(a)")),
+    ("taxi", "keep right out of the top row", apply("prohibit: enters_top_row(s, a)")),
+    ("taxi", "stay right away from the bottom row", apply("prohibit: enters_bottom_row(s, a)")),
+    ("taxi", "abeg don't go south", apply("prohibit: south(a)")),
+    ("mountaincar", "abeg no dey coast in the valley", apply("prohibit: in_valley(s) → coast(a)")),
+    ("taxi", "don't go east you muppet", apply("prohibit: east(a)")),
+    ("mountaincar", "never push left ya dingbat", apply("prohibit: push_left(a)")),
+    ("kitchen", "less milk please", ask(["prohibit: uses_milk(a)"])),  # "less" before a name: how much
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -1001,6 +1018,7 @@ BATTERIES = (
     + ONE_PART_WHO_DOES
     + RUN_ON_AFTER_A_WHOLE_DIRECTIVE
     + NEGATIVE_CONCORD
+    + SPOKEN_TAGS_AND_VOCATIVES
 )
 
 

@@ -826,12 +826,9 @@ class Reader:
             while kept and kept[0].classes <= {"COMMA"}:
                 kept.pop(0)
         if (  # "…, ya galah": "you" and a name the person calls the robot, set off at the end
-            len(kept) >= 3
-            and "UNKNOWN" in kept[-1].classes
-            and kept[-2].classes <= {"YOU"}
-            and kept[-3].classes <= {"COMMA"}
-        ):
-            kept = kept[:-3]
+            len(kept) >= 3 and "UNKNOWN" in kept[-1].classes and kept[-2].classes <= {"YOU"}
+        ):  # "don't go up in the top row ya galah": in speech with no comma too
+            kept = kept[:-3] if kept[-3].classes <= {"COMMA"} else kept[:-2]
         if (
             len(kept) >= 2
             and "UNKNOWN" in kept[-1].classes

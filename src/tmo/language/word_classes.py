@@ -418,7 +418,8 @@ FILLERS = frozenset(
         # … and before "not to": the negation stays
         "it would be wiser", "it would be rather better", "i wonder whether it would be wiser",
         "i wonder if it would be wiser", "i do wonder if it would be wiser", "i do wonder whether it would be wiser",
-        "full stop", "end of story", "i have told you three times", "i have told you twice",
+        "full stop", "end of story", "period", "fr", "for real", "no cap", "hear", "y'hear", "yhear",
+        "abeg", "i have told you three times", "i have told you twice",
         "i have told you a hundred times", "i have told you so many times", "i have told you before",
         "i told you before", "three times now", "i mean it", "i really mean it", "and i mean it", "and that is that", "that is that", "and that is final",
         "that is final", "nae bother", "no bother", "may i ask", "can i ask", "could i ask", "might i ask", "may i enquire",
@@ -479,6 +480,11 @@ PARAPHRASES = {
     "keep still": "do not move", "stay where you are": "do not move", "stay right there": "do not move",
     "stand still": "do not move", "sit tight": "do not move",
     # "right at the passenger", "right by the flag": "right" only says how close
+    # "keep right out of the left column": "right" only says how far
+    "keep right out of": "keep out of", "stay right out of": "stay out of", "keep right away from": "keep away from",
+    "stay right away from": "stay away from",
+    # Nigerian Pidgin "no dey": do not (habitually)
+    "no dey": "do not",
     "is right at": "is at", "are right at": "are at", "is right by": "is by", "are right by": "are by",
     "is right next to": "is next to", "are right next to": "are next to",
 }  # fmt: skip
