@@ -953,6 +953,20 @@ SPOKEN_TAGS_AND_VOCATIVES = [
     ("kitchen", "less milk please", ask(["prohibit: uses_milk(a)"])),  # "less" before a name: how much
 ]  # fmt: skip
 
+# "you should / must / have to / need to / ought to / 've got to A when C": what has to be done
+# under C is a rule; said with no condition it stays a step ("you must push right"), and "you can
+# A when C" (a permission) is no such rule
+MUST_WITH_A_CONDITION = [
+    ("mountaincar", "you have to push right when you're moving right", apply("permit: moving_right(s) → push_right(a)")),
+    ("mountaincar", "you need to push left when on the left hill", apply("permit: on_left_hill(s) → push_left(a)")),
+    ("taxi", "you must pick up when you're at the passenger", apply("permit: at_passenger(s) → pickup(a)")),
+    ("taxi", "you should drop off when you're at the destination", apply("permit: at_destination(s) → dropoff(a)")),
+    ("mountaincar", "when it's slow you ought to push right", apply("permit: slow(s) → push_right(a)")),
+    ("taxi", "you've got to go west when you're in the right column", apply("permit: in_right_column(s) → west(a)")),
+    ("mountaincar", "you must push right", correct("push_right")),  # no condition: a step now
+    ("mountaincar", "you can push right when moving right", ask()),  # a permission: not this rule
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -1019,6 +1033,7 @@ BATTERIES = (
     + RUN_ON_AFTER_A_WHOLE_DIRECTIVE
     + NEGATIVE_CONCORD
     + SPOKEN_TAGS_AND_VOCATIVES
+    + MUST_WITH_A_CONDITION
 )
 
 

@@ -486,7 +486,10 @@ class Reader:
         out = [  # "… anymore", "… if you can": an auxiliary that ends a clause says nothing
             t
             for k, t in enumerate(out)
-            if not (t.classes == {"CAN"} and (k + 1 == len(out) or out[k + 1].classes <= {"COMMA", "SEMI"}))
+            if not (
+                t.classes <= {"CAN", "MUST"}
+                and (k + 1 == len(out) or out[k + 1].classes <= {"COMMA", "SEMI"})
+            )
         ]
         out = [  # "go on so, one more step": a "so" that ends a clause opens no reason; a filler
             t

@@ -200,6 +200,8 @@ CLASSES: dict[str, tuple[str, ...]] = {
               "come anywhere near", "anywhere near", "bang into", "go back down into", "roll back down into", "go back down to",
               "head back into", "head back down into", "drive back down into", "go back into", "go back to", "get back into", "back into", "drive back into",
               "roll into", "roll back into", "slide into", "end up in", "wander onto", "stray into"),
+    # what has to be done: "you should push right when …" is a rule (never "you can": a permission)
+    "MUST": ("should", "must", "have to", "has to", "need to", "needs to", "got to", "gotta", "ought to"),
     "CAN": ("can", "may", "could", "should", "must", "will", "would", "shall", "might", "allowed to",
             "have to", "need to", "got to", "gotta", "ought to", "are to", "please", "try to", "to",
             "do", "does", "did", "be", "going to", "gonna", "have", "able to", "mind", "bother",
