@@ -967,6 +967,23 @@ MUST_WITH_A_CONDITION = [
     ("mountaincar", "you can push right when moving right", ask()),  # a permission: not this rule
 ]  # fmt: skip
 
+# "don't A, just B", "stop A and just B": B is what is done in A's place, as "B instead" is — A is
+# left out and B asks for nothing more ("don't push, just let it roll" had applied "never push or
+# coast"); under a condition said first too. After "but if D", such a clause is an exception of the
+# rule before it: asked. "just B" with nothing left out before it stays a step
+JUST_IN_ITS_PLACE = [
+    ("mountaincar", "don't push, just let it roll", apply("prohibit: pushing(a)")),
+    ("taxi", "don't go north, just go south", apply("prohibit: north(a)")),
+    ("mountaincar", "stop pushing and just let it coast", apply("prohibit: pushing(a)")),
+    ("mountaincar", "near the flag stop pushing and just let it roll", apply("prohibit: near_goal(s) → pushing(a)")),
+    ("mountaincar", "don't push left, just push right", apply("prohibit: push_left(a)")),
+    ("taxi", "stop going west and just go east", apply("prohibit: west(a)")),
+    ("mountaincar", "when it's fast, don't push, just coast", apply("prohibit: fast(s) → pushing(a)")),
+    ("taxi", "yeah, just go south", correct("south")),
+    ("mountaincar", "when you're moving left keep pushing left, but if you're on the left hill stop pushing and just coast",
+     ask()),
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -1034,6 +1051,7 @@ BATTERIES = (
     + NEGATIVE_CONCORD
     + SPOKEN_TAGS_AND_VOCATIVES
     + MUST_WITH_A_CONDITION
+    + JUST_IN_ITS_PLACE
 )
 
 

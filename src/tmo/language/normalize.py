@@ -112,6 +112,8 @@ def normalize(
             and i + 1 < len(words)
             and words[i + 1] not in IDLING
         )
+        # "don't push, just let it roll": what is done in its place (the reader decides)
+        or (w == "just" and i and words[i - 1] in (",", "and") and i + 1 < len(words))
     ]
     while len(words) > 1 and words[0] in LEADING_FILLER | BREAKS:
         words.pop(0)

@@ -15,6 +15,7 @@ is only ever matched against phrases, and rules are assembled from the lexicon's
 
 from __future__ import annotations
 
+import itertools
 import re
 from collections.abc import Sequence
 from dataclasses import dataclass, fields, is_dataclass, replace
@@ -110,6 +111,7 @@ class Clause:
     step_verb: bool = False  # said with one of the task's verbs for a step ("grab", "serve")
     taste: bool = False  # a liking said ("I love X"), which a "but …" after it may take back
     fronted: bool = False  # its condition said before it ("when C, A"): it may be the rest's too
+    replaced: bool = False  # said with what takes its place ("stop A and just B", "don't A, B instead")
 
 
 @dataclass(frozen=True)
@@ -521,6 +523,7 @@ class Reader:
             else t
             for k, t in enumerate(out)
         ]
+        out = _just_in_its_place(out)
         out = _without_set_off_fillers(out)
         out = [  # "No salt. Oh, and …": a comma left beside a full stop once the filler between is gone
             t
@@ -1637,6 +1640,34 @@ def _negative_concord(words: list[str], names) -> list[str]:
     return out
 
 
+def _just_in_its_place(tokens: list[Tagged]) -> list[Tagged]:
+    """ "don't push, just let it roll", "stop going north and just go south": after a clause that
+    leaves an act out, "…, just B" / "and just B" says what is done in its place, as "B instead"
+    does (B is no second thing left out, and no "only"). Anywhere else that "just" is a filler."""
+    out: list[Tagged] = []
+    k = 0
+    while k < len(tokens):
+        t = tokens[k]
+        if not (t.text == "just" and out and out[-1].classes & {"COMMA", "AND"}):
+            out.append(t)
+            k += 1
+            continue
+        clause = list(itertools.takewhile(lambda u: not u.classes & {"SEMI", "BUT"}, reversed(out[:-1])))
+        said = tokens[k + 1 : k + 2]
+        replaced = (
+            any(u.classes & _TURNING for u in clause)
+            and said
+            and any(c.kind == "action" for c in said[0].concepts)
+            and (k + 2 == len(tokens) or tokens[k + 2].classes <= _SEPARATORS)
+        )
+        if replaced:
+            out += [said[0], _INSTEAD]
+            k += 2
+        else:
+            k += 1  # a filler
+    return out
+
+
 def _done_by_resumed(tokens: list[Tagged]) -> list[Tagged]:
     """ "just tell me how to do X and I'll do it": "it" after "I'll do" / "let me do", with one
     subgoal named before it, is that subgoal (never everything)."""
@@ -2083,6 +2114,7 @@ def _finishing_said_done(tokens: list[Tagged]) -> list[Tagged]:
 
 _FINISHING = frozenset({"finish", "finished", "complete", "completed", "done with"})
 _UNTIL = Tagged(frozenset({"UNTIL"}), "until")
+_INSTEAD = Tagged(frozenset({"INSTEAD_AFTER"}), "instead")
 _UNLESS = Tagged(frozenset({"UNLESS"}), "unless")
 _IS = Tagged(frozenset({"BE"}), "is")
 _DONE = Tagged(frozenset({"DONE"}), "done")
@@ -2813,7 +2845,7 @@ class _Semantics:
         clause = next(k for k in kids if isinstance(k, Clause))
         if clause.act != "avoid":
             raise _NoReading
-        return clause
+        return replace(clause, replaced=True)
 
     def _r_d_always(self, kids):
         clause = next(k for k in kids if isinstance(k, Clause))
@@ -2846,6 +2878,16 @@ class _Semantics:
                 and not any(isinstance(t, Ref) and t.some for t in new[0].targets)
             ):
                 raise _NoReading  # "avoid sugar and also salt": one list left out, not a wish for salt
+            if (
+                after_but
+                and new
+                and items
+                and new[0].replaced
+                and new[0].condition is not None
+                and new[0].condition != items[-1].condition
+                and new[0].act.startswith("avoid") != items[-1].act.startswith("avoid")
+            ):
+                raise _NoReading  # "when C push right, but if D stop pushing and just coast": D excepted
             if after_but and new and items and new[0].bare and new[0].condition is None:
                 raise _NoReading  # "I'll do everything but the soup": a name alone after "but" excepts it
             if after_but and new and new[0].act.startswith("avoid") and items and items[-1].taste:
