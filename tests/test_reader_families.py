@@ -984,6 +984,23 @@ JUST_IN_ITS_PLACE = [
      ask()),
 ]  # fmt: skip
 
+# terse notes: "valley: push", "left wall: avoid", "valley = push" — a place, a colon (or "=") and
+# what to do: where the task has a state of being at the place, the rest holds there; a word that
+# leaves out alone ("avoid", "never") leaves the place out. Said of the place itself ("off limits")
+# or of who ("you: …") they read as before
+TERSE_NOTES = [
+    ("mountaincar", "valley: coast", apply("permit: in_valley(s) → coast(a)")),
+    ("mountaincar", "the valley = push right", apply("permit: in_valley(s) → push_right(a)")),
+    ("mountaincar", "left edge: avoid", apply("prohibit: enters_left_edge(s, a)")),
+    ("taxi", "top row: avoid", apply("prohibit: enters_top_row(s, a)")),
+    ("mountaincar", "flag: stop pushing", apply("prohibit: near_goal(s) → pushing(a)")),
+    ("taxi", "right column = avoid", apply("prohibit: enters_right_column(s, a)")),
+    ("kitchen", "sugar: avoid", apply("prohibit: sweet(a)")),
+    ("taxi", "top row: off limits", apply("prohibit: enters_top_row(s, a)")),
+    ("kitchen", "you: the oatmeal. me: the pastry.",
+     apply("transfer: alternative(a1, a2) ∧ ((making_oatmeal(a1) ∧ do(a1)) ∨ (making_pastry(a1) ∧ say(a1)))")),
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -1052,6 +1069,7 @@ BATTERIES = (
     + SPOKEN_TAGS_AND_VOCATIVES
     + MUST_WITH_A_CONDITION
     + JUST_IN_ITS_PLACE
+    + TERSE_NOTES
 )
 
 

@@ -91,6 +91,8 @@ def normalize(
     # "you: X. me: Y.": a colon after a word sets a topic; "me" so set is who speaks
     cleaned = re.sub(r"\bme\s*:", " i :", cleaned)
     cleaned = re.sub(r"(?<=[a-z]):(?=\s)", " : ", cleaned)
+    # "valley = push": a terse note, as "valley: push"
+    cleaned = re.sub(r"(?<=[a-z])\s*=\s*(?=[a-z])", " : ", cleaned)
     for raw in re.findall(r"[a-z0-9']+|[|,:]", cleaned):
         words.extend(CONTRACTIONS.get(raw, raw.replace("'", "")).split())
     # "…, actually …" corrects what came before (the reader reads it so); anywhere else it is filler

@@ -431,7 +431,7 @@ class Reader:
         )
         # hesitations go first, so that "push um right" is "push right"; the pause stays marked
         words, paused = [], set()
-        said = _negative_concord(list(normalized.words), self._name_at)
+        said = _negative_concord(self._terse_notes(list(normalized.words)), self._name_at)
         for word in _particles_joined(said, self.table, self.objects, self.base_forms):
             if word in wc.HESITATIONS:
                 paused.add(len(words))
@@ -678,6 +678,42 @@ class Reader:
         """Whether the words, as one phrase of the task's table, are of `word_class` ("STATE")."""
         entry = self.table.get(" ".join(words))
         return entry is not None and word_class in entry[0]
+
+    def _terse_notes(self, words: list[str]) -> list[str]:
+        """ "valley: push", "left wall: avoid", "valley = push": a note said as a place, a colon and
+        what to do. A place the task has a state of being in ("the valley": in the valley) is
+        where the rest holds; one said with a word that leaves it out alone ("avoid", "never")
+        is what is left out."""
+        if ":" not in words:
+            return words
+        k = words.index(":")
+        place = [w for w in words[:k] if w != "the"]
+        rest = words[k + 1 :]
+        if (
+            not place
+            or not rest
+            or k == 0
+            or words[0] in ("you", "i")
+            or (len(place) == 1 and place[0] in wc.FILLERS)
+        ):
+            return words
+        if len(rest) == 1 and self.table.get(rest[0]) and self.table[rest[0]][0] & {"AVOID", "NEG"}:
+            return [*rest, *words[:k]]  # "left wall: avoid": avoid the left wall
+        first = [self.table.get(" ".join(rest[:n])) for n in range(1, min(4, len(rest)) + 1)]
+        acts = any(
+            e is not None
+            and (
+                any(c.kind == "action" for c in e[1])
+                or e[0] & {"NEG", "AVOID", "STOP", "ALWAYS", "ONLY", "KEEP"}
+            )
+            for e in first
+        )
+        if not acts:
+            return words  # "bottom row: off limits": said of the place itself
+        for at in (("in", "the"), ("on", "the"), ("at", "the"), ("near", "the"), ()):
+            if self._phrase_of([*at, *place], "STATE") and not self._phrase_of(place, "STATE"):
+                return [*at, *place, ",", *rest]  # "valley: push": in the valley, push
+        return words
 
     def _name_at(self, words: list[str], k: int) -> bool:
         """Whether a phrase that names something of the task begins at words[k]."""
