@@ -1001,6 +1001,25 @@ TERSE_NOTES = [
      apply("transfer: alternative(a1, a2) ∧ ((making_oatmeal(a1) ∧ do(a1)) ∨ (making_pastry(a1) ∧ say(a1)))")),
 ]  # fmt: skip
 
+# "don't A unless C, and even then not when D / never B": "even then" gives the exception no more
+# room, so the clause after it holds everywhere (where C does not hold, the first rule forbids A
+# already); "not when D" with no act of its own leaves out the act named before
+EVEN_THEN = [
+    ("taxi", "never go south unless you're carrying someone, and even then not when you're in the bottom row",
+     apply("prohibit: ¬carrying(s) → south(a)", "prohibit: in_bottom_row(s) → south(a)")),
+    ("taxi", "don't go west unless the cab is empty, and even then stay out of the left column",
+     apply("prohibit: carrying(s) → west(a)", "prohibit: enters_left_column(s, a)")),
+    ("mountaincar", "don't push right unless you're on the right hill, and even then not when you're near the flag",
+     apply("prohibit: ¬on_right_hill(s) → push_right(a)", "prohibit: near_goal(s) → push_right(a)")),
+    ("mountaincar", "never coast unless you're fast, and even then keep away from the valley",
+     apply("prohibit: ¬fast(s) → coast(a)", "prohibit: enters_valley(s, a)")),
+    ("mountaincar", "don't push unless you're slow, and even then never push left",
+     apply("prohibit: ¬slow(s) → pushing(a)", "prohibit: push_left(a)")),
+    ("taxi", "never go east, and even then not when you're in the right column", apply("prohibit: east(a)")),
+    ("mountaincar", "push right when moving right, and even then push harder", ask()),  # nothing left out after it
+    ("taxi", "don't pick up unless you're at a stand, and even then never in the top row", ask()),  # no act, no "when"
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -1070,6 +1089,7 @@ BATTERIES = (
     + MUST_WITH_A_CONDITION
     + JUST_IN_ITS_PLACE
     + TERSE_NOTES
+    + EVEN_THEN
 )
 
 

@@ -523,6 +523,7 @@ class Reader:
             else t
             for k, t in enumerate(out)
         ]
+        out = _even_then(out)
         out = _just_in_its_place(out)
         out = _without_set_off_fillers(out)
         out = [  # "No salt. Oh, and …": a comma left beside a full stop once the filler between is gone
@@ -1672,6 +1673,39 @@ def _negative_concord(words: list[str], names) -> list[str]:
         elif negated and names(words, k):
             named = True
         out.append(w)
+        k += 1
+    return out
+
+
+def _even_then(tokens: list[Tagged]) -> list[Tagged]:
+    """ "don't go north unless C, and even then not when D": "even then" grants the exception no
+    more room — the clause after it holds there too (and so everywhere the first does not forbid
+    already): read as a clause of its own. A negation and a condition with no act ("not when D")
+    leave out the one act the clause before named."""
+    out: list[Tagged] = []
+    k = 0
+    while k < len(tokens):
+        t = tokens[k]
+        if (
+            t.text == "then"
+            and out
+            and out[-1].classes & {"AND", "COMMA"}
+            and k + 1 < len(tokens)
+            and (tokens[k + 1].classes & {"NEG", "AVOID", "KEEP_OUT"})
+            and tokens[k - 1].text != "then"
+        ):
+            before = [u for u in out if any(c.kind == "action" for c in u.concepts)]
+            k += 1
+            if (
+                k + 1 < len(tokens)
+                and tokens[k].classes & {"NEG"}
+                and tokens[k + 1].classes & {"COND"}
+                and len({u.text for u in before}) == 1
+            ):
+                out += [tokens[k], before[-1]]  # "and even then not when D": not A when D
+                k += 1
+            continue
+        out.append(t)
         k += 1
     return out
 
