@@ -1020,6 +1020,28 @@ EVEN_THEN = [
     ("taxi", "don't pick up unless you're at a stand, and even then never in the top row", ask()),  # no act, no "when"
 ]  # fmt: skip
 
+# "tell me how to make X rather than doing it yourself", "I'll make X myself while you tell me the
+# steps": the second half says again who does it (the person, told how), read once — only beside a
+# clause that already says so
+TAUGHT_SAID_AGAIN = [
+    ("kitchen", "show me how to make the cereal rather than doing it yourself",
+     apply("transfer: alternative(a1, a2) ∧ (making_cereal(a1) ∧ say(a1))")),
+    ("kitchen", "talk me through the pastry instead of doing it yourself",
+     apply("transfer: alternative(a1, a2) ∧ (making_pastry(a1) ∧ say(a1))")),
+    ("kitchen", "guide me through everything rather than doing it yourself", apply("transfer: alternative(a1, a2) ∧ say(a1)")),
+    ("kitchen", "I'll make the oatmeal myself while you tell me how",
+     apply("transfer: alternative(a1, a2) ∧ (making_oatmeal(a1) ∧ say(a1))")),
+    ("kitchen", "I'll do the cereal myself and you just tell me the steps",
+     apply("transfer: alternative(a1, a2) ∧ (making_cereal(a1) ∧ say(a1))")),
+    ("kitchen", "let me make the pastry while you tell me what to do",
+     apply("transfer: alternative(a1, a2) ∧ (making_pastry(a1) ∧ say(a1))")),
+    ("kitchen", "rather than doing it yourself, walk me through the oatmeal",
+     apply("transfer: alternative(a1, a2) ∧ (making_oatmeal(a1) ∧ say(a1))")),
+    ("kitchen", "you make the pastry rather than doing it yourself", ask()),  # nothing says who is told
+    ("kitchen", "I'll make the pastry while you make the oatmeal",
+     apply("transfer: alternative(a1, a2) ∧ ((making_pastry(a1) ∧ say(a1)) ∨ (making_oatmeal(a1) ∧ do(a1)))")),
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -1090,6 +1112,7 @@ BATTERIES = (
     + JUST_IN_ITS_PLACE
     + TERSE_NOTES
     + EVEN_THEN
+    + TAUGHT_SAID_AGAIN
 )
 
 

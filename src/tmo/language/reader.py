@@ -523,6 +523,7 @@ class Reader:
             else t
             for k, t in enumerate(out)
         ]
+        out = _taught_said_again(out)
         out = _even_then(out)
         out = _just_in_its_place(out)
         out = _without_set_off_fillers(out)
@@ -1674,6 +1675,44 @@ def _negative_concord(words: list[str], names) -> list[str]:
             named = True
         out.append(w)
         k += 1
+    return out
+
+
+def _taught_said_again(tokens: list[Tagged]) -> list[Tagged]:
+    """ "tell me how to make X rather than doing it yourself", "I'll make X myself while you just
+    tell me the steps": the second half says again who does what the first already gave — the
+    person makes it, told how — and is read once. Only beside a clause that already says so (one
+    with "tell me how", "walk me through" …, or the speaker making a name)."""
+    out = list(tokens)
+    for k in range(len(out) - 3):
+        said = out[k : k + 4]
+        if (
+            "INSTEAD" in said[0].classes
+            and said[1].classes & {"MAKE", "DOING"}
+            and said[2].text in ("it", "that", "them")
+            and said[3].text == "yourself"
+            and any("TELL_ME" in t.classes for t in out[:k] + out[k + 4 :])
+        ):
+            after = out[k + 4 : k + 5]
+            drop = 5 if after and after[0].classes <= {"COMMA"} and k == 0 else 4
+            return _taught_said_again([*out[:k], *out[k + drop :]])
+    for k in range(1, len(out) - 2):
+        if not (out[k].classes & {"COND", "AND"} and out[k + 1].classes == {"YOU"}):
+            continue
+        rest = out[k + 2 :]
+        told = (
+            rest
+            and rest[0].text.startswith("tell me")
+            and all(t.classes & {"STEP", "EVERYTHING", "TELL_ME", "WHAT"} for t in rest)
+        )
+        before = out[:k]
+        makes = (
+            any(t.classes & {"I", "LET_ME"} for t in before)
+            and any(t.classes & {"MAKE", "LET_ME"} for t in before)
+            and any(any(c.kind == "subgoal" for c in t.concepts) for t in before)
+        )
+        if told and makes:
+            return before
     return out
 
 

@@ -388,7 +388,7 @@ FILLERS = frozenset(
         "thank you very much", "many thanks", "much appreciated", "appreciate it", "for a change",
         "would you", "will you", "could you", "can you", "would ya", "will ya", "can ya", "could ya",
         "would you please", "sure thing", "if you like", "when you can", "if it is no bother",
-        "if it is not too much trouble", "if that is alright", "if that is okay", "if that is ok",
+        "if it is not too much trouble", "if it is no trouble", "if that is alright", "if that is okay", "if that is ok",
         "if that is all right", "if you do not mind", "if you can", "if possible", "if it is all the same to you", "when you get a chance", "would you be a dear and",
         "be a dear and", "if you would not mind", "i would appreciate it if",
         "i would be grateful if", "fair dinkum", "btw", "lol", "no wait", "oh wait", "wait no", "bye", "goodbye", "do the needful and", "na", "go on", "sure look", "one more thing", "another thing", "let me think", "let me see",
