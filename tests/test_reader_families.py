@@ -1042,6 +1042,22 @@ TAUGHT_SAID_AGAIN = [
      apply("transfer: alternative(a1, a2) ∧ ((making_pastry(a1) ∧ say(a1)) ∨ (making_oatmeal(a1) ∧ do(a1)))")),
 ]  # fmt: skip
 
+# "I don't mind what you make as long as it's not X", "anything is fine as long as it isn't X", "go
+# wherever you like as long as it's not X": anything is allowed but what the condition rules out —
+# a rule against X. A condition of a state ("as long as you're not in the top row") is when, not
+# what, and is not read so
+ANYTHING_AS_LONG_AS_NOT = [
+    ("kitchen", "I don't mind what you make as long as it's not sweet", apply("prohibit: sweet(a)")),
+    ("kitchen", "anything is fine as long as it isn't salty", apply("prohibit: sodium(a)")),
+    ("kitchen", "whatever you like as long as there's no dairy", apply("prohibit: dairy(a)")),
+    ("kitchen", "make whatever as long as it's not the pastry", apply("prohibit: making_pastry(a)")),
+    ("taxi", "go wherever you like as long as it's not the bottom row", apply("prohibit: enters_bottom_row(s, a)")),
+    ("taxi", "I don't mind where you go as long as it's not west", apply("prohibit: west(a)")),
+    ("mountaincar", "do whatever you like as long as it's not pushing right", apply("prohibit: push_right(a)")),
+    ("taxi", "drive anywhere you like as long as you're not in the top row", ask()),
+    ("kitchen", "use the milk as long as it's not hot", ask()),  # nothing said allowed of anything
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -1113,6 +1129,7 @@ BATTERIES = (
     + TERSE_NOTES
     + EVEN_THEN
     + TAUGHT_SAID_AGAIN
+    + ANYTHING_AS_LONG_AS_NOT
 )
 
 

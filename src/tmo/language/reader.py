@@ -523,6 +523,7 @@ class Reader:
             else t
             for k, t in enumerate(out)
         ]
+        out = _anything_as_long_as_not(out)
         out = _taught_said_again(out)
         out = _even_then(out)
         out = _just_in_its_place(out)
@@ -1676,6 +1677,35 @@ def _negative_concord(words: list[str], names) -> list[str]:
         out.append(w)
         k += 1
     return out
+
+
+_AS_LONG_AS = frozenset({"as long as", "so long as", "provided", "provided that", "providing"})
+_ANY_AT_ALL = frozenset({"whatever", "anything", "fussed", "bothered", "wherever", "anywhere", "however"})
+_PLAIN_VERBS = frozenset(
+    {"go", "drive", "move", "do", "make", "have", "eat", "cook"}
+)  # "go wherever you like"
+
+
+def _anything_as_long_as_not(tokens: list[Tagged]) -> list[Tagged]:
+    """ "I'm not fussed what we have as long as it's not X", "I don't mind what you make as long
+    as there's no X", "anything is fine as long as it isn't X": anything is allowed but what the
+    condition rules out — a rule against it (said of what is made, not of the state)."""
+    k = next((k for k, t in enumerate(tokens) if t.text in _AS_LONG_AS and "COND" in t.classes), None)
+    if k is None or not k:
+        return tokens
+    before, after = tokens[:k], tokens[k + 1 :]
+    allowing = any(t.classes & {"MIND_NOT", "FINE", "AS_YOU_LIKE"} or t.text in _ANY_AT_ALL for t in before)
+    allowing = allowing and not any(t.concepts and t.text not in _PLAIN_VERBS for t in before)
+    if after and after[0].text in ("it", "that", "they"):
+        after = after[1:]
+    if not (allowing and len(after) > 2 and "BE" in after[0].classes and "NEG" in after[1].classes):
+        return tokens
+    named = after[2:]
+    if not named or not all(t.concepts or t.classes & {"AND", "OR", "COMMA", "SOMETHING"} for t in named):
+        return tokens
+    if any(any(c.kind == "condition" for c in t.concepts) for t in named):
+        return tokens  # "as long as it's not in the top row": when, not what
+    return [Tagged(frozenset({"NEG"}), "no"), *named]
 
 
 def _taught_said_again(tokens: list[Tagged]) -> list[Tagged]:
