@@ -1058,6 +1058,18 @@ ANYTHING_AS_LONG_AS_NOT = [
     ("kitchen", "use the milk as long as it's not hot", ask()),  # nothing said allowed of anything
 ]  # fmt: skip
 
+# "anything but X to start with", "start with anything but X": the first dish is not X (X may come
+# later); "anything but X" alone still leaves X out
+ANYTHING_BUT_FIRST = [
+    ("kitchen", "anything but the oatmeal to start with", apply("permit: no_completed_dish(s) → ¬making_oatmeal(a)")),
+    ("kitchen", "anything except the pastry first", apply("permit: no_completed_dish(s) → ¬making_pastry(a)")),
+    ("kitchen", "start with anything but the oatmeal", apply("permit: no_completed_dish(s) → ¬making_oatmeal(a)")),
+    ("kitchen", "begin with anything except the cereal", apply("permit: no_completed_dish(s) → ¬making_cereal(a)")),
+    ("kitchen", "make anything but the pastry first", apply("permit: no_completed_dish(s) → ¬making_pastry(a)")),
+    ("kitchen", "anything other than the cereal to begin with", apply("permit: no_completed_dish(s) → ¬making_cereal(a)")),
+    ("kitchen", "anything but the pastry", apply("prohibit: making_pastry(a)")),  # no "first": left out
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -1130,6 +1142,7 @@ BATTERIES = (
     + EVEN_THEN
     + TAUGHT_SAID_AGAIN
     + ANYTHING_AS_LONG_AS_NOT
+    + ANYTHING_BUT_FIRST
 )
 
 
