@@ -621,8 +621,8 @@ def bench_voice(
         bool, typer.Option("--directives-only", help="leave out speech not meant for the robot")
     ] = False,
 ) -> None:
-    """Speech in: espeak-ng's voices say a labelled split, clean and in noise; pocketsphinx hears
-    it; the reader reads it; each voice × noise is scored, and speech not meant for the robot."""
+    """Speech in: espeak-ng's voices say a labelled split, clean and in noise; both recognizers
+    hear it; the reader reads it; each voice × noise is scored, and speech not meant for the robot."""
     from tmo.bench.voice import run
     from tmo.errors import TmoError
 

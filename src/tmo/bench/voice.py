@@ -1,13 +1,14 @@
 """Speech in, measured without a microphone: espeak-ng says each sentence of a labelled split
-(tmo.bench.labelled) in several voices, clean and in white or babble noise; the task's recognizer
-hears it (tmo.voice.listen); the session's gate (tmo.voice.confirm) decides what a heard reading
-does; and the outcome is scored against the sentence's label, as `tmo bench directives` scores
+(tmo.bench.labelled) in several voices, clean and in white or babble noise; the task's recognizers
+hear it (tmo.voice.listen: pocketsphinx with the task's grammar, and a general-English one); the
+session's gate (tmo.voice.confirm) decides what a heard reading does; and the outcome is scored against the sentence's label, as `tmo bench directives` scores
 typed text.
 
 The older measure (`measure`: the case studies' directives and the older labelled set, said by
 the tuning voice and read by the kitchen) is kept beside it: the tests hold it at 80%.
 
-Per cell (voice × noise): the word error rate (over all words, and the median over utterances),
+Per cell (voice × noise): the word error rate of the words taken (over all words, and the median
+over utterances; pocketsphinx's own median beside it),
 intended readings (what the label says, applied at once or after the yes asked for), asked back,
 applied wrong (applied at once and not what the label says: the failure that matters), proposed
 wrong (a question back proposing what the label does not say), and not caught (no words heard).
@@ -15,7 +16,7 @@ wrong (a question back proposing what the label does not say), and not caught (n
 Speech not meant for the robot is measured per voice on sets/prose.txt (people talking to each
 other, a radio, a reading: the part not used as babble), and once on real recorded speech, the
 sample recordings the `moonshine-voice` package ships (a reading, a dialogue from a play, a
-quotation), cut into utterances by the recognizer's own endpointer: how much was applied, asked
+quotation; its own recognizer has probably heard them), cut into utterances by pocketsphinx's endpointer: how much was applied, asked
 back, answered, or not caught.
 
 The voices used for tuning anything (the language model's forms, the confidence bar, the
@@ -245,6 +246,7 @@ def measure_cell(
     rng = np.random.default_rng([SEED, len(noise), sum(map(ord, voice.name + noise))])
     counts: Counter = Counter()
     wers: list[float] = []
+    grammar_wers: list[float] = []  # pocketsphinx's own words, before the two ears were compared
     errors = words = 0
     took, audio = [], 0.0
     shown: list[dict[str, Any]] = []
@@ -256,10 +258,11 @@ def measure_cell(
         took.append(time.perf_counter() - started)
         audio += heard.seconds
         reference = listen.spoken_words(entry.text)
-        wrong = _edits(reference, heard.text.split())
+        grammar_wers.append(_edits(reference, heard.text.split()) / max(len(reference), 1))
+        result, meaning, heard = outcome(entry, heard)
+        wrong = _edits(reference, listen.spoken_words(heard.text))  # the words taken (listen.agreed)
         errors, words = errors + wrong, words + len(reference)
         wers.append(wrong / max(len(reference), 1))
-        result, meaning, heard = outcome(entry, heard)
         counts[result] += 1
         counts["asked"] += isinstance(meaning, Proposal | Ambiguous)
         counts["both_ways"] += bool(heard.opposite)
@@ -281,6 +284,7 @@ def measure_cell(
         "sentences": n,
         "word_error_rate": round(errors / max(words, 1), 4),
         "median_word_error_rate": round(statistics.median(wers), 4) if wers else None,
+        "grammar_median_word_error_rate": round(statistics.median(grammar_wers), 4) if grammar_wers else None,
         "intended": intended,
         "intended_rate": round(intended / max(n, 1), 4),
         "asked_back": counts["asked"],
@@ -400,14 +404,15 @@ def measure(sentences: list[tuple[str, Any]], voice: str = "en-us+f5") -> dict[s
             heard = recognizer.transcribe_wav(wav)
             took.append(time.perf_counter() - started)
             audio += heard.seconds
+            heard = listen.agreed(heard, lambda words: interpreter.interpret(words, CONTEXT))
             reference = listen.spoken_words(text)
-            errors += _edits(reference, heard.text.split())
+            errors += _edits(reference, listen.spoken_words(heard.text))
             words += len(reference)
             reading = interpreter.interpret(heard.text, CONTEXT) if heard.text else NotUnderstood("", ())
             intended = (
                 reading == interpreter.interpret(text, CONTEXT) if label is None else matches(reading, label)
             )
-            shown = confirm.as_heard(reading, heard.text, heard.confidence)
+            shown = confirm.as_heard(reading, heard.text, heard.confidence, heard.opposite)
             applied = isinstance(shown, NewOverlays | Removal | Correction)  # at once, no question
             rows.append(
                 {

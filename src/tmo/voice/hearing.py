@@ -27,10 +27,16 @@ class HearingStopped(ListenError):
 
 
 class HearingProcess:
-    """`Recognizer(sentences, vocabulary)` in a child process, started on the first recording."""
+    """`Recognizer(sentences, vocabulary, names)` in a child process, started on the first recording."""
 
-    def __init__(self, sentences: list[tuple[str, float]], vocabulary: set[str], timeout: float = TIMEOUT):
-        self._sources = (list(sentences), sorted(vocabulary))
+    def __init__(
+        self,
+        sentences: list[tuple[str, float]],
+        vocabulary: set[str],
+        names: set[str] = frozenset(),
+        timeout: float = TIMEOUT,
+    ):
+        self._sources = (list(sentences), sorted(vocabulary), sorted(names))
         self.timeout = timeout
         self._turn = threading.Lock()
         self._child: Any = None
@@ -86,12 +92,12 @@ def _end(child: Any, pipe: Any) -> None:
         child.join(timeout=5)
 
 
-def _serve(pipe: Any, sentences: list[tuple[str, float]], vocabulary: list[str]) -> None:
+def _serve(pipe: Any, sentences: list[tuple[str, float]], vocabulary: list[str], names: list[str]) -> None:
     """The child: build the recognizer, then hear each WAV sent until the pipe closes."""
     from tmo.voice.listen import Recognizer
 
     try:
-        recognizer: Recognizer | None = Recognizer(sentences, vocabulary)
+        recognizer: Recognizer | None = Recognizer(sentences, vocabulary, names)
         unavailable = ""
     except ListenError as error:  # no pocketsphinx, or nothing it can pronounce: said to every caller
         recognizer, unavailable = None, str(error)

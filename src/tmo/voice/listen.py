@@ -1,11 +1,15 @@
-"""Speech in: an utterance (a WAV file, the console's recording, the microphone) transcribed by
-pocketsphinx with a language model of the task's own sentences (tmo.voice.forms), so that the
-recognizer prefers the domain's words and the interpreter's forms.
+"""Speech in: an utterance (a WAV file, the console's recording, the microphone) heard by two
+recognizers: pocketsphinx with a language model of the task's own sentences (tmo.voice.forms),
+so that it prefers the domain's words and the interpreter's forms, and a general-English one
+(tmo.voice.general) whose words get the task's names put back (tmo.voice.names). `agreed`
+takes the general words where they read as something, and trusts them where pocketsphinx's
+read the same way.
 
 What is heard is text, and goes to the session like typed text; with it goes the recognizer's
-confidence (the posterior probability of the words it heard), which the session uses to ask
-back instead of applying a rule it may have misheard (tmo.voice.confirm). pocketsphinx and
-sounddevice are the `voice` extra; nothing else in tmo needs them.
+confidence (the posterior probability of the words it heard, or the two recognizers'
+agreement), which the session uses to ask back instead of applying a rule it may have misheard
+(tmo.voice.confirm). pocketsphinx, moonshine-voice and sounddevice are the `voice` extra;
+nothing else in tmo needs them.
 
 Before any of it, a recording's header is checked field by field (tmo.voice.wav), and whether it
 holds speech at all (tmo.voice.activity): silence, near-silence, noise and tones are heard as
@@ -51,6 +55,10 @@ DECODER: dict[str, Any] = {"beam": 1e-60, "wbeam": 1e-40, "lpbeam": 1e-60, "lpon
 # 53%; weights of 10 and 50 gave no more.
 SAID_WEIGHT = 1.0
 NBEST = 20  # the wordings whose readings are compared with the words heard (`agreed`)
+# How sure words are when both recognizers' words read the same (`agreed`): above the session's
+# bar (tmo.voice.confirm), so they act without a question. On probe3 (left out of the model),
+# said by the tuning voices, no reading the two agreed on was wrong (44 of 222).
+CONFIRMED = 0.9
 
 
 class ListenError(TmoError, ValueError):
@@ -67,6 +75,9 @@ class Heard:
     alternatives: tuple[str, ...] = ()  # the recognizer's n-best wordings, likeliest first
     agreement: float | None = None  # the share of them read as `text` is (set by `agreed`)
     opposite: str = ""  # what the likeliest of them read the other way round would do (`agreed`)
+    general: str = ""  # what the general-English recognizer heard, the task's names put back
+    general_named: bool = True  # whether those words name anything of the task (tmo.voice.names)
+    grammar: str = ""  # what pocketsphinx heard, when `agreed` took the general recognizer's words
 
     def record(self) -> dict[str, Any]:
         record: dict[str, Any] = {
@@ -79,6 +90,8 @@ class Heard:
             record["agreement"] = round(self.agreement, 4)
         if self.opposite:
             record["opposite"] = self.opposite
+        if self.grammar:
+            record["grammar"] = self.grammar  # the other ear's words, beside the ones taken
         return record if self.speech else {**record, "no_speech": self.why}
 
 
@@ -109,12 +122,19 @@ def opposed(one: Any, other: Any) -> bool:
 
 
 def agreed(heard: Heard, read: Callable[[str], Any]) -> Heard:
-    """`heard`, its confidence lowered to the share of the n-best wordings that `read` the same
-    way as the words heard: a misheard word the recognizer was sure of rarely survives in the
-    other wordings (a reading heard at posterior 0.61 was shared by 3 of 20). When one of them
-    says the opposite of the words heard ("don't coast" beside "coast"), what it would do is
-    kept in `opposite`, for the question back to say what was unclear."""
-    if not heard.text or not heard.alternatives:
+    """What was heard, with how sure it is, by what the two ears' words `read` as.
+
+    Where the general recognizer's words read as something (not "not understood"), they are
+    taken: where pocketsphinx's likeliest words read the same, two recognizers that share no
+    model agree, and the words are trusted (at least CONFIRMED); where they read otherwise, the
+    confidence is the share of pocketsphinx's wordings that read as the general ones — low, so
+    it is asked back. Where they read as nothing and name nothing of the task, they are taken
+    as they are, and nothing is proposed. Otherwise pocketsphinx's words are taken, their
+    confidence lowered to the share of its n-best wordings that read the same way: a misheard
+    word the recognizer was sure of rarely survives in the other wordings (a reading heard at
+    posterior 0.61 was shared by 3 of 20). When a wording says the opposite of the words taken ("don't coast" beside "coast"),
+    what it would do is kept in `opposite`, for the question back to say what was unclear."""
+    if not heard.text:
         return heard
     readings: dict[str, Any] = {}
 
@@ -123,6 +143,32 @@ def agreed(heard: Heard, read: Callable[[str], Any]) -> Heard:
             readings[text] = read(text)
         return readings[text]
 
+    wordings = heard.alternatives or (heard.text,)
+    general = reading(heard.general) if heard.general else None
+    if general is not None and getattr(general, "kind", "") != "not_understood":
+        mine = reading_key(general)
+        share = sum(reading_key(reading(text)) == mine for text in (heard.text, *wordings)) / (
+            len(wordings) + 1
+        )
+        same = reading_key(reading(heard.text)) == mine
+        confidence = max(heard.confidence, CONFIRMED) if same else min(heard.confidence, share)
+        other = next((reading(t) for t in (heard.text, *wordings) if opposed(general, reading(t))), None)
+        return dataclasses.replace(
+            heard,
+            text=heard.general,
+            grammar=heard.text,
+            confidence=confidence,
+            agreement=share,
+            opposite=meant(getattr(other, "reading", other)) if other is not None else "",
+        )
+    if general is not None and not heard.general_named:
+        # ordinary English that names nothing of the task and reads as nothing — people talking
+        # to each other, a radio: pocketsphinx's task words were forced on it, so none is proposed
+        return dataclasses.replace(
+            heard, text=heard.general, grammar=heard.text, confidence=0.0, agreement=0.0
+        )
+    if not heard.alternatives:
+        return heard
     mine = reading_key(reading(heard.text))
     share = sum(reading_key(reading(text)) == mine for text in heard.alternatives) / len(heard.alternatives)
     other = next((reading(t) for t in heard.alternatives if opposed(reading(heard.text), reading(t))), None)
@@ -200,9 +246,10 @@ def spoken_words(sentence: str) -> list[str]:
     return re.sub(r"[^a-z' ]", " ", sentence.lower()).split()
 
 
-def sources(interpreter: Any) -> tuple[list[tuple[str, float]], set[str]]:
-    """The weighted sentences and the vocabulary a recognizer for `interpreter` is built from:
-    the kitchen's lexicon's forms, a task lexicon's, or a phrasebook's."""
+def sources(interpreter: Any) -> tuple[list[tuple[str, float]], set[str], set[str]]:
+    """The weighted sentences, the vocabulary and the names a recognizer for `interpreter` is
+    built from: the kitchen's lexicon's forms, a task lexicon's, or a phrasebook's. The names are
+    what the general recognizer's words are matched against (tmo.voice.names)."""
     from tmo.language.words import Lexicon as TaskLexicon
     from tmo.voice import forms
 
@@ -210,18 +257,19 @@ def sources(interpreter: Any) -> tuple[list[tuple[str, float]], set[str]]:
     if isinstance(lexicon, TaskLexicon):  # the directive reader
         from tmo.bench.labelled import said_sentences
 
+        names = set(lexicon.phrases) | lexicon.verbs_phrases()
         said = [(" ".join(spoken_words(text)), SAID_WEIGHT) for text in said_sentences(lexicon.task)]
         if lexicon.sentence_forms is not None:
             sentences, vocabulary = lexicon.sentence_forms()
-            return [*sentences, *said], set(vocabulary) | {w for s, _ in said for w in s.split()}
+            return [*sentences, *said], set(vocabulary) | {w for s, _ in said for w in s.split()}, names
         made = [*forms.task_lexicon_forms(lexicon), *said]
         # the words of its forms and names, not every word the reader knows: a wider floor
         # of single words makes the recognizer hear more of them where there are none
-        return made, {w for sentence, _ in made for w in sentence.split()} | set(lexicon.words())
+        return made, {w for sentence, _ in made for w in sentence.split()} | set(lexicon.words()), names
     if hasattr(interpreter, "lexicon"):
-        return list(forms.lexicon_forms(interpreter.lexicon)), set(interpreter.known_words)
+        return list(forms.lexicon_forms(interpreter.lexicon)), set(interpreter.known_words), set()
     if hasattr(interpreter, "book"):
-        return list(forms.phrasebook_forms(interpreter.book)), set(interpreter.known)
+        return list(forms.phrasebook_forms(interpreter.book)), set(interpreter.known), set()
     raise ListenError(f"no sentence forms are known for a {type(interpreter).__name__}")
 
 
@@ -242,10 +290,20 @@ def _model_file(sentences: list[tuple[str, float]], vocabulary: list[str]) -> Pa
 
 
 class Recognizer:
-    """pocketsphinx, with a trigram model of `sentences` and every word of `vocabulary` (words
-    the acoustic model's dictionary cannot pronounce are left out, and listed in `unheard`)."""
+    """Two ears: pocketsphinx, with a trigram model of `sentences` and every word of `vocabulary`
+    (words the acoustic model's dictionary cannot pronounce are left out, and listed in
+    `unheard`), and a general-English recognizer (tmo.voice.general) whose words have the task's
+    `names` put back (tmo.voice.names); `agreed` decides which words to take."""
 
-    def __init__(self, sentences: Iterable[tuple[str, float]], vocabulary: Iterable[str] = ()):
+    def __init__(
+        self,
+        sentences: Iterable[tuple[str, float]],
+        vocabulary: Iterable[str] = (),
+        names: Iterable[str] = (),
+    ):
+        from tmo.voice.general import GeneralEnglish
+        from tmo.voice.names import TaskNames
+
         ps = recognizer_library()
         probe = ps.Decoder(samprate=RATE, lm=None)
         said = [(s, w) for s, w in ((" ".join(spoken_words(x)), w) for x, w in sentences) if s]
@@ -256,6 +314,8 @@ class Recognizer:
         if not heard:
             raise ListenError("none of the task's sentences can be pronounced by the recognizer's dictionary")
         self.decoder = ps.Decoder(samprate=RATE, lm=str(_model_file(heard, sorted(known))), **DECODER)
+        self.general = GeneralEnglish()
+        self.names = TaskNames(names, known, lambda word: tuple((probe.lookup_word(word) or "").split()))
 
     @classmethod
     def for_interpreter(cls, interpreter: Any) -> Recognizer:
@@ -285,7 +345,15 @@ class Recognizer:
         hypotheses = itertools.islice(self.decoder.nbest(), NBEST) if text else ()
         wordings = (" ".join(h.hypstr.split()) for h in hypotheses if h is not None)
         alternatives = tuple(w for w in wordings if w)
-        return Heard(text, min(max(confidence, 0.0), 1.0), len(pcm) / RATE, alternatives=alternatives)
+        general = self.names.restore(self.general.transcribe(pcm, RATE))
+        return Heard(
+            text,
+            min(max(confidence, 0.0), 1.0),
+            len(pcm) / RATE,
+            alternatives=alternatives,
+            general=general,
+            general_named=self.names.named(general),
+        )
 
     def transcribe_wav(self, source: str | Path | bytes) -> Heard:
         return self.transcribe(read_wav(source))

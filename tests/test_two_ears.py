@@ -1,0 +1,138 @@
+"""Two recognizers: a general-English one (Moonshine Tiny, tmo.voice.general) whose words get the
+task's names put back (tmo.voice.names), and pocketsphinx with the task's grammar. Words both
+read the same way are trusted; words they read differently are asked back; where the general
+one's words read as nothing, pocketsphinx's are taken as before."""
+
+from importlib.util import find_spec
+
+import numpy as np
+import pytest
+
+from tmo.language.meanings import NewOverlays, NotUnderstood, Proposal, Removal
+from tmo.language.reader import Reader
+from tmo.language.words import task_lexicon
+from tmo.tasks import load_task
+from tmo.voice import confirm, listen
+from tmo.voice.names import TaskNames
+
+needs_pocketsphinx = pytest.mark.skipif(find_spec("pocketsphinx") is None, reason="the voice extra")
+NORTH = NewOverlays((("prohibit", "north(a)"),), "I do not go north.")
+SOUTH = NewOverlays((("prohibit", "south(a)"),), "I do not go south.")
+TAXI = Reader(task_lexicon(load_task("tmo.examples.taxi:task")))
+
+
+def fake(readings):
+    return lambda text: readings[text]
+
+
+@pytest.fixture(scope="module")
+def pronounce():
+    if find_spec("pocketsphinx") is None:
+        pytest.skip("the voice extra")
+    decoder = listen.recognizer_library().Decoder(samprate=listen.RATE, lm=None)
+    return lambda word: tuple((decoder.lookup_word(word) or "").split())
+
+
+KITCHEN_NAMES = ("oatmeal", "cereal", "pastry", "pan", "peanut butter", "nuts", "oats", "bowl", "milk")
+VOCABULARY = {"have", "the", "first", "do", "and", "i", "will", "no", "milk", "in", "for", "me", "fast"}
+
+
+def test_the_task_names_are_put_back_by_their_sounds(pronounce):
+    names = TaskNames(KITCHEN_NAMES, VOCABULARY, pronounce)
+    assert names.restore("Could we have the old meal first?") == "could we have the oatmeal first?"
+    assert names.restore("You do the serial, and I will do the paste tree.") == (
+        "you do the cereal, and i will do the pastry."
+    )
+    assert names.restore("avoid using the pen") == "avoid using the pan"
+
+
+def test_words_the_task_knows_closed_class_words_and_ties_are_left_as_heard(pronounce):
+    names = TaskNames(KITCHEN_NAMES, VOCABULARY, pronounce)
+    assert names.restore("have it first") == "have it first"  # "first" is known: never "fast"… nor a name
+    assert names.restore("no milk for me") == "no milk for me"  # "no" is never eaten into a name
+    assert names.restore("do the serial") == "do the cereal"  # "the" stays beside the name
+    assert names.restore("no milk in the notes") == "no milk in the notes"  # "nuts" or "oats": asked
+    assert names.restore("Skip it. Now!") == "skip it. now!"  # punctuation kept, runs end there
+    assert names.restore("") == ""
+
+
+def test_words_both_ears_read_the_same_way_are_trusted_and_the_grammars_words_recorded():
+    readings = {"no north": NORTH, "never go north": NORTH, "no south": SOUTH}
+    heard = listen.Heard(
+        "no north", 0.2, 1.0, alternatives=("no north", "no south"), general="never go north"
+    )
+    taken = listen.agreed(heard, fake(readings))
+    assert taken.text == "never go north" and taken.grammar == "no north"
+    assert taken.confidence >= listen.CONFIRMED > confirm.MIN_CONFIDENCE
+    assert taken.record()["grammar"] == "no north" and taken.opposite == ""
+    assert confirm.as_heard(NORTH, taken.text, taken.confidence, taken.opposite) is NORTH
+
+
+def test_words_the_ears_read_differently_are_asked_back_and_the_general_ones_proposed():
+    readings = {"no south": SOUTH, "south please": SOUTH, "never go north": NORTH}
+    heard = listen.Heard(
+        "no south", 0.95, 1.0, alternatives=("no south", "south please"), general="never go north"
+    )
+    taken = listen.agreed(heard, fake(readings))
+    assert taken.text == "never go north" and taken.confidence < confirm.MIN_CONFIDENCE
+    asked = confirm.as_heard(NORTH, taken.text, taken.confidence, taken.opposite)
+    assert isinstance(asked, Proposal) and asked.reading == NORTH
+
+
+def test_general_words_that_read_as_nothing_leave_the_grammars_words_as_before():
+    readings = {"no north": NORTH, "not north": NORTH, "uh gnarly": NotUnderstood("", ())}
+    heard = listen.Heard("no north", 0.9, 1.0, alternatives=("no north", "not north"), general="uh gnarly")
+    taken = listen.agreed(heard, fake(readings))
+    assert taken.text == "no north" and taken.grammar == "" and taken.confidence == 0.9
+    without = listen.agreed(
+        listen.Heard("no north", 0.9, 1.0, alternatives=("no north", "not north")), fake(readings)
+    )
+    assert (without.text, without.confidence) == (taken.text, taken.confidence)
+
+
+def test_the_ears_heard_the_other_way_round_is_asked_however_sure_and_says_so():
+    heard = listen.Heard(
+        "always go north", 0.99, 1.0, alternatives=("always go north",), general="never go north"
+    )
+    taken = listen.agreed(heard, TAXI.interpret)
+    assert taken.text == "never go north" and taken.opposite and "north" in taken.opposite
+    asked = confirm.as_heard(TAXI.interpret(taken.text), taken.text, taken.confidence, taken.opposite)
+    assert isinstance(asked, Proposal) and "other way round" in asked.reply
+    assert not listen.opposed(TAXI.interpret("never go north"), Removal("last"))
+
+
+@pytest.mark.skipif(
+    find_spec("moonshine_voice") is None or find_spec("pocketsphinx") is None, reason="the voice extra"
+)
+def test_the_general_recognizer_hears_a_voice_nobody_tuned_for_and_the_grammar_agrees():
+    from tmo.bench.voice import Speaker
+
+    recognizer = listen.Recognizer.for_interpreter(TAXI)
+    assert recognizer.general.available  # the model is inside the package: nothing is downloaded
+    samples = Speaker().say("don't drop anyone off in the left column", "en-gb-scotland", 160)
+    heard = recognizer.transcribe(samples)
+    assert "drop anyone off in the left column" in heard.general
+    taken = listen.agreed(heard, TAXI.interpret)
+    assert taken.text == heard.general and TAXI.interpret(taken.text).kind == "overlay"
+    assert recognizer.general.transcribe(np.zeros(0, np.int16), listen.RATE) == ""
+
+
+def test_english_that_names_nothing_of_the_task_and_reads_as_nothing_proposes_nothing():
+    readings = {"no north": NORTH, "the weather is lovely": NotUnderstood("", ())}
+    heard = listen.Heard(
+        "no north", 0.9, 1.0, alternatives=("no north",), general="the weather is lovely", general_named=False
+    )
+    taken = listen.agreed(heard, fake(readings))
+    assert taken.text == "the weather is lovely" and taken.confidence == 0.0 and taken.grammar == "no north"
+    named = listen.agreed(
+        listen.Heard("no north", 0.9, 1.0, alternatives=("no north",), general="the weather is lovely"),
+        fake(readings),
+    )
+    assert named.text == "no north"  # it named something of the task: the grammar's words, as before
+
+
+def test_whether_words_name_anything_of_the_task(pronounce):
+    names = TaskNames(KITCHEN_NAMES, VOCABULARY, pronounce)
+    assert names.named("a bowl of it") and names.named("the peanut butter, please")
+    assert not names.named("the weather is lovely today") and not names.named("peanut")
+    assert TaskNames((), VOCABULARY, pronounce).named("anything at all")  # names unknown: never passed
