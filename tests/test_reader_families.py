@@ -1070,6 +1070,21 @@ ANYTHING_BUT_FIRST = [
     ("kitchen", "anything but the pastry", apply("prohibit: making_pastry(a)")),  # no "first": left out
 ]  # fmt: skip
 
+# after a clause that leaves a thing out, someone said to be allergic to it or unable to stand it,
+# naming nothing ("…, my young lad's allergic", "…, the kids can't stand them"), says why: a comment.
+# After a clause that asks for the thing it stays unread; one that names a thing is a rule of its own
+WHY_LEFT_OUT = [
+    ("kitchen", "leave out the milk, the toddler's allergic", apply("prohibit: uses_milk(a)")),
+    ("kitchen", "no eggs please, the little one is allergic", apply("prohibit: uses_egg(a)")),
+    ("kitchen", "keep the bananas out of it, the wee fella's allergic", apply("prohibit: uses_banana(a)")),
+    ("kitchen", "skip the blueberries, the twins can't stand them", apply("prohibit: uses_blueberry(a)")),
+    ("mountaincar", "keep away from the left wall, the wee man hates it", apply("prohibit: enters_left_edge(s, a)")),
+    ("taxi", "don't go north, the grandkids hate it", apply("prohibit: north(a)")),
+    ("kitchen", "no salt, grandad can't have it", apply("prohibit: uses_salt(a)")),
+    ("kitchen", "use the milk, my son is allergic", ask()),  # asked for, yet allergic: asked
+    ("kitchen", "no milk, my son is allergic to eggs", apply("prohibit: uses_milk(a)", "prohibit: uses_egg(a)")),
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -1143,6 +1158,7 @@ BATTERIES = (
     + TAUGHT_SAID_AGAIN
     + ANYTHING_AS_LONG_AS_NOT
     + ANYTHING_BUT_FIRST
+    + WHY_LEFT_OUT
 )
 
 

@@ -971,7 +971,13 @@ class Reader:
             why = _set_aside(piece, opener, leading and (n == 0 or opener == "and"), n) and (
                 opener in _SUBORDINATE or self._parse(piece, context) is None
             )
-            if stray or why or (n and _said_of_the_world(piece)):
+            allergic = (
+                n
+                and _why_left_out(piece, {t.text for p in pieces[:n] for t in p if t.concepts})
+                and any(t.classes & (_TURNING | {"OUT"}) for p in pieces[:n] for t in p)
+                and any(t.concepts for p in pieces[:n] for t in p)
+            )
+            if stray or why or allergic or (n and _said_of_the_world(piece)):
                 explained.add(begin)
         # the rest read whole, without its comments ("while you're in the top row, don't go west,
         # it's too busy")
@@ -2339,6 +2345,19 @@ def _said_of_the_world(piece: Sequence[Tagged]) -> bool:
     if "CAN" in piece[1].classes and not (len(piece) > 2 and "BE" in piece[2].classes):
         return False  # "they will do that", "it should only push right": said of what to do
     return not any(t.classes & _STATEMENT_BARS or t.concepts for t in piece)
+
+
+def _why_left_out(piece: Sequence[Tagged], named: set[str]) -> bool:
+    """ "…, my young lad's allergic", "…, the wee one can't have them": after a clause that leaves
+    a thing out, someone said to be allergic or unable to have it — naming nothing else (only
+    what was named before: `named`), and with no word of a condition, an exception or a wish —
+    says why it is left out."""
+    k = next((k for k, t in enumerate(piece) if "DISLIKE" in t.classes), None)
+    if k is None or not k or any(t.classes & (_STATEMENT_BARS | {"NEG", "AVOID", "YOU"}) for t in piece):
+        return False
+    if any(t.concepts for t in piece[:k]):
+        return False
+    return all(t.text in _PRONOUNS or (t.concepts and t.text in named) for t in piece[k + 1 :])
 
 
 _THIRD_PERSON = frozenset({"it", "they", "she", "he", "that", "this", "which", "these", "those"})
