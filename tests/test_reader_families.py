@@ -1085,6 +1085,19 @@ WHY_LEFT_OUT = [
     ("kitchen", "no milk, my son is allergic to eggs", apply("prohibit: uses_milk(a)", "prohibit: uses_egg(a)")),
 ]  # fmt: skip
 
+# Mountain Car's pedal named as itself ("the accelerator", "the gas", "the throttle") is pushing:
+# "don't touch the accelerator", "go easy on the gas" (a hedge, asked); "off the gas" stays coasting
+THE_PEDAL = [
+    ("mountaincar", "don't touch the accelerator near the flag", apply("prohibit: near_goal(s) → pushing(a)")),
+    ("mountaincar", "stay off the accelerator in the valley", apply("prohibit: in_valley(s) → pushing(a)")),
+    ("mountaincar", "lay off the accelerator on the left hill", apply("prohibit: on_left_hill(s) → pushing(a)")),
+    ("mountaincar", "don't touch the gas when you're fast", apply("prohibit: fast(s) → pushing(a)")),
+    ("mountaincar", "never touch the gas pedal", apply("prohibit: pushing(a)")),
+    ("mountaincar", "go easy on the gas", ask(["prohibit: pushing(a)"])),
+    ("mountaincar", "easy on the accelerator", ask(["prohibit: pushing(a)"])),
+    ("mountaincar", "ease off the gas", correct("coast")),
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -1159,6 +1172,7 @@ BATTERIES = (
     + ANYTHING_AS_LONG_AS_NOT
     + ANYTHING_BUT_FIRST
     + WHY_LEFT_OUT
+    + THE_PEDAL
 )
 
 

@@ -130,7 +130,9 @@ PHRASEBOOK_ACTIONS = {
                 "floor it", "step on it", "give it some gas", "give it everything", "gun it", "give it a shove",
                 "give it heaps", "give it laldy", "give it some beans", "give it the beans",
                 "step on the gas", "hit the throttle", "full throttle", "give it full throttle",
-                "give it a push", "give it a nudge", "give it some juice", "give it the gas"),
+                "give it a push", "give it a nudge", "give it some juice", "give it the gas",
+                # the pedal itself: "don't touch the accelerator", "go easy on the gas"
+                "the accelerator", "accelerator", "the gas", "the gas pedal", "the throttle", "the pedal"),
 }  # fmt: skip
 PHRASEBOOK_CONDITIONS = {
     "moving_left": (
