@@ -1098,6 +1098,18 @@ THE_PEDAL = [
     ("mountaincar", "ease off the gas", correct("coast")),
 ]  # fmt: skip
 
+# "I'd say …" (Irish and British English: advice said as one's view) wraps a directive, as "I
+# reckon" does
+I_WOULD_SAY = [
+    ("taxi", "I'd say stay out of the left column", apply("prohibit: enters_left_column(s, a)")),
+    ("taxi", "I would say never go north", apply("prohibit: north(a)")),
+    ("taxi", "I'd say don't pick up unless you're at a stand", apply("prohibit: ¬at_stand(s) → pickup(a)")),
+    ("kitchen", "I'd say no sugar", apply("prohibit: sweet(a)")),
+    ("kitchen", "I'd say you make the oatmeal", apply("transfer: alternative(a1, a2) ∧ (making_oatmeal(a1) ∧ do(a1))")),
+    ("mountaincar", "I'd say push right when moving right", apply("permit: moving_right(s) → push_right(a)")),
+    ("mountaincar", "I'd say keep away from the left wall", apply("prohibit: enters_left_edge(s, a)")),
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -1173,6 +1185,7 @@ BATTERIES = (
     + ANYTHING_BUT_FIRST
     + WHY_LEFT_OUT
     + THE_PEDAL
+    + I_WOULD_SAY
 )
 
 
