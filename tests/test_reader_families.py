@@ -1110,6 +1110,22 @@ I_WOULD_SAY = [
     ("mountaincar", "I'd say keep away from the left wall", apply("prohibit: enters_left_edge(s, a)")),
 ]  # fmt: skip
 
+# impatience around the act: "don't muck about coasting" is "don't coast" (idling about before an act
+# said "-ing"), "stop faffing about and push right …" is the act itself
+IDLING_ABOUT = [
+    ("mountaincar", "don't faff about coasting", apply("prohibit: coast(a)")),
+    ("mountaincar", "don't mess around pushing left in the valley", apply("prohibit: in_valley(s) → push_left(a)")),
+    ("mountaincar", "don't muck around coasting on the left hill", apply("prohibit: on_left_hill(s) → coast(a)")),
+    ("mountaincar", "quit messing about and push right", correct("push_right")),
+    ("taxi", "stop mucking about and go north", correct("north")),
+    ("taxi", "stop messing around and never go south in the bottom row",
+     apply("prohibit: in_bottom_row(s) → south(a)")),
+    ("mountaincar", "stop faffing around and push left whenever you're moving left",
+     apply("permit: moving_left(s) → push_left(a)")),
+    ("mountaincar", "don't mess about coasting near the flag", apply("prohibit: near_goal(s) → coast(a)")),
+    ("taxi", "don't mess about going west", apply("prohibit: west(a)")),  # read as before
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -1186,6 +1202,7 @@ BATTERIES = (
     + WHY_LEFT_OUT
     + THE_PEDAL
     + I_WOULD_SAY
+    + IDLING_ABOUT
 )
 
 

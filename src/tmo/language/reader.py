@@ -577,7 +577,11 @@ class Reader:
             if (
                 n
                 and k + n < len(words)
-                and self._verb_like(words[k + n])
+                and (
+                    self._verb_like(words[k + n])
+                    # "don't muck about coasting": an act named in its "-ing" form after idling about
+                    or (n == 2 and words[k + n].endswith("ing") and self._name_at([words[k + n]], 0))
+                )
                 and not (words[k] == "go" and words[k + n] in ("go", "going"))
                 and words[k + n] not in _PARTICLES  # "go back down into": a verb of its own
             ):

@@ -391,7 +391,11 @@ FILLERS = frozenset(
         "if it is not too much trouble", "if it is no trouble", "if that is alright", "if that is okay", "if that is ok",
         "if that is all right", "if you do not mind", "if you can", "if possible", "if it is all the same to you", "when you get a chance", "would you be a dear and",
         "be a dear and", "if you would not mind", "i would appreciate it if",
-        "i would be grateful if", "i would say", "fair dinkum", "btw", "lol", "no wait", "oh wait", "wait no", "bye", "goodbye", "do the needful and", "na", "go on", "sure look", "one more thing", "another thing", "let me think", "let me see",
+        "i would be grateful if", "i would say",
+        # impatience before the act: "stop faffing about and push right"
+        "stop faffing about and", "stop faffing around and", "stop mucking about and", "stop mucking around and",
+        "stop messing about and", "stop messing around and", "quit faffing about and", "quit mucking about and",
+        "quit messing about and", "quit messing around and", "fair dinkum", "btw", "lol", "no wait", "oh wait", "wait no", "bye", "goodbye", "do the needful and", "na", "go on", "sure look", "one more thing", "another thing", "let me think", "let me see",
         "for the love of god", "for the last time", "for goodness sake", "for heaven's sake", "for pete's sake", "i said",
         "like i said", "as i said", "i told you", "how many times do i have to say", "how many times",
         "i keep telling you", "i already said", "i have said", "could you possibly", "would you mind if you", "i would like you to",
