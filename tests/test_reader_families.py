@@ -1126,6 +1126,23 @@ IDLING_ABOUT = [
     ("taxi", "don't mess about going west", apply("prohibit: west(a)")),  # read as before
 ]  # fmt: skip
 
+# a restart in speech with no pause: a phrase of two or three words said twice in a row, negation
+# and all ("don't drop don't drop them off"), is said once; a "not" said twice alone stays two
+# negations ("don't not go north", which had been read as "never go north"): asked
+SAID_AGAIN_WHOLE = [
+    ("taxi", "don't go don't go north", apply("prohibit: north(a)")),
+    ("taxi", "never pick never pick up in the top row", apply("prohibit: in_top_row(s) → pickup(a)")),
+    ("kitchen", "no milk no milk in the porridge", apply("prohibit: uses_milk(a)")),
+    ("mountaincar", "don't push don't push left near the flag", apply("prohibit: near_goal(s) → push_left(a)")),
+    ("kitchen", "don't use don't use the salt", apply("prohibit: uses_salt(a)")),
+    ("mountaincar", "never coast never coast in the valley", apply("prohibit: in_valley(s) → coast(a)")),
+    ("taxi", "never drop never drop them off in the top row", apply("prohibit: in_top_row(s) → dropoff(a)")),
+    ("mountaincar", "don't let don't let it roll in the valley", apply("prohibit: in_valley(s) → coast(a)")),
+    ("taxi", "don't not go north", ask()),
+    ("mountaincar", "not not push left", ask()),
+    ("taxi", "never never go north", apply("prohibit: north(a)")),  # "never" said twice: emphasis
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -1203,6 +1220,7 @@ BATTERIES = (
     + THE_PEDAL
     + I_WOULD_SAY
     + IDLING_ABOUT
+    + SAID_AGAIN_WHOLE
 )
 
 

@@ -1358,8 +1358,9 @@ _BROKEN_OFF = frozenset({"the", "a", "an", "to", "my", "your", "some", "any", "o
 
 
 def _words_said_once(words: list[str], paused: set[int]) -> tuple[list[str], set[int]]:
-    """Speech repeats itself: "go go south", "i will i will do", "push push left" say each once (a
-    negation said twice stays twice: "no no" rejects, "not not" turns around)."""
+    """Speech repeats itself: "go go south", "i will i will do", "push push left", "don't drop
+    don't drop them off" say each once (a negation said twice alone stays twice: "no no" rejects,
+    "not not" turns around)."""
     out, marks = [], set()
     k = 0
     while k < len(words):
@@ -1368,7 +1369,11 @@ def _words_said_once(words: list[str], paused: set[int]) -> tuple[list[str], set
             if (
                 len(chunk) == n
                 and words[k + n : k + 2 * n] == chunk
-                and not any(w in _NEVER_ONCE or w.isdigit() or w in (",", "|") for w in chunk)
+                and not any(w.isdigit() or w in (",", "|") for w in chunk)
+                # a negation alone said twice stays twice; "don't drop don't drop them off" is one
+                and not (
+                    any(w in _NEVER_ONCE for w in chunk) and (n == 1 or all(w in _NEVER_ONCE for w in chunk))
+                )
             ):
                 marks |= {len(out)} if k in paused or k + n in paused else set()
                 k += n  # the first saying is dropped, the second read
@@ -2154,8 +2159,10 @@ def _without_stutters(tokens: list[Tagged]) -> list[Tagged]:
     for n in (3, 2, 1):
         k = 0
         while k + 2 * n <= len(out):
-            if [t.text for t in out[k : k + n]] == [t.text for t in out[k + n : k + 2 * n]] and (
-                not any(t.concepts for t in out[k : k + n]) or (n == 1 and " " in out[k].text)
+            if (
+                [t.text for t in out[k : k + n]] == [t.text for t in out[k + n : k + 2 * n]]
+                and (not any(t.concepts for t in out[k : k + n]) or (n == 1 and " " in out[k].text))
+                and not (n == 1 and out[k].text == "not")  # "don't not go north": two negations
             ):  # "push right push right": a phrase said twice is said once
                 del out[k : k + n]
             else:
