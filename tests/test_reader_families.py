@@ -1143,6 +1143,20 @@ SAID_AGAIN_WHOLE = [
     ("taxi", "never never go north", apply("prohibit: north(a)")),  # "never" said twice: emphasis
 ]  # fmt: skip
 
+# "you can push near the flag again": an act allowed again where a state holds takes back the one
+# rule about both (not asked for lack of a rule about the act alone); where no rule is about both
+# it is asked
+ALLOWED_AGAIN_THERE = [
+    ("mountaincar", "you can push near the flag again", remove("position", 2)),
+    ("mountaincar", "go ahead and push near the flag again", remove("position", 2)),
+    ("mountaincar", "you're allowed to push near the flag again", remove("position", 2)),
+    ("mountaincar", "you may push near the flag again", remove("position", 2)),
+    ("mountaincar", "you can push near the flag again now", remove("position", 2)),
+    ("mountaincar", "right, you can push near the goal again", remove("position", 2)),
+    ("mountaincar", "you can push in the valley again", ask()),  # no rule about both
+    ("mountaincar", "you can push left again", remove("position", 1)),  # read as before
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -1221,6 +1235,7 @@ BATTERIES = (
     + I_WOULD_SAY
     + IDLING_ABOUT
     + SAID_AGAIN_WHOLE
+    + ALLOWED_AGAIN_THERE
 )
 
 

@@ -3157,6 +3157,11 @@ class _Semantics:
     def _r_d_allowed_again(self, kids):
         """ "you can go north again", "the top row is fine again": the rule about it is lifted."""
         groups = [k for k in kids if isinstance(k, tuple) and len(k) == 2 and isinstance(k[0], tuple)]
+        states = tuple(
+            Ref(0, k.text, k.concepts) for k in kids if isinstance(k, Tagged) and "STATE" in k.classes
+        )
+        if states:  # "you can push near the flag again": the rule about both
+            return RemoveForm("about_all", about=(*groups[0][0], *states))
         return RemoveForm("about", about=groups[0][0])
 
     def _r_d_about_maybe(self, kids):

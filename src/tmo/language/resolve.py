@@ -438,6 +438,12 @@ def _removal(lexicon: Lexicon, context: Context, form) -> Any:
         said |= _content(target.text) if target.concepts else {target.text}
     # by what it is about; else by every word the person used for it ("the top row")
     matches = [o for o in notes if keys & o.keywords or (said and said <= o.keywords)]
+    if form.how == "about_all":  # "you can push near the flag again": the rule about the act there
+        matches = [
+            o
+            for o in notes
+            if all({c.key for c in t.concepts} & o.keywords for t in form.about if t.concepts)
+        ]
     if len(matches) == 1:
         return Removal("position", matches[0].position)
     if form.how == "about_maybe" and not matches:
