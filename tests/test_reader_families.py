@@ -1157,6 +1157,18 @@ ALLOWED_AGAIN_THERE = [
     ("mountaincar", "you can push left again", remove("position", 1)),  # read as before
 ]  # fmt: skip
 
+# the plan asked for in a word ("plan?", "strategy?") or with a "then" after it ("so what's next
+# then"): what the robot is trying to do; "next" alone stays a step
+PLAN_IN_A_WORD = [
+    ("mountaincar", "plan?", question("strategy")),
+    ("taxi", "strategy?", question("strategy")),
+    ("kitchen", "the plan?", question("strategy")),
+    ("taxi", "your plan?", question("strategy")),
+    ("kitchen", "ok so what's next then", question("strategy")),
+    ("mountaincar", "so what's the plan then", question("strategy")),
+    ("taxi", "next", command("step")),
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -1236,6 +1248,7 @@ BATTERIES = (
     + IDLING_ABOUT
     + SAID_AGAIN_WHOLE
     + ALLOWED_AGAIN_THERE
+    + PLAN_IN_A_WORD
 )
 
 

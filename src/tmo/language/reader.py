@@ -2271,6 +2271,7 @@ def _finishing_said_done(tokens: list[Tagged]) -> list[Tagged]:
 _FINISHING = frozenset({"finish", "finished", "complete", "completed", "done with"})
 _UNTIL = Tagged(frozenset({"UNTIL"}), "until")
 _INSTEAD = Tagged(frozenset({"INSTEAD_AFTER"}), "instead")
+_PLAN_WORDS = frozenset({"plan", "the plan", "your plan", "strategy", "the strategy", "your strategy"})
 _UNLESS = Tagged(frozenset({"UNLESS"}), "unless")
 _IS = Tagged(frozenset({"BE"}), "is")
 _DONE = Tagged(frozenset({"DONE"}), "done")
@@ -3195,6 +3196,12 @@ class _Semantics:
         if not all(isinstance(k, Tagged) and k.text in ("rules", "the rules", "your rules") for k in kids):
             raise _NoReading
         return AskForm("rules")
+
+    def _r_d_plan_alone(self, kids):
+        """ "plan?", "the plan?": the plan named alone asks what it is (never "next": a step)."""
+        if not all(isinstance(k, Tagged) and k.text in _PLAN_WORDS for k in kids):
+            raise _NoReading
+        return AskForm("strategy")
 
     def _r_d_strategy(self, kids):
         return AskForm("strategy")
