@@ -68,15 +68,22 @@ def test_words_both_ears_read_the_same_way_are_trusted_and_the_grammars_words_re
     assert confirm.as_heard(NORTH, taken.text, taken.confidence, taken.opposite) is NORTH
 
 
-def test_words_the_ears_read_differently_are_asked_back_and_the_general_ones_proposed():
-    readings = {"no south": SOUTH, "south please": SOUTH, "never go north": NORTH}
-    heard = listen.Heard(
-        "no south", 0.95, 1.0, alternatives=("no south", "south please"), general="never go north"
+def test_words_the_ears_read_differently_are_asked_back_proposing_the_surer_ears():
+    readings = {"no south": SOUTH, "south please": SOUTH, "never go north": NORTH, "no mouth": NORTH}
+    unsure = listen.Heard(
+        "no south", 0.2, 1.0, alternatives=("no south", "no mouth"), general="never go north"
     )
-    taken = listen.agreed(heard, fake(readings))
+    taken = listen.agreed(unsure, fake(readings))
     assert taken.text == "never go north" and taken.confidence < confirm.MIN_CONFIDENCE
     asked = confirm.as_heard(NORTH, taken.text, taken.confidence, taken.opposite)
     assert isinstance(asked, Proposal) and asked.reading == NORTH
+    # pocketsphinx sure of its words (posterior and n-best): its words, but asked, never applied
+    sure = listen.Heard(
+        "no south", 0.95, 1.0, alternatives=("no south", "south please"), general="never go north"
+    )
+    kept = listen.agreed(sure, fake(readings))
+    assert kept.text == "no south" and kept.confidence == listen.DISPUTED < confirm.MIN_CONFIDENCE
+    assert isinstance(confirm.as_heard(SOUTH, kept.text, kept.confidence, kept.opposite), Proposal)
 
 
 def test_general_words_that_read_as_nothing_leave_the_grammars_words_as_before():
@@ -91,13 +98,16 @@ def test_general_words_that_read_as_nothing_leave_the_grammars_words_as_before()
 
 
 def test_the_ears_heard_the_other_way_round_is_asked_however_sure_and_says_so():
-    heard = listen.Heard(
-        "always go north", 0.99, 1.0, alternatives=("always go north",), general="never go north"
-    )
-    taken = listen.agreed(heard, TAXI.interpret)
-    assert taken.text == "never go north" and taken.opposite and "north" in taken.opposite
-    asked = confirm.as_heard(TAXI.interpret(taken.text), taken.text, taken.confidence, taken.opposite)
-    assert isinstance(asked, Proposal) and "other way round" in asked.reply
+    for sure in (0.99, 0.1):
+        heard = listen.Heard(
+            "always go north", sure, 1.0, alternatives=("always go north",), general="never go north"
+        )
+        taken = listen.agreed(heard, TAXI.interpret)
+        assert taken.opposite and "north" in taken.opposite
+        asked = confirm.as_heard(TAXI.interpret(taken.text), taken.text, taken.confidence, taken.opposite)
+        assert isinstance(asked, Proposal) and "other way round" in asked.reply
+        # pocketsphinx sure: its words; unsure: the general ones — asked either way, doubt named
+        assert taken.text == ("always go north" if sure > 0.5 else "never go north")
     assert not listen.opposed(TAXI.interpret("never go north"), Removal("last"))
 
 

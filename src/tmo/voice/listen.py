@@ -38,6 +38,7 @@ import numpy as np
 from tmo.errors import TmoError
 from tmo.language.meanings import meant
 from tmo.voice.activity import activity
+from tmo.voice.confirm import MIN_CONFIDENCE
 from tmo.voice.language_model import arpa
 from tmo.voice.wav import MAX_FILE_BYTES, MAX_SECONDS, WavError, parse_header
 
@@ -59,6 +60,9 @@ NBEST = 20  # the wordings whose readings are compared with the words heard (`ag
 # bar (tmo.voice.confirm), so they act without a question. On probe3 (left out of the model),
 # said by the tuning voices, no reading the two agreed on was wrong (44 of 222).
 CONFIRMED = 0.9
+# How sure pocketsphinx's words are when it was sure of them (at least the session's bar) but the
+# general recognizer's words read as something else: below the bar, so they are asked back.
+DISPUTED = 0.25
 
 
 class ListenError(TmoError, ValueError):
@@ -124,16 +128,20 @@ def opposed(one: Any, other: Any) -> bool:
 def agreed(heard: Heard, read: Callable[[str], Any]) -> Heard:
     """What was heard, with how sure it is, by what the two ears' words `read` as.
 
-    Where the general recognizer's words read as something (not "not understood"), they are
-    taken: where pocketsphinx's likeliest words read the same, two recognizers that share no
-    model agree, and the words are trusted (at least CONFIRMED); where they read otherwise, the
-    confidence is the share of pocketsphinx's wordings that read as the general ones — low, so
-    it is asked back. Where they read as nothing and name nothing of the task, they are taken
-    as they are, and nothing is proposed. Otherwise pocketsphinx's words are taken, their
-    confidence lowered to the share of its n-best wordings that read the same way: a misheard
-    word the recognizer was sure of rarely survives in the other wordings (a reading heard at
-    posterior 0.61 was shared by 3 of 20). When a wording says the opposite of the words taken ("don't coast" beside "coast"),
-    what it would do is kept in `opposite`, for the question back to say what was unclear."""
+    pocketsphinx's own confidence is the lower of its posterior and the share of its n-best
+    wordings read the same way: a misheard word the recognizer was sure of rarely survives in the
+    other wordings (a reading heard at posterior 0.61 was shared by 3 of 20). Then, where the
+    general recognizer's words read as something (not "not understood"):
+    - and pocketsphinx's likeliest words read the same: two recognizers that share no model agree,
+      the general words are taken and trusted (at least CONFIRMED);
+    - and they read otherwise, while pocketsphinx was sure of its own: its words are taken, asked
+      back (DISPUTED);
+    - and they read otherwise, pocketsphinx unsure: the general words are taken, asked back, at
+      the share of pocketsphinx's wordings that read as they do.
+    Where the general words read as nothing and name nothing of the task, they are taken as they
+    are and nothing is proposed; otherwise pocketsphinx's words are taken. When a wording says the
+    opposite of the words taken ("don't coast" beside "coast"), what it would do is kept in
+    `opposite`, for the question back to say what was unclear."""
     if not heard.text:
         return heard
     readings: dict[str, Any] = {}
@@ -143,16 +151,24 @@ def agreed(heard: Heard, read: Callable[[str], Any]) -> Heard:
             readings[text] = read(text)
         return readings[text]
 
-    wordings = heard.alternatives or (heard.text,)
+    grammar = _agreed_grammar(heard, reading)
     general = reading(heard.general) if heard.general else None
     if general is not None and getattr(general, "kind", "") != "not_understood":
         mine = reading_key(general)
-        share = sum(reading_key(reading(text)) == mine for text in (heard.text, *wordings)) / (
-            len(wordings) + 1
-        )
-        same = reading_key(reading(heard.text)) == mine
-        confidence = max(heard.confidence, CONFIRMED) if same else min(heard.confidence, share)
-        other = next((reading(t) for t in (heard.text, *wordings) if opposed(general, reading(t))), None)
+        wordings = (heard.text, *heard.alternatives)
+        share = sum(reading_key(reading(text)) == mine for text in wordings) / len(wordings)
+        if reading_key(reading(heard.text)) == mine:
+            confidence = max(grammar.confidence, CONFIRMED)
+        elif grammar.confidence >= MIN_CONFIDENCE:  # pocketsphinx is sure, and the other ear is not with it
+            other_way = opposed(reading(heard.text), general) and not grammar.opposite
+            return dataclasses.replace(
+                grammar,
+                confidence=min(grammar.confidence, DISPUTED),
+                opposite=meant(getattr(general, "reading", general)) if other_way else grammar.opposite,
+            )
+        else:
+            confidence = min(heard.confidence, share)
+        other = next((reading(t) for t in wordings if opposed(general, reading(t))), None)
         return dataclasses.replace(
             heard,
             text=heard.general,
@@ -167,6 +183,12 @@ def agreed(heard: Heard, read: Callable[[str], Any]) -> Heard:
         return dataclasses.replace(
             heard, text=heard.general, grammar=heard.text, confidence=0.0, agreement=0.0
         )
+    return grammar
+
+
+def _agreed_grammar(heard: Heard, reading: Callable[[str], Any]) -> Heard:
+    """pocketsphinx's words alone, their confidence lowered to the share of its n-best wordings
+    read the same way, and the likeliest wording read the other way round kept in `opposite`."""
     if not heard.alternatives:
         return heard
     mine = reading_key(reading(heard.text))
