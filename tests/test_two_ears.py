@@ -125,24 +125,3 @@ def test_the_general_recognizer_hears_a_voice_nobody_tuned_for_and_the_grammar_a
     taken = listen.agreed(heard, TAXI.interpret)
     assert taken.text == heard.general and TAXI.interpret(taken.text).kind == "overlay"
     assert recognizer.general.transcribe(np.zeros(0, np.int16), listen.RATE) == ""
-
-
-def test_english_that_names_nothing_of_the_task_and_reads_as_nothing_proposes_nothing():
-    readings = {"no north": NORTH, "the weather is lovely": NotUnderstood("", ())}
-    heard = listen.Heard(
-        "no north", 0.9, 1.0, alternatives=("no north",), general="the weather is lovely", general_named=False
-    )
-    taken = listen.agreed(heard, fake(readings))
-    assert taken.text == "the weather is lovely" and taken.confidence == 0.0 and taken.grammar == "no north"
-    named = listen.agreed(
-        listen.Heard("no north", 0.9, 1.0, alternatives=("no north",), general="the weather is lovely"),
-        fake(readings),
-    )
-    assert named.text == "no north"  # it named something of the task: the grammar's words, as before
-
-
-def test_whether_words_name_anything_of_the_task(pronounce):
-    names = TaskNames(KITCHEN_NAMES, VOCABULARY, pronounce)
-    assert names.named("a bowl of it") and names.named("the peanut butter, please")
-    assert not names.named("the weather is lovely today") and not names.named("peanut")
-    assert TaskNames((), VOCABULARY, pronounce).named("anything at all")  # names unknown: never passed

@@ -80,7 +80,6 @@ class Heard:
     agreement: float | None = None  # the share of them read as `text` is (set by `agreed`)
     opposite: str = ""  # what the likeliest of them read the other way round would do (`agreed`)
     general: str = ""  # what the general-English recognizer heard, the task's names put back
-    general_named: bool = True  # whether those words name anything of the task (tmo.voice.names)
     grammar: str = ""  # what pocketsphinx heard, when `agreed` took the general recognizer's words
 
     def record(self) -> dict[str, Any]:
@@ -138,8 +137,7 @@ def agreed(heard: Heard, read: Callable[[str], Any]) -> Heard:
       back (DISPUTED);
     - and they read otherwise, pocketsphinx unsure: the general words are taken, asked back, at
       the share of pocketsphinx's wordings that read as they do.
-    Where the general words read as nothing and name nothing of the task, they are taken as they
-    are and nothing is proposed; otherwise pocketsphinx's words are taken. When a wording says the
+    Where the general words read as nothing, pocketsphinx's words are taken. When a wording says the
     opposite of the words taken ("don't coast" beside "coast"), what it would do is kept in
     `opposite`, for the question back to say what was unclear."""
     if not heard.text:
@@ -176,12 +174,6 @@ def agreed(heard: Heard, read: Callable[[str], Any]) -> Heard:
             confidence=confidence,
             agreement=share,
             opposite=meant(getattr(other, "reading", other)) if other is not None else "",
-        )
-    if general is not None and not heard.general_named:
-        # ordinary English that names nothing of the task and reads as nothing — people talking
-        # to each other, a radio: pocketsphinx's task words were forced on it, so none is proposed
-        return dataclasses.replace(
-            heard, text=heard.general, grammar=heard.text, confidence=0.0, agreement=0.0
         )
     return grammar
 
@@ -374,7 +366,6 @@ class Recognizer:
             len(pcm) / RATE,
             alternatives=alternatives,
             general=general,
-            general_named=self.names.named(general),
         )
 
     def transcribe_wav(self, source: str | Path | bytes) -> Heard:

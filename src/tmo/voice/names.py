@@ -50,10 +50,9 @@ class TaskNames:
     ):
         self._pronounce = pronounce
         self.vocabulary = frozenset(vocabulary)
-        self.every = frozenset(" ".join(_words(name)) for name in names) - {""}
-        self.names: dict[str, tuple[str, ...]] = {}  # those long enough to be put back
-        for name in self.every:
-            words = name.split()
+        self.names: dict[str, tuple[str, ...]] = {}
+        for name in names:
+            words = _words(name)
             sounds = self._sounds(words)
             if sounds is not None and len(sounds) >= FEWEST_SOUNDS:
                 self.names[" ".join(words)] = sounds
@@ -66,11 +65,6 @@ class TaskNames:
                 return None
             out += sounds
         return tuple(out)
-
-    def named(self, text: str) -> bool:
-        """Whether `text` names anything of the task (True when the task's names are not known)."""
-        words = f" {' '.join(_words(text))} "
-        return not self.every or any(f" {name} " in words for name in self.every)
 
     def restore(self, text: str) -> str:
         """`text` with the task's names put back where it heard other words."""
