@@ -19,6 +19,8 @@ from functools import cache
 
 from rapidfuzz.distance import Levenshtein
 
+from tmo.voice.listen import spoken_words
+
 MAX_DISTANCE = 0.34  # the share of sounds that may differ (chosen on probe3 with the tuning voices)
 MARGIN = 0.05  # how much nearer the nearest name must be than the next one
 LONGEST_RUN = 3
@@ -52,7 +54,7 @@ class TaskNames:
         self.vocabulary = frozenset(vocabulary)
         self.names: dict[str, tuple[str, ...]] = {}
         for name in names:
-            words = _words(name)
+            words = spoken_words(name)
             sounds = self._sounds(words)
             if sounds is not None and len(sounds) >= FEWEST_SOUNDS:
                 self.names[" ".join(words)] = sounds
@@ -74,7 +76,7 @@ class TaskNames:
             if k % 2:
                 out += piece
             elif piece.strip():
-                out += (" " if out else "") + " ".join(self._restored(_words(piece)))
+                out += (" " if out else "") + " ".join(self._restored(spoken_words(piece)))
         return out.strip()
 
     def _restored(self, words: list[str]) -> list[str]:
@@ -115,7 +117,3 @@ class TaskNames:
             if best is None or near[0][0] < best[0]:
                 best = (near[0][0], near[0][1], length)
         return (best[1], best[2]) if best is not None else None
-
-
-def _words(text: str) -> list[str]:
-    return re.sub(r"[^a-z' ]", " ", text.lower()).split()
