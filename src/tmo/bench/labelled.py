@@ -44,7 +44,7 @@ from tmo.language.meanings import (
     Removal,
 )
 
-SPLITS = ("dev", "probe", "probe2", "probe3", "probe4", "probe5", "probe6", "probe7", "heldout")
+SPLITS = ("dev", "probe", "probe2", "probe3", "probe4", "probe5", "probe6", "probe7", "probe8", "heldout")
 TASKS = ("kitchen", "taxi", "mountaincar")
 EXPECT_FIELDS = {
     "apply": ("rules",),
