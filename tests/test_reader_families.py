@@ -1169,6 +1169,27 @@ PLAN_IN_A_WORD = [
     ("taxi", "next", command("step")),
 ]  # fmt: skip
 
+# a comment whose subject is someone or something the task does not name ("my dentist", "the
+# road", "the battery") and a finite verb of its own, after a directive that reads whole, with or
+# without a comma: it says how the world is and is set aside — where no word of it is a word of the
+# task's names (the car, the passenger, the wall …), no name, state or rule word. One that has a
+# word of the task, a condition or a rule word of its own stays asked
+NOUN_SUBJECT_COMMENTS = [
+    ("taxi", "don't go east the road is flooded", apply("prohibit: east(a)")),
+    ("taxi", "stay out of the left column, the roads are a mess", apply("prohibit: enters_left_column(s, a)")),
+    ("kitchen", "nothing from the top shelf my knee is sore", apply("prohibit: from_top_shelf(a)")),
+    ("kitchen", "no sugar please, my dentist is very strict", apply("prohibit: sweet(a)")),
+    ("mountaincar", "don't coast in the valley, the battery is low", apply("prohibit: in_valley(s) → coast(a)")),
+    ("mountaincar", "never push near the flag the judges are watching", apply("prohibit: near_goal(s) → pushing(a)")),
+    ("kitchen", "leave out the eggs, the neighbours have chickens", apply("prohibit: uses_egg(a)")),
+    ("taxi", "no going north the bridge has collapsed", apply("prohibit: north(a)")),
+    ("taxi", "don't go north, the passenger is asleep", ask()),  # a word of the task: may be when
+    ("mountaincar", "don't push left the engine is weak", ask()),  # a word of the task
+    ("taxi", "avoid the top row the road is shut when it rains", ask()),  # a condition of its own
+    ("kitchen", "no milk the fridge is empty unless you find some", ask()),  # a rule word of its own
+    ("mountaincar", "don't coast the valy is deep", ask()),  # a word of the task, misspelt
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -1249,6 +1270,7 @@ BATTERIES = (
     + SAID_AGAIN_WHOLE
     + ALLOWED_AGAIN_THERE
     + PLAN_IN_A_WORD
+    + NOUN_SUBJECT_COMMENTS
 )
 
 

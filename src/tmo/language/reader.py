@@ -204,6 +204,14 @@ class Reader:
         self.cmd_heads = frozenset(p.split()[0] for p in lexicon.verbs_phrases())
         # who an action is done to or with, between its verb and the rest ("push the car left")
         self.objects = wc.OBJECTS | {" ".join(a.lower().split()) for a in lexicon.agent}
+        # the words of the task's names that are no closed-class word ("wall", "passenger", "car"):
+        # a clause with none of them cannot name anything of the task
+        closed = {
+            p for p, (classes, _, droppable) in self.table.items() if classes - {"NAME", "STATE"} or droppable
+        }
+        self.task_words = frozenset(
+            w for p in (*lexicon.words(), *lexicon.agent) for w in p.lower().split() if w not in closed
+        )
         self._parsed: dict = {}
 
     # -- building ---------------------------------------------------------------------------------
@@ -989,12 +997,12 @@ class Reader:
         acts = {
             span[0]
             for piece, span in zip(pieces, spans, strict=True)
-            if not _instructs(piece) and span[0] not in explained and self._acts_alone(piece, context)
+            if not self._instructs(piece) and span[0] not in explained and self._acts_alone(piece, context)
         }
         comments = [
             span
             for piece, span in zip(pieces, spans, strict=True)
-            if (not _instructs(piece) or span[0] in explained) and span[0] not in acts
+            if (not self._instructs(piece) or span[0] in explained) and span[0] not in acts
         ]
         if comments and len(comments) < len(pieces):
             drop = set()
@@ -1072,7 +1080,8 @@ class Reader:
         unread = [
             u
             for u, piece in unread
-            if (_instructs(piece) or self._acts_alone(piece, context)) and not piece[0].classes & {"REASON"}
+            if (self._instructs(piece) or self._acts_alone(piece, context))
+            and not piece[0].classes & {"REASON"}
         ]
         if not unread:  # the rest is comment ("I'm in a hurry"): no name, no rule word
             doubts = _doubts_in(doubts, [t for piece in read for t in piece])
@@ -1097,12 +1106,57 @@ class Reader:
                 continue
             # never "that", "which": they may open a clause that narrows the name before them
             subject = token.text in _PERSONAL or token.classes == {"I"}
-            if not subject or not verb.classes & _FINITE or verb.text in _MAY_OR_MUST:
+            if not subject:  # "no going west the bridge is closed": a noun the task does not know
+                verb = self._noun_subject(tokens[k:])
+                subject = verb is not None
+                verb = verb or token
+            if (
+                not subject
+                or not (verb.classes & _FINITE or verb.text in _AUXILIARIES)
+                or verb.text in _MAY_OR_MUST
+            ):
                 continue  # "it might help", "it should coast": unsure, or said of what to do
             meanings = self._parse(tokens[:k], context)
             if meanings is not None and isinstance(self._settle("", meanings, []), NewOverlays):
                 return [*tokens[:k], _COMMA, *tokens[k:]]
         return None
+
+    def _noun_subject(self, piece: Sequence[Tagged]) -> Tagged | None:
+        """The finite verb after a subject of one to three words the task does not know ("the
+        bridge is closed", "my blood pressure's up"), where the clause names nothing of the task:
+        no name, and no word of its names ("the car", "the passenger", "the wall" may be when)."""
+        j = next(
+            (j for j, t in enumerate(piece) if t.classes != {"UNKNOWN"} or t.text in _AUXILIARIES), len(piece)
+        )
+        if (
+            not 1 <= j <= 3
+            or j == len(piece)
+            or not (piece[j].classes & _FINITE or piece[j].text in _AUXILIARIES)
+        ):
+            return None
+        if any(t.concepts or self.task_words & set(t.text.split()) for t in piece):
+            return None
+        if any(  # "the pasenger is in": a word of the task's names misspelt (its first letter kept)
+            "UNKNOWN" in t.classes
+            and any(w[0] == t.text[0] and fuzz.ratio(w, t.text) >= 75 for w in self.task_words)
+            for t in piece
+        ):
+            return None
+        return piece[j]
+
+    def _instructs(self, piece: Sequence[Tagged]) -> bool:
+        """`_instructs`, where a clause whose subject is a noun the task does not know, said of
+        the world with a finite verb and naming nothing of the task ("…, my blood pressure's up",
+        "…, my dentist is very strict"), is a comment: an intensifier in it is no hedge."""
+        verb = self._noun_subject(piece)
+        if (
+            verb is not None
+            and (verb.classes & {"BE", "CAN"} or verb.text in _AUXILIARIES)
+            and verb.text not in _MAY_OR_MUST
+            and not any(t.classes & (_STATEMENT_BARS | _INSTRUCTING - {"NEG", "SOFT"}) for t in piece)
+        ):
+            return False
+        return _instructs(piece)
 
     def _acts_alone(self, piece: list[Tagged], context: Context) -> bool:
         """Whether a clause read alone asks a question, gives a command or a step, or takes a rule
@@ -2377,6 +2431,8 @@ _SPEAKER = frozenset({"i", "we", "us", "myself", "ourselves", "i myself", "i wil
 # the verb of a clause of its own said right after its subject ("it'll just bounce off", "my son's got …")
 _FINITE = frozenset({"BE", "CAN", "DISLIKE", "WANT", "MOVE", "ACTIVE"})
 _PERSONAL = frozenset({"it", "they", "she", "he", "i", "we"})
+# a finite verb a task knows no class of ("the bridge has collapsed", "the road was shut")
+_AUXILIARIES = frozenset({"has", "had", "was", "were", "does", "did"})
 _MAY_OR_MUST = frozenset({"can", "could", "may", "might", "must", "should", "shall"})
 _STATEMENT_BARS = (_MODIFYING - {"ALWAYS"}) | frozenset(
     {"STATE", "FINE", "MIND_NOT", "WANT", "WISH", "GOOD", "YOU", "LET_ME", "TELL_ME", "KEEP_OUT", "INSTEAD"}
