@@ -53,6 +53,7 @@ def test_words_the_task_knows_closed_class_words_and_ties_are_left_as_heard(pron
     assert names.restore("do the serial") == "do the cereal"  # "the" stays beside the name
     assert names.restore("no milk in the notes") == "no milk in the notes"  # "nuts" or "oats": asked
     assert names.restore("Skip it. Now!") == "skip it. now!"  # punctuation kept, runs end there
+    assert names.restore("Please do 20 steps.") == "please do 20 steps."  # a count in digits is kept
     assert names.restore("") == ""
 
 

@@ -8,7 +8,7 @@ third of its sounds differ) and no other name is about as near (a tie, "notes" b
 and "oats", is left as heard, and the reader asks about it). Only words the task does not know
 are replaced: a run of words all in the task's vocabulary stays ("first" is never "fast"), and
 a run with a word of the reader's closed classes in it never changes ("no milk" keeps its "no";
-"the" is never eaten into "cereal"). Punctuation ends a run.
+"the" is never eaten into "cereal"). Punctuation ends a run; numbers written as digits stay.
 """
 
 from __future__ import annotations
@@ -39,6 +39,12 @@ def closed_class_words() -> frozenset[str]:
     for phrase in (*word_classes.IGNORED, *word_classes.FILLERS):
         words |= set(str(phrase).lower().split())
     return frozenset(words)
+
+
+def _words(piece: str) -> list[str]:
+    """The words of a piece of what was heard, its numbers kept: the general recognizer writes
+    "do 20 steps", and the count is the point of it."""
+    return re.sub(r"[^a-z0-9' ]", " ", piece.lower()).split()
 
 
 class TaskNames:
@@ -76,7 +82,7 @@ class TaskNames:
             if k % 2:
                 out += piece
             elif piece.strip():
-                out += (" " if out else "") + " ".join(self._restored(spoken_words(piece)))
+                out += (" " if out else "") + " ".join(self._restored(_words(piece)))
         return out.strip()
 
     def _restored(self, words: list[str]) -> list[str]:
