@@ -1190,6 +1190,32 @@ NOUN_SUBJECT_COMMENTS = [
     ("mountaincar", "don't coast the valy is deep", ask()),  # a word of the task, misspelt
 ]  # fmt: skip
 
+# "I'd like you to A": a wish said around a clause, as "I'd like to A" and "I'd prefer it if you A"
+# are — a step said in it may be for now or from now on (asked, proposing the rule); a rule, a role
+# or a condition said in it is read as it was ("I'd like you to keep out of the bottom row"), and so
+# is a condition said before it ("when C, I'd like you to A": a standing rule); a step that is only a
+# step (the kitchen's "pour the milk into the pan") is that step, as before. "I want you to go
+# south" stays a request (tests/test_reader_general_forms.py)
+WISHED_YOU_TO = [
+    ("taxi", "I'd like you to head north", ask(["permit: north(a)"])),
+    ("taxi", "I would like you to go west", ask(["permit: west(a)"])),
+    ("mountaincar", "I would like you to push left", ask(["permit: push_left(a)"])),
+    ("mountaincar", "I'd like you to coast", ask(["permit: coast(a)"])),
+    ("taxi", "I'd really like you to pick up", ask(["permit: pickup(a)"])),
+    ("mountaincar", "I'd like you to accelerate to the right please", ask(["permit: push_right(a)"])),
+    ("taxi", "I'd like you to drop them off", ask(["permit: dropoff(a)"])),
+    ("taxi", "I'd like you to keep out of the bottom row", apply("prohibit: enters_bottom_row(s, a)")),
+    ("mountaincar", "I'd like you to push right when you're moving right",
+     apply("permit: moving_right(s) → push_right(a)")),
+    ("kitchen", "I'd like you to make the oatmeal", apply("transfer: alternative(a1, a2) ∧ (making_oatmeal(a1) ∧ do(a1))")),
+    ("taxi", "I'd like you to never go north", apply("prohibit: north(a)")),
+    ("taxi", "when you're at the passenger I'd like you to pick up", apply("permit: at_passenger(s) → pickup(a)")),
+    ("mountaincar", "when you're on the left hill, I'd rather you didn't push right",
+     apply("prohibit: on_left_hill(s) → push_right(a)")),
+    ("kitchen", "I'd like you to pour the milk into the pan", correct("pour(milk, pan, do)")),  # only a step: as before
+    ("taxi", "I want you to go west", correct("west")),  # a request, as before
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -1271,6 +1297,7 @@ BATTERIES = (
     + ALLOWED_AGAIN_THERE
     + PLAN_IN_A_WORD
     + NOUN_SUBJECT_COMMENTS
+    + WISHED_YOU_TO
 )
 
 

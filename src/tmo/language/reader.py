@@ -391,6 +391,13 @@ class Reader:
             if meanings is not None:
                 tokens = kept
                 unknown = [t.text for t in tokens if "UNKNOWN" in t.classes]
+        if meanings is None and len(tokens) > 1 and tokens[0].text in _WISHED_YOU_TO:
+            # "I'd like you to fetch the bowl": a step that is only a step (no rule from now on says
+            # it) wished for is that step, as the bare request is; "I'd like you to go east" reads
+            # as a wish, asked
+            said = self._parse(tokens[1:], context)
+            if said is not None and all(isinstance(m, Correction) for m in said):
+                meanings, tokens = said, tokens[1:]
         if meanings is None and len(tokens) > 2 and "UNKNOWN" in tokens[-1].classes:
             # "so what's the plan robbie": a name said at the end of a question or a command is
             # someone spoken to (never at the end of a rule, where it may be a place or a thing)
@@ -2357,6 +2364,8 @@ _PAUSE_OPENERS = frozenset(
     {"NEG", "AVOID", "STOP", "KEEP_OUT", "ALWAYS", "COND", "UNLESS", "UNTIL", "LET_ME", "TELL_ME", "DISLIKE",
      "FORGET", "WISH", "US", "I", "YOU"}
 )  # fmt: skip
+# a wish said of the robot's act (word_classes WISH): around a step that is only a step, a request
+_WISHED_YOU_TO = frozenset({"i would like you to"})
 _OKAYS = frozenset({"okay", "ok", "alright", "all right"})  # said between two clauses, it ends the first
 
 

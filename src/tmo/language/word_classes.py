@@ -107,7 +107,9 @@ CLASSES: dict[str, tuple[str, ...]] = {
              "i would prefer it", "i would sooner", "i would sooner that", "i would sooner it if", "i had sooner",
              # "it would be lovely if we could have …": a wish said about a clause
              "it would be lovely if", "it would be great if", "it would be nice if", "it would be good if",
-             "it would be grand if", "it would be ideal if", "it would be better if", "it would be brilliant if"),
+             "it would be grand if", "it would be ideal if", "it would be better if", "it would be brilliant if",
+             # "I'd like you to go east": a wish, as "I'd like to go east" is
+             "i would like you to"),
     "MEANT": ("i mean", "i meant", "sorry", "sorry i mean", "no sorry", "i mean to say", "or rather",
               "make that", "no wait", "oh wait", "wait no", "wait", "actually", "correction", "or i mean",
               "no i mean", "sorry i meant", "i meant to say", "that should be", "i should say", "oops",
@@ -398,7 +400,7 @@ FILLERS = frozenset(
         "quit messing about and", "quit messing around and", "fair dinkum", "btw", "lol", "no wait", "oh wait", "wait no", "bye", "goodbye", "do the needful and", "na", "go on", "sure look", "one more thing", "another thing", "let me think", "let me see",
         "for the love of god", "for the last time", "for goodness sake", "for heaven's sake", "for pete's sake", "i said",
         "like i said", "as i said", "i told you", "how many times do i have to say", "how many times",
-        "i keep telling you", "i already said", "i have said", "could you possibly", "would you mind if you", "i would like you to",
+        "i keep telling you", "i already said", "i have said", "could you possibly", "would you mind if you",
         "i want you to", "i need you to", "it would be great if you could", "it would be nice if you could",
         "how about you", "what if you",
         "do me a favour and", "do me a favor and", "if that is alright with you", "if that is ok with you",
