@@ -1216,6 +1216,19 @@ WISHED_YOU_TO = [
     ("taxi", "I want you to go west", correct("west")),  # a request, as before
 ]  # fmt: skip
 
+# a thing said first and left out after it, with the dish it is not wanted in: "milk I don't want
+# in my oatmeal", "sugar, I don't want it in anything" — the dish says only where (as in "no X in my
+# D"); it is never a second thing left out, nor the thing first a thing wanted
+FRONTED_WITH_A_PLACE = [
+    ("kitchen", "Salt I don't want in my porridge.", apply("prohibit: uses_salt(a)")),
+    ("kitchen", "bananas we don't want in the cereal", apply("prohibit: uses_banana(a)")),
+    ("kitchen", "sugar, I don't want it in anything", apply("prohibit: sweet(a)")),
+    ("kitchen", "the peanut butter I do not want in my oatmeal please", apply("prohibit: uses_peanutbutter(a)")),
+    ("kitchen", "chocolate chips, I don't want them in the cereal", apply("prohibit: uses_chocolatechips(a)")),
+    ("kitchen", "blueberries I really don't want in my oats", apply("prohibit: uses_blueberry(a)")),
+    ("kitchen", "milk I don't want", apply("prohibit: uses_milk(a)")),  # read as before
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -1298,6 +1311,7 @@ BATTERIES = (
     + PLAN_IN_A_WORD
     + NOUN_SUBJECT_COMMENTS
     + WISHED_YOU_TO
+    + FRONTED_WITH_A_PLACE
 )
 
 

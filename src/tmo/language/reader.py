@@ -446,7 +446,9 @@ class Reader:
         )
         # hesitations go first, so that "push um right" is "push right"; the pause stays marked
         words, paused = [], set()
-        said = _negative_concord(self._terse_notes(list(normalized.words)), self._name_at)
+        said = self._fronted_object(
+            _negative_concord(self._terse_notes(list(normalized.words)), self._name_at)
+        )
         for word in _particles_joined(said, self.table, self.objects, self.base_forms):
             if word in wc.HESITATIONS:
                 paused.add(len(words))
@@ -577,6 +579,29 @@ class Reader:
         ):
             out = out[2:]  # "Right, listen, …": a filler set off at the start, though the task names its word
         return out, normalized.corrections
+
+    def _fronted_object(self, words: list[str]) -> list[str]:
+        """ "X I don't want in my D", "X, I don't want them on the D": a thing said first, then left
+        out with where it is not wanted, is said in its place ("I don't want X in my D"). Only where
+        the words said first are one name of a thing of the task, and "in", "on" or "with" says the
+        place (without it, "X, I don't want the D" is two things)."""
+        k = next((k for k, w in enumerate(words) if w in ("i", "we")), None)
+        if not k or len(words) < k + 5:
+            return words
+        topic = words[: k - 1] if words[k - 1] == "," else words[:k]
+        rest = [w for w in words[k + 1 :] if w not in self.loose and w not in _INTENSIFIERS]
+        if rest[:3] != ["do", "not", "want"]:
+            return words
+        after = rest[3:]
+        if after[:1] in (["it"], ["them"]):
+            after = after[1:]
+        named = topic[1:] if topic[:1] == ["the"] else topic
+        entry = self.table.get(" ".join(named))
+        if not after or after[0] not in ("in", "on", "with") or not entry or not entry[1]:
+            return words
+        if not any(c.kind == "thing" for c in entry[1]):
+            return words
+        return [words[k], "do", "not", "want", *topic, *after]
 
     def _aspects_dropped(self, words: list[str]) -> list[str]:
         """ "don't start using the oven", "don't go turning the engine on", "don't faff about going
@@ -2366,6 +2391,7 @@ _PAUSE_OPENERS = frozenset(
 )  # fmt: skip
 # a wish said of the robot's act (word_classes WISH): around a step that is only a step, a request
 _WISHED_YOU_TO = frozenset({"i would like you to"})
+_INTENSIFIERS = frozenset({"really", "just", "definitely", "absolutely", "honestly", "truly", "certainly"})
 _OKAYS = frozenset({"okay", "ok", "alright", "all right"})  # said between two clauses, it ends the first
 
 
