@@ -1229,6 +1229,19 @@ FRONTED_WITH_A_PLACE = [
     ("kitchen", "milk I don't want", apply("prohibit: uses_milk(a)")),  # read as before
 ]  # fmt: skip
 
+# praise said with "one" ("nice one", "good one, mate", "lovely one") is a filler, never one step:
+# said alone it asks for nothing; before a directive, the directive is what was said
+PRAISE_WITH_ONE = [
+    ("taxi", "nice one", unknown()),
+    ("mountaincar", "good one, mate", unknown()),
+    ("kitchen", "great one, cheers", unknown()),
+    ("taxi", "brilliant one", unknown()),
+    ("taxi", "nice one driver, now go north", correct("north")),
+    ("taxi", "lovely one, stay out of the top row", apply("prohibit: enters_top_row(s, a)")),
+    ("mountaincar", "good one, push right when you're moving right", apply("permit: moving_right(s) → push_right(a)")),
+    ("taxi", "one more", command("step")),  # read as before
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -1312,6 +1325,7 @@ BATTERIES = (
     + NOUN_SUBJECT_COMMENTS
     + WISHED_YOU_TO
     + FRONTED_WITH_A_PLACE
+    + PRAISE_WITH_ONE
 )
 
 

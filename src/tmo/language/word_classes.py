@@ -379,6 +379,8 @@ FILLERS = frozenset(
         "uhh", "er", "erm", "hmm", "mm", "ah", "oh", "well", "right", "alright", "alrighty", "like",
         "you know", "i mean", "i guess", "i think", "i suppose", "basically", "honestly", "literally",
         "anyway", "anyways", "thanks", "thank you", "cheers", "ta", "mate", "buddy", "pal", "love",
+        # praise said with "one": never one step
+        "nice one", "good one", "great one", "lovely one", "brilliant one", "top one", "sound one",
         "dear", "sweetie", "friend", "dude", "man", "lad", "chief", "boss", "sir", "madam", "robot",
         "pls", "plz", "please", "thx", "ty", "yeah", "yep", "yup", "yes", "sure", "great", "good",
         "nice", "cool", "lovely", "brilliant", "perfect", "awesome", "grand", "wee", "bloody", "gross",
