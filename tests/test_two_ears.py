@@ -3,6 +3,7 @@ task's names put back (tmo.voice.names), and pocketsphinx with the task's gramma
 read the same way are trusted; words they read differently are asked back; where the general
 one's words read as nothing, pocketsphinx's are taken as before."""
 
+import dataclasses
 from importlib.util import find_spec
 
 import numpy as np
@@ -67,6 +68,30 @@ def test_words_both_ears_read_the_same_way_are_trusted_and_the_grammars_words_re
     assert taken.confidence >= listen.CONFIRMED > confirm.MIN_CONFIDENCE
     assert taken.record()["grammar"] == "no north" and taken.opposite == ""
     assert confirm.as_heard(NORTH, taken.text, taken.confidence, taken.opposite) is NORTH
+
+
+def test_the_same_reading_from_other_words_is_only_as_sure_as_pocketsphinx():
+    """ "dont go rigth": one ear heard "don't go, miggs", the other "don't going that"; both read
+    as "don't go" once the word that mattered was lost. Agreeing on what is left is not agreeing
+    on what was said: asked back, never applied on the strength of the agreement."""
+    STAY = NewOverlays((("prohibit", "north(a)"), ("prohibit", "south(a)")), "I do not move.")
+    readings = {"don't going that": STAY, "don't go miggs": STAY, "don't go, miggs": STAY}
+    heard = listen.Heard(
+        "don't going that",
+        0.05,
+        1.0,
+        alternatives=("don't going that", "don't go miggs"),
+        general="don't go, miggs",
+    )
+    taken = listen.agreed(heard, fake(readings))
+    assert listen.shared(heard.text, heard.general) < listen.SAME_WORDS
+    assert taken.confidence < confirm.MIN_CONFIDENCE
+    assert isinstance(confirm.as_heard(STAY, taken.text, taken.confidence, taken.opposite), Proposal)
+    # the same words, a word lost or changed: trusted as before
+    near = dataclasses.replace(
+        heard, text="don't go that", alternatives=("don't go that",), general="don't go miggs"
+    )
+    assert listen.agreed(near, fake({**readings, "don't go that": STAY})).confidence >= listen.CONFIRMED
 
 
 def test_words_the_ears_read_differently_are_asked_back_proposing_the_surer_ears():

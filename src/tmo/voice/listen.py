@@ -34,6 +34,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+from rapidfuzz.distance import Indel
 
 from tmo.errors import TmoError
 from tmo.language.meanings import meant
@@ -63,6 +64,11 @@ CONFIRMED = 0.9
 # How sure pocketsphinx's words are when it was sure of them (at least the session's bar) but the
 # general recognizer's words read as something else: below the bar, so they are asked back.
 DISPUTED = 0.25
+# The share of pocketsphinx's words the general recognizer heard too (in order) for a reading both
+# read the same to be trusted: two ears that read "don't go" into "don't go, miggs" and "don't
+# going that" (for "dont go rigth") agree on what is left when the word that mattered is lost,
+# not on what was said. Below it, the words are as sure as pocketsphinx is of its own.
+SAME_WORDS = 0.5  # chosen on probe3 and probe5 (left out of the model), the tuning voices, clean
 
 
 class ListenError(TmoError, ValueError):
@@ -156,7 +162,9 @@ def agreed(heard: Heard, read: Callable[[str], Any]) -> Heard:
         wordings = (heard.text, *heard.alternatives)
         share = sum(reading_key(reading(text)) == mine for text in wordings) / len(wordings)
         if reading_key(reading(heard.text)) == mine:
-            confidence = max(grammar.confidence, CONFIRMED)
+            # the same reading from other words: the words both ears missed may be what it rests on
+            same_words = shared(heard.text, heard.general) >= SAME_WORDS
+            confidence = max(grammar.confidence, CONFIRMED) if same_words else grammar.confidence
         elif grammar.confidence >= MIN_CONFIDENCE:  # pocketsphinx is sure, and the other ear is not with it
             other_way = opposed(reading(heard.text), general) and not grammar.opposite
             return dataclasses.replace(
@@ -176,6 +184,14 @@ def agreed(heard: Heard, read: Callable[[str], Any]) -> Heard:
             opposite=meant(getattr(other, "reading", other)) if other is not None else "",
         )
     return grammar
+
+
+def shared(words: str, other: str) -> float:
+    """The share of `words` that `other` has too, in the same order (their longest common run)."""
+    mine, theirs = spoken_words(words), spoken_words(other)
+    if not mine:
+        return 1.0
+    return (len(mine) + len(theirs) - Indel.distance(mine, theirs)) / 2 / len(mine)
 
 
 def _agreed_grammar(heard: Heard, reading: Callable[[str], Any]) -> Heard:
