@@ -159,7 +159,10 @@ def agreed(heard: Heard, read: Callable[[str], Any]) -> Heard:
     general = reading(heard.general) if heard.general else None
     if general is not None and getattr(general, "kind", "") != "not_understood":
         mine = reading_key(general)
-        wordings = (heard.text, *heard.alternatives)
+        # the n-best usually starts with the likeliest words: counted once
+        wordings = (
+            heard.alternatives if heard.text in heard.alternatives else (heard.text, *heard.alternatives)
+        )
         share = sum(reading_key(reading(text)) == mine for text in wordings) / len(wordings)
         if reading_key(reading(heard.text)) == mine:
             # the same reading from other words: the words both ears missed may be what it rests on
