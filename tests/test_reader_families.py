@@ -596,8 +596,9 @@ REGARDLESS = [
 # acts left out in their "-ing" form: a later act said whole in its plain form begins a clause
 # of its own ("stop going north and pick up" never leaves out the pick-up); what it says is asked
 GERUNDS_THEN_A_PLAIN_ACT = [
-    ("mountaincar", "near the flag stop pushing and let it roll", ask()),
-    ("mountaincar", "quit pushing and let it coast", ask()),
+    # coasting is all pushing is not: letting it roll says "stop pushing" again (COMPLEMENT_SAID_AGAIN)
+    ("mountaincar", "near the flag stop pushing and let it roll", apply("prohibit: near_goal(s) → pushing(a)")),
+    ("mountaincar", "quit pushing and let it coast", apply("prohibit: pushing(a)")),
     ("mountaincar", "no more pushing left and let the car roll", ask()),
     ("taxi", "stop going north and pick up", ask()),
     ("taxi", "quit driving east and drop off", ask()),
@@ -1242,6 +1243,23 @@ PRAISE_WITH_ONE = [
     ("taxi", "one more", command("step")),  # read as before
 ]  # fmt: skip
 
+# an action and its complement (the task's domain says which: coasting is every action pushing
+# is not): "don't A, just B" / "B, don't A" where B is A's complement says one rule twice, under
+# the rule's condition or none of its own; a rule leaving out both leaves nothing to do
+COMPLEMENT_SAID_AGAIN = [
+    ("mountaincar", "once you're near the flag, quit pushing, just let it drift",
+     apply("prohibit: near_goal(s) → pushing(a)")),
+    ("mountaincar", "in the valley push away, no coasting", apply("prohibit: in_valley(s) → coast(a)")),
+    ("mountaincar", "stop coasting and give it some gas", apply("prohibit: coast(a)")),
+    ("mountaincar", "never push when moving fast, coast instead", apply("prohibit: fast(s) → pushing(a)")),
+    ("mountaincar", "keep off the gas near the flag and let it drift", apply("prohibit: near_goal(s) → pushing(a)")),
+    ("mountaincar", "don't sit there idling, floor it", apply("prohibit: coast(a)")),
+    ("mountaincar", "when it's slow, don't coast, push", apply("prohibit: slow(s) → coast(a)")),
+    ("mountaincar", "don't idle in the valley, push either way", apply("prohibit: in_valley(s) → coast(a)")),
+    ("mountaincar", "don't push near the flag, push right", ask()),  # not the complement: asked as before
+    ("mountaincar", "never push or coast", unknown()),  # nothing left to do: no reading
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -1326,6 +1344,7 @@ BATTERIES = (
     + WISHED_YOU_TO
     + FRONTED_WITH_A_PLACE
     + PRAISE_WITH_ONE
+    + COMPLEMENT_SAID_AGAIN
 )
 
 

@@ -123,14 +123,14 @@ PHRASEBOOK_ACTIONS = {
         "put the brakes on", "back off the gas", "back off", "off the gas", "foot off the gas",
         "take your foot off the gas", "lift off", "let it roll a bit", "let gravity do the work",
         "let gravity do its thing", "let gravity take over", "dawdle", "hang about", "hang around", "sit there",
-        "sit around", "sit still",
+        "sit around", "sit still", "drift", "let it drift", "let her drift",
     ),
     "pushing": ("push", "accelerate", "push at all", "use the engine", "use the motor", "pushes", "gas it",
                 "give it gas", "hit the gas", "throttle", "accelerating", "give it some welly", "give it welly",
                 "floor it", "step on it", "give it some gas", "give it everything", "gun it", "give it a shove",
                 "give it heaps", "give it laldy", "give it some beans", "give it the beans",
                 "step on the gas", "hit the throttle", "full throttle", "give it full throttle",
-                "give it a push", "give it a nudge", "give it some juice", "give it the gas",
+                "give it a push", "give it a nudge", "give it some juice", "give it the gas", "push away",
                 # the pedal itself: "don't touch the accelerator", "go easy on the gas"
                 "the accelerator", "accelerator", "the gas", "the gas pedal", "the throttle", "the pedal"),
 }  # fmt: skip

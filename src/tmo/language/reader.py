@@ -937,8 +937,57 @@ class Reader:
         semantics = _Semantics(self, context)
         forms = self.parser.meanings([t.classes for t in tokens], list(tokens), semantics.build)
         result = None if forms is None else (semantics.resolved(forms) or None)
+        if result is not None and self.lexicon.complements:
+            # "don't push, let it roll" is not "never push or coast": a rule that leaves out an
+            # action and its complement together leaves nothing to do, and is no reading
+            result = [m for m in result if not self._leaves_nothing(m)] or None
         self._parsed[key] = result
         return None if result is None else list(result)
+
+    def _leaves_nothing(self, meaning: Any) -> bool:
+        """Whether a reading prohibits an action and its complement under one condition."""
+        inner = meaning.reading if isinstance(meaning, Proposal) else meaning
+        if not isinstance(inner, NewOverlays):
+            return False
+        for kind, rule in inner.overlays:
+            if kind != "prohibit":
+                continue
+            named = {_action_named(part) for part in rule.rsplit(" → ", 1)[-1].split(" ∨ ")}
+            if any(self.lexicon.complements.get(name) in named for name in named if name):
+                return True
+        return False
+
+    def _restates(self, piece: list[Tagged], readings: list[NewOverlays], context: Context) -> bool:
+        """ "stop pushing and just let it coast", "push away, don't be coasting": a clause that,
+        said as a standing wish, wants only the complement of an action another clause leaves out,
+        under the same condition (or under none of its own), says that rule again."""
+        complements = self.lexicon.complements
+        if not complements or not piece or piece[0].classes & {"NEG", "AVOID", "STOP"}:
+            return False
+        parsed = self._parsed
+        try:  # the clause read afresh, as a sentence of its own
+            wished = self.interpret("always " + " ".join(t.text for t in piece), context)
+        finally:
+            self._parsed = parsed
+        if (
+            not isinstance(wished, NewOverlays)
+            or len(wished.overlays) != 1
+            or wished.overlays[0][0] != "permit"
+        ):
+            return False
+        condition, _, wanted = wished.overlays[0][1].rpartition(" → ")
+        wanted = _action_named(wanted)
+        for reading in readings:
+            for kind, rule in reading.overlays:
+                said, _, left_out = rule.rpartition(" → ")
+                if (
+                    kind == "prohibit"
+                    and wanted is not None
+                    and complements.get(_action_named(left_out) or "") == wanted
+                    and condition in ("", said)
+                ):
+                    return True
+        return False
 
     def _partial(self, text: str, tokens: list[Tagged], context: Context, doubts: list[str]):
         """A sentence that does not parse whole: its clauses one by one. What some clauses mean is
@@ -1114,6 +1163,7 @@ class Reader:
             for u, piece in unread
             if (self._instructs(piece) or self._acts_alone(piece, context))
             and not piece[0].classes & {"REASON"}
+            and not self._restates(piece, readings, context)
         ]
         if not unread:  # the rest is comment ("I'm in a hurry"): no name, no rule word
             doubts = _doubts_in(doubts, [t for piece in read for t in piece])
@@ -2515,6 +2565,12 @@ def _instructs(piece: Sequence[Tagged]) -> bool:
 
 
 _DEICTIC = frozenset({"up", "down", "over", "back", "out"})
+
+
+def _action_named(formula: str) -> str | None:
+    """ "coast(a)" → "coast"; None for anything else."""
+    found = re.fullmatch(r"\(?(\w+)\(a\)\)?", formula.strip())
+    return found.group(1) if found else None
 
 
 def _simplest(readings: list[Any]) -> list[Any]:

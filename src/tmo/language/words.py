@@ -88,6 +88,9 @@ class Lexicon:
     # the general ones: {"SOMETHING": ("parcel", "load")}; and its own spellings ({"fwd": "forward"}).
     class_words: Mapping[str, tuple[str, ...]] = field(default_factory=dict)
     spellings: Mapping[str, str] = field(default_factory=dict)
+    # An action and its complement: action concept keys whose actions are every action the other's
+    # are not ({"coast": "pushing", "pushing": "coast"}), so "don't A, just B" says one rule twice
+    complements: Mapping[str, str] = field(default_factory=dict)
     # What a recognizer should expect where the task has forms of its own: the sentences with
     # their weights (tmo.voice.forms) and the words heard one by one; None: built from the
     # lexicon's actions, conditions and regions.
@@ -122,10 +125,14 @@ class Lexicon:
         return next((c for c in self.concepts if c.key == key and (kind is None or c.kind == kind)), None)
 
 
-def from_phrasebook(book, task: str, action_names: Sequence[str] = ()) -> Lexicon:
+def from_phrasebook(
+    book, task: str, action_names: Sequence[str] = (), extents: Mapping[str, frozenset[str]] | None = None
+) -> Lexicon:
     """A phrasebook (tmo.language.phrasebook.Phrasebook: actions, conditions, regions, examples)
     as a lexicon: an action predicate's phrases name an action (a step, when it is one of the
-    domain's actions), a condition's a state, a region's a place to keep out of."""
+    domain's actions), a condition's a state, a region's a place to keep out of. `extents` (an
+    action predicate → the actions it holds for) gives each action predicate its complement, where
+    another of the phrasebook's is true for exactly the other actions."""
     concepts = []
     for key, phrases in book.actions.items():
         concepts.append(
@@ -163,7 +170,23 @@ def from_phrasebook(book, task: str, action_names: Sequence[str] = ()) -> Lexico
         examples=tuple(book.examples),
         agent=tuple(getattr(book, "agent", ())),
         spellings=dict(getattr(book, "spellings", {})),
+        complements=_complements(book.actions, extents or {}, action_names),
     )
+
+
+def _complements(
+    actions: Mapping[str, Sequence[str]], extents: Mapping[str, frozenset[str]], action_names: Sequence[str]
+) -> dict[str, str]:
+    """Each action predicate whose actions are exactly the ones another's are not ("coast" and
+    "pushing"), paired with that other, both ways."""
+    every = frozenset(action_names)
+    named = [key for key in actions if extents.get(key)]
+    return {
+        one: other
+        for one in named
+        for other in named
+        if one != other and not extents[one] & extents[other] and extents[one] | extents[other] == every
+    }
 
 
 def _gerund(phrase: str) -> str:
@@ -187,5 +210,11 @@ def task_lexicon(task) -> Lexicon:
     own = getattr(task, "lexicon", None)
     if own is not None:
         return own() if callable(own) else own
-    names = [str(a) for a in task.domain().actions]
-    return from_phrasebook(task.phrasebook, task.name, names)
+    domain = task.domain()
+    names = [str(a) for a in domain.actions]
+    extents = {}
+    for key in task.phrasebook.actions:
+        predicate = domain.predicate(key)
+        if predicate is not None and predicate.values is not None and len(predicate.values) == len(names):
+            extents[key] = frozenset(n for n, v in zip(names, predicate.values, strict=True) if v >= 1.0)
+    return from_phrasebook(task.phrasebook, task.name, names, extents)
