@@ -1260,6 +1260,22 @@ COMPLEMENT_SAID_AGAIN = [
     ("mountaincar", "never push or coast", unknown()),  # nothing left to do: no reading
 ]  # fmt: skip
 
+# "that's pointless", "thats just silly", "sure that's how you rock it" after a directive that
+# reads whole (with or without a comma) judges or explains it: a comment, no rule; "that" before
+# anything else still narrows the name before it, and "that's where <the task's words>" is asked
+THAT_IS_A_COMMENT = [
+    ("taxi", "no going north in the top row thats pointless", apply("prohibit: in_top_row(s) → north(a)")),
+    ("taxi", "don't pick up when you're carrying someone that's just daft", apply("prohibit: carrying(s) → pickup(a)")),
+    ("taxi", "don't go west, that's where the roadworks are", apply("prohibit: west(a)")),
+    ("mountaincar", "keep away from the left wall thats a bit silly", apply("prohibit: enters_left_edge(s, a)")),
+    ("mountaincar", "push right when moving right, sure that's how you get up the hill",
+     apply("permit: moving_right(s) → push_right(a)")),
+    ("mountaincar", "never push left in the valley that is really dumb", apply("prohibit: in_valley(s) → push_left(a)")),
+    ("kitchen", "no sugar in the porridge thats mad", apply("prohibit: sweet(a)")),
+    ("kitchen", "no chocolate chips that is just bonkers", apply("prohibit: uses_chocolatechips(a)")),
+    ("taxi", "stay out of the top row, that's where the passenger is", ask()),  # of the task: asked as before
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -1345,6 +1361,7 @@ BATTERIES = (
     + FRONTED_WITH_A_PLACE
     + PRAISE_WITH_ONE
     + COMPLEMENT_SAID_AGAIN
+    + THAT_IS_A_COMMENT
 )
 
 

@@ -1164,6 +1164,7 @@ class Reader:
             if (self._instructs(piece) or self._acts_alone(piece, context))
             and not piece[0].classes & {"REASON"}
             and not self._restates(piece, readings, context)
+            and not _evaluates(piece)
         ]
         if not unread:  # the rest is comment ("I'm in a hurry"): no name, no rule word
             doubts = _doubts_in(doubts, [t for piece in read for t in piece])
@@ -1187,7 +1188,8 @@ class Reader:
             if tokens[k - 1].classes <= _SEPARATORS or token.classes & _CONDITIONING:
                 continue
             # never "that", "which": they may open a clause that narrows the name before them
-            subject = token.text in _PERSONAL or token.classes == {"I"}
+            # …but "that's pointless", "thats just silly" after a directive is a comment on it
+            subject = token.text in _PERSONAL or token.classes == {"I"} or _evaluates(tokens[k:])
             if not subject:  # "no going west the bridge is closed": a noun the task does not know
                 verb = self._noun_subject(tokens[k:])
                 subject = verb is not None
@@ -2565,6 +2567,43 @@ def _instructs(piece: Sequence[Tagged]) -> bool:
 
 
 _DEICTIC = frozenset({"up", "down", "over", "back", "out"})
+
+
+# words that judge what was just said, in "that's pointless", "that is just silly"
+_EVALUATIVE = frozenset(
+    {
+        "pointless", "silly", "stupid", "daft", "dumb", "useless", "ridiculous", "mad", "crazy", "nuts",
+        "mental", "bonkers", "madness", "nonsense", "rubbish", "wasteful", "unnecessary", "needless",
+        "annoying", "dangerous", "risky", "bad", "terrible", "awful", "dreadful", "pants",
+        "idiotic", "absurd", "insane", "wrong", "important", "key", "vital", "essential", "best",
+        "better", "smart", "sensible", "clever", "obvious", "good", "great", "perfect", "grand",
+    }
+)  # fmt: skip
+# what may stand between "that is" and the judgement: "that's just silly", "that's a bit daft"
+_HEDGED = frozenset({"just", "really", "so", "very", "totally", "too", "a", "bit", "kind", "of", "sort", "quite",
+                     "pretty", "plain", "simply", "completely", "utterly", "rather", "such", "the"})  # fmt: skip
+_EXPLAINING = frozenset({"how", "why", "where"})
+
+
+def _evaluates(piece: Sequence[Tagged]) -> bool:
+    """ "that's pointless", "thats just silly", "sure that's how you rock it": a clause that is only
+    "that is" (said after fillers) judging or explaining what was said before it — a judgement
+    word, "how/why/where …" naming nothing of the task, or nothing more (its word was a filler).
+    Never "that are in the pan", "that is in the pan": those narrow the name before them."""
+    k = 0
+    while k < len(piece) and (piece[k].filler or piece[k].classes <= {"YES"}):
+        k += 1
+    if k + 1 >= len(piece) or piece[k].text != "that" or piece[k + 1].text != "is":
+        return False
+    rest = piece[k + 2 :]
+    if any(t.concepts for t in rest):
+        return False  # "that's where the passenger is": of the task, perhaps a condition
+    if rest and rest[0].text in _EXPLAINING:
+        return len(rest) > 1  # "that's how you rock it", "that is why it keeps stalling"
+    words = [t.text for t in rest if t.text not in _HEDGED]
+    return not any(t.classes & _INSTRUCTING - {"SOFT"} for t in rest) and (
+        not words or words[0] in _EVALUATIVE
+    )
 
 
 def _action_named(formula: str) -> str | None:
