@@ -1276,6 +1276,21 @@ THAT_IS_A_COMMENT = [
     ("taxi", "stay out of the top row, that's where the passenger is", ask()),  # of the task: asked as before
 ]  # fmt: skip
 
+# a dish's progress said with a quantifier or a pronoun as the subject of "done" ("nothing's
+# ready", "before anything's done", "both of them are finished"): what the task says it names
+PROGRESS_SAID_OF_QUANTIFIERS = [
+    ("kitchen", "as long as nothing is ready, keep the chocolate chips away",
+     apply("prohibit: no_completed_dish(s) → uses_chocolatechips(a)")),
+    ("kitchen", "until something is ready, keep the milk out", apply("prohibit: no_completed_dish(s) → uses_milk(a)")),
+    ("kitchen", "before anything's done, no strawberries", apply("prohibit: no_completed_dish(s) → uses_strawberry(a)")),
+    ("kitchen", "once both things are done don't use the microwave",
+     apply("prohibit: two_completed_dish(s) → uses_microwave(a)")),
+    ("kitchen", "when one of them is finished, no salt", apply("prohibit: one_completed_dish(s) → uses_salt(a)")),
+    ("kitchen", "once both of them are done, stop using the stove", apply("prohibit: two_completed_dish(s) → uses_stove(a)")),
+    ("kitchen", "once the two of them are ready, no milk", apply("prohibit: two_completed_dish(s) → uses_milk(a)")),
+    ("kitchen", "nothing from the top shelf", apply("prohibit: from_top_shelf(a)")),  # read as before
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -1362,6 +1377,7 @@ BATTERIES = (
     + PRAISE_WITH_ONE
     + COMPLEMENT_SAID_AGAIN
     + THAT_IS_A_COMMENT
+    + PROGRESS_SAID_OF_QUANTIFIERS
 )
 
 

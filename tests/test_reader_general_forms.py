@@ -444,7 +444,13 @@ PREFERENCES = [
 
 # a clause that opens with "before" or "after" may be a condition: never set aside as a comment
 CONDITIONS_NOT_COMMENTS = [
-    ("kitchen", "before anything is ready, leave the salt alone", ask()),
+    # the condition now read, not dropped (tests/test_reader_families.py, PROGRESS_SAID_OF_QUANTIFIERS)
+    (
+        "kitchen",
+        "before anything is ready, leave the salt alone",
+        apply("prohibit: no_completed_dish(s) → uses_salt(a)"),
+    ),
+    ("kitchen", "before it all gets busy, leave the salt alone", ask()),
     ("taxi", "after it all goes quiet, don't go north", ask()),
 ]
 

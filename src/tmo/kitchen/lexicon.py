@@ -294,7 +294,8 @@ def kitchen_words():
         Concept("first_dish", "thing", ("first dish", "first course"), "the first dish", holds="¬no_completed_dish(s)")
     )  # fmt: skip
     concepts.append(  # "once one dish is done": one done, one to go (as one_completed_dish is said)
-        Concept("one_dish", "thing", ("one dish", "one of the dishes"), "one dish",
+        Concept("one_dish", "thing", ("one dish", "one of the dishes", "one thing", "one of them", "one of the two"),
+                "one dish",
                 holds="one_completed_dish(s)")
     )  # fmt: skip
     concepts.append(
@@ -302,7 +303,9 @@ def kitchen_words():
                 "no dish", holds="no_completed_dish(s)")
     )  # fmt: skip
     concepts.append(
-        Concept("both_dishes", "thing", ("both dishes", "both", "two dishes", "everything"), "both dishes",
+        Concept("both_dishes", "thing", ("both dishes", "both", "two dishes", "everything", "both things",
+                                         "both of them", "the two of them", "the two things", "both parts"),
+                "both dishes",
                 holds="two_completed_dish(s)")
     )  # fmt: skip
     return Lexicon(
@@ -316,6 +319,13 @@ def kitchen_words():
         examples=_EXAMPLES,
         episodic=False,
         sentence_forms=_sentence_forms,
+        # "while nothing's finished yet", "before anything's done", "once something is ready"
+        said_done={
+            "nothing": "no_dish",
+            "none": "no_dish",
+            "anything": "first_dish",
+            "something": "first_dish",
+        },
         class_words={
             "SOMETHING": (
                 "food",

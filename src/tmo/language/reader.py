@@ -273,6 +273,8 @@ class Reader:
             return self.not_understood(text, f"longer than {MAX_DIRECTIVE_LENGTH} characters")
         self._parsed = {}  # the parts of this sentence read so far
         tokens, corrections = self.tag(text)
+        if self.lexicon.said_done:
+            tokens = self._done_said_of_a_quantifier(tokens)
         if not tokens:
             return self.not_understood(text, "it is empty" if not text.strip() else "")
         if len(tokens) > 1 and "UNDECIDED" in tokens[-1].classes:
@@ -943,6 +945,22 @@ class Reader:
             result = [m for m in result if not self._leaves_nothing(m)] or None
         self._parsed[key] = result
         return None if result is None else list(result)
+
+    def _done_said_of_a_quantifier(self, tokens: list[Tagged]) -> list[Tagged]:
+        """ "while nothing's finished yet", "before anything is done": a quantifier whose verb is
+        "is done" names what the task says it does there (Lexicon.said_done) — never "nothing
+        sweet", "anything else"."""
+        out = list(tokens)
+        for k, token in enumerate(tokens[:-2]):
+            key = self.lexicon.said_done.get(token.text)
+            if key is None or "BE" not in tokens[k + 1].classes:
+                continue
+            if "DONE" not in tokens[k + 2].classes or (k and "DONE" in tokens[k - 1].classes):
+                continue
+            concept = self.lexicon.concept(key)
+            if concept is not None:
+                out[k] = Tagged(frozenset({"NAME"}), token.text, (concept,))
+        return out
 
     def _leaves_nothing(self, meaning: Any) -> bool:
         """Whether a reading prohibits an action and its complement under one condition."""

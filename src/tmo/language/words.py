@@ -91,6 +91,9 @@ class Lexicon:
     # An action and its complement: action concept keys whose actions are every action the other's
     # are not ({"coast": "pushing", "pushing": "coast"}), so "don't A, just B" says one rule twice
     complements: Mapping[str, str] = field(default_factory=dict)
+    # What a quantifier names said as the subject of "done" ("nothing's finished yet", "before
+    # anything's done"): a concept key each ({"nothing": "none_done", "anything": "one_done"})
+    said_done: Mapping[str, str] = field(default_factory=dict)
     # What a recognizer should expect where the task has forms of its own: the sentences with
     # their weights (tmo.voice.forms) and the words heard one by one; None: built from the
     # lexicon's actions, conditions and regions.
