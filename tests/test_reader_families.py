@@ -1291,6 +1291,19 @@ PROGRESS_SAID_OF_QUANTIFIERS = [
     ("kitchen", "nothing from the top shelf", apply("prohibit: from_top_shelf(a)")),  # read as before
 ]  # fmt: skip
 
+# "after" / "before" ending a comment with nothing after it ("I've got the gym after") says only
+# when, as "afterwards" does: never the opening of a condition; "not after" is still asked
+BARE_AFTER_AT_THE_END = [
+    ("kitchen", "no sugar, I'm seeing the dentist after", apply("prohibit: sweet(a)")),
+    ("kitchen", "something healthy please, we're going for a run after", apply("permit: making_healthy(a)")),
+    ("kitchen", "no milk, I had loads before", apply("prohibit: uses_milk(a)")),
+    ("taxi", "don't go north, I'm meeting someone after", apply("prohibit: north(a)")),
+    ("taxi", "stay out of the top row, I've been stuck there before", apply("prohibit: enters_top_row(s, a)")),
+    ("mountaincar", "keep away from the left wall, I've a call after", apply("prohibit: enters_left_edge(s, a)")),
+    ("kitchen", "no salt, not after", ask()),  # not after what? asked as before
+    ("taxi", "don't go west, not before", ask()),
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -1378,6 +1391,7 @@ BATTERIES = (
     + COMPLEMENT_SAID_AGAIN
     + THAT_IS_A_COMMENT
     + PROGRESS_SAID_OF_QUANTIFIERS
+    + BARE_AFTER_AT_THE_END
 )
 
 

@@ -1176,6 +1176,9 @@ class Reader:
         contradiction = contradicts(readings)
         if contradiction is not None:
             return contradiction
+        # "…, I've got the gym after": "after" or "before" ending a clause, with nothing of its
+        # own after it, is a time word ("afterwards"), never the opening of a condition
+        unread = [(u, _bare_time_word_dropped(piece)) for u, piece in unread]
         unread = [
             u
             for u, piece in unread
@@ -2622,6 +2625,14 @@ def _evaluates(piece: Sequence[Tagged]) -> bool:
     return not any(t.classes & _INSTRUCTING - {"SOFT"} for t in rest) and (
         not words or words[0] in _EVALUATIVE
     )
+
+
+def _bare_time_word_dropped(piece: list[Tagged]) -> list[Tagged]:
+    """A clause less a last "after" / "before" that has nothing after it ("I've got the gym after",
+    "I've done this before"): there it only says when, as "afterwards" does."""
+    if len(piece) > 1 and piece[-1].text in ("after", "before") and piece[-1].classes & {"AFTER", "BEFORE"}:
+        return piece[:-1]
+    return piece
 
 
 def _action_named(formula: str) -> str | None:
