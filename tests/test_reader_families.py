@@ -1304,6 +1304,20 @@ BARE_AFTER_AT_THE_END = [
     ("taxi", "don't go west, not before", ask()),
 ]  # fmt: skip
 
+# Scots "aw" (all) and "them" / "they" said for "those" before a noun: "forget aw the rules",
+# "scratch all them rules" take back every rule; "them rules" alone is "those rules" (which?)
+ALL_THEM_RULES = [
+    ("taxi", "get rid of aw yer rules", remove("all")),
+    ("mountaincar", "scratch aw the rules", remove("all")),
+    ("kitchen", "clear aw my rules", remove("all")),
+    ("mountaincar", "drop all them rules you've got", remove("all")),
+    ("kitchen", "forget aboot aw the rules", remove("all")),
+    ("taxi", "bin all them rules", remove("all")),
+    ("taxi", "cancel all they rules", remove("all")),
+    ("taxi", "ditch them rules", ask()),  # those rules: which?
+    ("kitchen", "aw no, no milk", apply("prohibit: uses_milk(a)")),  # "aw" said alone reads as before
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -1392,6 +1406,7 @@ BATTERIES = (
     + THAT_IS_A_COMMENT
     + PROGRESS_SAID_OF_QUANTIFIERS
     + BARE_AFTER_AT_THE_END
+    + ALL_THEM_RULES
 )
 
 

@@ -486,6 +486,12 @@ INTERJECTED_BEFORE = frozenset({"you", "i", "we"})
 
 # Whole phrases said another way, read as the plain one before the sentence is cut into words.
 PARAPHRASES = {
+    # Scots "aw" (all), and "them" / "they" / "thae" said before a noun for "those" ("forget aw
+    # they rules", "scratch all them rules")
+    "aw the": "all the", "aw ma": "all my", "aw my": "all my", "aw yer": "all your", "aw your": "all your",
+    "aw o": "all of", "aw of": "all of", "aw they": "all those", "aw them": "all those", "aw thae": "all those",
+    "all them": "all those", "all they": "all those", "all thae": "all those", "aw these": "all these",
+    "aw those": "all those", "them rules": "those rules", "they rules": "those rules", "thae rules": "those rules",
     "stay put": "do not move", "stay still": "do not move", "hold still": "do not move",
     "keep still": "do not move", "stay where you are": "do not move", "stay right there": "do not move",
     "stand still": "do not move", "sit tight": "do not move",
