@@ -1318,6 +1318,19 @@ ALL_THEM_RULES = [
     ("kitchen", "aw no, no milk", apply("prohibit: uses_milk(a)")),  # "aw" said alone reads as before
 ]  # fmt: skip
 
+# a reason run on with no comma whose verb the reader does not know, in the third person's "-s"
+# after "it", "she", "he" ("… it just wastes time", "… it leaks"), or "they give me …": a comment
+RUN_ON_THIRD_PERSON = [
+    ("kitchen", "no salt they give me heartburn", apply("prohibit: uses_salt(a)")),
+    ("kitchen", "no blueberries they give me hives", apply("prohibit: uses_blueberry(a)")),
+    ("kitchen", "don't use the pan it leaks", apply("prohibit: uses_pan(a)")),
+    ("mountaincar", "keep away from the left wall it bounces", apply("prohibit: enters_left_edge(s, a)")),
+    ("mountaincar", "never coast in the valley it stalls", apply("prohibit: in_valley(s) → coast(a)")),
+    ("taxi", "don't go west it wastes fuel", apply("prohibit: west(a)")),
+    ("taxi", "stay out of the top row it floods", apply("prohibit: enters_top_row(s, a)")),
+    ("taxi", "go north it gets", correct("north")),  # read as before
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -1407,6 +1420,7 @@ BATTERIES = (
     + PROGRESS_SAID_OF_QUANTIFIERS
     + BARE_AFTER_AT_THE_END
     + ALL_THEM_RULES
+    + RUN_ON_THIRD_PERSON
 )
 
 

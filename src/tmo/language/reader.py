@@ -1215,11 +1215,16 @@ class Reader:
                 verb = self._noun_subject(tokens[k:])
                 subject = verb is not None
                 verb = verb or token
-            if (
-                not subject
-                or not (verb.classes & _FINITE or verb.text in _AUXILIARIES)
-                or verb.text in _MAY_OR_MUST
-            ):
+            # "it just wastes time", "she keeps stalling": a word the reader does not know, in the
+            # third person's "-s", is a verb after "it", "she", "he"; "they give me a headache" too
+            finite = verb.classes & _FINITE or verb.text in _AUXILIARIES
+            if token.text in ("it", "she", "he") and verb.classes == {"UNKNOWN"}:
+                finite = finite or (
+                    verb.text.endswith("s") and not verb.text.endswith("ss") and len(verb.text) > 3
+                )
+            elif token.text == "they" and verb.classes == {"USE"} and verb.text.startswith("give"):
+                finite = True
+            if not subject or not finite or verb.text in _MAY_OR_MUST:
                 continue  # "it might help", "it should coast": unsure, or said of what to do
             meanings = self._parse(tokens[:k], context)
             if meanings is not None and isinstance(self._settle("", meanings, []), NewOverlays):
