@@ -1331,6 +1331,19 @@ RUN_ON_THIRD_PERSON = [
     ("taxi", "go north it gets", correct("north")),  # read as before
 ]  # fmt: skip
 
+# a turn said as a noun ("take a right", "chuck a left", "make a left"): the taxi's move that way,
+# as "hang a left" was
+A_TURN_TAKEN = [
+    ("taxi", "take a right", correct("east")),
+    ("taxi", "make a left", correct("west")),
+    ("taxi", "swing a left here", correct("west")),
+    ("taxi", "hook a right now", correct("east")),
+    ("taxi", "never chuck a left in the left column", apply("prohibit: in_left_column(s) → west(a)")),
+    ("taxi", "don't take a right when you're in the right column", apply("prohibit: in_right_column(s) → east(a)")),
+    ("taxi", "take a left, no, a right", correct("east")),
+    ("taxi", "take the passenger on", correct("pickup")),  # read as before
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -1421,6 +1434,7 @@ BATTERIES = (
     + BARE_AFTER_AT_THE_END
     + ALL_THEM_RULES
     + RUN_ON_THIRD_PERSON
+    + A_TURN_TAKEN
 )
 
 

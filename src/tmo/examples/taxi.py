@@ -119,10 +119,12 @@ PHRASEBOOK_ACTIONS = {
     "east": (
         "go east", "east", "move east", "drive east", "go right", "move right", "head east",
         "eastwards", "head right", "drive right", "turn right", "hang a right", "right turns", "turning right",
+        "take a right", "make a right", "chuck a right", "swing a right", "hook a right",
     ),
     "west": (
         "go west", "west", "move west", "drive west", "go left", "move left", "head west",
         "westwards", "head left", "drive left", "turn left", "hang a left", "left turns", "turning left",
+        "take a left", "make a left", "chuck a left", "swing a left", "hook a left",
     ),
     "pickup": (
         "pick up", "pick the passenger up", "pick up the passenger", "pickup", "pick anyone up",
