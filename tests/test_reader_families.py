@@ -1344,6 +1344,18 @@ A_TURN_TAKEN = [
     ("taxi", "take the passenger on", correct("pickup")),  # read as before
 ]  # fmt: skip
 
+# the same said with no comma, in speech: a "don't", "never" or "always" after a directive begins
+# a second clause only where the two then say one rule twice; otherwise not read as before
+COMPLEMENT_RUN_ON = [
+    ("mountaincar", "don't coast ever always be pushing", apply("prohibit: coast(a)")),
+    ("mountaincar", "never freewheel always give it some gas", apply("prohibit: coast(a)")),
+    ("mountaincar", "stop coasting always keep pushing", apply("prohibit: coast(a)")),
+    ("mountaincar", "never sit there idling always push", apply("prohibit: coast(a)")),
+    ("mountaincar", "always push never coast", apply("prohibit: coast(a)")),
+    ("mountaincar", "keep on pushing don't ever coast", apply("prohibit: coast(a)")),
+    ("mountaincar", "always push right don't coast", unknown()),  # not one rule: not read, as before
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -1435,6 +1447,7 @@ BATTERIES = (
     + ALL_THEM_RULES
     + RUN_ON_THIRD_PERSON
     + A_TURN_TAKEN
+    + COMPLEMENT_RUN_ON
 )
 
 

@@ -426,6 +426,10 @@ class Reader:
                 meanings = self._parse(resumed, context)
                 tokens = resumed
                 unknown = [t.text for t in tokens if "UNKNOWN" in t.classes]
+        if meanings is None and self.lexicon.complements:
+            restated = self._run_on_restated(text, tokens, context, doubts)
+            if restated is not None:
+                return restated
         if meanings is None:
             run_on = self._run_on(tokens, context)
             if run_on is not None:
@@ -961,6 +965,42 @@ class Reader:
             if concept is not None:
                 out[k] = Tagged(frozenset({"NAME"}), token.text, (concept,))
         return out
+
+    def _run_on_restated(self, text: str, tokens: list[Tagged], context: Context, doubts: list[str]):
+        """ "in the valley push don't coast", "don't idle at all like always be pushing": in speech,
+        with no comma, a "don't", "never" or "always" after a directive may begin a second clause —
+        read so only where the two then say one rule twice (an action left out and its complement
+        wanted, under one condition)."""
+        for k in range(1, len(tokens) - 1):
+            if tokens[k - 1].classes <= _SEPARATORS:
+                continue
+            opens = (
+                tokens[k].classes & {"ALWAYS"}
+                or (tokens[k].text == "do" and "NEG" in tokens[k + 1].classes)
+                or tokens[k].text == "never"
+            )
+            if not opens:
+                continue
+            said = self._partial(text, [*tokens[:k], _COMMA, *tokens[k:]], context, doubts)
+            if isinstance(said, NewOverlays) and self._one_rule_twice(said):
+                return said
+        return None
+
+    def _one_rule_twice(self, reading: NewOverlays) -> bool:
+        """Whether a reading's rules are one rule said twice: "never C → P" and "always C → Q",
+        Q the complement of P."""
+        said = set()
+        for kind, rule in reading.overlays:
+            condition, _, act = rule.rpartition(" → ")
+            named = _action_named(act)
+            if kind == "permit":
+                named = self.lexicon.complements.get(named or "")
+            elif kind != "prohibit":
+                return False
+            if named is None:
+                return False
+            said.add((condition, named))
+        return len(reading.overlays) == 2 and len(said) == 1
 
     def _leaves_nothing(self, meaning: Any) -> bool:
         """Whether a reading prohibits an action and its complement under one condition."""
