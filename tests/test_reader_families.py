@@ -985,6 +985,20 @@ JUST_IN_ITS_PLACE = [
      ask()),
 ]  # fmt: skip
 
+# "don't go north, go south": after a clause that leaves an act out, a comma and one more act that
+# ends the sentence is what is done in its place (a list of two takes "or"/"and"); it had read as a
+# second thing left out — "never go north or south" for a sentence that says to go south
+SAID_IN_ITS_PLACE = [
+    ("taxi", "don't go north, go south", apply("prohibit: north(a)")),
+    ("taxi", "never go west, go east", apply("prohibit: west(a)")),
+    ("mountaincar", "don't push left, push right", apply("prohibit: push_left(a)")),
+    ("mountaincar", "don't coast, push right", apply("prohibit: coast(a)")),
+    ("mountaincar", "never push right, coast", apply("prohibit: push_right(a)")),
+    ("taxi", "please don't go south, go north", apply("prohibit: south(a)")),
+    ("taxi", "don't go north, south or east", apply("prohibit: north(a) ∨ south(a) ∨ east(a)")),  # a list
+    ("taxi", "don't go north or south", apply("prohibit: north(a) ∨ south(a)")),
+]  # fmt: skip
+
 # terse notes: "valley: push", "left wall: avoid", "valley = push" — a place, a colon (or "=") and
 # what to do: where the task has a state of being at the place, the rest holds there; a word that
 # leaves out alone ("avoid", "never") leaves the place out. Said of the place itself ("off limits")
@@ -1448,6 +1462,7 @@ BATTERIES = (
     + RUN_ON_THIRD_PERSON
     + A_TURN_TAKEN
     + COMPLEMENT_RUN_ON
+    + SAID_IN_ITS_PLACE
 )
 
 

@@ -2006,6 +2006,10 @@ def _just_in_its_place(tokens: list[Tagged]) -> list[Tagged]:
     k = 0
     while k < len(tokens):
         t = tokens[k]
+        if _said_in_its_place(out, t, tokens[k + 1 :]):
+            out += [t, tokens[k + 1], _INSTEAD]
+            k += 2
+            continue
         if not (t.text == "just" and out and out[-1].classes & {"COMMA", "AND"}):
             out.append(t)
             k += 1
@@ -2024,6 +2028,24 @@ def _just_in_its_place(tokens: list[Tagged]) -> list[Tagged]:
         else:
             k += 1  # a filler
     return out
+
+
+def _said_in_its_place(before: list[Tagged], t: Tagged, rest: list[Tagged]) -> bool:
+    """ "don't go north, go south", "don't push left, coast": after a clause that leaves an act
+    out, a comma and one more act ending the sentence, with no "and" or "or", is what is done in
+    its place — English lists two things with a conjunction ("north or south"), and the act said
+    again after a comma is a new clause, not a second thing left out."""
+    if not (t.classes & {"COMMA"} and len(rest) == 1 and before):
+        return False
+    clause = list(
+        itertools.takewhile(lambda u: not u.classes & {"SEMI", "BUT", "AND", "OR", "COMMA"}, reversed(before))
+    )
+    return (
+        len(clause) == len(before)
+        and any(u.classes & _TURNING for u in clause)
+        and any(c.kind == "action" for c in before[-1].concepts)
+        and any(c.kind == "action" for c in rest[0].concepts)
+    )
 
 
 def _done_by_resumed(tokens: list[Tagged]) -> list[Tagged]:
