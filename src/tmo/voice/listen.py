@@ -138,7 +138,9 @@ def agreed(heard: Heard, read: Callable[[str], Any]) -> Heard:
     other wordings (a reading heard at posterior 0.61 was shared by 3 of 20). Then, where the
     general recognizer's words read as something (not "not understood"):
     - and pocketsphinx's likeliest words read the same: two recognizers that share no model agree,
-      the general words are taken and trusted (at least CONFIRMED);
+      the general words are taken and trusted (at least CONFIRMED) — when they heard mostly the
+      same words too (SAME_WORDS); the same reading from other words is only as sure as
+      pocketsphinx is of its own;
     - and they read otherwise, while pocketsphinx was sure of its own: its words are taken, asked
       back (DISPUTED);
     - and they read otherwise, pocketsphinx unsure: the general words are taken, asked back, at
