@@ -277,8 +277,10 @@ def to_rate(samples: np.ndarray, rate: int) -> np.ndarray:
     return np.clip(np.round(samples), -32768, 32767).astype(np.int16)
 
 
-def spoken_words(sentence: str) -> list[str]:
-    return re.sub(r"[^a-z' ]", " ", sentence.lower()).split()
+def spoken_words(sentence: str, numbers: bool = False) -> list[str]:
+    """The words of `sentence`, lower case; with `numbers`, counts written as digits stay too
+    (the general recognizer writes "do 20 steps", and the count is the point of it)."""
+    return re.sub(r"[^a-z0-9' ]" if numbers else r"[^a-z' ]", " ", sentence.lower()).split()
 
 
 def sources(interpreter: Any) -> tuple[list[tuple[str, float]], set[str], set[str]]:

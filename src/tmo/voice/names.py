@@ -41,12 +41,6 @@ def closed_class_words() -> frozenset[str]:
     return frozenset(words)
 
 
-def _words(piece: str) -> list[str]:
-    """The words of a piece of what was heard, its numbers kept: the general recognizer writes
-    "do 20 steps", and the count is the point of it."""
-    return re.sub(r"[^a-z0-9' ]", " ", piece.lower()).split()
-
-
 class TaskNames:
     """The task's names, each with its pronunciation, and the words the task knows."""
 
@@ -82,7 +76,7 @@ class TaskNames:
             if k % 2:
                 out += piece
             elif piece.strip():
-                out += (" " if out else "") + " ".join(self._restored(_words(piece)))
+                out += (" " if out else "") + " ".join(self._restored(spoken_words(piece, numbers=True)))
         return out.strip()
 
     def _restored(self, words: list[str]) -> list[str]:
