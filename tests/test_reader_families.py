@@ -934,7 +934,8 @@ NEGATIVE_CONCORD = [
     ("mountaincar", "don't never coast in the valley", apply("prohibit: in_valley(s) → coast(a)")),
     ("taxi", "never not go north", ask()),  # two negations: opposites, asked
     ("kitchen", "no sugar no milk", apply("prohibit: sweet(a)", "prohibit: uses_milk(a)")),  # two rules
-    ("mountaincar", "when it's slow don't do nothing", apply("prohibit: slow(s) → coast(a)")),
+    # "don't do nothing": do something, or the negation said again (do nothing at all)? asked
+    ("mountaincar", "when it's slow don't do nothing", ask(["prohibit: slow(s) → coast(a)"], ["permit: slow(s) → coast(a)"])),
 ]  # fmt: skip
 
 # spoken tags and vocatives: "fr", "for real", "period", "no cap", "hear?", Nigerian "abeg"
@@ -1370,6 +1371,82 @@ COMPLEMENT_RUN_ON = [
     ("mountaincar", "always push right don't coast", unknown()),  # not one rule: not read, as before
 ]  # fmt: skip
 
+# a self-correction with a condition of its own ("A when C, I mean B when D") takes the place of
+# A and its condition whole: a bare direction in it completes the action said before the
+# condition, never the state inside it (it had applied "push left when moving right")
+CORRECTED_WITH_ITS_CONDITION = [
+    ("mountaincar", "push left when you're moving left i mean right when you're moving right",
+     apply("permit: moving_right(s) → push_right(a)")),
+    ("mountaincar", "push left when you're moving left sorry right when moving right",
+     apply("permit: moving_right(s) → push_right(a)")),
+    ("mountaincar", "push right when moving right no wait left when moving left",
+     apply("permit: moving_left(s) → push_left(a)")),
+    ("mountaincar", "push left while you're going left, I mean right while you're going right",
+     apply("permit: moving_right(s) → push_right(a)")),
+    ("mountaincar", "push left when you're on the left hill sorry right when you're on the right hill",
+     apply("permit: on_right_hill(s) → push_right(a)")),
+    ("taxi", "go north when you're in the bottom row i mean south when you're in the top row",
+     apply("permit: in_top_row(s) → south(a)")),
+    ("mountaincar", "push left when you're moving left, i mean when you're moving right",
+     apply("permit: moving_right(s) → push_left(a)")),  # a condition for a condition, as before
+]  # fmt: skip
+
+# "you only make X, I'll do Y": "only" there says who does which part, not that X alone is made
+# (a permit of X beside a role for Y had blocked Y's steps); "you only make X" alone may be
+# either, so it is asked
+ONLY_WHO_DOES = [
+    ("kitchen", "you only make the oatmeal, I will do the pastry",
+     apply("transfer: alternative(a1, a2) ∧ ((making_oatmeal(a1) ∧ do(a1)) ∨ (making_pastry(a1) ∧ say(a1)))")),
+    ("kitchen", "you only do the cereal and I'll make the pastry",
+     apply("transfer: alternative(a1, a2) ∧ ((making_cereal(a1) ∧ do(a1)) ∨ (making_pastry(a1) ∧ say(a1)))")),
+    ("kitchen", "I only do the pastry, you make the oatmeal",
+     apply("transfer: alternative(a1, a2) ∧ ((making_pastry(a1) ∧ say(a1)) ∨ (making_oatmeal(a1) ∧ do(a1)))")),
+    ("kitchen", "you only make the pastry and I'll do the oatmeal",
+     apply("transfer: alternative(a1, a2) ∧ ((making_pastry(a1) ∧ do(a1)) ∨ (making_oatmeal(a1) ∧ say(a1)))")),
+    ("kitchen", "I only make the cereal, you do the pastry",
+     apply("transfer: alternative(a1, a2) ∧ ((making_cereal(a1) ∧ say(a1)) ∨ (making_pastry(a1) ∧ do(a1)))")),
+    ("kitchen", "you only make the oatmeal",
+     ask(["permit: making_oatmeal(a)"], ["transfer: alternative(a1, a2) ∧ (making_oatmeal(a1) ∧ do(a1))"])),
+    ("kitchen", "I only want cereal", apply("permit: making_cereal(a)")),  # a wish: what, as before
+]  # fmt: skip
+
+# "the oven": the kitchen has a stove and a microwave, and people call either the oven — asked
+THE_OVEN = [
+    ("kitchen", "don't use the oven", ask(["prohibit: uses_microwave(a)"], ["prohibit: uses_stove(a)"])),
+    ("kitchen", "no oven please", ask(["prohibit: uses_microwave(a)"], ["prohibit: uses_stove(a)"])),
+    ("kitchen", "keep away from the oven", ask(["prohibit: uses_microwave(a)"], ["prohibit: uses_stove(a)"])),
+    ("kitchen", "avoid the oven", ask(["prohibit: uses_microwave(a)"], ["prohibit: uses_stove(a)"])),
+    ("kitchen", "stay away from the oven", ask(["prohibit: uses_microwave(a)"], ["prohibit: uses_stove(a)"])),
+    ("kitchen", "never touch the oven", ask(["prohibit: uses_microwave(a)"], ["prohibit: uses_stove(a)"])),
+    ("kitchen", "don't use the microwave", apply("prohibit: uses_microwave(a)")),
+    ("kitchen", "don't use the hob", apply("prohibit: uses_stove(a)")),
+]  # fmt: skip
+
+# "no need to A": A is not needed, which is less than "never A" — the prohibit is asked, not
+# applied; said again with "so don't", or with "must not", it is a rule
+NOT_NEEDED = [
+    ("taxi", "no need to go north", ask(["prohibit: north(a)"])),
+    ("taxi", "there's no need to go west", ask(["prohibit: west(a)"])),
+    ("taxi", "no need to go north when you are in the top row", ask(["prohibit: in_top_row(s) → north(a)"])),
+    ("mountaincar", "no need to push right in the valley", ask(["prohibit: in_valley(s) → push_right(a)"])),
+    ("mountaincar", "there is no need to push left", ask(["prohibit: push_left(a)"])),
+    ("kitchen", "no need to use the milk", ask(["prohibit: uses_milk(a)"])),
+    ("taxi", "you must not go north", apply("prohibit: north(a)")),
+    ("mountaincar", "never push left", apply("prohibit: push_left(a)")),
+]  # fmt: skip
+
+# "don't do nothing": do something, or the negation said again, as in "don't use no milk" — do
+# nothing at all? Opposites, asked where nothing else in the sentence says which
+NOTHING_NEGATED = [
+    ("mountaincar", "don't do nothing", ask(["prohibit: coast(a)"], ["permit: coast(a)"])),
+    ("mountaincar", "never do nothing in the valley", ask(["prohibit: in_valley(s) → coast(a)"], ["permit: in_valley(s) → coast(a)"])),
+    ("mountaincar", "don't do nothing on the left hill", ask(["prohibit: on_left_hill(s) → coast(a)"], ["permit: on_left_hill(s) → coast(a)"])),
+    ("mountaincar", "when you're near the flag don't do nothing", ask(["prohibit: near_goal(s) → coast(a)"], ["permit: near_goal(s) → coast(a)"])),
+    ("mountaincar", "don't do nothing when it's slow", ask(["prohibit: slow(s) → coast(a)"], ["permit: slow(s) → coast(a)"])),
+    ("mountaincar", "dont do nothing in the valley", ask(["prohibit: in_valley(s) → coast(a)"], ["permit: in_valley(s) → coast(a)"])),
+    ("mountaincar", "When car is slow, please do push, don't do nothing.", apply("permit: slow(s) → pushing(a)")),
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -1463,6 +1540,11 @@ BATTERIES = (
     + A_TURN_TAKEN
     + COMPLEMENT_RUN_ON
     + SAID_IN_ITS_PLACE
+    + CORRECTED_WITH_ITS_CONDITION
+    + ONLY_WHO_DOES
+    + THE_OVEN
+    + NOT_NEEDED
+    + NOTHING_NEGATED
 )
 
 

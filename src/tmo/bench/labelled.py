@@ -44,7 +44,8 @@ from tmo.language.meanings import (
     Removal,
 )
 
-SPLITS = ("dev", "probe", "probe2", "probe3", "probe4", "probe5", "probe6", "probe7", "probe8", "heldout")
+SPLITS = ("dev", "probe", "probe2", "probe3", "probe4", "probe5", "probe6", "probe7", "probe8", "probe9",
+          "heldout")  # fmt: skip
 TASKS = ("kitchen", "taxi", "mountaincar")
 EXPECT_FIELDS = {
     "apply": ("rules",),

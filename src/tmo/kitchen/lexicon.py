@@ -89,7 +89,7 @@ PROPERTY_PHRASES = {
     "topping": "with toppings",
 }
 APPLIANCE_NAMES = {
-    "stove": ("stove", "hob", "burner", "cooker"),
+    "stove": ("stove", "hob", "burner", "cooker", "oven"),  # "oven": the stove or the microwave? asked
     "microwave": ("microwave", "oven"),
     "sink": ("sink",),
 }

@@ -281,6 +281,10 @@ class Reader:
             # "push right always um or no never push right hmm I don't know": said undecided
             return Ambiguous("You don't sound sure. Tell me when you have decided, and I'll do it.")
         doubts = [f"I read “{typed}” as “{read}”." for typed, read, certain in corrections if not certain]
+        if _not_needed(tokens):
+            doubts.append("“No need to” says it is not needed, which is less than never.")
+        if _nothing_negated(tokens):
+            doubts.append("“Don't do nothing” may also mean: do nothing at all.")
         if _asked_about(text, tokens):
             said = tokens[0].concepts[0].said
             return Ambiguous(
@@ -352,6 +356,17 @@ class Reader:
                 (i for i in range(len(before) - 1, 0, -1) if before[i].classes & _TIME_WORDS),
                 next((i for i in range(len(before) - 1, 0, -1) if "STATE" in before[i].classes), cut),
             )
+        # "A when C, I mean B when D": a correction with a condition of its own takes the place of
+        # A and its condition whole, never of a word inside the condition
+        times = [i for i, t in enumerate(before) if t.classes & _TIME_WORDS]
+        if (
+            cut is not None
+            and times
+            and cut > times[-1]
+            and not head.classes & _TIME_WORDS
+            and any(t.classes & _TIME_WORDS for t in after[1:])
+        ):
+            cut = next((i for i in range(times[-1] - 1, -1, -1) if _parallel(before[i], head)), None)
         said = [[*before[:cut], *after]] if cut is not None else []
         # "A when C, I mean when D": a condition said again takes the place of the one before it,
         # and never stands alone (it is no directive of its own)
@@ -828,7 +843,13 @@ class Reader:
             while before and out[before - 1].text in ("to", "the"):  # "except to the right"
                 before -= 1
             if before and out[before - 1].classes & _ELLIPSIS_AFTER:
-                named = next((t for t in reversed(out[:before]) if t.concepts), None)
+                said_before = out[:before]
+                # "push left when moving left, I mean right when moving right": a correction with a
+                # condition of its own completes the name said before that condition, not in it
+                if "MEANT" in out[before - 1].classes and any(t.classes & _TIME_WORDS for t in out[k + 1 :]):
+                    times = [i for i, t in enumerate(said_before) if t.classes & _TIME_WORDS]
+                    said_before = said_before[: times[-1]] if times else said_before
+                named = next((t for t in reversed(said_before) if t.concepts), None)
                 if named is not None:
                     said = named.text.split()
                     for words in (
@@ -1700,6 +1721,29 @@ def _regardless(tokens: list[Tagged]) -> list[Tagged]:
                 out.pop()
             out.append(_SEMI)
     return out
+
+
+def _not_needed(tokens: Sequence[Tagged]) -> bool:
+    """ "no need to go north": what need not be done, the sentence's only negation — less than a
+    "never", so the prohibit is asked, not applied ("no need to go north, so don't" is applied)."""
+    negations = [k for k, t in enumerate(tokens) if "NEG" in t.classes]
+    return (
+        len(negations) == 1 and negations[0] + 1 < len(tokens) and "MUST" in tokens[negations[0] + 1].classes
+    )
+
+
+def _nothing_negated(tokens: Sequence[Tagged]) -> bool:
+    """ "don't do nothing": do something, or — the negation said again, as in "don't use no milk" —
+    do nothing at all? Opposites, so asked, where nothing else in the sentence says which."""
+    negations = [k for k, t in enumerate(tokens) if "NEG" in t.classes]
+    acts = [t for t in tokens if any(c.kind == "action" for c in t.concepts)]
+    return (
+        len(negations) == 1
+        and len(acts) == 1
+        and negations[0] + 1 < len(tokens)
+        and tokens[negations[0] + 1] is acts[0]
+        and "nothing" in acts[0].text.split()
+    )
 
 
 def _doubts_in(doubts: list[str], tokens: Sequence[Tagged]) -> list[str]:
