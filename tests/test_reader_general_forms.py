@@ -260,7 +260,7 @@ REPEATS = [
 ]  # fmt: skip
 
 # a comment set off by a comma is left aside and the rest read whole; a typo with two letters
-# swapped is asked
+# swapped is that word where only it is so close, except in a name of what is used or made (asked)
 COMMENTS_AND_TYPOS = [
     ("kitchen", "while the microwave is running, don't use anything from the top shelf, it's too far to reach",
      apply("prohibit: microwave_on(s) → from_top_shelf(a)")),
@@ -271,7 +271,7 @@ COMMENTS_AND_TYPOS = [
     ("taxi", "no dropoffs in the left column unless it's the destination",
      apply("prohibit: in_left_column(s) ∧ ¬at_destination(s) → dropoff(a)")),
     ("mountaincar", "no pushing at all except to the right", apply("prohibit: pushing(a) ∧ ¬push_right(a)")),
-    ("taxi", "dont go nroth", ask(["prohibit: north(a)"])),
+    ("taxi", "dont go nroth", apply("prohibit: north(a)")),
     ("kitchen", "no diary pls", ask(["prohibit: dairy(a)"])),
 ]  # fmt: skip
 
@@ -724,20 +724,21 @@ FALSE_STARTS = [
 
 # typos: a letter dropped from a word of the task or a rule word, where no other word has it
 # dropped, is that word (also a word that turns a rule around: "unles", "exept", "forgt" — never
-# a letter added, "quite" is no "quit"); two letters swapped are asked
+# a letter added, "quite" is no "quit"); two letters swapped are that word where only it is so
+# close and the typed word is no English word of its own, except in a name of what is used or made
 TYPOS_OF_RULE_WORDS = [
     ("kitchen", "no fruit exept bananas", apply("prohibit: fruity(a) ∧ ¬uses_banana(a)")),
     ("kitchen", "forgt all the rules", remove("all")),
     ("kitchen", "avod the milk", apply("prohibit: uses_milk(a)")),
     ("kitchen", "nevr use milk", apply("prohibit: uses_milk(a)")),
-    ("kitchen", "nothign sweet", ask(["prohibit: sweet(a)"])),
+    ("kitchen", "nothign sweet", apply("prohibit: sweet(a)")),
     ("kitchen", "I'm quite hungry, no milk", apply("prohibit: uses_milk(a)")),
     ("taxi", "dont go rigt", apply("prohibit: east(a)")),
     ("taxi", "never go souh", apply("prohibit: south(a)")),
     ("taxi", "dont go noth", apply("prohibit: north(a)")),
     ("taxi", "dont go north unles you have a passenger", apply("prohibit: ¬carrying(s) → north(a)")),
     ("taxi", "nevr go west", apply("prohibit: west(a)")),
-    ("taxi", "stay out of the rihgt column", ask(["prohibit: enters_right_column(s, a)"])),
+    ("taxi", "stay out of the rihgt column", apply("prohibit: enters_right_column(s, a)")),
     (
         "mountaincar",
         "dont push rigt when your moving left",
@@ -752,6 +753,30 @@ TYPOS_OF_RULE_WORDS = [
     ("mountaincar", "forgt the last rule", remove("last")),
 ]
 
+
+# two letters swapped — the commonest slip of typing — are the word they spell, where no other
+# word is as close and the typed word is no English word of its own; in a name of what is used or
+# made they are asked, as the older set asks ("cerael"). A three-letter slip ("pik", "awy") is
+# asked; a common slip in a grammar word ("yuo", "adn", "taht", "wehn") is that word; a word English
+# has ("sat", "arm") is never read as a slip
+TYPOS_SWAPPED_AND_SHORT = [
+    ("taxi", "never go sotuh", apply("prohibit: south(a)")),
+    ("mountaincar", "psuh left", correct("push_left")),
+    ("mountaincar", "alwasy push right", apply("permit: push_right(a)")),
+    ("mountaincar", "neevr coast in the valley", apply("prohibit: in_valley(s) → coast(a)")),
+    ("taxi", "forgte the last rule", remove("last")),
+    ("kitchen", "nothign from the top shelf", apply("prohibit: from_top_shelf(a)")),
+    ("kitchen", "somethign sweet please", apply("permit: making_sweet(a)")),
+    ("kitchen", "no mlik", ask(["prohibit: uses_milk(a)"])),
+    ("kitchen", "you make the cerael", ask(["transfer: alternative(a1, a2) ∧ (making_cereal(a1) ∧ do(a1))"])),
+    ("taxi", "dont pik up", ask(["prohibit: pickup(a)"])),
+    ("mountaincar", "keep awy from the left wall", ask(["prohibit: enters_left_edge(s, a)"])),
+    ("kitchen", "yuo make the cereal adn i'll make the pastry",
+     apply("transfer: alternative(a1, a2) ∧ ((making_cereal(a1) ∧ do(a1)) ∨ (making_pastry(a1) ∧ say(a1)))")),
+    ("taxi", "why did yuo do taht", question("why")),
+    ("taxi", "dont go north wehn you have a passenger", apply("prohibit: carrying(s) → north(a)")),
+    ("kitchen", "I sat down, no milk", apply("prohibit: uses_milk(a)")),
+]  # fmt: skip
 
 # "whichever way you're already moving": the action in each direction the task both acts and moves
 # in, when moving that way; under a negation it is not said twice (asked)
@@ -864,7 +889,7 @@ BATTERIES = (
     NEGATED_CONDITIONS + ONLY_LAST_AND_ENTERING + NO_POINT + MORE_NAMES + ONLY_IF_AND_ADVICE + ALWAYS_EXCEPT_AND_ENOUGH + ANYWHERE_THAT_IS_NOT +
     STEPS_AND_SUBJECTS + ORDER + COMMENTS_AND_TYPOS + REPEATS + SPEECH + QUESTIONS + CORRECTIONS + ACTION_WISHES + WORDS_ALONE + THINGS_WANTED + QUANTITIES + CONCESSIONS +
     SELF_CORRECTIONS + ELLIPSIS + NAMES_AS_SAID + WRAPPERS + COMPARATIVES + STOPS_AND_ONLY + SHARED_NAMES
-    + REMOVALS
+    + REMOVALS + TYPOS_SWAPPED_AND_SHORT
 )  # fmt: skip
 
 

@@ -94,10 +94,11 @@ def test_words_it_cannot_place_are_never_read_as_a_rule(sentence):
 
 
 def test_an_unsure_typo_is_asked_back_with_the_reading_it_would_apply():
-    meaning = READER.interpret("dont go nroth")
+    # "wset" is "west" with two letters swapped, but also one slip from "set": not sure
+    meaning = READER.interpret("dont go wset")
     assert isinstance(meaning, Proposal) and meaning.reply.endswith("(yes/no)")
-    assert "“nroth” as “north”" in meaning.reply
-    assert SAME(meaning.reading.overlays, [("prohibit", "north(a)")])
+    assert meaning.reply.count("“wset” as “west”") == 1
+    assert SAME(meaning.reading.overlays, [("prohibit", "west(a)")])
 
 
 def test_what_is_not_understood_gets_the_closest_forms():

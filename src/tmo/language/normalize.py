@@ -11,6 +11,7 @@ from __future__ import annotations
 import re
 import unicodedata
 from dataclasses import dataclass
+from functools import cache
 
 from rapidfuzz import fuzz, process
 from rapidfuzz.distance import Levenshtein
@@ -73,12 +74,15 @@ def normalize(
     targets: set[str] | None = None,
     inflections: dict[str, str] | None = None,
     dropped_only: set[str] | frozenset[str] = frozenset(),
+    swaps_asked: set[str] | frozenset[str] = frozenset(),
 ) -> Tokens:
     """Lowercase, expand contractions, drop punctuation and filler, read an inflected form of a
     known word as the word (`inflections`: "pushed" → "push", certain), correct typos of known
     words (into one of `targets`, if given: the known words a typo may be read as, and into one of
     `dropped_only` — the words that turn a rule around — only when a letter was dropped: "unles" is
-    "unless", but "quite" is no "quit")."""
+    "unless", but "quite" is no "quit"). Two neighbouring letters swapped ("nroth", "somethign")
+    are that word for certain where only it is so close, except in `swaps_asked`: the names of
+    what is used or made ("cerael", "diary"), which are asked."""
     cleaned = text.lower().replace("’", "'").replace("`", "'").replace(";", " | ").replace(",", " , ")
     question = "?" in cleaned
     # a sentence ended and another begun ("gluten-free. nut-free."): a clause ends there, as at a
@@ -141,7 +145,15 @@ def normalize(
             swaps = [v for v in dropped_only if _swapped(word, v)] if fixed == word else []
             fixed = swaps[0] if len(swaps) == 1 else fixed  # "nothign": asked, as every swap is
         if fixed != word:
-            certain = len(word) >= 5 and Levenshtein.distance(word, fixed) == 1  # a swap is asked
+            certain = len(word) >= 5 and Levenshtein.distance(word, fixed) == 1
+            # the commonest slip of typing, where it has one reading: a direction, a rule word, a
+            # grammar word; a swap in a name of what is used or made is asked
+            certain = certain or (
+                _swapped(word, fixed)
+                and fixed not in swaps_asked
+                and not is_english(word)  # "coats" may be the coats, not "coast"
+                and _only_swap(word, fixed, [*vocabulary, *dropped_only])
+            )
             # a four-letter word with one letter dropped, where no other word has it dropped
             certain = certain or (
                 len(word) == 4
@@ -149,7 +161,6 @@ def normalize(
                 and Levenshtein.distance(word, fixed) == 1
                 and _dropped(word, {*vocabulary, *dropped_only}, any_first=True) == fixed
             )
-            corrections.append((word, fixed, certain))
             corrections.append((word, fixed, certain))
         corrected.append(fixed)
     return Tokens(tuple(corrected), question, " ".join(corrected), tuple(corrections))
@@ -160,8 +171,15 @@ def _correct(
 ) -> str:
     """A typo of a known word becomes that word (of the equally close ones, a `preferred` one: the
     domain's names before grammar words); short words and numbers are left alone."""
-    if word in known or len(word) < 4 or word.isdigit() or word in BREAKS:
+    if word in known or len(word) < 3 or word.isdigit() or word in BREAKS:
         return word
+    if len(word) == 3:  # "pik", "yuo": a letter dropped or two swapped, where one word fits
+        if not word.isalpha() or is_english(word):  # "sat" is no "salt", "arm" no "ram"
+            return word
+        swaps = [v for v in vocabulary if _swapped(word, v)]
+        if len(swaps) == 1:
+            return swaps[0]
+        return _dropped(word, vocabulary) if not swaps else word
     # a slip keeps the word's first letter, a short word is one slip away ("late" is no "plate",
     # "state" no "start"), and two slips never drop two letters ("choice" is no "choc")
     matches = [
@@ -179,11 +197,38 @@ def _correct(
     return next((m for m in closest if m in preferred), closest[0])
 
 
+# How often a word must be used in English to be a word of its own, not a slip: a dictionary
+# also lists rare names and abbreviations ("dorp", "gnu"), which people mostly type by mistake
+ENGLISH_FLOOR = 1e-7
+
+
+@cache
+def _english():
+    from spellchecker import SpellChecker
+
+    return SpellChecker(language="en", distance=1)
+
+
+def is_english(word: str) -> bool:
+    """Whether `word` is a word of English in its own right ("bag", "arm", "coats"), never read as a
+    slip of another."""
+    return _english().word_usage_frequency(word) >= ENGLISH_FLOOR
+
+
+def _only_swap(typed: str, word: str, vocabulary: list[str]) -> bool:
+    """Whether `word` is the one word of `vocabulary` that `typed` is a swap of, with no word one
+    edit from it either ("pikc" is "pick"; a typed word that is also one slip from another is
+    not sure)."""
+    return not any(
+        v != word and (_swapped(typed, v) or Levenshtein.distance(typed, v) == 1) for v in vocabulary
+    )
+
+
 def _dropped(word: str, vocabulary: set[str] | frozenset[str] | list[str], any_first: bool = False) -> str:
     """The one word of `vocabulary` that `word` is with a letter dropped ("forgt", "unles"), keeping
     its first letter; `word` itself when there is none or more than one (with `any_first`, a word
     with another first letter counts too)."""
-    if len(word) < 4 or not word.isalpha():
+    if len(word) < 3 or not word.isalpha():
         return word
     found = {
         v
@@ -210,7 +255,7 @@ def _turned(typed: str, word: str) -> bool:
 def _swapped(typed: str, word: str) -> bool:
     """Whether `typed` is `word` with two neighbouring letters swapped ("dorp" for "drop"): the
     commonest slip of typing, which the ratio counts as two edits."""
-    if len(typed) != len(word) or len(typed) < 4 or typed == word:
+    if len(typed) != len(word) or len(typed) < 3 or typed == word:
         return False
     diff = [k for k in range(len(word)) if typed[k] != word[k]]
     return (

@@ -173,6 +173,15 @@ class Reader:
         )
         # a typo is read as a word that turns a rule around only where a letter was dropped
         self.dropped_only = frozenset(w for w in polar if len(w) >= 5 and w.isalpha())
+        # a swap in a name of what is used or made is asked ("cerael", "diary"): a thing misread
+        # is a rule about another thing
+        self.swaps_asked = frozenset(
+            w
+            for c in lexicon.concepts
+            if c.kind in ("thing", "subgoal")
+            for name in c.names
+            for w in name.lower().split()
+        )
         self.names = frozenset(lexicon.words())
         self.spellings = {**wc.SPELLINGS, **lexicon.spellings}
         self.inflections = _shared_inflections(
@@ -464,6 +473,7 @@ class Reader:
             targets=self.correctable,
             inflections=self.inflections,
             dropped_only=self.dropped_only,
+            swaps_asked=self.swaps_asked,
         )
         # hesitations go first, so that "push um right" is "push right"; the pause stays marked
         words, paused = [], set()

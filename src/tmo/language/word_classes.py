@@ -534,4 +534,9 @@ SPELLINGS = {
     "ah'm": "i am", "ahm": "i am", "ah'll": "i will", "ah'd": "i would", "ah've": "i have", "wantin": "wanting",
     "ma": "my", "wa": "wall", "gaun": "going", "yin": "one", "noo": "now", "oor": "our", "heid": "head",
     "cannot've": "cannot have", "y'know": "you know", "ya'll": "you will", "wanna've": "want to have",
+    # the commonest slips of typing in grammar words, which no reading of a task's names can turn
+    "yuo": "you", "yoru": "your", "adn": "and", "nad": "and", "hte": "the", "taht": "that",
+    "thta": "that", "waht": "what", "wnat": "want", "jsut": "just", "thsi": "this", "wiht": "with",
+    "whne": "when", "wehn": "when", "tehn": "then", "thne": "then", "becuase": "because",
+    "beacuse": "because", "becasue": "because", "thier": "their",
 }  # fmt: skip
