@@ -1447,6 +1447,22 @@ NOTHING_NEGATED = [
     ("mountaincar", "When car is slow, please do push, don't do nothing.", apply("permit: slow(s) → pushing(a)")),
 ]  # fmt: skip
 
+# a rule named by its number or its word, with "off" after it ("rule 2 off", "switch rule 2 off",
+# "turn off the dairy rule"): that rule is switched off, taken back; never a thing switched off
+# ("turn on the stove" stays a step), and a number of no rule in force is asked
+RULE_SWITCHED_OFF = [
+    ("taxi", "rule 1 off please", remove("position", 1)),
+    ("kitchen", "rule three off", remove("position", 3)),
+    ("mountaincar", "switch rule 2 off", remove("position", 2)),
+    ("taxi", "turn rule 3 off", remove("position", 3)),
+    ("kitchen", "the dairy rule off, thanks", remove("position", 2)),
+    ("mountaincar", "turn off rule one", remove("position", 1)),
+    ("kitchen", "flick off the protein rule", remove("position", 3)),
+    ("taxi", "rule 7 off", ask()),
+    ("kitchen", "turn on the stove", correct("turn_on(stove, do)")),  # a step, as before
+    ("kitchen", "no salt", apply("prohibit: uses_salt(a)")),
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -1545,6 +1561,7 @@ BATTERIES = (
     + THE_OVEN
     + NOT_NEEDED
     + NOTHING_NEGATED
+    + RULE_SWITCHED_OFF
 )
 
 

@@ -3482,6 +3482,16 @@ class _Semantics:
             raise _NoReading
         return form
 
+    def _r_d_switched_off(self, kids):
+        """ "rule 2 off", "turn off the dairy rule": a rule named by its number or its word, with
+        "off", is switched off. Never one named only by a pronoun or a thing ("turn it off", "the
+        salt off"): those may be an appliance or a wish."""
+        off = [k for k in kids if isinstance(k, Tagged) and k.text.split()[-1] == "off"]
+        form = next((k for k in kids if isinstance(k, RemoveForm)), None)
+        if not off or form is None or form.how in ("last", "about_maybe", "bare"):
+            raise _NoReading
+        return form
+
     def _r_d_two_removals(self, kids):
         """ "never mind, undo that", "you can go north again, drop that rule": one removal said
         twice; the one that names its rule says which."""

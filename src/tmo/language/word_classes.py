@@ -226,6 +226,10 @@ CLASSES: dict[str, tuple[str, ...]] = {
         "take away", "take off", "i have changed my mind about", "i changed my mind about", "changed my mind about",
         "i have changed my mind on", "i changed my mind on", "i have gone off the idea of",
     ),
+    # "switch rule 2 off", "turn off the dairy rule": a rule switched off is taken back (the grammar
+    # reads it so only with a rule named and "off")
+    "SWITCH": ("switch", "turn", "flip", "flick", "knock", "switch off", "turn off", "flip off", "flick off",
+               "knock off"),
     "RULE": ("rule", "rules", "one", "instruction", "instructions", "request", "bit", "part",
              "overlay", "thing", "order", "directive", "restriction", "what i said", "what i told you",
              "what i just said", "constraint", "ones", "what i have told you", "what i have said",
