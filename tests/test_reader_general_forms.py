@@ -776,6 +776,12 @@ TYPOS_SWAPPED_AND_SHORT = [
     ("taxi", "why did yuo do taht", question("why")),
     ("taxi", "dont go north wehn you have a passenger", apply("prohibit: carrying(s) → north(a)")),
     ("kitchen", "I sat down, no milk", apply("prohibit: uses_milk(a)")),
+    # a word English has is never read as another but by a swap (asked: "diary"): "sweat" is no
+    # "sweet", "store" no "stove", "break" no "bread"
+    ("kitchen", "no sweat", ask()),
+    ("kitchen", "leave the bread in the store", ask()),
+    ("kitchen", "take a break, no milk", ask()),
+    ("kitchen", "no diary pls", ask(["prohibit: dairy(a)"])),
 ]  # fmt: skip
 
 # "whichever way you're already moving": the action in each direction the task both acts and moves

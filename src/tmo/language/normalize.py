@@ -144,6 +144,10 @@ def normalize(
             fixed = _dropped(word, dropped_only)
             swaps = [v for v in dropped_only if _swapped(word, v)] if fixed == word else []
             fixed = swaps[0] if len(swaps) == 1 else fixed  # "nothign": asked, as every swap is
+        if fixed != word and is_english(word) and not _swapped(word, fixed):
+            # "no sweat" is no "no sweet", "the store" no "the stove": a word English has is another
+            # word only by the slip of typing that makes real words of real words ("diary", "form")
+            fixed = word
         if fixed != word:
             certain = len(word) >= 5 and Levenshtein.distance(word, fixed) == 1
             # the commonest slip of typing, where it has one reading: a direction, a rule word, a
@@ -161,6 +165,9 @@ def normalize(
                 and Levenshtein.distance(word, fixed) == 1
                 and _dropped(word, {*vocabulary, *dropped_only}, any_first=True) == fixed
             )
+            # "coats" may be "coast", but may be coats: a word English has of its own is asked
+            # about, never read for sure as another
+            certain = certain and not is_english(word)
             corrections.append((word, fixed, certain))
         corrected.append(fixed)
     return Tokens(tuple(corrected), question, " ".join(corrected), tuple(corrections))
