@@ -1463,6 +1463,21 @@ RULE_SWITCHED_OFF = [
     ("kitchen", "no salt", apply("prohibit: uses_salt(a)")),
 ]  # fmt: skip
 
+# the words for striking something out of a list said of the rules ("scrub that", "cross out rule
+# 2", "rub out everything"): a removal, as "scratch" and "strike" are; what no rule in force is
+# about stays asked
+STRUCK_OUT = [
+    ("mountaincar", "scrub all the rules", remove("all")),
+    ("taxi", "scrub that", remove("last")),
+    ("kitchen", "scrub rule 3", remove("position", 3)),
+    ("taxi", "rub out rule two", remove("position", 2)),
+    ("kitchen", "cross out the dairy rule", remove("position", 2)),
+    ("mountaincar", "strike out the last rule", remove("last")),
+    ("taxi", "cross off the stand rule please", remove("position", 3)),
+    ("kitchen", "scrub the salt", ask()),  # no rule about salt is in force
+    ("kitchen", "scratch that", remove("last")),  # as before
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -1562,6 +1577,7 @@ BATTERIES = (
     + NOT_NEEDED
     + NOTHING_NEGATED
     + RULE_SWITCHED_OFF
+    + STRUCK_OUT
 )
 
 

@@ -225,6 +225,8 @@ CLASSES: dict[str, tuple[str, ...]] = {
         "take it back", "i take it back", "i take that back", "take that back",
         "take away", "take off", "i have changed my mind about", "i changed my mind about", "changed my mind about",
         "i have changed my mind on", "i changed my mind on", "i have gone off the idea of",
+        # what strikes an item off a list: "scrub that", "cross out rule 2", "rub out everything"
+        "scrub", "scrub out", "rub out", "cross out", "cross off", "strike out", "strike off",
     ),
     # "switch rule 2 off", "turn off the dairy rule": a rule switched off is taken back (the grammar
     # reads it so only with a rule named and "off")
