@@ -784,6 +784,19 @@ TYPOS_SWAPPED_AND_SHORT = [
     ("kitchen", "no diary pls", ask(["prohibit: dairy(a)"])),
 ]  # fmt: skip
 
+# "drop of": after the verb of a task's action said with "off", an "of" is that "off" typed short —
+# never after a determiner ("a drop of milk")
+OFF_TYPED_OF = [
+    ("taxi", "only drop of at the destination", apply("prohibit: ¬at_destination(s) → dropoff(a)")),
+    ("taxi", "dont drop of unless you're at the destination", apply("prohibit: ¬at_destination(s) → dropoff(a)")),
+    ("taxi", "never drop of in the top row", apply("prohibit: in_top_row(s) → dropoff(a)")),
+    ("taxi", "drop of the passenger", correct("dropoff")),
+    ("taxi", "always drop of at the destination", apply("permit: at_destination(s) → dropoff(a)")),
+    ("mountaincar", "ease of near the flag", apply("prohibit: near_goal(s) → pushing(a)")),
+    ("kitchen", "add a drop of milk to the pan", correct("pour(milk, pan, do)")),
+    ("kitchen", "not a drop of milk", apply("prohibit: uses_milk(a)")),
+]  # fmt: skip
+
 # "whichever way you're already moving": the action in each direction the task both acts and moves
 # in, when moving that way; under a negation it is not said twice (asked)
 WAY_MOVING = [
@@ -895,7 +908,7 @@ BATTERIES = (
     NEGATED_CONDITIONS + ONLY_LAST_AND_ENTERING + NO_POINT + MORE_NAMES + ONLY_IF_AND_ADVICE + ALWAYS_EXCEPT_AND_ENOUGH + ANYWHERE_THAT_IS_NOT +
     STEPS_AND_SUBJECTS + ORDER + COMMENTS_AND_TYPOS + REPEATS + SPEECH + QUESTIONS + CORRECTIONS + ACTION_WISHES + WORDS_ALONE + THINGS_WANTED + QUANTITIES + CONCESSIONS +
     SELF_CORRECTIONS + ELLIPSIS + NAMES_AS_SAID + WRAPPERS + COMPARATIVES + STOPS_AND_ONLY + SHARED_NAMES
-    + REMOVALS + TYPOS_SWAPPED_AND_SHORT
+    + REMOVALS + TYPOS_SWAPPED_AND_SHORT + OFF_TYPED_OF
 )  # fmt: skip
 
 
