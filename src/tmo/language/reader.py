@@ -478,7 +478,7 @@ class Reader:
         # hesitations go first, so that "push um right" is "push right"; the pause stays marked
         words, paused = [], set()
         said = self._fronted_object(
-            _negative_concord(self._terse_notes(list(normalized.words)), self._name_at)
+            _negative_concord(self._terse_notes(self._off_typed_of(list(normalized.words))), self._name_at)
         )
         for word in _particles_joined(said, self.table, self.objects, self.base_forms):
             if word in wc.HESITATIONS:
@@ -610,6 +610,20 @@ class Reader:
         ):
             out = out[2:]  # "Right, listen, …": a filler set off at the start, though the task names its word
         return out, normalized.corrections
+
+    def _off_typed_of(self, words: list[str]) -> list[str]:
+        """ "only drop of at the destination": "of" after the verb of a task's action said with
+        "off" ("drop off") is that "off", typed short — never after a determiner ("a drop of milk")."""
+        return [
+            "off"
+            if w == "of"
+            and k
+            and self.table.get(f"{words[k - 1]} off", ((), ()))[1]
+            and f"{words[k - 1]} of" not in self.table
+            and not (k >= 2 and words[k - 2] in _DETERMINERS)
+            else w
+            for k, w in enumerate(words)
+        ]
 
     def _fronted_object(self, words: list[str]) -> list[str]:
         """ "X I don't want in my D", "X, I don't want them on the D": a thing said first, then left
@@ -2506,6 +2520,7 @@ _COMMA = Tagged(frozenset({"COMMA"}), ",")
 _SEMI = Tagged(frozenset({"SEMI"}), "|")
 _NOT = Tagged(frozenset({"NEG", "NOT"}), "not")
 _TENTATIVE = frozenset({"maybe", "perhaps", "possibly"})
+_DETERMINERS = frozenset({"a", "an", "the", "one", "another", "each", "every", "that", "this", "some"})
 
 
 def _asked_about(text: str, tokens: Sequence[Tagged]) -> bool:
