@@ -1478,6 +1478,20 @@ STRUCK_OUT = [
     ("kitchen", "scratch that", remove("last")),  # as before
 ]  # fmt: skip
 
+# a phrase of keeping away said in its "-ing" form, as after "would you mind" ("would you mind
+# staying out of the top row"): the same prohibit as the plain phrase ("stay out of …")
+KEEPING_AWAY_SAID_WITH_ING = [
+    ("taxi", "would you mind staying out of the left column", apply("prohibit: enters_left_column(s, a)")),
+    ("mountaincar", "would you mind staying away from the left wall?", apply("prohibit: enters_left_edge(s, a)")),
+    ("kitchen", "would you mind staying away from the top shelf", apply("prohibit: from_top_shelf(a)")),
+    ("taxi", "do you mind staying clear of the bottom row", apply("prohibit: enters_bottom_row(s, a)")),
+    ("mountaincar", "would you mind staying well away from the left edge please", apply("prohibit: enters_left_edge(s, a)")),
+    ("taxi", "could you try staying out of the right column", apply("prohibit: enters_right_column(s, a)")),
+    ("kitchen", "would you mind staying off the peanut butter", apply("prohibit: uses_peanutbutter(a)")),  # as before
+    ("taxi", "would you mind going north", correct("north")),  # a step, as before
+    ("kitchen", "would you mind not using milk", apply("prohibit: uses_milk(a)")),  # as before
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -1578,6 +1592,7 @@ BATTERIES = (
     + NOTHING_NEGATED
     + RULE_SWITCHED_OFF
     + STRUCK_OUT
+    + KEEPING_AWAY_SAID_WITH_ING
 )
 
 

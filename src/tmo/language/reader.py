@@ -244,6 +244,14 @@ class Reader:
                 raise ValueError(f"the lexicon's class_words name no word class {name!r}")
             for phrase in phrases:
                 classes.setdefault(phrase, set()).add(name)
+        # "would you mind staying out of the top row": a phrase of keeping away said with its verb's
+        # "-ing" form, which no inflection reaches where that form is itself a word of another phrase
+        # ("staying", of "staying off")
+        for name in ("KEEP_OUT", "AVOID"):
+            for phrase in wc.CLASSES[name]:
+                verb, *rest = phrase.split()
+                if rest and verb.isalpha() and (said := " ".join([_gerund(verb), *rest])) not in classes:
+                    classes[said] = set(classes[phrase])
         concepts: dict[str, tuple[Concept, ...]] = dict(self.lexicon.phrases)
         taken = {*classes, *wc.IGNORED, *wc.FILLERS, *concepts}  # "right" alone may be "yes": unknown
         for phrase, named in _said_variants(concepts).items():
@@ -2389,6 +2397,22 @@ _AT_WORDS = frozenset({"at", "in", "on", "near", "against", "by"})
 _NOT_A_NOUN = frozenset(
     {"in", "at", "on", "near", "by", "while", "where", "when", "up", "picked", "close", "the"}
 )
+
+
+def _gerund(verb: str) -> str:
+    """ "stay" → staying, "leave" → leaving, "get" → getting, "keep" → keeping."""
+    vowels = "aeiou"
+    if verb.endswith("e") and not verb.endswith("ee") and len(verb) > 2:
+        return verb[:-1] + "ing"
+    if (
+        len(verb) >= 3
+        and verb[-1] not in vowels + "wxy"
+        and verb[-2] in vowels
+        and verb[-3] not in vowels
+        and len(verb) <= 4
+    ):
+        return verb + verb[-1] + "ing"
+    return verb + "ing"
 
 
 def _verb_forms(gerund: str) -> list[str]:
