@@ -756,9 +756,10 @@ TYPOS_OF_RULE_WORDS = [
 
 # two letters swapped — the commonest slip of typing — are the word they spell, where no other
 # word is as close and the typed word is no English word of its own; in a name of what is used or
-# made they are asked, as the older set asks ("cerael"). A three-letter slip ("pik", "awy") is
-# asked; a common slip in a grammar word ("yuo", "adn", "taht", "wehn") is that word; a word English
-# has ("sat", "arm") is never read as a slip
+# made they are asked, as the older set asks ("cerael"). A three-letter slip ("pik", "awy") is the
+# word where no other is as close, else asked ("goe": "go" or "goes"); a common slip in a grammar
+# word ("yuo", "adn", "taht", "wehn") is that word; a word English has ("sat", "arm") is never read
+# as a slip
 TYPOS_SWAPPED_AND_SHORT = [
     ("taxi", "never go sotuh", apply("prohibit: south(a)")),
     ("mountaincar", "psuh left", correct("push_left")),
@@ -769,8 +770,10 @@ TYPOS_SWAPPED_AND_SHORT = [
     ("kitchen", "somethign sweet please", apply("permit: making_sweet(a)")),
     ("kitchen", "no mlik", ask(["prohibit: uses_milk(a)"])),
     ("kitchen", "you make the cerael", ask(["transfer: alternative(a1, a2) ∧ (making_cereal(a1) ∧ do(a1))"])),
-    ("taxi", "dont pik up", ask(["prohibit: pickup(a)"])),
-    ("mountaincar", "keep awy from the left wall", ask(["prohibit: enters_left_edge(s, a)"])),
+    ("taxi", "dont pik up", apply("prohibit: pickup(a)")),
+    ("mountaincar", "keep awy from the left wall", apply("prohibit: enters_left_edge(s, a)")),
+    ("taxi", "only pik up at the passenger", apply("prohibit: ¬at_passenger(s) → pickup(a)")),
+    ("taxi", "dont goe south", ask(["prohibit: south(a)"])),
     ("kitchen", "yuo make the cereal adn i'll make the pastry",
      apply("transfer: alternative(a1, a2) ∧ ((making_cereal(a1) ∧ do(a1)) ∨ (making_pastry(a1) ∧ say(a1)))")),
     ("taxi", "why did yuo do taht", question("why")),

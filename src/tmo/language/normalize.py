@@ -158,6 +158,13 @@ def normalize(
                 and not is_english(word)  # "coats" may be the coats, not "coast"
                 and _only_swap(word, fixed, [*vocabulary, *dropped_only])
             )
+            # a three-letter word with a letter dropped ("pik"), where no other word is as close
+            certain = certain or (
+                len(word) == 3
+                and len(fixed) == 4
+                and Levenshtein.distance(word, fixed) == 1
+                and _only_swap(word, fixed, [*vocabulary, *dropped_only])
+            )
             # a four-letter word with one letter dropped, where no other word has it dropped
             certain = certain or (
                 len(word) == 4
@@ -223,9 +230,9 @@ def is_english(word: str) -> bool:
 
 
 def _only_swap(typed: str, word: str, vocabulary: list[str]) -> bool:
-    """Whether `word` is the one word of `vocabulary` that `typed` is a swap of, with no word one
-    edit from it either ("pikc" is "pick"; a typed word that is also one slip from another is
-    not sure)."""
+    """Whether `word` is the one word of `vocabulary` that `typed` is a slip of: no other word is a
+    swap or one edit from it ("pikc" and "pik" are "pick"; "awy" may be "away" or "any": not
+    sure)."""
     return not any(
         v != word and (_swapped(typed, v) or Levenshtein.distance(typed, v) == 1) for v in vocabulary
     )
