@@ -1492,6 +1492,19 @@ KEEPING_AWAY_SAID_WITH_ING = [
     ("kitchen", "would you mind not using milk", apply("prohibit: uses_milk(a)")),  # as before
 ]  # fmt: skip
 
+# a condition of two states, the second said negated ("when you're moving right and not near the
+# flag", "at a stand and you're not at the passenger"): the first and the second's negation
+CONDITION_AND_NOT = [
+    ("mountaincar", "push right when you're moving right and not near the flag", apply("permit: moving_right(s) ∧ ¬near_goal(s) → push_right(a)")),
+    ("mountaincar", "never coast when you're in the valley and not moving fast", apply("prohibit: in_valley(s) ∧ ¬fast(s) → coast(a)")),
+    ("mountaincar", "while moving left and not on the left hill, push left", apply("permit: moving_left(s) ∧ ¬on_left_hill(s) → push_left(a)")),
+    ("taxi", "don't pick up when you're at a stand and you're not at the passenger", apply("prohibit: at_stand(s) ∧ ¬at_passenger(s) → pickup(a)")),
+    ("taxi", "never go north when you're in the left column and not carrying", apply("prohibit: in_left_column(s) ∧ ¬carrying(s) → north(a)")),
+    ("taxi", "whenever you're in the bottom row and not carrying anyone, don't go south", apply("prohibit: in_bottom_row(s) ∧ ¬carrying(s) → south(a)")),
+    ("mountaincar", "push right when moving right and near the flag", apply("permit: moving_right(s) ∧ near_goal(s) → push_right(a)")),  # as before
+    ("mountaincar", "don't push when you're fast and moving right", apply("prohibit: fast(s) ∧ moving_right(s) → pushing(a)")),  # as before
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -1593,6 +1606,7 @@ BATTERIES = (
     + RULE_SWITCHED_OFF
     + STRUCK_OUT
     + KEEPING_AWAY_SAID_WITH_ING
+    + CONDITION_AND_NOT
 )
 
 

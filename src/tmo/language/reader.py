@@ -3016,6 +3016,16 @@ class _Semantics:
             return replace(conds[0], arrived=arrived)
         return Cond(" ∧ ".join(c.formula for c in conds), " and ".join(c.said for c in conds))
 
+    def _r_d_holds_not_second(self, kids):
+        """ "when you're moving right and not near the flag": the first state, and the second's
+        negation (only "not" or "and not": "moving right instead of …" says no condition)."""
+        conds = [self._state(k) for k in kids if isinstance(k, Tagged) and "STATE" in k.classes]
+        turning = [k for k in kids if isinstance(k, Tagged) and k.classes & {"NEG", "INSTEAD"}]
+        if len(conds) != 2 or len(turning) != 1 or turning[0].text not in ("not", "and not"):
+            raise _NoReading
+        first, second = conds[0], conds[1].negated()
+        return Cond(f"{first.formula} ∧ {second.formula}", f"{first.said} and {second.said}")
+
     def _r_d_arrived(self, kids):
         """ "once you get near the flag", "when you reach the flag": arriving at a place is the state
         the task names by that place ("near the flag", "at the flag"), if it names one."""
