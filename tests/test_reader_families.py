@@ -1505,6 +1505,22 @@ CONDITION_AND_NOT = [
     ("mountaincar", "don't push when you're fast and moving right", apply("prohibit: fast(s) ∧ moving_right(s) → pushing(a)")),  # as before
 ]  # fmt: skip
 
+# a comment run on with no comma after a whole directive, whose subject is a pronoun of what was
+# just named and whose verb says what it does to the speaker ("they make me feel …", "it gives me
+# …", "it never helps"), an adverb between them or not: the directive, the rest a comment — never
+# where the rest names something of the task (it may be a rule of its own)
+RUN_ON_WHAT_IT_DOES = [
+    ("kitchen", "no blueberries they make my tongue itch", apply("prohibit: uses_blueberry(a)")),
+    ("kitchen", "leave out the chocolate chips they make the kids hyper", apply("prohibit: uses_chocolatechips(a)")),
+    ("kitchen", "no salt it really makes me bloated", apply("prohibit: uses_salt(a)")),
+    ("kitchen", "no milk it makes me sick", apply("prohibit: uses_milk(a)")),
+    ("mountaincar", "don't push left on the right hill it never helps", apply("prohibit: on_right_hill(s) → push_left(a)")),
+    ("taxi", "stay out of the right column it always takes ages", apply("prohibit: enters_right_column(s, a)")),
+    ("taxi", "don't go west in the left column it just never works", apply("prohibit: in_left_column(s) → west(a)")),
+    ("kitchen", "no milk they make the oatmeal", ask()),  # the rest names a dish: not read, as before
+    ("taxi", "don't go north it always goes south", ask()),  # the rest names a move: not read, as before
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -1607,6 +1623,7 @@ BATTERIES = (
     + STRUCK_OUT
     + KEEPING_AWAY_SAID_WITH_ING
     + CONDITION_AND_NOT
+    + RUN_ON_WHAT_IT_DOES
 )
 
 

@@ -1308,14 +1308,30 @@ class Reader:
                 verb = self._noun_subject(tokens[k:])
                 subject = verb is not None
                 verb = verb or token
+            # "it never helps", "they always make a mess": an adverb of how often or of degree
+            # between a pronoun and its verb
+            # (read so only where the rest names nothing of the task: "it always goes south" may
+            # be a rule said after the first)
+            third = token.text in ("it", "they", "she", "he") and not any(t.concepts for t in tokens[k:])
+            if third:
+                j = k + 1
+                while j < len(tokens) - 1 and tokens[j].text in _BEFORE_THE_VERB:
+                    j += 1
+                verb = tokens[j]
             # "it just wastes time", "she keeps stalling": a word the reader does not know, in the
-            # third person's "-s", is a verb after "it", "she", "he"; "they give me a headache" too
+            # third person's "-s", is a verb after "it", "she", "he"; "they give me a headache",
+            # "they make me feel sick", "it makes me bloated": a verb of making or giving after a
+            # pronoun of the thing just named says what it does, never who does a step
             finite = verb.classes & _FINITE or verb.text in _AUXILIARIES
             if token.text in ("it", "she", "he") and verb.classes == {"UNKNOWN"}:
                 finite = finite or (
                     verb.text.endswith("s") and not verb.text.endswith("ss") and len(verb.text) > 3
                 )
-            elif token.text == "they" and verb.classes == {"USE"} and verb.text.startswith("give"):
+            if third and (
+                (verb.classes & {"MAKE", "USE"} and verb.text in _DOES_TO_ME)
+                or "HELP" in verb.classes  # "it never helps"
+                or ("POSTNEG" in verb.classes and verb.text.split()[0] in _DOES_TO_ME)  # "it makes me sick"
+            ):
                 finite = True
             if not subject or not finite or verb.text in _MAY_OR_MUST:
                 continue  # "it might help", "it should coast": unsure, or said of what to do
@@ -2701,6 +2717,10 @@ _FINITE = frozenset({"BE", "CAN", "DISLIKE", "WANT", "MOVE", "ACTIVE"})
 _PERSONAL = frozenset({"it", "they", "she", "he", "i", "we"})
 # a finite verb a task knows no class of ("the bridge has collapsed", "the road was shut")
 _AUXILIARIES = frozenset({"has", "had", "was", "were", "does", "did"})
+_BEFORE_THE_VERB = frozenset(
+    {"never", "always", "just", "only", "still", "also", "even", "ever", "kind of", "sort of"}
+)
+_DOES_TO_ME = frozenset({"make", "makes", "give", "gives", "give me", "take", "takes", "upsets", "upset"})
 _MAY_OR_MUST = frozenset({"can", "could", "may", "might", "must", "should", "shall"})
 _STATEMENT_BARS = (_MODIFYING - {"ALWAYS"}) | frozenset(
     {"STATE", "FINE", "MIND_NOT", "WANT", "WISH", "GOOD", "YOU", "LET_ME", "TELL_ME", "KEEP_OUT", "INSTEAD"}
