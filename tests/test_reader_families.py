@@ -1521,6 +1521,20 @@ RUN_ON_WHAT_IT_DOES = [
     ("taxi", "don't go north it always goes south", ask()),  # the rest names a move: not read, as before
 ]  # fmt: skip
 
+# dialect names whose meaning is certain: "strawbs" (strawberries), "nanas" (bananas), Scots "stey"
+# (stay) before "oot", "awa", "aff", "clear", and "fae"/"frae" (from): read as the standard words
+DIALECT_NAMES = [
+    ("kitchen", "no strawbs in my porridge", apply("prohibit: uses_strawberry(a)")),
+    ("kitchen", "hold the strawbs please", apply("prohibit: uses_strawberry(a)")),
+    ("kitchen", "I'm allergic to nanas", apply("prohibit: uses_banana(a)")),
+    ("kitchen", "skip the nanas today", apply("prohibit: uses_banana(a)")),
+    ("taxi", "stey oot o the bottom row", apply("prohibit: enters_bottom_row(s, a)")),
+    ("mountaincar", "stey awa fae the left wall", apply("prohibit: enters_left_edge(s, a)")),
+    ("taxi", "stey aff the right column", apply("prohibit: enters_right_column(s, a)")),
+    ("taxi", "keep well awa frae the top row", apply("prohibit: enters_top_row(s, a)")),
+    ("kitchen", "no strawberries", apply("prohibit: uses_strawberry(a)")),  # as before
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -1624,6 +1638,7 @@ BATTERIES = (
     + KEEPING_AWAY_SAID_WITH_ING
     + CONDITION_AND_NOT
     + RUN_ON_WHAT_IT_DOES
+    + DIALECT_NAMES
 )
 
 

@@ -33,7 +33,8 @@ ITEM_NAMES = {
     "eatingspoon": ("eating spoon", "spoon"),
     "roll": ("bread roll",),
     "blueberry": ("blueberries",),
-    "strawberry": ("strawberries",),
+    "strawberry": ("strawberries", "strawbs", "strawb"),  # "strawbs": British and Australian, informal
+    "banana": ("nanas",),  # "nanas": informal; never "nana" alone, which may be a grandmother
     "oats": ("oat",),
     "egg": ("eggs",),
     "bowl": ("serving bowl",),

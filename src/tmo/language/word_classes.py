@@ -507,6 +507,10 @@ PARAPHRASES = {
     "stay right away from": "stay away from",
     # Nigerian Pidgin "no dey": do not (habitually)
     "no dey": "do not",
+    # Scots "stey" (stay) before where one stays out of or away from ("stey oot o", "stey awa fae");
+    # never alone, where it may be Scots "steep"
+    "stey oot": "stay out", "stey out": "stay out", "stey awa": "stay away", "stey away": "stay away",
+    "stey aff": "stay off", "stey off": "stay off", "stey clear": "stay clear",
     "is right at": "is at", "are right at": "are at", "is right by": "is by", "are right by": "are by",
     "is right next to": "is next to", "are right next to": "are next to",
 }  # fmt: skip
@@ -540,6 +544,7 @@ SPELLINGS = {
     "ah'm": "i am", "ahm": "i am", "ah'll": "i will", "ah'd": "i would", "ah've": "i have", "wantin": "wanting",
     "ma": "my", "wa": "wall", "gaun": "going", "yin": "one", "noo": "now", "oor": "our", "heid": "head",
     "cannot've": "cannot have", "y'know": "you know", "ya'll": "you will", "wanna've": "want to have",
+    "awa": "away", "fae": "from", "frae": "from",  # Scots
     # the commonest slips of typing in grammar words, which no reading of a task's names can turn
     "yuo": "you", "yoru": "your", "adn": "and", "nad": "and", "hte": "the", "taht": "that",
     "thta": "that", "waht": "what", "wnat": "want", "jsut": "just", "thsi": "this", "wiht": "with",
