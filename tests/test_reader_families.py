@@ -1535,6 +1535,21 @@ DIALECT_NAMES = [
     ("kitchen", "no strawberries", apply("prohibit: uses_strawberry(a)")),  # as before
 ]  # fmt: skip
 
+# the rest of the run, said as what is played out ("play out the episode", "run out the rest of
+# the episode") or as going on until the whole of it is done ("keep going until breakfast is
+# finished", "keep driving until it's over"): run to the end
+RUN_TO_THE_END = [
+    ("mountaincar", "play out the episode", command("run")),
+    ("taxi", "just play out the rest of the episode", command("run")),
+    ("mountaincar", "run out the rest of the episode", command("run")),
+    ("kitchen", "keep going until breakfast is finished", command("run")),
+    ("kitchen", "carry on until the whole meal is done", command("run")),
+    ("taxi", "keep driving until it is over", command("run")),
+    ("mountaincar", "keep going till it's all over", command("run")),
+    ("taxi", "keep going", command("run")),  # as before
+    ("kitchen", "no milk until the oatmeal is done", apply("prohibit: ¬oatmeal_done(s) → uses_milk(a)")),  # as before
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -1639,6 +1654,7 @@ BATTERIES = (
     + CONDITION_AND_NOT
     + RUN_ON_WHAT_IT_DOES
     + DIALECT_NAMES
+    + RUN_TO_THE_END
 )
 
 

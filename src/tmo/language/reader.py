@@ -2717,6 +2717,11 @@ _FINITE = frozenset({"BE", "CAN", "DISLIKE", "WANT", "MOVE", "ACTIVE"})
 _PERSONAL = frozenset({"it", "they", "she", "he", "i", "we"})
 # a finite verb a task knows no class of ("the bridge has collapsed", "the road was shut")
 _AUXILIARIES = frozenset({"has", "had", "was", "were", "does", "did"})
+# what the whole of a run is called, and the verbs of going on with it
+_THE_WHOLE_RUN = frozenset(
+    {"it", "breakfast", "meal", "brekkie", "brekky", "food", "episode", "the episode", "run"}
+)
+_GOING_ON = frozenset({"going", "driving", "running", "playing", "rolling", "moving", "cooking"})
 _BEFORE_THE_VERB = frozenset(
     {"never", "always", "just", "only", "still", "also", "even", "ever", "kind of", "sort of"}
 )
@@ -3629,6 +3634,21 @@ class _Semantics:
         return Command("run", number)
 
     def _r_d_run_out(self, kids):
+        return Command("run", None)
+
+    def _r_d_run_till_all_done(self, kids):
+        """ "keep going until breakfast is done", "keep driving until it's over": going on until
+        the whole run is done is running to the end — never until one part of it ("until the
+        oatmeal is done" names a dish: no command), nor keeping up one act ("keep pushing")."""
+        said = [k for k in kids if isinstance(k, Tagged)]
+        whole = [t for t in said if "SOMETHING" in t.classes]
+        verbs = [t for t in said if "KEEP" not in t.classes and t.classes & {"MOVE", "MAKE", "USE", "WANT"}]
+        if (
+            len(whole) != 1
+            or whole[0].text not in _THE_WHOLE_RUN
+            or any(t.text not in _GOING_ON for t in verbs)
+        ):
+            raise _NoReading
         return Command("run", None)
 
     def _r_d_next_episode(self, kids):

@@ -291,7 +291,10 @@ CLASSES: dict[str, tuple[str, ...]] = {
                  "until the episode finishes", "until the episode is done", "until the episode is finished",
                  "until the end of it", "until the end of the run", "the whole way through", "right to the end",
                  "to the very end", "until the very end", "all the way to the end", "until you get there",
-                 "until it gets there", "until the job is done"),
+                 "until it gets there", "until the job is done",
+                 # "play out the rest of the episode", "run out the episode"
+                 "out the episode", "the episode out", "out the rest of the episode", "the rest of the episode",
+                 "the rest of the episode out", "out the rest of the run", "the rest of the run"),
     "EPISODE": ("next episode", "new episode", "start over", "start again", "reset", "restart", "try again",
                 "from the start", "again from the start", "try again from the start", "go again", "one more time",
                 "another go", "have another go", "another try", "once more", "start from scratch", "again from the top",
