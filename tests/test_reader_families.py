@@ -1550,6 +1550,19 @@ RUN_TO_THE_END = [
     ("kitchen", "no milk until the oatmeal is done", apply("prohibit: ¬oatmeal_done(s) → uses_milk(a)")),  # as before
 ]  # fmt: skip
 
+# who the food is for, said after "for" with a person of the speaker's side ("for the kids", "for
+# my dad"): changes no rule, as "for me" does not
+FOR_WHOM = [
+    ("kitchen", "no chocolate chips, they're too sweet for my daughter", apply("prohibit: uses_chocolatechips(a)")),
+    ("kitchen", "something healthy for the kids", apply("permit: making_healthy(a)")),
+    ("kitchen", "nothing salty for my dad", apply("prohibit: sodium(a)")),
+    ("kitchen", "let's make cereal for the children", apply("permit: no_completed_dish(s) → making_cereal(a)")),
+    ("kitchen", "no dairy for my wife please", apply("prohibit: dairy(a)")),
+    ("kitchen", "you make the oatmeal for my son", apply("transfer: alternative(a1, a2) ∧ (making_oatmeal(a1) ∧ do(a1))")),
+    ("kitchen", "no peanut butter, it's dangerous for my son", apply("prohibit: uses_peanutbutter(a)")),  # as before
+    ("kitchen", "nothing salty for me", apply("prohibit: sodium(a)")),  # as before
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -1655,6 +1668,7 @@ BATTERIES = (
     + RUN_ON_WHAT_IT_DOES
     + DIALECT_NAMES
     + RUN_TO_THE_END
+    + FOR_WHOM
 )
 
 

@@ -538,6 +538,7 @@ class Reader:
             for k, t in enumerate(out)
             if "COLON" not in t.classes or (k and out[k - 1].classes & {"YOU", "I"})
         ]
+        out = _for_whom_dropped(out)
         out = self._elliptical(_corrections_marked(_finishing_said_done(out)))
         out = _without_stutters(out)
         out = _run_together(out)
@@ -2561,6 +2562,28 @@ _SEMI = Tagged(frozenset({"SEMI"}), "|")
 _NOT = Tagged(frozenset({"NEG", "NOT"}), "not")
 _TENTATIVE = frozenset({"maybe", "perhaps", "possibly"})
 _DETERMINERS = frozenset({"a", "an", "the", "one", "another", "each", "every", "that", "this", "some"})
+
+
+_NOT_WHOM = frozenset({"i", "we", "she", "he", "they", "i myself", "i will have to", "nobody here"})
+
+
+def _for_whom_dropped(tokens: list[Tagged]) -> list[Tagged]:
+    """ "too sugary for the kids", "something healthy for my dad": who the food is for (a person of
+    the speaker's side, named after "for") changes no rule, as "for me" does not: dropped."""
+    out, k = [], 0
+    while k < len(tokens):
+        if (
+            k
+            and tokens[k].text == "for"
+            and k + 1 < len(tokens)
+            and tokens[k + 1].classes == {"I"}
+            and tokens[k + 1].text not in _NOT_WHOM
+        ):
+            k += 2
+            continue
+        out.append(tokens[k])
+        k += 1
+    return out
 
 
 def _asked_about(text: str, tokens: Sequence[Tagged]) -> bool:
