@@ -774,6 +774,10 @@ TYPOS_SWAPPED_AND_SHORT = [
     ("mountaincar", "keep awy from the left wall", apply("prohibit: enters_left_edge(s, a)")),
     ("taxi", "only pik up at the passenger", apply("prohibit: ¬at_passenger(s) → pickup(a)")),
     ("taxi", "dont goe south", ask(["prohibit: south(a)"])),
+    # "lfet": "let" with a letter added, or "left" with two swapped — the swap, a name, is read, and
+    # asked where it changes a rule
+    ("mountaincar", "why didnt you push lfet", question("why_not", "push_left")),
+    ("mountaincar", "dont push lfet", ask(["prohibit: push_left(a)"])),
     ("kitchen", "yuo make the cereal adn i'll make the pastry",
      apply("transfer: alternative(a1, a2) ∧ ((making_cereal(a1) ∧ do(a1)) ∨ (making_pastry(a1) ∧ say(a1)))")),
     ("taxi", "why did yuo do taht", question("why")),

@@ -208,6 +208,11 @@ def _correct(
         return swaps[0] if len(swaps) == 1 else word
     best = matches[0][1]
     closest = [m[0] for m in matches if m[1] == best]
+    # "lfet": "let" with a letter added, or "left" with two swapped — one slip each; the swap, the
+    # commonest slip, goes first where it makes a name (and, two words being as close, is asked)
+    swaps = [v for v in vocabulary if _swapped(word, v) and v in preferred]
+    if len(swaps) == 1:
+        return swaps[0]
     return next((m for m in closest if m in preferred), closest[0])
 
 
