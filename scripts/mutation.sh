@@ -2,7 +2,7 @@
 # Mutation testing with mutmut, one package at a time, each with the tests that cover it:
 #
 #   bash scripts/mutation.sh PACKAGE                                # mutate, then print the survivors
-#     PACKAGE: core, stack, session, session-task, policies, console or stats
+#     PACKAGE: core, stack, session, session-task, policies, console, typos or stats
 #   bash scripts/mutation.sh PACKAGE results                        # the last run's results again
 #   bash scripts/mutation.sh PACKAGE show NAME                      # one mutant's diff
 #
@@ -16,7 +16,7 @@
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-PACKAGE="${1:?name a package: core, stack, session, session-task, policies, console or stats}"
+PACKAGE="${1:?name a package: core, stack, session, session-task, policies, console, typos or stats}"
 ACTION="${2:-run}"
 
 case "$PACKAGE" in
@@ -45,10 +45,13 @@ case "$PACKAGE" in
   console)  # what a request must be before the session sees it
     MUTATE=(src/tmo/console/guard.py src/tmo/console/limits.py)
     TESTS=(tests/test_console_guard.py tests/test_console_limits.py) ;;
+  typos)  # from a person's sentence to tokens: contractions, fillers, which typos are which word
+    MUTATE=(src/tmo/language/normalize.py)
+    TESTS=(tests/test_typos.py) ;;
   stats)  # the report's statistics over trainings
     MUTATE=(src/tmo/experiments/stats.py)
     TESTS=(tests/test_stats.py tests/test_stats_known.py) ;;
-  *) echo "unknown package $PACKAGE: core, stack, session, session-task, policies, console or stats" >&2; exit 2 ;;
+  *) echo "unknown package $PACKAGE: core, stack, session, session-task, policies, console, typos or stats" >&2; exit 2 ;;
 esac
 
 SCRATCH="${MUTATION_DIR:-/tmp/tmo-mutation}/$PACKAGE"
