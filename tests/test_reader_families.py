@@ -1563,6 +1563,19 @@ FOR_WHOM = [
     ("kitchen", "nothing salty for me", apply("prohibit: sodium(a)")),  # as before
 ]  # fmt: skip
 
+# a thing judged too much of what it is like, said first, then left out by a pronoun ("the jelly
+# pastry is too sweet for me, leave it out"): the judgement is why, the rule is the leaving out;
+# the judgement alone stays as it was
+JUDGED_THEN_LEFT_OUT = [
+    ("kitchen", "the chocolate chips are too sweet, skip them", apply("prohibit: uses_chocolatechips(a)")),
+    ("kitchen", "the coco puffs are way too sugary, leave them out", apply("prohibit: uses_cocopuffs(a)")),
+    ("kitchen", "the peanut butter is too salty for me, leave it out", apply("prohibit: uses_peanutbutter(a)")),
+    ("kitchen", "the pie is too sweet, don't use it", apply("prohibit: uses_pie(a)")),
+    ("kitchen", "the blueberries are too sweet for the kids, I don't want them", apply("prohibit: uses_blueberry(a)")),
+    ("kitchen", "the strawberries are far too sweet, leave them out please", apply("prohibit: uses_strawberry(a)")),
+    ("kitchen", "the chocolate chips, leave them out", apply("prohibit: uses_chocolatechips(a)")),  # as before
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -1669,6 +1682,7 @@ BATTERIES = (
     + DIALECT_NAMES
     + RUN_TO_THE_END
     + FOR_WHOM
+    + JUDGED_THEN_LEFT_OUT
 )
 
 

@@ -1182,7 +1182,15 @@ class Reader:
                 and any(t.classes & (_TURNING | {"OUT"}) for p in pieces[:n] for t in p)
                 and any(t.concepts for p in pieces[:n] for t in p)
             )
-            if stray or why or allergic or (n and _said_of_the_world(piece)):
+            # "the jelly pastry is too sweet for me, leave it out": a thing judged too much of what
+            # it is, and left out in another clause, is why it is left out
+            judged = _judged_too_much(piece) and any(
+                other is not piece
+                and any(t.text == piece[0].text for t in other)
+                and any(t.classes & (_TURNING | {"OUT"}) for t in other)
+                for other in pieces
+            )
+            if stray or why or allergic or judged or (n and _said_of_the_world(piece)):
                 explained.add(begin)
         # the rest read whole, without its comments ("while you're in the top row, don't go west,
         # it's too busy")
@@ -1906,8 +1914,10 @@ def _topic_resumed(tokens: list[Tagged]) -> list[Tagged] | None:
     in it", "um the pie, you make that" (the topic set first, then the clause about it), "I
     can't be doing with the chocolate, leave it out" (a second clause about the first one's
     thing) — the pronoun is that thing. Only where one thing (no step, no condition) was named
-    before the pronoun, and the pronoun stands alone as the object of a clause."""
-    named = [k for k, t in enumerate(tokens) if t.concepts]
+    before the pronoun, and the pronoun stands alone as the object of a clause. A property said of
+    the thing as how much it is ("the jelly pastry is too sweet for me, leave it out") judges the
+    thing: it is no second thing named."""
+    named = [k for k, t in enumerate(tokens) if t.concepts and not _judged(tokens, k)]
     resumed = [
         k
         for k, t in enumerate(tokens)
@@ -1929,6 +1939,24 @@ def _topic_resumed(tokens: list[Tagged]) -> list[Tagged] | None:
     if before == [0] and len(tokens) > 2 and tokens[1].classes & _CLAUSE_OPENERS:
         out = out[2:] if tokens[1].classes <= {"COMMA"} else out[1:]  # the topic said first, once
     return out
+
+
+def _judged(tokens: Sequence[Tagged], k: int) -> bool:
+    """Whether the name at k is a property said of what came before as too much of it: "is too
+    sweet", "are way too sugary" (a name of what things are like, after "is"/"are" and "too")."""
+    return (
+        k >= 2
+        and "SOFT" in tokens[k - 1].classes
+        and tokens[k - 1].text.split()[-1] == "too"  # "so sweet" may be praise
+        and "BE" in tokens[k - 2].classes
+        and all(c.kind == "thing" for c in tokens[k].concepts)
+    )
+
+
+def _judged_too_much(piece: Sequence[Tagged]) -> bool:
+    """ "the jelly pastry is too sweet", "the coco puffs are way too sugary": a clause that is only a
+    thing said to be too much of what it is like."""
+    return len(piece) == 4 and bool(piece[0].concepts) and _judged(piece, 3)
 
 
 _CONCORD = {"nothing": ("anything",), "nobody": ("anybody",), "none": ("any",), "never": ()}
