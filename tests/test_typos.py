@@ -74,3 +74,30 @@ def test_an_inflection_is_the_word_with_nothing_to_ask():
 
 def test_each_correction_is_said_once():
     assert len(read("dont go nroth")[1]) == 1
+
+
+def test_what_is_never_corrected():
+    assert read("run 12", known={"run", "13"})[0] == ("run", "12")  # a number is said as meant
+    assert read("og", known={"go"})[0] == ("og",)  # two letters: too short to tell
+    # "atb": "tab" or "abt", two letters swapped either way — neither, and no dropped letter either
+    assert read("atb", known={"tab", "abt", "atbx"})[0] == ("atb",)
+    assert read("qush", known={"sqush"})[0] == ("qush",)  # a slip keeps the word's first letter
+
+
+def test_how_far_a_slip_may_go():
+    # one letter changed in a word of five letters: read, for certain
+    assert read("no sweit") == (("no", "sweet"), (("sweit", "sweet", True),))
+    # two slips in a word of six letters or more, its length kept within one: read, asked
+    assert read("blieberriez", known={"blueberries"}) == (
+        ("blueberries",),
+        (("blieberriez", "blueberries", False),),
+    )
+    assert read("somthng", known={"something"})[0] == ("somthng",)  # two letters short: not read
+    # "form" is English: "from" only by the swap, and asked
+    assert read("form the wall") == (("from", "the", "wall"), (("form", "from", False),))
+
+
+def test_of_two_words_as_close_the_task_s_name_goes_first():
+    known = {"stove", "stock"}
+    assert read("stoce", known=known, preferred=frozenset({"stock"}))[0] == ("stock",)
+    assert read("stoce", known=known, preferred=frozenset({"stove"}))[0] == ("stove",)
