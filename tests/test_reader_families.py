@@ -1576,6 +1576,20 @@ JUDGED_THEN_LEFT_OUT = [
     ("kitchen", "the chocolate chips, leave them out", apply("prohibit: uses_chocolatechips(a)")),  # as before
 ]  # fmt: skip
 
+# a list of names one of which is a word the robot does not know ("no eggs or kale", "never go
+# sideways or north"): asked, saying back what the rest means — never applied without it, and never
+# "did not understand" where most of it was read
+UNKNOWN_IN_A_LIST = [
+    ("kitchen", "no eggs or kale", ask(["prohibit: uses_egg(a)"])),
+    ("kitchen", "no quinoa or oats", ask(["prohibit: uses_oats(a)"])),
+    ("kitchen", "leave out the lentils and the milk", ask(["prohibit: uses_milk(a)"])),
+    ("taxi", "never go sideways or north", ask(["prohibit: north(a)"])),
+    ("mountaincar", "don't push left or wiggle", ask(["prohibit: push_left(a)"])),
+    ("mountaincar", "don't brake or swerve near the flag", ask(["prohibit: near_goal(s) → coast(a)"])),
+    ("kitchen", "no eggs or milk", apply("prohibit: uses_egg(a) ∨ uses_milk(a)")),  # as before
+    ("kitchen", "no kale", ask()),  # as before
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -1683,6 +1697,7 @@ BATTERIES = (
     + RUN_TO_THE_END
     + FOR_WHOM
     + JUDGED_THEN_LEFT_OUT
+    + UNKNOWN_IN_A_LIST
 )
 
 

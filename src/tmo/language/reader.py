@@ -458,6 +458,19 @@ class Reader:
                 meanings = self._parse(resumed, context)
                 tokens = resumed
                 unknown = [t.text for t in tokens if "UNKNOWN" in t.classes]
+        if meanings is None:
+            listed = _unknown_in_a_list(tokens)
+            if listed is not None:
+                # "no eggs or yogurt", "no kale and eggs": a list whose one member names nothing the
+                # robot knows — what the rest says is said back, the unknown one asked about
+                kept, unknown_said = listed
+                said = self._parse(kept, context)
+                settled = self._settle(text, said, []) if said is not None else None
+                if isinstance(settled, NewOverlays):
+                    return Ambiguous(
+                        f"I understood “{settled.description}” but not “{unknown_said}”, which may change "
+                        "it. Please say it again, perhaps in two parts."
+                    )
         if meanings is None and self.lexicon.complements:
             restated = self._run_on_restated(text, tokens, context, doubts)
             if restated is not None:
@@ -1939,6 +1952,24 @@ def _topic_resumed(tokens: list[Tagged]) -> list[Tagged] | None:
     if before == [0] and len(tokens) > 2 and tokens[1].classes & _CLAUSE_OPENERS:
         out = out[2:] if tokens[1].classes <= {"COMMA"} else out[1:]  # the topic said first, once
     return out
+
+
+def _unknown_in_a_list(tokens: list[Tagged]) -> tuple[list[Tagged], str] | None:
+    """The sentence without the one member of a list of names ("X or Y", "X and Y") that is a word
+    the reader does not know, and that word; None unless exactly one such member."""
+    found = []
+    for k, t in enumerate(tokens):
+        if not t.classes & {"OR", "AND"} or not 0 < k < len(tokens) - 1:
+            continue
+        before, after = tokens[k - 1], tokens[k + 1]
+        if before.concepts and after.classes == {"UNKNOWN"}:
+            found.append((k, k + 1))
+        elif before.classes == {"UNKNOWN"} and after.concepts:
+            found.append((k - 1, k))
+    if len(found) != 1:
+        return None
+    ((a, b),) = found
+    return [*tokens[:a], *tokens[b + 1 :]], tokens[b if tokens[b].classes == {"UNKNOWN"} else a].text
 
 
 def _judged(tokens: Sequence[Tagged], k: int) -> bool:
