@@ -1590,6 +1590,20 @@ UNKNOWN_IN_A_LIST = [
     ("kitchen", "no kale", ask()),  # as before
 ]  # fmt: skip
 
+# the order rule named by what was to go first, said as a thing with its verb ("the pastry going
+# first", "the pastry being first", "making the pastry first") after a word of taking back: that
+# rule taken back
+ORDER_RULE_BY_WHAT_GOES_FIRST = [
+    ("kitchen", "forget the pastry going first", remove("position", 1)),
+    ("kitchen", "never mind the pastry being first", remove("position", 1)),
+    ("kitchen", "scrap making the pastry first", remove("position", 1)),
+    ("kitchen", "I've changed my mind about the pastry coming first", remove("position", 1)),
+    ("kitchen", "drop the pastry going first, thanks", remove("position", 1)),
+    ("kitchen", "I changed my mind about doing the pastry first", remove("position", 1)),
+    ("kitchen", "forget the dairy rule", remove("position", 2)),  # as before
+    ("kitchen", "don't make the pastry first", apply("permit: no_completed_dish(s) → ¬making_pastry(a)")),  # as before
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -1698,6 +1712,7 @@ BATTERIES = (
     + FOR_WHOM
     + JUDGED_THEN_LEFT_OUT
     + UNKNOWN_IN_A_LIST
+    + ORDER_RULE_BY_WHAT_GOES_FIRST
 )
 
 
