@@ -1604,6 +1604,18 @@ ORDER_RULE_BY_WHAT_GOES_FIRST = [
     ("kitchen", "don't make the pastry first", apply("permit: no_completed_dish(s) → ¬making_pastry(a)")),  # as before
 ]  # fmt: skip
 
+# "further" before a direction ("go further up", "any further down", "push further right"): only
+# says the move goes on that way — the move itself
+FURTHER_THAT_WAY = [
+    ("taxi", "in the bottom row don't go any further down", apply("prohibit: in_bottom_row(s) → south(a)")),
+    ("taxi", "never go further left in the left column", apply("prohibit: in_left_column(s) → west(a)")),
+    ("taxi", "when you're in the right column don't go further right", apply("prohibit: in_right_column(s) → east(a)")),
+    ("mountaincar", "push further right when moving right", apply("permit: moving_right(s) → push_right(a)")),
+    ("mountaincar", "at the left edge don't go any farther left", apply("prohibit: at_left_edge(s) → push_left(a)")),
+    ("taxi", "go further north", correct("north")),
+    ("taxi", "don't go north in the top row", apply("prohibit: in_top_row(s) → north(a)")),  # as before
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -1713,6 +1725,7 @@ BATTERIES = (
     + JUDGED_THEN_LEFT_OUT
     + UNKNOWN_IN_A_LIST
     + ORDER_RULE_BY_WHAT_GOES_FIRST
+    + FURTHER_THAT_WAY
 )
 
 

@@ -517,6 +517,14 @@ PARAPHRASES = {
     "is right at": "is at", "are right at": "are at", "is right by": "is by", "are right by": "are by",
     "is right next to": "is next to", "are right next to": "are next to",
 }  # fmt: skip
+# "don't go any further up", "push further right": "further" before a direction only says the move
+# goes on that way
+PARAPHRASES |= {
+    f"{said} {way}": way
+    for said in ("further", "farther", "any further", "any farther")
+    for way in ("up", "down", "left", "right", "north", "south", "east", "west", "forward", "forwards", "back",
+                "backwards")
+}  # fmt: skip
 
 # Spellings of function words in other Englishes and in speech, read as the standard ones.
 SPELLINGS = {
