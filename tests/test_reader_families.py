@@ -1616,6 +1616,20 @@ FURTHER_THAT_WAY = [
     ("taxi", "don't go north in the top row", apply("prohibit: in_top_row(s) → north(a)")),  # as before
 ]  # fmt: skip
 
+# a pronoun of a person after a verb of arriving ("as soon as you reach them", "once you get to
+# them"): the state of being at them, where the task names one (the taxi's "at them": at the
+# passenger)
+PERSON_REACHED = [
+    ("taxi", "pick them up when you reach them", apply("permit: at_passenger(s) → pickup(a)")),
+    ("taxi", "as soon as you get to them, pick them up", apply("permit: at_passenger(s) → pickup(a)")),
+    ("taxi", "only pick up once you've reached them", apply("prohibit: ¬at_passenger(s) → pickup(a)")),
+    ("taxi", "don't pick up until you reach them", apply("prohibit: ¬at_passenger(s) → pickup(a)")),
+    ("taxi", "always pick the passenger up the moment you reach them", apply("permit: at_passenger(s) → pickup(a)")),
+    ("taxi", "whenever you arrive at them, do the pickup", apply("permit: at_passenger(s) → pickup(a)")),
+    ("taxi", "pick up when you reach the passenger", apply("permit: at_passenger(s) → pickup(a)")),  # as before
+    ("taxi", "pick up when you're at them", apply("permit: at_passenger(s) → pickup(a)")),  # as before
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -1726,6 +1740,7 @@ BATTERIES = (
     + UNKNOWN_IN_A_LIST
     + ORDER_RULE_BY_WHAT_GOES_FIRST
     + FURTHER_THAT_WAY
+    + PERSON_REACHED
 )
 
 

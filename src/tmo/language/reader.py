@@ -552,6 +552,7 @@ class Reader:
             if "COLON" not in t.classes or (k and out[k - 1].classes & {"YOU", "I"})
         ]
         out = _for_whom_dropped(out)
+        out = self._person_reached(out)
         out = self._elliptical(_corrections_marked(_finishing_said_done(out)))
         out = _without_stutters(out)
         out = _run_together(out)
@@ -646,6 +647,18 @@ class Reader:
             else w
             for k, w in enumerate(words)
         ]
+
+    def _person_reached(self, tokens: list[Tagged]) -> list[Tagged]:
+        """ "pick the passenger up as soon as you reach them": a pronoun of a person after a verb of
+        arriving is the state of being at them, where the task names one ("at them")."""
+        out = list(tokens)
+        for k in range(1, len(out)):
+            if "ARRIVE" not in out[k - 1].classes or out[k].text not in ("them", "him", "her", "em"):
+                continue
+            entry = self.table.get(f"at {out[k].text}")
+            if entry and entry[0] == {"STATE"}:
+                out[k] = Tagged(entry[0], f"at {out[k].text}", entry[1], pause=out[k].pause)
+        return out
 
     def _fronted_object(self, words: list[str]) -> list[str]:
         """ "X I don't want in my D", "X, I don't want them on the D": a thing said first, then left
