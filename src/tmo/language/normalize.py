@@ -145,7 +145,7 @@ def normalize(
             swaps = [v for v in dropped_only if _swapped(word, v)] if fixed == word else []
             fixed = swaps[0] if len(swaps) == 1 else fixed  # "nothign": asked, as every swap is
         if fixed != word and is_english(word) and not _swapped(word, fixed):
-            # "no sweat" is no "no sweet", "the store" no "the stove": a word English has is another
+            # "no sweat" is no "no sweet", "the stall" no "the still": a word English has is another
             # word only by the slip of typing that makes real words of real words ("diary", "form")
             fixed = word
         if fixed != word:
