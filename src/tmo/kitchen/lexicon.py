@@ -342,6 +342,7 @@ def kitchen_words():
                 "the other dish",
             )
         },
+        whole_run=("breakfast", "meal", "the meal", "brekkie", "brekky", "food"),
         spellings={"micro": "microwave", "nuke": "microwave"},
     )
 

@@ -636,7 +636,7 @@ class Reader:
 
     def _off_typed_of(self, words: list[str]) -> list[str]:
         """ "only drop of at the destination": "of" after the verb of a task's action said with
-        "off" ("drop off") is that "off", typed short — never after a determiner ("a drop of milk")."""
+        "off" ("drop off") is that "off", typed short — never after a determiner ("a drop of water")."""
         return [
             "off"
             if w == "of"
@@ -1208,7 +1208,7 @@ class Reader:
                 and any(t.classes & (_TURNING | {"OUT"}) for p in pieces[:n] for t in p)
                 and any(t.concepts for p in pieces[:n] for t in p)
             )
-            # "the jelly pastry is too sweet for me, leave it out": a thing judged too much of what
+            # "the red box is too heavy for me, leave it out": a thing judged too much of what
             # it is, and left out in another clause, is why it is left out
             judged = _judged_too_much(piece) and any(
                 other is not piece
@@ -1816,7 +1816,7 @@ def _not_needed(tokens: Sequence[Tagged]) -> bool:
 
 
 def _nothing_negated(tokens: Sequence[Tagged]) -> bool:
-    """ "don't do nothing": do something, or — the negation said again, as in "don't use no milk" —
+    """ "don't do nothing": do something, or — the negation said again, as in "don't go no further" —
     do nothing at all? Opposites, so asked, where nothing else in the sentence says which."""
     negations = [k for k, t in enumerate(tokens) if "NEG" in t.classes]
     acts = [t for t in tokens if any(c.kind == "action" for c in t.concepts)]
@@ -1941,7 +1941,7 @@ def _topic_resumed(tokens: list[Tagged]) -> list[Tagged] | None:
     can't be doing with the chocolate, leave it out" (a second clause about the first one's
     thing) — the pronoun is that thing. Only where one thing (no step, no condition) was named
     before the pronoun, and the pronoun stands alone as the object of a clause. A property said of
-    the thing as how much it is ("the jelly pastry is too sweet for me, leave it out") judges the
+    the thing as how much it is ("the red box is too heavy for me, leave it out") judges the
     thing: it is no second thing named."""
     named = [k for k, t in enumerate(tokens) if t.concepts and not _judged(tokens, k)]
     resumed = [
@@ -1998,7 +1998,7 @@ def _judged(tokens: Sequence[Tagged], k: int) -> bool:
 
 
 def _judged_too_much(piece: Sequence[Tagged]) -> bool:
-    """ "the jelly pastry is too sweet", "the coco puffs are way too sugary": a clause that is only a
+    """ "the red box is too heavy", "the left wall is way too close": a clause that is only a
     thing said to be too much of what it is like."""
     return len(piece) == 4 and bool(piece[0].concepts) and _judged(piece, 3)
 
@@ -2813,9 +2813,7 @@ _PERSONAL = frozenset({"it", "they", "she", "he", "i", "we"})
 # a finite verb a task knows no class of ("the bridge has collapsed", "the road was shut")
 _AUXILIARIES = frozenset({"has", "had", "was", "were", "does", "did"})
 # what the whole of a run is called, and the verbs of going on with it
-_THE_WHOLE_RUN = frozenset(
-    {"it", "breakfast", "meal", "brekkie", "brekky", "food", "episode", "the episode", "run"}
-)
+_THE_WHOLE_RUN = frozenset({"it", "episode", "the episode", "run", "the run", "the whole thing"})
 _GOING_ON = frozenset({"going", "driving", "running", "playing", "rolling", "moving", "cooking"})
 _BEFORE_THE_VERB = frozenset(
     {"never", "always", "just", "only", "still", "also", "even", "ever", "kind of", "sort of"}
@@ -3652,7 +3650,7 @@ class _Semantics:
         return form
 
     def _r_d_switched_off(self, kids):
-        """ "rule 2 off", "turn off the dairy rule": a rule named by its number or its word, with
+        """ "rule 2 off", "turn off the top row rule": a rule named by its number or its word, with
         "off", is switched off. Never one named only by a pronoun or a thing ("turn it off", "the
         salt off"): those may be an appliance or a wish."""
         off = [k for k in kids if isinstance(k, Tagged) and k.text.split()[-1] == "off"]
@@ -3732,15 +3730,15 @@ class _Semantics:
         return Command("run", None)
 
     def _r_d_run_till_all_done(self, kids):
-        """ "keep going until breakfast is done", "keep driving until it's over": going on until
-        the whole run is done is running to the end — never until one part of it ("until the
-        oatmeal is done" names a dish: no command), nor keeping up one act ("keep pushing")."""
+        """ "keep going until it's all done", "keep driving until it's over": going on until
+        the whole run is done is running to the end (the task may name it: `Lexicon.whole_run`) —
+        never until one part of it ("until the passenger is in" names a part: no command), nor keeping up one act ("keep pushing")."""
         said = [k for k in kids if isinstance(k, Tagged)]
         whole = [t for t in said if "SOMETHING" in t.classes]
         verbs = [t for t in said if "KEEP" not in t.classes and t.classes & {"MOVE", "MAKE", "USE", "WANT"}]
         if (
             len(whole) != 1
-            or whole[0].text not in _THE_WHOLE_RUN
+            or whole[0].text not in _THE_WHOLE_RUN | set(self.lexicon.whole_run)
             or any(t.text not in _GOING_ON for t in verbs)
         ):
             raise _NoReading

@@ -228,7 +228,7 @@ CLASSES: dict[str, tuple[str, ...]] = {
         # what strikes an item off a list: "scrub that", "cross out rule 2", "rub out everything"
         "scrub", "scrub out", "rub out", "cross out", "cross off", "strike out", "strike off",
     ),
-    # "switch rule 2 off", "turn off the dairy rule": a rule switched off is taken back (the grammar
+    # "switch rule 2 off", "turn off the top row rule": a rule switched off is taken back (the grammar
     # reads it so only with a rule named and "off")
     "SWITCH": ("switch", "turn", "flip", "flick", "knock", "switch off", "turn off", "flip off", "flick off",
                "knock off"),

@@ -84,6 +84,9 @@ class Lexicon:
     examples: tuple[str, ...] = ()  # sentences it reads, offered when one is not understood
     episodic: bool = True  # "next episode" starts another (False: a session runs one)
     agent: tuple[str, ...] = ()  # what people call the one that acts ("the car"): read as "you"
+    # what people call the whole of one run, beyond "it", "the episode", "the run" ("the trip"):
+    # "keep going until the trip is done" runs to the end
+    whole_run: tuple[str, ...] = ()
     # The task's own words for the reader's closed classes (tmo.language.word_classes), beyond
     # the general ones: {"SOMETHING": ("parcel", "load")}; and its own spellings ({"fwd": "forward"}).
     class_words: Mapping[str, tuple[str, ...]] = field(default_factory=dict)
