@@ -1630,6 +1630,21 @@ PERSON_REACHED = [
     ("taxi", "pick up when you're at them", apply("permit: at_passenger(s) → pickup(a)")),  # as before
 ]  # fmt: skip
 
+# a clause joined by "and" to a condition said first is more of that condition: where the reader
+# cannot read it ("and you don't have anyone yet", "and it's raining"), the sentence is asked — the
+# condition was dropped, and a broader rule applied, when the clause was taken for a comment
+CONDITION_JOINED_BY_AND = [
+    ("taxi", "if you're in the right column and you don't have anyone yet, don't go east", ask()),
+    ("taxi", "when you're in the top row and it's raining, don't go north", ask()),
+    ("mountaincar", "when you're in the valley and the road is icy, push right", ask()),
+    ("kitchen", "when the stove is on and the kids are around, don't use the salt", ask()),
+    ("mountaincar", "if you're on the left hill and the wind is strong, don't push left", ask()),
+    ("taxi", "once you're at a stand and the lights are green, pick up", ask()),
+    ("taxi", "if you're in the top row and you have the passenger, don't go north",
+     apply("prohibit: in_top_row(s) ∧ carrying(s) → north(a)")),
+    ("mountaincar", "when you're in the valley and it's slow, push right", apply("permit: in_valley(s) ∧ slow(s) → push_right(a)")),
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -1741,6 +1756,7 @@ BATTERIES = (
     + ORDER_RULE_BY_WHAT_GOES_FIRST
     + FURTHER_THAT_WAY
     + PERSON_REACHED
+    + CONDITION_JOINED_BY_AND
 )
 
 

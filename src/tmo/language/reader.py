@@ -1218,6 +1218,15 @@ class Reader:
             )
             if stray or why or allergic or judged or (n and _said_of_the_world(piece)):
                 explained.add(begin)
+        # "if you're in the right column and you don't have anyone yet, …", "when you're in the top
+        # row and it's raining, …": a clause joined by "and" to a condition said first is more of
+        # the condition, never a comment or a reason beside it
+        conditioned = {
+            span[0]
+            for n, span in enumerate(spans)
+            if n and opened.get(span[0]) == "and" and pieces[n - 1][0].classes & _TIME_WORDS
+        }
+        explained -= conditioned
         # the rest read whole, without its comments ("while you're in the top row, don't go west,
         # it's too busy")
         # a clause that asks, commands or takes a rule back is never a comment beside a rule
@@ -1229,7 +1238,9 @@ class Reader:
         comments = [
             span
             for piece, span in zip(pieces, spans, strict=True)
-            if (not self._instructs(piece) or span[0] in explained) and span[0] not in acts
+            if (not self._instructs(piece) or span[0] in explained)
+            and span[0] not in acts
+            and span[0] not in conditioned
         ]
         if comments and len(comments) < len(pieces):
             drop = set()
