@@ -14,7 +14,8 @@ from statistics import mean
 
 from tmo.experiments.case_studies import ROBOTS
 
-GOLDEN = Path(__file__).parent / "golden" / "quick.json"
+GOLDEN_DIR = Path(__file__).parent / "golden"
+GOLDEN = GOLDEN_DIR / "quick.json"  # the first machine's; others' are quick-<machine>.json beside it
 # Exact on the machine the figures were recorded on (same CPU model, torch and BLAS); elsewhere
 # within the spread a last-bit perturbation of the weights gives (docs/learning.md): ±1 per meal.
 TOLERANCE_ELSEWHERE = 1.0
@@ -62,3 +63,20 @@ def figures_off(golden: dict, now: dict, tolerance: float) -> dict:
 def max_episode(out: Path) -> str:
     protocol = json.loads((out / "manifest.json").read_text())["protocol"]
     return str(protocol["retrain_episodes"])
+
+
+def machine_name(machine: dict) -> str:
+    """A file-name form of a machine: its CPU, its CPU capability and its BLAS."""
+    said = "-".join(str(machine[k]) for k in ("cpu", "torch_cpu_capability", "torch_blas"))
+    return "".join(c if c.isalnum() else "-" for c in said.lower()).strip("-")
+
+
+def golden_for(machine: dict) -> tuple[dict, bool]:
+    """The figures pinned on this machine (exact, True), or else the first machine's (False).
+    A CPU with other vector instructions (AVX2 rather than AVX-512) trains other weights from the
+    same seed, so each kind of machine the tests run on has its own pin."""
+    for path in sorted(GOLDEN_DIR.glob("quick*.json")):
+        golden = json.loads(path.read_text())
+        if golden["machine"] == machine:
+            return golden, True
+    return json.loads(GOLDEN.read_text()), False

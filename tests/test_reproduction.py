@@ -351,13 +351,12 @@ def test_last_bit_perturbation_moves_each_weight_by_at_most_one_unit():
 
 
 def test_the_quick_protocol_hits_its_pinned_numbers(quick_runs):
-    """Seed 0's key figures of the quick protocol (tests/golden/quick.json; docs/testing.md)."""
-    from golden_figures import GOLDEN, TOLERANCE_ELSEWHERE, figures_off, key_figures
+    """Seed 0's key figures of the quick protocol (tests/golden/quick*.json; docs/testing.md)."""
+    from golden_figures import TOLERANCE_ELSEWHERE, figures_off, golden_for, key_figures
 
-    golden = json.loads(GOLDEN.read_text())
     now = key_figures(quick_runs["local"])
+    golden, same_machine = golden_for(now["machine"])
     assert set(now["figures"]) == set(golden["figures"])
-    same_machine = now["machine"] == golden["machine"]
     tolerance = 0.0 if same_machine else TOLERANCE_ELSEWHERE
     off = figures_off(golden["figures"], now["figures"], tolerance)
     assert off == {}, f"pinned → now (tolerance {tolerance}; regenerate with scripts/update_golden.py)"
