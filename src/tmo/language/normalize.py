@@ -3,7 +3,9 @@
 A semicolon ends a clause: it becomes the token "|"; a comma becomes "," (tmo.language.negation
 splits there when the polarity changes across it). Every
 typo correction is kept with whether it is certain (one edit away, in a word of five letters or
-more; or a four-letter word with a letter dropped that no other word has dropped), so the interpreter can ask back about those that are not.
+more; a three- or four-letter word with a letter dropped, or two neighbouring letters swapped,
+where no other word is as close — a swap in the name of a thing is asked; never a word English has
+of its own), so the interpreter can ask back about those that are not.
 """
 
 from __future__ import annotations
@@ -155,15 +157,14 @@ def normalize(
             certain = certain or (
                 _swapped(word, fixed)
                 and fixed not in swaps_asked
-                and not is_english(word)  # "coats" may be the coats, not "coast"
-                and _only_swap(word, fixed, [*vocabulary, *dropped_only])
+                and _only_slip(word, fixed, [*vocabulary, *dropped_only])
             )
             # a three-letter word with a letter dropped ("pik"), where no other word is as close
             certain = certain or (
                 len(word) == 3
                 and len(fixed) == 4
                 and Levenshtein.distance(word, fixed) == 1
-                and _only_swap(word, fixed, [*vocabulary, *dropped_only])
+                and _only_slip(word, fixed, [*vocabulary, *dropped_only])
             )
             # a four-letter word with one letter dropped, where no other word has it dropped
             certain = certain or (
@@ -234,7 +235,7 @@ def is_english(word: str) -> bool:
     return _english().word_usage_frequency(word) >= ENGLISH_FLOOR
 
 
-def _only_swap(typed: str, word: str, vocabulary: list[str]) -> bool:
+def _only_slip(typed: str, word: str, vocabulary: list[str]) -> bool:
     """Whether `word` is the one word of `vocabulary` that `typed` is a slip of: no other word is a
     swap or one edit from it ("pikc" and "pik" are "pick"; "awy" may be "away" or "any": not
     sure)."""
