@@ -7,6 +7,10 @@ asked back where a careful person would ask."""
 import pytest
 from tests.test_reader_general_forms import apply, ask, correct, outcome, question, remove
 
+from tmo.bench import labelled
+from tmo.bench.directives import reader
+from tmo.language.meanings import Ambiguous
+
 
 def command(name, count=None):
     return {"expect": "command", "command": name, "count": count}
@@ -1645,8 +1649,78 @@ CONDITION_JOINED_BY_AND = [
     ("mountaincar", "when you're in the valley and it's slow, push right", apply("permit: in_valley(s) ∧ slow(s) → push_right(a)")),
 ]  # fmt: skip
 
+# after a clause that leaves a thing out, someone said to be off, intolerant of or unable to have a
+# broader thing that thing is ("no milk, I'm lactose intolerant"): why it is left out, or more left
+# out? Writers of the labelled sets read it both ways, so both are offered; where the broader thing
+# is not what was left out ("no peanuts, I'm lactose intolerant"), or is the same, nothing is asked
+WHY_OR_MORE_LEFT_OUT = [
+    ("kitchen", "no milk for me, I'm lactose intolerant", ask()),
+    ("kitchen", "leave the chocolate out, my daughter can't have dairy", ask()),
+    ("kitchen", "skip the eggs, I'm vegan", ask()),
+    ("kitchen", "don't use the milk please, my son is off dairy", ask()),
+    ("kitchen", "no cocoa puffs, I'm off gluten", ask()),
+    ("kitchen", "no peanuts, I'm lactose intolerant", apply("prohibit: uses_peanutbutter(a)", "prohibit: dairy(a)")),
+    ("kitchen", "nothing with dairy, I'm lactose intolerant", apply("prohibit: dairy(a)")),
+    ("kitchen", "no animal stuff, I'm vegan", apply("prohibit: non_vegan(a)")),
+    ("kitchen", "no bananas, my son is allergic", apply("prohibit: uses_banana(a)")),
+]  # fmt: skip
+
+# "don't just coast", "don't just sit there": scorn of doing nothing, said with no condition and
+# nothing in its place — about now, or never from now on? The rule is proposed; a condition or
+# what to do instead says it is a rule
+DO_NOT_JUST_IDLE = [
+    ("mountaincar", "don't just let it roll", ask(["prohibit: coast(a)"])),
+    ("mountaincar", "please don't just sit there", ask(["prohibit: coast(a)"])),
+    ("mountaincar", "don't just drift", ask(["prohibit: coast(a)"])),
+    ("mountaincar", "don't just idle", ask(["prohibit: coast(a)"])),
+    ("mountaincar", "come on, don't just coast", ask(["prohibit: coast(a)"])),
+    ("mountaincar", "don't just sit there, push", apply("prohibit: coast(a)")),
+    ("mountaincar", "when you're slow don't just let it roll", apply("prohibit: slow(s) → coast(a)")),
+    ("mountaincar", "never just coast", apply("prohibit: coast(a)")),
+    ("mountaincar", "don't just push left", ask()),  # as before: not only, or not at all?
+]  # fmt: skip
+
+# "don't go so far east", "too far north": how far a move goes is how much of it — a hedge, asked
+# with the prohibit proposed (never "so far", until now, set aside as a filler)
+HOW_FAR_IS_HOW_MUCH = [
+    ("taxi", "don't go too far north", ask(["prohibit: north(a)"])),
+    ("taxi", "don't drive so far west", ask(["prohibit: west(a)"])),
+    ("taxi", "don't go that far south", ask(["prohibit: south(a)"])),
+    ("taxi", "try not to go as far east", ask(["prohibit: east(a)"])),
+    ("mountaincar", "don't push too far left", ask(["prohibit: push_left(a)"], ["prohibit: enters_left_edge(s, a)"])),
+    ("taxi", "don't go any further north", apply("prohibit: north(a)")),  # as before
+]  # fmt: skip
+
+# a run of one step is a step
+ONE_STEP = [
+    ("taxi", "just 1 step", command("step")),
+    ("taxi", "run 1 step", command("step")),
+    ("taxi", "do 1 step please", command("step")),
+    ("mountaincar", "take one step", command("step")),
+    ("mountaincar", "1 step more", command("step")),
+    ("taxi", "take 3 steps", command("run", 3)),
+]  # fmt: skip
+
+# a thing named alone, with no word around it ("strawberries", "the salt"): a wish, a step, an
+# answer? Asked, with no rule proposed; "strawberries please" asks for them
+THING_NAMED_ALONE = [
+    ("kitchen", "strawberries", ask()),
+    ("kitchen", "the salt", ask()),
+    ("kitchen", "Eggs.", ask()),
+    ("kitchen", "cocoa puffs!", ask()),
+    ("kitchen", "peanut butter", ask()),
+    ("kitchen", "blueberries?", ask()),  # as before
+    ("kitchen", "strawberries please", ask(["permit: uses_strawberry(a)"])),
+    ("kitchen", "no strawberries", apply("prohibit: uses_strawberry(a)")),
+]  # fmt: skip
+
 BATTERIES = (
-    INTERJECTED_NO
+    WHY_OR_MORE_LEFT_OUT
+    + DO_NOT_JUST_IDLE
+    + HOW_FAR_IS_HOW_MUCH
+    + ONE_STEP
+    + THING_NAMED_ALONE
+    + INTERJECTED_NO
     + DISH_ALONE
     + EVERYDAY_COMMANDS
     + ACT_AMONG_COMMENTS
@@ -1764,3 +1838,13 @@ BATTERIES = (
 def test_a_family_is_read(task, text, label):
     result, meaning = outcome(task, text, label)
     assert result in ("right", "asked_right"), (result, meaning)
+
+
+def test_why_or_more_left_out_lists_both_readings():
+    meaning = reader("kitchen").interpret(
+        "no milk for me, I'm lactose intolerant", labelled.context("kitchen")
+    )
+    assert isinstance(meaning, Ambiguous), meaning
+    narrow, broad = meaning.options
+    assert "milk" in narrow and "dairy" not in narrow
+    assert "milk" in broad and "dairy" in broad

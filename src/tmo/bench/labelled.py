@@ -1,14 +1,12 @@
 """The labelled directive sets of docs/directive-labels.md, and how a reader is scored on them.
 
-Three splits, in src/tmo/bench/sets/: `dev.jsonl`, which the reader may be tuned on;
-`probe.jsonl`, written later by someone else who saw neither the reader nor the other splits,
-measured once as it came and tuned on after; `probe5.jsonl`, 360 more written the same way from
-the contract alone (leaning on second-language, formal, impatient and indirect voices), measured
-once as it came; `probe6.jsonl`, 360 more written by a helper from the contract alone (regional
-and dialect English, speech transcripts, long conditions with exceptions and roles, removals by
-description, questions and chit-chat), measured once as it came; and `heldout.jsonl`, written
-before the reader was changed by someone who never saw it, which it must never be tuned on
-(its misreadings are not printed; only its counts are). Each sentence is read against three
+The splits, in src/tmo/bench/sets/: `dev.jsonl`, which the reader may be tuned on;
+`probe.jsonl` … `probe10.jsonl`, each written later by someone who saw neither the reader nor the
+other splits, from the contract alone (second-language, formal, impatient and indirect voices;
+regional and dialect English, speech transcripts, long conditions with exceptions and roles,
+removals by description, questions and chit-chat), measured once as it came and tuned on after;
+and `heldout.jsonl`, written before the reader was changed by someone who never saw it, which it
+must never be tuned on (its misreadings are not printed; only its counts are). Each sentence is read against three
 rules in force for its task (the contract's "Rules in force for removals").
 
 Rules are compared by their effect on the task's domain over a sample of states, not by their
@@ -45,7 +43,7 @@ from tmo.language.meanings import (
 )
 
 SPLITS = ("dev", "probe", "probe2", "probe3", "probe4", "probe5", "probe6", "probe7", "probe8", "probe9",
-          "heldout")  # fmt: skip
+          "probe10", "heldout")  # fmt: skip
 TASKS = ("kitchen", "taxi", "mountaincar")
 EXPECT_FIELDS = {
     "apply": ("rules",),

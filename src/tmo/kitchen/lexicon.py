@@ -11,7 +11,7 @@ from dataclasses import dataclass, field
 from functools import cache
 
 from tmo.kitchen.actions import ACTION_TERMS
-from tmo.kitchen.items import GATHERABLE, PASTRIES, SHELVES
+from tmo.kitchen.items import GATHERABLE, PASTRIES, PROPERTIES, SHELVES
 
 # Natural names of the items, beyond the item's own name and its plural.
 ITEM_NAMES = {
@@ -249,7 +249,10 @@ def kitchen_words():
         # wanting a food is a permit of the steps that use it ("I want blueberries in my oatmeal");
         # wanting a tool ("I want the bowl") asks for it now, not for a rule
         wanted = None if item in TOOLS else f"uses_{item}(a)"
-        concepts.append(Concept(item, "thing", names, said, avoid=f"uses_{item}(a)", want=wanted))
+        within = PROPERTIES.get(item, ())
+        concepts.append(
+            Concept(item, "thing", names, said, avoid=f"uses_{item}(a)", want=wanted, within=within)
+        )
     for prop, names in old.properties.items():
         said = f"anything {old.property_phrase(prop)}"
         concepts.append(Concept(prop, "thing", names, said, avoid=f"{prop}(a)", want=f"making_{prop}(a)"))

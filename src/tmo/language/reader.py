@@ -38,7 +38,7 @@ from tmo.language.meanings import (
     Question,
     Removal,
 )
-from tmo.language.normalize import MAX_DIRECTIVE_LENGTH, inflections, normalize, quotable
+from tmo.language.normalize import IDLING, MAX_DIRECTIVE_LENGTH, inflections, normalize, quotable
 from tmo.language.resolve import PLAIN_THING_DOUBT, contradicts, merge, resolve
 from tmo.language.words import Concept, Lexicon
 
@@ -313,7 +313,7 @@ class Reader:
             return self._negative_question(text, tokens, context)
         said = self._self_corrected(tokens)
         if len(said) == 1:
-            return self._read(text, said[0], context, doubts)
+            return _scorned_now(text, self._read(text, said[0], context, doubts))
         # "don't go north, I mean go south": B in place of A's "go north", or B alone — asked if
         # they differ
         results = [self._read(text, kept, context, doubts) for kept in said]
@@ -409,6 +409,29 @@ class Reader:
         return entry is not None and bool(entry[0] & _VERB_CLASSES or entry[1])
 
     def _read(self, text: str, tokens: list[Tagged], context: Context, doubts: list[str]):
+        # "no X, I can't have Y" where every X is Y: why X is left out, or more left out (anything
+        # Y)? People say both; where the two readings differ, both are offered
+        why = next(
+            (k for k in range(len(tokens) - 1, 0, -1)
+             if "COMMA" in tokens[k].classes and _why_left_out_broader(tokens[k + 1 :], tokens[:k])),
+            None,
+        )  # fmt: skip
+        if why is None:
+            return self._read_clauses(text, tokens, context, doubts)
+        said = self._read_clauses(text, tokens[:why], context, doubts)
+        whole = self._read_clauses(text, tokens, context, doubts)
+        if not (isinstance(said, NewOverlays) and isinstance(whole, NewOverlays)) or _key(said) == _key(
+            whole
+        ):
+            return whole
+        options = (_meant(said), _meant(whole))
+        return Ambiguous(
+            f"What you said last may say why, or ask me to leave out more: do you mean (1) {options[0]} "
+            f"or (2) {options[1]}? Please say it again.",
+            options,
+        )
+
+    def _read_clauses(self, text: str, tokens: list[Tagged], context: Context, doubts: list[str]):
         tokens = _done_by_resumed(tokens)
         unknown = [t.text for t in tokens if "UNKNOWN" in t.classes]
         # as said; then without the words that may be fillers; then without a name set off as
@@ -1216,7 +1239,10 @@ class Reader:
                 and any(t.classes & (_TURNING | {"OUT"}) for t in other)
                 for other in pieces
             )
-            if stray or why or allergic or judged or (n and _said_of_the_world(piece)):
+            # "no X, I can't have Y" (every X is Y): what someone is said to be, broader than what was
+            # left out before it, is why it is left out, never more left out
+            broader = n and _why_left_out_broader(piece, [t for p in pieces[:n] for t in p])
+            if stray or why or allergic or judged or broader or (n and _said_of_the_world(piece)):
                 explained.add(begin)
         # "if you're in the right column and you don't have anyone yet, …", "when you're in the top
         # row and it's raining, …": a clause joined by "and" to a condition said first is more of
@@ -2671,10 +2697,16 @@ def _for_whom_dropped(tokens: list[Tagged]) -> list[Tagged]:
 
 def _asked_about(text: str, tokens: Sequence[Tagged]) -> bool:
     """ "raisins?", "the top row?": a thing or a place named alone as a question asks about it —
-    to use it, to leave it out, whether there is any — and proposes no rule."""
+    to use it, to leave it out, whether there is any — and proposes no rule. So does one named
+    alone with no word around it ("raisins"): a wish, a step, an answer? ("raisins please" asks
+    for them.)"""
+    said = re.sub(r"[^\w\s']", " ", text).lower().split()
+    alone = len(tokens) == 1 and len([w for w in said if w not in ("the", "some", "a")]) == len(
+        tokens[0].text.split()
+    )
     return (
         len(tokens) == 1
-        and text.rstrip().endswith("?")
+        and (text.rstrip().endswith("?") or alone)
         and bool(tokens[0].concepts)
         and all(c.kind in ("thing", "region") for c in tokens[0].concepts)
     )
@@ -2814,6 +2846,45 @@ def _why_left_out(piece: Sequence[Tagged], named: set[str]) -> bool:
     if any(t.concepts for t in piece[:k]):
         return False
     return all(t.text in _PRONOUNS or (t.concepts and t.text in named) for t in piece[k + 1 :])
+
+
+_DO_NOT_JUST = re.compile(r"\b(?:don'?t|do not|dont)\s+just\s+(\w+)")
+
+
+def _scorned_now(text: str, meaning: Any) -> Any:
+    """ "don't just coast", "don't just sit there": scorn of what is being done — about now, or a
+    rule from now on? Said with no condition and nothing in its place, the rule it would be
+    (never do that) is asked, not applied; "when it's slow don't just sit there" or "don't just
+    sit there, push" say which."""
+    said = _DO_NOT_JUST.search(text.lower())
+    if not (said and said.group(1) in IDLING and isinstance(meaning, NewOverlays)):
+        return meaning
+    if re.search(r"[,;.!?]\s*\w|\b(?:and|but|instead)\b", text.lower()[said.end() :]):
+        return meaning  # "don't just sit there, push": what to do instead says it is a rule
+    if not all(kind == "prohibit" and " → " not in rule for kind, rule in meaning.overlays):
+        return meaning
+    return Proposal(meaning, "“Don't just …” may be about what I am doing now, or a rule from now on. ")
+
+
+def _why_left_out_broader(piece: Sequence[Tagged], before: Sequence[Tagged]) -> bool:
+    """ "no X, I'm intolerant of Y", "skip the X, my son can't have Y", where every X is Y: after
+    clauses that leave things out, someone said to be unable to have a thing that each of those
+    things is (`Concept.within`), with no word of a condition, an exception or a wish, may say
+    why they are left out, or ask for more left out (the caller offers both). A thing that is
+    none of them ("no X, I can't have Z", Z not X) is one more thing left out."""
+    if len(piece) < 2 or "I" not in piece[0].classes or piece[0].text == "i will have to":
+        return False
+    if not any(t.classes & {"BE", "DISLIKE"} for t in piece[1:3]):
+        return False
+    if any(t.classes & (_STATEMENT_BARS | {"NEG", "AVOID", "YOU", "CMD"}) for t in piece):
+        return False
+    said = {c.key for t in piece for c in t.concepts}
+    if not said or not all(t.concepts or t.classes & {"I", "BE", "DISLIKE", "POSTNEG"} for t in piece):
+        return False
+    if not any(t.classes & (_TURNING | {"OUT"}) for t in before):
+        return False
+    left_out = [c for t in before for c in t.concepts]
+    return bool(left_out) and all(any(c.key == key or key in c.within for c in left_out) for key in said)
 
 
 _THIRD_PERSON = frozenset({"it", "they", "she", "he", "that", "this", "which", "these", "those"})
@@ -3731,11 +3802,14 @@ class _Semantics:
         return AskForm("strategy")
 
     def _r_d_step(self, kids):
+        leaves = [k for k in _leaves(kids) if isinstance(k, Tagged)]
+        if leaves and "MORE" in leaves[-1].classes and "step" not in leaves[-2].text:
+            raise _NoReading  # "one step more", never "go more" (harder?)
         return Command("step")
 
     def _r_d_run(self, kids):
         number = next((k.number for k in kids if isinstance(k, Tagged) and k.number is not None), None)
-        return Command("run", number)
+        return Command("step") if number == 1 else Command("run", number)  # "1 step", "run one step"
 
     def _r_d_run_out(self, kids):
         return Command("run", None)

@@ -525,6 +525,14 @@ PARAPHRASES |= {
     for way in ("up", "down", "left", "right", "north", "south", "east", "west", "forward", "forwards", "back",
                 "backwards")
 }  # fmt: skip
+# "don't go so far east", "don't be going too far up": how far a move goes is how much of it —
+# a hedge, never "so far" (until now) said in passing
+PARAPHRASES |= {
+    f"{degree} far {way}": f"{way} too much"
+    for degree in ("so", "too", "that", "as", "very", "way too", "quite so", "too too")
+    for way in ("up", "down", "left", "right", "north", "south", "east", "west", "forward", "forwards", "back",
+                "backwards")
+}  # fmt: skip
 
 # Spellings of function words in other Englishes and in speech, read as the standard ones.
 SPELLINGS = {

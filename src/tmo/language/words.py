@@ -44,6 +44,9 @@ class Concept:
     act: str | None = None
     negated: bool = False  # "vegan": its names mean *not* `avoid` ("something vegan" prohibits it)
     among: tuple[str, ...] = ()  # a subgoal named by role: whichever of these the goal has
+    # the keys of broader things: every action `avoid` holds of, theirs holds of too (an item and
+    # the properties it has), so "no X, I can't have <a broader thing>" says why X is left out
+    within: tuple[str, ...] = ()
 
     def __post_init__(self) -> None:
         if self.kind not in KINDS:
