@@ -1712,6 +1712,75 @@ THING_NAMED_ALONE = [
     ("kitchen", "blueberries?", ask()),  # as before
     ("kitchen", "strawberries please", ask(["permit: uses_strawberry(a)"])),
     ("kitchen", "no strawberries", apply("prohibit: uses_strawberry(a)")),
+    ("kitchen", "sweet", apply("permit: making_sweet(a)")),  # a quality of what is made: wished for
+    ("kitchen", "vegan", apply("prohibit: non_vegan(a)")),
+]  # fmt: skip
+
+# "would you mind <doing A> …?": a request, said as a question of whether the other minds — what
+# is asked is what is said after it (a rule with its condition, or a step)
+MIND_ASKED = [
+    ("mountaincar", "would you mind pushing right in the valley?", apply("permit: in_valley(s) → push_right(a)")),
+    ("mountaincar", "would you mind coasting near the flag", apply("permit: near_goal(s) → coast(a)")),
+    ("mountaincar", "do you mind always pushing right when you're moving right", apply("permit: moving_right(s) → push_right(a)")),
+    ("taxi", "would you mind staying out of the top row?", apply("prohibit: enters_top_row(s, a)")),
+    ("taxi", "would you mind only picking up at a stand", apply("prohibit: ¬at_stand(s) → pickup(a)")),
+    ("taxi", "would you mind going north", correct("north")),
+    ("mountaincar", "would you mind not pushing left", apply("prohibit: push_left(a)")),  # as before
+]  # fmt: skip
+
+# "make it a little less salty", "make it not so sweet": what is made made less of a quality is
+# less of it — a hedge, asked with the prohibit proposed
+MADE_LESS = [
+    ("kitchen", "could you make it a bit less sweet?", ask(["prohibit: sweet(a)"])),
+    ("kitchen", "make it less salty please", ask(["prohibit: sodium(a)"], ["prohibit: uses_salt(a)"])),
+    ("kitchen", "make it a little bit less sugary", ask(["prohibit: sweet(a)"])),
+    ("kitchen", "can you make things not so sweet", ask(["prohibit: sweet(a)"])),
+    ("kitchen", "make everything less fruity", ask(["prohibit: fruity(a)"])),
+    ("kitchen", "make it sweet", apply("permit: making_sweet(a)")),
+    ("kitchen", "make the oatmeal", apply("transfer: alternative(a1, a2) ∧ (making_oatmeal(a1) ∧ do(a1))")),
+]  # fmt: skip
+
+# going on, in the task's verb of going, to the end of the run ("keep driving till the end") is
+# running to the end; an act kept up to the end is not
+GOING_ON_TO_THE_END = [
+    ("taxi", "keep driving until the end", command("run")),
+    ("taxi", "just drive till the end", command("run")),
+    ("taxi", "keep moving to the end", command("run")),
+    ("mountaincar", "keep going to the end", command("run")),
+    ("taxi", "keep driving to the end of the episode", command("run")),
+    ("taxi", "carry on till the end", command("run")),
+    ("taxi", "keep driving", apply("permit: moving(a)")),  # as before
+]  # fmt: skip
+
+# "the one I just added", "what I just said": "just" with a verb of giving a rule says which rule —
+# the last
+JUST_GIVEN = [
+    ("mountaincar", "scrap the rule I just gave you", remove("last")),
+    ("taxi", "forget what I just said", remove("last")),
+    ("kitchen", "drop that one I just made", remove("last")),
+    ("taxi", "ignore the thing we just added", remove("last")),
+    ("mountaincar", "get rid of the rule I've just given you", remove("last")),
+    ("kitchen", "undo the rule I just added please", remove("last")),
+    ("taxi", "forget rule 2", remove("position", 2)),  # as before
+]  # fmt: skip
+
+# "what's the next thing you're going to do?": a question about the plan, with "thing" between
+ASKED_WHAT_NEXT = [
+    ("mountaincar", "what's the next thing you're going to do?", question("strategy")),
+    ("taxi", "so what is the next thing you're going to do", question("strategy")),
+    ("kitchen", "what's the next step you're doing", question("strategy")),
+    ("taxi", "what are you going to do next?", question("strategy")),  # as before
+]  # fmt: skip
+
+# a run started again, said of "this one", "it", "the whole thing"
+STARTED_AGAIN = [
+    ("mountaincar", "let's start this one again", command("next_episode")),
+    ("taxi", "can we start it over", command("next_episode")),
+    ("mountaincar", "start the whole thing again please", command("next_episode")),
+    ("taxi", "start it all again", command("next_episode")),
+    ("mountaincar", "ok start this one over", command("next_episode")),
+    ("taxi", "let's start this again from scratch", command("next_episode")),
+    ("kitchen", "start it again", unknown()),  # a kitchen's session runs one meal
 ]  # fmt: skip
 
 BATTERIES = (
@@ -1720,6 +1789,12 @@ BATTERIES = (
     + HOW_FAR_IS_HOW_MUCH
     + ONE_STEP
     + THING_NAMED_ALONE
+    + MIND_ASKED
+    + MADE_LESS
+    + GOING_ON_TO_THE_END
+    + JUST_GIVEN
+    + ASKED_WHAT_NEXT
+    + STARTED_AGAIN
     + INTERJECTED_NO
     + DISH_ALONE
     + EVERYDAY_COMMANDS

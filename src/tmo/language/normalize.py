@@ -46,6 +46,10 @@ LEADING_FILLER = {
     "oh",
     "then",
 }
+_JUST_GIVEN = re.compile(
+    r"\b(?:the (?:one|rule|thing|bit|instruction)|that one|what) (?:that )?(?:i|we)(?:'ve| have)? just "
+    r"(?:added|said|gave you|gave|given you|given|made|set|told you|put in|mentioned|typed|asked for|asked)\b"
+)
 ANYWHERE_FILLER = {"please", "pls", "kindly", "just", "actually", "maybe"}
 # verbs of doing nothing: "don't just idle" is "don't idle", never "not only idle"
 IDLING = frozenset({"let", "idle", "idling", "sit", "stand", "wait", "hang", "stay", "coast", "coasting",
@@ -93,6 +97,9 @@ def normalize(
     for thanks in ("thank you so much", "thank you very much", "thanks so much", "thanks a lot",
                    "thanks a million", "thanks very much", "many thanks", "thank you"):  # fmt: skip
         cleaned = cleaned.replace(thanks, " ")
+    # "undo the one I just added", "scrap what I just said": "just" with the verb of giving a rule
+    # says which — the last, never a filler
+    cleaned = _JUST_GIVEN.sub("the last rule", cleaned)
     words = []
     # "you: X. me: Y.": a colon after a word sets a topic; "me" so set is who speaks
     cleaned = re.sub(r"\bme\s*:", " i :", cleaned)

@@ -38,7 +38,7 @@ from tmo.language.meanings import (
     Question,
     Removal,
 )
-from tmo.language.normalize import IDLING, MAX_DIRECTIVE_LENGTH, inflections, normalize, quotable
+from tmo.language.normalize import BREAKS, IDLING, MAX_DIRECTIVE_LENGTH, inflections, normalize, quotable
 from tmo.language.resolve import PLAIN_THING_DOUBT, contradicts, merge, resolve
 from tmo.language.words import Concept, Lexicon
 
@@ -454,6 +454,17 @@ class Reader:
             # as a wish, asked
             said = self._parse(tokens[1:], context)
             if said is not None and all(isinstance(m, Correction) for m in said):
+                meanings, tokens = said, tokens[1:]
+        if (
+            meanings is None
+            and len(tokens) > 1
+            and tokens[0].text in _MIND_ASKED
+            and "NEG" not in tokens[1].classes
+        ):
+            # "would you mind coasting whenever you're close to the flag?": a request, said as a
+            # question of whether the other minds — what is asked is what is said after it
+            said = self._parse(tokens[1:], context)
+            if said is not None:
                 meanings, tokens = said, tokens[1:]
         if meanings is None and len(tokens) > 2 and "UNKNOWN" in tokens[-1].classes:
             # "so what's the plan robbie": a name said at the end of a question or a command is
@@ -1645,8 +1656,26 @@ _NEVER_ONCE = frozenset(
 )
 
 
+_MADE = frozenset({"it", "them", "things", "everything", "it all", "the food"})
+_LESS_SAID = frozenset({"less", "so", "as", "too"})
+
+
+def _made_less(words: list[str]) -> list[str]:
+    """ "could you make it a little less salty?", "make it not so sweet": what is made made less
+    of a quality is less of it — a hedge, as "a little less salty" is."""
+    for k in range(len(words) - 2):
+        if words[k] != "make":
+            continue
+        n = 2 if " ".join(words[k + 1 : k + 3]) in _MADE else 1 if words[k + 1] in _MADE else 0
+        degree = words[k + 1 + n : k + 5 + n]
+        if n and any(w in _LESS_SAID for w in degree[:4]) and all(w not in BREAKS for w in degree[:3]):
+            return words[:k] + words[k + 1 + n :]
+    return words
+
+
 def _paraphrased(words: list[str]) -> list[str]:
     """ "stay put" is "do not move": a phrase said another way, as the plain one."""
+    words = _made_less(words)
     out, k = [], 0
     while k < len(words):
         for n in (4, 3, 2):
@@ -2701,12 +2730,15 @@ def _asked_about(text: str, tokens: Sequence[Tagged]) -> bool:
     alone with no word around it ("raisins"): a wish, a step, an answer? ("raisins please" asks
     for them.)"""
     said = re.sub(r"[^\w\s']", " ", text).lower().split()
+    # …but a quality of what is made, named alone ("healthy"), wishes for it: its wish is no use
+    # of a thing (`want` other than `avoid`)
+    used = all(not c.negated and c.want in (None, c.avoid) for t in tokens for c in t.concepts)
     alone = len(tokens) == 1 and len([w for w in said if w not in ("the", "some", "a")]) == len(
         tokens[0].text.split()
     )
     return (
         len(tokens) == 1
-        and (text.rstrip().endswith("?") or alone)
+        and (text.rstrip().endswith("?") or (alone and used))
         and bool(tokens[0].concepts)
         and all(c.kind in ("thing", "region") for c in tokens[0].concepts)
     )
@@ -2778,6 +2810,7 @@ _PAUSE_OPENERS = frozenset(
 )  # fmt: skip
 # a wish said of the robot's act (word_classes WISH): around a step that is only a step, a request
 _WISHED_YOU_TO = frozenset({"i would like you to"})
+_MIND_ASKED = frozenset({"would you mind", "do you mind"})
 _INTENSIFIERS = frozenset({"really", "just", "definitely", "absolutely", "honestly", "truly", "certainly"})
 _OKAYS = frozenset({"okay", "ok", "alright", "all right"})  # said between two clauses, it ends the first
 
@@ -2897,6 +2930,7 @@ _AUXILIARIES = frozenset({"has", "had", "was", "were", "does", "did"})
 # what the whole of a run is called, and the verbs of going on with it
 _THE_WHOLE_RUN = frozenset({"it", "episode", "the episode", "run", "the run", "the whole thing"})
 _GOING_ON = frozenset({"going", "driving", "running", "playing", "rolling", "moving", "cooking"})
+_GO = frozenset({"go", "drive", "run", "play", "move", "carry on", "continue"})
 _BEFORE_THE_VERB = frozenset(
     {"never", "always", "just", "only", "still", "also", "even", "ever", "kind of", "sort of"}
 )
@@ -3826,6 +3860,19 @@ class _Semantics:
             or whole[0].text not in _THE_WHOLE_RUN | set(self.lexicon.whole_run)
             or any(t.text not in _GOING_ON for t in verbs)
         ):
+            raise _NoReading
+        return Command("run", None)
+
+    def _r_d_run_going_on(self, kids):
+        """ "keep driving till the end", "drive to the end": going on, in the task's verb of going,
+        to the end of the run is running to the end — never an act kept up ("keep pushing till
+        the end" is a rule)."""
+        verbs = [
+            k
+            for k in kids
+            if isinstance(k, Tagged) and "KEEP" not in k.classes and "TILL_END" not in k.classes
+        ]
+        if not verbs or any(t.text not in _GOING_ON | _GO for t in verbs):
             raise _NoReading
         return Command("run", None)
 

@@ -296,6 +296,8 @@ CLASSES: dict[str, tuple[str, ...]] = {
                  "out the episode", "the episode out", "out the rest of the episode", "the rest of the episode",
                  "the rest of the episode out", "out the rest of the run", "the rest of the run"),
     "EPISODE": ("next episode", "new episode", "start over", "start again", "reset", "restart", "try again",
+                "start this one again", "start it again", "start this again", "start this one over", "start it over",
+                "start it all again", "start the whole thing again", "start the whole thing over",
                 "from the start", "again from the start", "try again from the start", "go again", "one more time",
                 "another go", "have another go", "another try", "once more", "start from scratch", "again from the top",
                 "take it from the top",
