@@ -1783,8 +1783,25 @@ STARTED_AGAIN = [
     ("kitchen", "start it again", unknown()),  # a kitchen's session runs one meal
 ]  # fmt: skip
 
+# after a word of reason ("since", "because", "as"), a thing the task names, said to be what the
+# task has no word for ("since the passenger gets carsick, …"), is how the world is: why, never
+# when. Said in the task's words ("since the passenger got in"), or after a bare comma ("…, the
+# passenger is asleep": NOUN_SUBJECT_COMMENTS), it may be when: asked
+NAMED_THING_SAID_OF = [
+    ("taxi", "since the passenger gets sick, never go south", apply("prohibit: south(a)")),
+    ("taxi", "since the passenger feels queasy, stay out of the bottom row", apply("prohibit: enters_bottom_row(s, a)")),
+    ("taxi", "don't go north since the passenger is nervous", apply("prohibit: north(a)")),
+    ("taxi", "since the stand is crowded, don't go east", apply("prohibit: east(a)")),
+    ("taxi", "since the passenger is grumpy today, don't go west", apply("prohibit: west(a)")),
+    ("taxi", "don't go north because the top row is flooded", apply("prohibit: north(a)")),  # as before
+    ("taxi", "since the passenger got in, don't go south", ask()),  # said in the task's words: may be when
+    ("taxi", "since the passenger is in the taxi, don't go south", ask()),
+    ("taxi", "don't go north, the top row is flooded", ask()),  # a bare comma: may be when
+]  # fmt: skip
+
 BATTERIES = (
-    WHY_OR_MORE_LEFT_OUT
+    NAMED_THING_SAID_OF
+    + WHY_OR_MORE_LEFT_OUT
     + DO_NOT_JUST_IDLE
     + HOW_FAR_IS_HOW_MUCH
     + ONE_STEP

@@ -1253,7 +1253,11 @@ class Reader:
             # "no X, I can't have Y" (every X is Y): what someone is said to be, broader than what was
             # left out before it, is why it is left out, never more left out
             broader = n and _why_left_out_broader(piece, [t for p in pieces[:n] for t in p])
-            if stray or why or allergic or judged or broader or (n and _said_of_the_world(piece)):
+            # "since the passenger gets carsick, …", "because the top row is closed": a thing the
+            # task names, said after a word of reason to be what the task has no word for, is why,
+            # never when (said after a bare comma, it may be when: "…, the passenger is asleep")
+            named = opener in _SINCE | _BECAUSE and _said_of_a_named_thing(piece)
+            if stray or why or allergic or judged or broader or named or (n and _said_of_the_world(piece)):
                 explained.add(begin)
         # "if you're in the right column and you don't have anyone yet, …", "when you're in the top
         # row and it's raining, …": a clause joined by "and" to a condition said first is more of
@@ -2866,6 +2870,26 @@ def _said_of_the_world(piece: Sequence[Tagged]) -> bool:
     if "CAN" in piece[1].classes and not (len(piece) > 2 and "BE" in piece[2].classes):
         return False  # "they will do that", "it should only push right": said of what to do
     return not any(t.classes & _STATEMENT_BARS or t.concepts for t in piece)
+
+
+def _said_of_a_named_thing(piece: Sequence[Tagged]) -> bool:
+    """ "the top row is closed", "the passenger gets carsick", "the wall is really far": a thing or
+    a state the task names, as the subject, then a verb, then only words the task does not know
+    (at least one of them), with no name, no state and no word of a rule — said of how the world
+    is. A clause that says it in the task's words ("the passenger is in") may be a condition:
+    never this."""
+    if len(piece) < 3 or not (piece[0].concepts and piece[0].classes & {"NAME", "STATE"}):
+        return False
+    if not ("BE" in piece[1].classes or piece[1].text in _AUXILIARIES or "UNKNOWN" in piece[1].classes):
+        return False
+    said = piece[2:] if "UNKNOWN" not in piece[1].classes else piece[1:]
+    if not any("UNKNOWN" in t.classes for t in said):
+        return False
+    return all(
+        not t.concepts
+        and ("UNKNOWN" in t.classes or t.text in _HEDGED or t.classes <= {"NEG", "NOT", "SOFT", "BE"})
+        for t in said
+    )
 
 
 def _why_left_out(piece: Sequence[Tagged], named: set[str]) -> bool:
