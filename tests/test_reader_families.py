@@ -1799,8 +1799,55 @@ NAMED_THING_SAID_OF = [
     ("taxi", "don't go north, the top row is flooded", ask()),  # a bare comma: may be when
 ]  # fmt: skip
 
+# an exception set off by a comma after what is left out ("no sweet stuff, except the
+# strawberries", "keep X out, apart from Y"): the exception of that rule, as without the comma
+EXCEPTION_SET_OFF = [
+    ("kitchen", "no sweet stuff, except the strawberries", apply("prohibit: sweet(a) ∧ ¬uses_strawberry(a)")),
+    ("kitchen", "keep the fruit out, apart from the bananas", apply("prohibit: fruity(a) ∧ ¬uses_banana(a)")),
+    ("kitchen", "keep sweet things out except the blueberries", apply("prohibit: sweet(a) ∧ ¬uses_blueberry(a)")),
+    ("kitchen", "leave the gluten out, other than the muffin", apply("prohibit: gluten(a) ∧ ¬uses_muffin(a)")),
+    ("kitchen", "avoid dairy, except the milk", apply("prohibit: dairy(a) ∧ ¬uses_milk(a)")),
+    ("kitchen", "no fruit, except when making oatmeal", ask()),  # a condition it cannot read: asked
+    ("kitchen", "nothing sweet except the bananas", apply("prohibit: sweet(a) ∧ ¬uses_banana(a)")),  # as before
+]  # fmt: skip
+
+# a name said with one of its two articles left out ("when passenger is in the taxi")
+ONE_ARTICLE_LEFT_OUT = [
+    ("taxi", "when passenger is in the taxi, do not go south", apply("prohibit: carrying(s) → south(a)")),
+    ("taxi", "when the passenger is in taxi, don't go south", apply("prohibit: carrying(s) → south(a)")),
+    ("taxi", "if passenger is in the cab, never go north", apply("prohibit: carrying(s) → north(a)")),
+    ("taxi", "while the passenger is in car, stay out of the top row", apply("prohibit: carrying(s) → enters_top_row(s, a)")),
+    ("taxi", "when taxi is empty, don't go south", apply("prohibit: ¬carrying(s) → south(a)")),
+    ("taxi", "when passenger is in taxi, do not go south", apply("prohibit: carrying(s) → south(a)")),  # as before
+]  # fmt: skip
+
+# "go on then, …" before a rule is assent, as "go on, …" is; alone it is a step
+GO_ON_THEN = [
+    ("kitchen", "go on then, no salt", apply("prohibit: uses_salt(a)")),
+    ("taxi", "go on then, don't go north", apply("prohibit: north(a)")),
+    ("mountaincar", "go on then, never push left", apply("prohibit: push_left(a)")),
+    ("kitchen", "go on then, let's do the oatmeal first", apply("permit: no_completed_dish(s) → making_oatmeal(a)")),
+    ("taxi", "go on then, stay out of the top row", apply("prohibit: enters_top_row(s, a)")),
+    ("taxi", "go on then", command("step")),
+]  # fmt: skip
+
+# "switch to pushing left", "change to pushing right": what is begun in place of another, read as
+# "start pushing left" is
+SWITCHED_TO = [
+    ("mountaincar", "once you're on the left hill switch to pushing left", apply("permit: on_left_hill(s) → push_left(a)")),
+    ("mountaincar", "in the valley, change to pushing right", apply("permit: in_valley(s) → push_right(a)")),
+    ("mountaincar", "near the flag switch over to coasting", apply("permit: near_goal(s) → coast(a)")),
+    ("mountaincar", "when you're moving right swap to pushing right", apply("permit: moving_right(s) → push_right(a)")),
+    ("mountaincar", "once you're up on the left hill push left", apply("permit: on_left_hill(s) → push_left(a)")),
+    ("mountaincar", "on the left hill start pushing left", apply("permit: on_left_hill(s) → push_left(a)")),  # as before
+]  # fmt: skip
+
 BATTERIES = (
-    NAMED_THING_SAID_OF
+    EXCEPTION_SET_OFF
+    + ONE_ARTICLE_LEFT_OUT
+    + GO_ON_THEN
+    + SWITCHED_TO
+    + NAMED_THING_SAID_OF
     + WHY_OR_MORE_LEFT_OUT
     + DO_NOT_JUST_IDLE
     + HOW_FAR_IS_HOW_MUCH

@@ -2442,6 +2442,11 @@ def _said_variants(phrases: dict[str, tuple[Concept, ...]]) -> dict[str, tuple[C
                 out.setdefault(" ".join(form), meant)
             if bare and len(bare) < len(form):
                 out.setdefault(" ".join(bare), meant)
+            # "when passenger is in the taxi": one article left out, the other said
+            articles = [j for j, w in enumerate(form) if w in ("the", "a", "an")]
+            if len(articles) == 2:
+                for j in articles:
+                    out.setdefault(" ".join(form[:j] + form[j + 1 :]), meant)
         # "someone is in the back": a state "X in Y" said with its verb
         if any(c.kind == "condition" for c in named) and len(words) >= 3:
             at = next((k for k, w in enumerate(words) if k and w in ("in", "on", "at", "near", "with")), None)
@@ -3386,6 +3391,13 @@ class _Semantics:
         )
 
     def _r_d_avoid(self, kids):
+        return self._clause("avoid", kids)
+
+    def _r_d_avoid_set_off(self, kids):
+        """ "no X, except Y", "keep X out, apart from Y": the exception set off by a comma — never
+        "…, but go east", a clause of its own."""
+        if any("BUT" in k.classes for k in _leaves(kids) if isinstance(k, Tagged)):
+            raise _NoReading
         return self._clause("avoid", kids)
 
     def _bare_after_gerund(self, targets) -> bool:

@@ -153,7 +153,9 @@ CLASSES: dict[str, tuple[str, ...]] = {
     "MAKE": ("make", "cook", "prepare", "do", "handle", "fix", "take care of", "sort out", "whip up",
              "deal with", "be in charge of", "look after", "sort", "take", "manage", "making", "cooking",
              "preparing", "doing", "handling", "finish", "take over", "run", "start", "start on", "begin", "get on with", "crack on with",
-             "see to", "look after"),
+             "see to", "look after",
+             # "once you're on the left hill switch to pushing left": what is begun in place of another
+             "switch to", "switch over to", "change to", "swap to"),
     "USE": ("use", "using", "add", "adding", "put", "putting", "include", "including", "give", "giving",
             "have", "having", "eat", "eating", "serve", "touch", "need", "bring", "get", "grab", "go near",
             "used", "containing", "contain", "go for", "pick", "grabbing", "getting", "taking", "fetching",
@@ -410,7 +412,7 @@ FILLERS = frozenset(
         # impatience before the act: "stop faffing about and push right"
         "stop faffing about and", "stop faffing around and", "stop mucking about and", "stop mucking around and",
         "stop messing about and", "stop messing around and", "quit faffing about and", "quit mucking about and",
-        "quit messing about and", "quit messing around and", "fair dinkum", "btw", "lol", "no wait", "oh wait", "wait no", "bye", "goodbye", "do the needful and", "na", "go on", "sure look", "one more thing", "another thing", "let me think", "let me see",
+        "quit messing about and", "quit messing around and", "fair dinkum", "btw", "lol", "no wait", "oh wait", "wait no", "bye", "goodbye", "do the needful and", "na", "go on", "go on then", "sure look", "one more thing", "another thing", "let me think", "let me see",
         "for the love of god", "for the last time", "for goodness sake", "for heaven's sake", "for pete's sake", "i said",
         "like i said", "as i said", "i told you", "how many times do i have to say", "how many times",
         "i keep telling you", "i already said", "i have said", "could you possibly", "would you mind if you",
