@@ -1842,8 +1842,21 @@ SWITCHED_TO = [
     ("mountaincar", "on the left hill start pushing left", apply("permit: on_left_hill(s) → push_left(a)")),  # as before
 ]  # fmt: skip
 
+# "take the last rule back", "take rule 2 back": taking back, its particle after the rule taken
+# back (a slip in the verb read too)
+TAKEN_BACK = [
+    ("taxi", "take the last rule back", remove("last")),
+    ("taxi", "take rule 2 back", remove("position", 2)),
+    ("kitchen", "take the dairy rule back", remove("position", 2)),
+    ("kitchen", "take the pastry rule back please", remove("position", 1)),
+    ("mountaincar", "please take the flag rule back", remove("position", 2)),
+    ("mountaincar", "tkae that one back", remove("last")),
+    ("taxi", "take that back", remove("last")),  # as before
+]  # fmt: skip
+
 BATTERIES = (
-    EXCEPTION_SET_OFF
+    TAKEN_BACK
+    + EXCEPTION_SET_OFF
     + ONE_ARTICLE_LEFT_OUT
     + GO_ON_THEN
     + SWITCHED_TO

@@ -50,6 +50,9 @@ _JUST_GIVEN = re.compile(
     r"\b(?:the (?:one|rule|thing|bit|instruction)|that one|what) (?:that )?(?:i|we)(?:'ve| have)? just "
     r"(?:added|said|gave you|gave|given you|given|made|set|told you|put in|mentioned|typed|asked for|asked)\b"
 )
+_TAKEN_BACK = re.compile(
+    r"\btake ((?:[a-z]+ ){0,3}?(?:one|rule|rules|thing|bit|instruction|that|this)(?: [0-9]+)?) back\b"
+)
 ANYWHERE_FILLER = {"please", "pls", "kindly", "just", "actually", "maybe"}
 # verbs of doing nothing: "don't just idle" is "don't idle", never "not only idle"
 IDLING = frozenset({"let", "idle", "idling", "sit", "stand", "wait", "hang", "stay", "coast", "coasting",
@@ -185,6 +188,9 @@ def normalize(
             certain = certain and not is_english(word)
             corrections.append((word, fixed, certain))
         corrected.append(fixed)
+    # "take that last one back", "tkae the dairy rule back": the verb of taking back, its particle
+    # after the rule taken back (read after typos, so that a slip in the verb is read too)
+    corrected = _TAKEN_BACK.sub(r"take back \1", " ".join(corrected)).split()
     return Tokens(tuple(corrected), question, " ".join(corrected), tuple(corrections))
 
 
