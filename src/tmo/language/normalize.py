@@ -188,7 +188,7 @@ def normalize(
             certain = certain and not is_english(word)
             corrections.append((word, fixed, certain))
         corrected.append(fixed)
-    # "take that last one back", "tkae the dairy rule back": the verb of taking back, its particle
+    # "take that last one back", "tkae rule 2 back": the verb of taking back, its particle
     # after the rule taken back (read after typos, so that a slip in the verb is read too)
     corrected = _TAKEN_BACK.sub(r"take back \1", " ".join(corrected)).split()
     return Tokens(tuple(corrected), question, " ".join(corrected), tuple(corrections))
