@@ -1854,8 +1854,45 @@ TAKEN_BACK = [
     ("taxi", "take that back", remove("last")),  # as before
 ]  # fmt: skip
 
+# how hard a push is, is how much of it ("don't push too hard"), and "stop A so much": hedges,
+# asked with the prohibit proposed
+HOW_HARD_IS_HOW_MUCH = [
+    ("mountaincar", "don't push too hard", ask(["prohibit: pushing(a)"])),
+    ("mountaincar", "don't push left so hard", ask(["prohibit: push_left(a)"])),
+    ("mountaincar", "near the flag don't push that hard", ask(["prohibit: near_goal(s) → pushing(a)"])),
+    ("mountaincar", "stop coasting so much", ask(["prohibit: coast(a)"])),
+    ("mountaincar", "stop pushing left so much in the valley", ask(["prohibit: in_valley(s) → push_left(a)"])),
+    ("taxi", "stop going north so much", ask(["prohibit: north(a)"])),
+    ("mountaincar", "stop coasting", apply("prohibit: coast(a)")),  # as before
+]  # fmt: skip
+
+# verbs of entering said in everyday words ("pull into", "nip into", "pop into") and with "go" before
+# their "-ing" form ("don't go smashing into the left wall")
+ENTERING_SAID = [
+    ("taxi", "don't ever pull into the right column", apply("prohibit: enters_right_column(s, a)")),
+    ("taxi", "don't nip into the left column", apply("prohibit: enters_left_column(s, a)")),
+    ("taxi", "never pop into the top row", apply("prohibit: enters_top_row(s, a)")),
+    ("taxi", "don't go swinging into the bottom row", apply("prohibit: enters_bottom_row(s, a)")),
+    ("mountaincar", "don't go smashing into the left wall, mate", apply("prohibit: enters_left_edge(s, a)")),
+    ("mountaincar", "don't go bumping into the left wall", apply("prohibit: enters_left_edge(s, a)")),
+    ("taxi", "don't drive into the top row", apply("prohibit: enters_top_row(s, a)")),  # as before
+]  # fmt: skip
+
+# Scots spellings of function words ("ony", "hae", "jist")
+SCOTS_SPELLINGS = [
+    ("kitchen", "dinnae put ony sugar in it", apply("prohibit: sweet(a)")),
+    ("kitchen", "aye, we'll hae the oatmeal first", apply("permit: no_completed_dish(s) → making_oatmeal(a)")),
+    ("mountaincar", "near the flag jist coast", apply("permit: near_goal(s) → coast(a)")),
+    ("kitchen", "we dinnae want ony salt", apply("prohibit: uses_salt(a)")),
+    ("kitchen", "nae onything sweet", apply("prohibit: sweet(a)")),
+    ("mountaincar", "jist push right", correct("push_right")),
+]  # fmt: skip
+
 BATTERIES = (
-    TAKEN_BACK
+    HOW_HARD_IS_HOW_MUCH
+    + ENTERING_SAID
+    + SCOTS_SPELLINGS
+    + TAKEN_BACK
     + EXCEPTION_SET_OFF
     + ONE_ARTICLE_LEFT_OUT
     + GO_ON_THEN

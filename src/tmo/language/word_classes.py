@@ -77,6 +77,7 @@ CLASSES: dict[str, tuple[str, ...]] = {
              "that often", "a lot", "less", "fewer", "not so much", "not too much", "a little less",
              "a bit less often", "a little less often", "less often", "not as much", "not as often",
              "way too", "far too", "a bit too", "a little too", "hardly", "barely", "rarely", "seldom",
+             "too hard", "so hard", "that hard", "as hard",
              "scarcely", "go lighter on", "lighter on", "go a bit lighter on", "go a little lighter on", "go easier on", "going easier on", "going a little easier on", "going a bit easier on",
              "going lighter on", "going a little lighter on", "going a bit lighter on",
              "easier on", "go a bit easier on", "go a little easier on", "wee bit less", "a wee bit less",
@@ -203,7 +204,9 @@ CLASSES: dict[str, tuple[str, ...]] = {
               "plough into", "plow into", "go anywhere near", "going anywhere near", "get anywhere near",
               "come anywhere near", "anywhere near", "bang into", "go back down into", "roll back down into", "go back down to",
               "head back into", "head back down into", "drive back down into", "go back into", "go back to", "get back into", "back into", "drive back into",
-              "roll into", "roll back into", "slide into", "end up in", "wander onto", "stray into"),
+              "roll into", "roll back into", "slide into", "end up in", "wander onto", "stray into",
+              "pull into", "nip into", "pop into", "duck into", "swing into", "veer into", "cut into",
+              "smashing into"),  # "smashing" is also praise, a word of its own: no form of "smash"
     # what has to be done: "you should push right when …" is a rule (never "you can": a permission)
     "MUST": ("should", "must", "have to", "has to", "need to", "needs to", "got to", "gotta", "ought to"),
     "CAN": ("can", "may", "could", "should", "must", "will", "would", "shall", "might", "allowed to",
@@ -540,6 +543,7 @@ PARAPHRASES |= {
 
 # Spellings of function words in other Englishes and in speech, read as the standard ones.
 SPELLINGS = {
+    "jist": "just", "ony": "any", "hae": "have", "onything": "anything", "naethin": "nothing",
     "dinnae": "do not", "dinna": "do not", "didnae": "did not", "cannae": "cannot", "canna": "cannot",
     "willnae": "will not", "wouldnae": "would not", "couldnae": "could not", "shouldnae": "should not",
     "isnae": "is not", "wasnae": "was not", "nae": "no", "gie": "give", "wi": "with", "o": "of", "oot": "out",
