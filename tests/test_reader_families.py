@@ -1645,6 +1645,21 @@ CONDITION_JOINED_BY_AND = [
     ("mountaincar", "when you're in the valley and it's slow, push right", apply("permit: in_valley(s) ∧ slow(s) → push_right(a)")),
 ]  # fmt: skip
 
+# an oath said after a question word ("what in the world", "what the heck", "in tarnation") only
+# presses the question; "what did you do that for" asks why; Scots "daein" is "doing"
+WH_INTENSIFIERS = [
+    ("taxi", "what in the world are you up to", question("strategy")),
+    ("mountaincar", "what the heck are you doing now", question("strategy")),
+    ("kitchen", "what in tarnation are you doing", question("strategy")),
+    ("mountaincar", "what the hell is the plan here", question("strategy")),
+    ("taxi", "what did you do that for", question("why")),
+    ("mountaincar", "why in the world did you do that", question("why")),
+    ("kitchen", "whit are ye daein noo", question("strategy")),
+    ("taxi", "what are the rules", question("rules")),  # control
+    ("taxi", "why did you go south", question("why")),  # control
+]  # fmt: skip
+
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -1757,6 +1772,7 @@ BATTERIES = (
     + FURTHER_THAT_WAY
     + PERSON_REACHED
     + CONDITION_JOINED_BY_AND
+    + WH_INTENSIFIERS
 )
 
 
