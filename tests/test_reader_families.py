@@ -1659,6 +1659,32 @@ WH_INTENSIFIERS = [
     ("taxi", "why did you go south", question("why")),  # control
 ]  # fmt: skip
 
+# "none of that X", "none of those X rubbish": the demonstrative points at the name after it, never
+# a "something" that is wanted; a word of scorn after the name is "stuff"
+NONE_OF_THAT = [
+    ("kitchen", "none of that peanut butter", apply("prohibit: uses_peanutbutter(a)")),
+    ("kitchen", "none of that salty stuff for me", apply("prohibit: sodium(a)")),
+    ("kitchen", "none of those blueberries today", apply("prohibit: uses_blueberry(a)")),
+    ("kitchen", "none of this chocolate chips nonsense", apply("prohibit: uses_chocolatechips(a)")),
+    ("kitchen", "none of that milk junk", apply("prohibit: uses_milk(a)")),
+    ("kitchen", "none of that fruity business", apply("prohibit: fruity(a)")),
+    ("kitchen", "no salt, none of that", apply("prohibit: uses_salt(a)")),  # control
+    ("kitchen", "none of the milk", apply("prohibit: uses_milk(a)")),  # control
+]  # fmt: skip
+
+# "nothing sweet except maybe the strawberries": a "maybe" said right after the word of an
+# exception leaves the exception undecided: asked, never applied either way
+HEDGED_EXCEPTION = [
+    ("kitchen", "nothing salty except maybe the peanut butter", ask(["prohibit: sodium(a) ∧ ¬uses_peanutbutter(a)"], ["prohibit: sodium(a)"])),
+    ("kitchen", "no fruit apart from perhaps the banana", ask(["prohibit: fruity(a) ∧ ¬uses_banana(a)"], ["prohibit: fruity(a)"])),
+    ("kitchen", "nothing with dairy other than maybe the milk", ask(["prohibit: dairy(a) ∧ ¬uses_milk(a)"], ["prohibit: dairy(a)"])),
+    ("taxi", "never go north except maybe when you're carrying", ask(["prohibit: ¬carrying(s) → north(a)"], ["prohibit: north(a)"])),
+    ("mountaincar", "don't push left except perhaps on the left hill", ask(["prohibit: ¬on_left_hill(s) → push_left(a)"], ["prohibit: push_left(a)"])),
+    ("kitchen", "nothing sweet except for maybe the strawberries", ask(["prohibit: sweet(a) ∧ ¬uses_strawberry(a)"], ["prohibit: sweet(a)"])),
+    ("kitchen", "nothing sweet except the strawberries", apply("prohibit: sweet(a) ∧ ¬uses_strawberry(a)")),  # control
+    ("kitchen", "could you maybe not use the milk", apply("prohibit: uses_milk(a)")),  # control
+]  # fmt: skip
+
 
 BATTERIES = (
     INTERJECTED_NO
@@ -1773,6 +1799,8 @@ BATTERIES = (
     + PERSON_REACHED
     + CONDITION_JOINED_BY_AND
     + WH_INTENSIFIERS
+    + NONE_OF_THAT
+    + HEDGED_EXCEPTION
 )
 
 

@@ -60,6 +60,13 @@ ORDINALS = frozenset({"first", "second", "third", "fourth", "fifth", "sixth"})
 MAX_DIRECTIVE_LENGTH = 500
 
 
+def excepting(words: list[str], k: int) -> bool:
+    """Whether the words right before k say an exception ("except", "apart from", "other than")."""
+    return words[k - 1] in ("except", "besides") or words[max(0, k - 2) : k] in (
+        ["except", "for"], ["apart", "from"], ["aside", "from"], ["other", "than"], ["save", "for"],
+    )  # fmt: skip
+
+
 @dataclass(frozen=True)
 class Tokens:
     words: tuple[str, ...]
@@ -111,6 +118,8 @@ def normalize(
         or (w == "please" and i >= 2 and words[i - 2 : i] == ["if", "you"])
         # "no nuts except the raisins maybe": a "maybe" said last leaves the sentence undecided
         or (w == "maybe" and i >= 2 and all(x in BREAKS for x in words[i + 1 :]))
+        # "never go north except maybe at a stand": the exception is undecided (the reader asks)
+        or (w == "maybe" and i and excepting(words, i))
         # "don't just push right": "just" under a negation is "only" (not only, or not at all?);
         # before doing nothing ("don't just sit there", "never just let it roll") it only scorns
         or (

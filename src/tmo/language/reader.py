@@ -38,7 +38,7 @@ from tmo.language.meanings import (
     Question,
     Removal,
 )
-from tmo.language.normalize import MAX_DIRECTIVE_LENGTH, inflections, normalize, quotable
+from tmo.language.normalize import MAX_DIRECTIVE_LENGTH, excepting, inflections, normalize, quotable
 from tmo.language.resolve import PLAIN_THING_DOUBT, contradicts, merge, resolve
 from tmo.language.words import Concept, Lexicon
 
@@ -510,6 +510,13 @@ class Reader:
         # undecided (said before, it only softens: "could you maybe not …")
         if len(words) > 2 and words[-1] in _TENTATIVE:
             words = [*words[:-1], "not", "sure"]
+        # "never go north except maybe at a stand": a "maybe" said right after the word of an
+        # exception leaves the exception, and so the sentence, undecided
+        hedged = next(
+            (k for k in range(1, len(words)) if words[k] in _TENTATIVE and excepting(words, k)), None
+        )
+        if hedged is not None and len(words) > 2:
+            words = [*words[:hedged], *words[hedged + 1 :], "not", "sure"]
         # "there is no point …", "there's a parade on": no place, only a verb's subject
         words = [
             w
@@ -2065,6 +2072,25 @@ def _negative_concord(words: list[str], names) -> list[str]:
                 out = ["no"]  # "ain't no X going in …": there is no X
             k += 1
             continue
+        elif (
+            not negated
+            and w == "none"
+            and words[k + 1 : k + 2] == ["of"]
+            and words[k + 2 : k + 3]
+            and words[k + 2] in _DEMONSTRATIVES
+            and names(words, k + 3)
+        ):
+            # "none of that sweet stuff", "none of those X rubbish": "that" points at the name
+            # after it (never "something"): none of the X; a word of scorn after the name is "stuff"
+            out += ["none", "of", "the"]
+            k += 3
+            for j in range(k + 1, min(k + 5, len(words))):
+                if words[j] in _CONCORD_ENDS:
+                    break
+                if words[j] in _SCORN:
+                    words = [*words[:j], "stuff", *words[j + 1 :]]
+                    break
+            continue
         elif w in ("not", "never"):
             negated = True
         elif negated and names(words, k):
@@ -2072,6 +2098,10 @@ def _negative_concord(words: list[str], names) -> list[str]:
         out.append(w)
         k += 1
     return out
+
+
+_DEMONSTRATIVES = frozenset({"that", "those", "this", "these"})
+_SCORN = frozenset({"rubbish", "nonsense", "junk", "muck", "crap", "garbage", "malarkey", "business"})
 
 
 _AS_LONG_AS = frozenset({"as long as", "so long as", "provided", "provided that", "providing"})
