@@ -1685,6 +1685,20 @@ HEDGED_EXCEPTION = [
     ("kitchen", "could you maybe not use the milk", apply("prohibit: uses_milk(a)")),  # control
 ]  # fmt: skip
 
+# "right go north", "uh right push left": a "right" that opens the sentence right before a verb is a
+# discourse marker ("well then"), never the direction, which is said after the verb
+RIGHT_AS_A_MARKER = [
+    ("taxi", "right go west", correct("west")),
+    ("taxi", "uh right drive south", correct("south")),
+    ("taxi", "right head north", correct("north")),
+    ("mountaincar", "right push left", correct("push_left")),
+    ("mountaincar", "um right push right now", correct("push_right")),
+    ("taxi", "right go right", correct("east")),
+    ("taxi", "right turn now", unknown()),  # control: no verb after it
+    ("mountaincar", "push right", correct("push_right")),  # control
+    ("taxi", "right so don't go north", apply("prohibit: north(a)")),  # control
+]  # fmt: skip
+
 
 BATTERIES = (
     INTERJECTED_NO
@@ -1801,6 +1815,7 @@ BATTERIES = (
     + WH_INTENSIFIERS
     + NONE_OF_THAT
     + HEDGED_EXCEPTION
+    + RIGHT_AS_A_MARKER
 )
 
 

@@ -2276,6 +2276,7 @@ def _done_by_resumed(tokens: list[Tagged]) -> list[Tagged]:
 
 
 _LOCATIVE_PARTICLES = frozenset({"down", "over", "out", "up"})
+_NOT_AFTER_RIGHT = frozenset({"turn", "turns", "side", "hand", "way", "now", "there", "here", "away"})
 
 
 def _locatives_dropped(words: list[str]) -> list[str]:
@@ -2299,6 +2300,10 @@ def _interjection_dropped(words: list[str], verbs: frozenset[str] = frozenset())
     instead": a "no" that opens the sentence before a rejection of the last step, before who is
     to do something, or before what is to be done instead rejects what was done; it negates
     nothing after it."""
+    # "right, push right", "uh right go north": a "right" that opens the sentence right before a
+    # verb is a discourse marker ("well then"), never the direction (that is said after the verb)
+    if len(words) >= 3 and words[0] == "right" and words[1] in verbs and words[1] not in _NOT_AFTER_RIGHT:
+        return words[1:]
     if len(words) < 3 or words[0] not in ("no", "nope", "nah"):
         return words
     rest = words[1:]
