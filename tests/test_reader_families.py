@@ -1699,6 +1699,18 @@ RIGHT_AS_A_MARKER = [
     ("taxi", "right so don't go north", apply("prohibit: north(a)")),  # control
 ]  # fmt: skip
 
+# "never mind the protein business", "forget the dairy malarkey": a rule named by what it is about
+# and a word for a matter ("business", "malarkey"), as "the protein thing" is
+MATTER_WORDS_IN_REMOVALS = [
+    ("kitchen", "never mind the dairy business", remove("position", 2)),
+    ("kitchen", "forget the protein malarkey", remove("position", 3)),
+    ("mountaincar", "never mind the flag business", remove("position", 2)),
+    ("mountaincar", "scrap the left edge business", remove("position", 3)),
+    ("taxi", "forget that stand business", remove("position", 3)),
+    ("taxi", "never mind the top row business", remove("position", 2)),
+    ("kitchen", "never mind the protein thing", remove("position", 3)),  # control
+    ("taxi", "never mind the bridge business", ask()),  # control: no rule about it
+]  # fmt: skip
 
 BATTERIES = (
     INTERJECTED_NO
@@ -1816,6 +1828,7 @@ BATTERIES = (
     + NONE_OF_THAT
     + HEDGED_EXCEPTION
     + RIGHT_AS_A_MARKER
+    + MATTER_WORDS_IN_REMOVALS
 )
 
 

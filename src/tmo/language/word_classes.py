@@ -233,7 +233,7 @@ CLASSES: dict[str, tuple[str, ...]] = {
     "SWITCH": ("switch", "turn", "flip", "flick", "knock", "switch off", "turn off", "flip off", "flick off",
                "knock off"),
     "RULE": ("rule", "rules", "one", "instruction", "instructions", "request", "bit", "part",
-             "overlay", "thing", "order", "directive", "restriction", "what i said", "what i told you",
+             "overlay", "thing", "business", "malarkey", "order", "directive", "restriction", "what i said", "what i told you",
              "what i just said", "constraint", "ones", "what i have told you", "what i have said",
              "current rules", "rules i have given you", "rules i gave you", "what i told you to do",
              "rule you have got", "rules you have got", "rule you have", "rules you have", "ones you have got",
