@@ -1712,6 +1712,35 @@ MATTER_WORDS_IN_REMOVALS = [
     ("taxi", "never mind the bridge business", ask()),  # control: no rule about it
 ]  # fmt: skip
 
+# Taxi's words for having nobody aboard ("you've got nobody (in the back)", "you have no one with
+# you") and for a fare in the back, said under a condition
+TAXI_HAVING_NOBODY = [
+    ("taxi", "if you've got nobody, don't go west", apply("prohibit: ¬carrying(s) → west(a)")),
+    ("taxi", "while you've got no one in the back, stay out of the top row", apply("prohibit: ¬carrying(s) → enters_top_row(s, a)")),
+    ("taxi", "as long as you've a fare in the back, never go south", apply("prohibit: carrying(s) → south(a)")),
+    ("taxi", "don't go north when you have got nobody", apply("prohibit: ¬carrying(s) → north(a)")),
+    ("taxi", "when you have nobody with you, stay out of the bottom row", apply("prohibit: ¬carrying(s) → enters_bottom_row(s, a)")),
+    ("taxi", "if you're in the left column and you've got nobody in the back, don't go south", apply("prohibit: in_left_column(s) ∧ ¬carrying(s) → south(a)")),
+    ("taxi", "once you've got to the destination, drop off", apply("permit: at_destination(s) → dropoff(a)")),  # control
+    ("taxi", "once you've got the passenger, stay out of the top row", apply("prohibit: carrying(s) → enters_top_row(s, a)")),  # control
+]  # fmt: skip
+
+# "stay away from the right hand column there", "make something fruity there": a "there" ending a
+# clause right after the name of a thing, a part or a place points at what was just named, or only
+# rounds the clause off (Irish English); after an action ("go north there") it may point at a
+# place not said: not read
+THERE_AFTER_A_NAME = [
+    ("taxi", "keep out of the left column there", apply("prohibit: enters_left_column(s, a)")),
+    ("taxi", "stay out of the bottom row there, it's flooded", apply("prohibit: enters_bottom_row(s, a)")),
+    ("mountaincar", "keep away from the left wall there", apply("prohibit: enters_left_edge(s, a)")),
+    ("kitchen", "nothing salty there", apply("prohibit: sodium(a)")),
+    ("kitchen", "let's make something with protein there", apply("permit: making_protein(a)")),
+    ("kitchen", "walk me through the oatmeal there, I want to learn", apply("transfer: alternative(a1, a2) ∧ (making_oatmeal(a1) ∧ say(a1))")),
+    ("taxi", "don't go north there", unknown()),  # control: where is there?
+    ("mountaincar", "push right there", correct("push_right")),  # control: a step now, as before
+]  # fmt: skip
+
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -1829,6 +1858,8 @@ BATTERIES = (
     + HEDGED_EXCEPTION
     + RIGHT_AS_A_MARKER
     + MATTER_WORDS_IN_REMOVALS
+    + TAXI_HAVING_NOBODY
+    + THERE_AFTER_A_NAME
 )
 
 

@@ -191,6 +191,7 @@ PHRASEBOOK_CONDITIONS = {
         "somebody in the taxi", "somebody in the cab", "somebody on board", "someone is in the car",
         "the passenger is inside", "someone is inside", "somebody is inside",
         "somebody is in the car", "someone is in the taxi", "somebody is in the taxi", "somebody is on board",
+        "a fare in the back", "a passenger in the back", "a fare in the car", "a fare in the taxi",
     ),
     "¬carrying": (
         "empty", "the taxi is empty", "the cab is empty", "the car is empty", "you're empty", "you are empty",
@@ -198,6 +199,8 @@ PHRASEBOOK_CONDITIONS = {
         "nobody in the taxi", "no one in the taxi", "nobody in the cab", "no one in the cab",
         "nobody in the back", "no one in the back", "nobody on board", "no one on board", "no passenger",
         "no passengers", "no fare", "without anyone", "without anybody", "without someone",
+        "have nobody", "have no one", "got nobody", "got no one", "have nobody with you", "have no one with you",
+        "got nobody in the back", "got no one in the back", "got nobody in the car", "got no one in the car",
     ),
 }  # fmt: skip
 PHRASEBOOK_REGIONS = {

@@ -632,6 +632,20 @@ class Reader:
             out.pop()
         while out and (out[0].classes <= {"COMMA", "SEMI", "AND", "BUT", "COLON"} or out[0].text == "so"):
             out.pop(0)
+        out = [  # "stay away from the right hand column there", "make us something fruity there": a
+            # "there" that ends a clause right after the name of a thing, a part or a place points at
+            # what was just named (or only rounds the clause off); after an action ("go north
+            # there") it may point at a place not said, and stays
+            t
+            for k, t in enumerate(out)
+            if not (
+                t.classes == {"THERE"}
+                and k >= 2
+                and (k + 1 == len(out) or out[k + 1].classes <= {"COMMA", "SEMI"})
+                and out[k - 1].concepts
+                and all(c.kind in ("thing", "subgoal", "region") for c in out[k - 1].concepts)
+            )
+        ]
         if (
             len(out) > 2
             and out[0].classes == {"UNKNOWN"}
