@@ -1740,6 +1740,32 @@ THERE_AFTER_A_NAME = [
     ("mountaincar", "push right there", correct("push_right")),  # control: a step now, as before
 ]  # fmt: skip
 
+# "let's have the X this morning shall we": a "shall we" ending a clause after a wish of ours is a
+# tag question, and asks nothing; "shall we" before the wish still opens it
+SHALL_WE_TAG = [
+    ("kitchen", "let's have cereal this morning shall we", apply("permit: no_completed_dish(s) → making_cereal(a)")),
+    ("kitchen", "let's make something healthy shall we", apply("permit: making_healthy(a)")),
+    ("kitchen", "we'll skip the peanut butter shall we", apply("prohibit: uses_peanutbutter(a)")),
+    ("taxi", "let's stay out of the top row shall we", apply("prohibit: enters_top_row(s, a)")),
+    ("taxi", "let's not go north today shall we", apply("prohibit: north(a)")),
+    ("mountaincar", "let's not push near the flag shall we", apply("prohibit: near_goal(s) → pushing(a)")),
+    ("kitchen", "shall we make something fruity", apply("permit: making_fruity(a)")),  # control
+    ("taxi", "shall we", unknown()),  # control
+]  # fmt: skip
+
+# "make us something sweet", "cook us something healthy", "whip us up something": who it is made
+# for, as "make me something sweet" — a wish about the meal, never who does the steps
+MADE_FOR_US = [
+    ("kitchen", "make us something healthy", apply("permit: making_healthy(a)")),
+    ("kitchen", "go on, make us something fruity", apply("permit: making_fruity(a)")),
+    ("kitchen", "cook us something with protein", apply("permit: making_protein(a)")),
+    ("kitchen", "whip us up something quick", apply("permit: making_quick(a)")),
+    ("kitchen", "ah go on, make us something sweet there", apply("permit: making_sweet(a)")),
+    ("kitchen", "make us something vegan please", apply("prohibit: non_vegan(a)")),
+    ("kitchen", "make me something sweet", apply("permit: making_sweet(a)")),  # control
+    ("kitchen", "you make us the cereal", apply("transfer: alternative(a1, a2) ∧ (making_cereal(a1) ∧ do(a1))")),
+]  # fmt: skip
+
 
 BATTERIES = (
     INTERJECTED_NO
@@ -1860,6 +1886,8 @@ BATTERIES = (
     + MATTER_WORDS_IN_REMOVALS
     + TAXI_HAVING_NOBODY
     + THERE_AFTER_A_NAME
+    + SHALL_WE_TAG
+    + MADE_FOR_US
 )
 
 

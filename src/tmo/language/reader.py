@@ -632,6 +632,17 @@ class Reader:
             out.pop()
         while out and (out[0].classes <= {"COMMA", "SEMI", "AND", "BUT", "COLON"} or out[0].text == "so"):
             out.pop(0)
+        out = [  # "let's have the X this morning shall we", "we'll skip X, shall we": a "shall we" that
+            # ends a clause said with a wish of ours before it is a tag question: it asks nothing
+            t
+            for k, t in enumerate(out)
+            if not (
+                t.text == "shall we"
+                and k >= 2
+                and (k + 1 == len(out) or out[k + 1].classes <= {"COMMA", "SEMI"})
+                and any("US" in u.classes for u in out[:k])
+            )
+        ]
         out = [  # "stay away from the right hand column there", "make us something fruity there": a
             # "there" that ends a clause right after the name of a thing, a part or a place points at
             # what was just named (or only rounds the clause off); after an action ("go north

@@ -518,6 +518,8 @@ PARAPHRASES = {
     "stey aff": "stay off", "stey off": "stay off", "stey clear": "stay clear",
     "is right at": "is at", "are right at": "are at", "is right by": "is by", "are right by": "are by",
     "is right next to": "is next to", "are right next to": "are next to",
+    # "make us something nice": who it is made for, as "make me something nice"
+    "make us": "make me", "cook us": "cook me", "fix us": "fix me", "whip us up": "whip up",
 }  # fmt: skip
 # "don't go any further up", "push further right": "further" before a direction only says the move
 # goes on that way
