@@ -1766,6 +1766,20 @@ MADE_FOR_US = [
     ("kitchen", "you make us the cereal", apply("transfer: alternative(a1, a2) ∧ (making_cereal(a1) ∧ do(a1))")),
 ]  # fmt: skip
 
+# "the top row is fine now", "dairy's ok now, they've fixed it": what a sentence opens by saying is
+# fine from now on is fine again — the rule that left it out is taken back; after another clause
+# it is still an exception ("no fruit, bananas are fine now")
+FINE_FROM_NOW_ON = [
+    ("taxi", "the left column is fine now", ask()),  # control: no rule in force about it
+    ("taxi", "going north is fine now", remove("position", 1)),
+    ("taxi", "the top row is okay now", remove("position", 2)),
+    ("mountaincar", "pushing left is fine now", remove("position", 1)),
+    ("mountaincar", "the left wall is fine now", remove("position", 3)),
+    ("kitchen", "dairy is fine now", remove("position", 2)),
+    ("kitchen", "protein's alright now", remove("position", 3)),
+    ("kitchen", "no fruit, bananas are fine now", apply("prohibit: fruity(a) ∧ ¬uses_banana(a)")),  # control
+    ("taxi", "the top row is fine again", remove("position", 2)),  # control
+]  # fmt: skip
 
 BATTERIES = (
     INTERJECTED_NO
@@ -1888,6 +1902,7 @@ BATTERIES = (
     + THERE_AFTER_A_NAME
     + SHALL_WE_TAG
     + MADE_FOR_US
+    + FINE_FROM_NOW_ON
 )
 
 

@@ -525,7 +525,9 @@ class Reader:
         ]
         words = self._aspects_dropped(_interjection_dropped(_locatives_dropped(words), self.verbs))
         words = self._done_in_time_clauses(self._way_moving(words))
-        words, paused = _words_said_once(*_restarted(_paraphrased(self._based(words)), paused))
+        words, paused = _words_said_once(
+            *_restarted(_fine_from_now(_paraphrased(self._based(words))), paused)
+        )
         out: list[Tagged] = []
         sizes = self._segmented(words)
         i, pause = 0, False
@@ -1665,6 +1667,23 @@ def _paraphrased(words: list[str]) -> list[str]:
             out.append(words[k])
             k += 1
     return out
+
+
+def _fine_from_now(words: list[str]) -> list[str]:
+    """ "the top row is fine now", "the left wall's ok now, they've fixed it": what the sentence
+    opens by saying is fine from now on is fine again — the rule that left it out is taken back.
+    Not after another clause ("stay out of the edges, the top row is fine now": there it is an
+    exception)."""
+    for k in range(1, len(words) - 2):
+        if words[k] in ("is", "are") and words[k + 1] in _FINE_NOW and words[k + 2] == "now":
+            if any(w in _CLAUSE_BREAKS for w in words[:k]):
+                return words
+            return [*words[: k + 2], "again", *words[k + 3 :]]
+    return words
+
+
+_FINE_NOW = frozenset({"fine", "ok", "okay", "alright", "allowed"})
+_CLAUSE_BREAKS = frozenset({",", "|", ":", "but", "and", "so", "because"})
 
 
 # "(push) whichever way you're already moving": a direction said as the one of the motion
