@@ -1781,6 +1781,20 @@ FINE_FROM_NOW_ON = [
     ("taxi", "the top row is fine again", remove("position", 2)),  # control
 ]  # fmt: skip
 
+# "stop pushing and just let it coast the rest of the way": after a letting-be said in place of
+# what was left out, "the rest of the way" / "all the way" only say for how long, never to run on
+LETTING_BE_THE_REST_OF_THE_WAY = [
+    ("mountaincar", "stop pushing near the flag and let it coast the rest of the way", apply("prohibit: near_goal(s) → pushing(a)")),
+    ("mountaincar", "when you're near the flag, stop pushing and just let it roll the rest of the way", apply("prohibit: near_goal(s) → pushing(a)")),
+    ("mountaincar", "don't push left, let it roll all the way", apply("prohibit: push_left(a)")),
+    ("mountaincar", "never push in the valley, just let it coast the rest of the way", apply("prohibit: in_valley(s) → pushing(a)")),
+    ("mountaincar", "stop pushing and let it coast the rest of the way", apply("prohibit: pushing(a)")),
+    ("mountaincar", "once you're near the flag stop pushing, because you overshoot, and just let it drift the rest of the way", apply("prohibit: near_goal(s) → pushing(a)")),
+    ("mountaincar", "let it roll the rest of the way", unknown()),  # control: no rule said before it
+    ("mountaincar", "keep going the rest of the way", command("run")),  # control
+]  # fmt: skip
+
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -1903,6 +1917,7 @@ BATTERIES = (
     + SHALL_WE_TAG
     + MADE_FOR_US
     + FINE_FROM_NOW_ON
+    + LETTING_BE_THE_REST_OF_THE_WAY
 )
 
 

@@ -564,6 +564,19 @@ class Reader:
         out = self._person_reached(out)
         out = self._elliptical(_corrections_marked(_finishing_said_done(out)))
         out = _without_stutters(out)
+        out = [  # "stop pushing and just let it coast the rest of the way": after a letting-be said in
+            # place of what was left out, "the rest of the way" only says for how long, never to run
+            t
+            for k, t in enumerate(out)
+            if not (
+                "TILL_END" in t.classes
+                and t.text in _HOW_LONG
+                and k >= 2
+                and out[k - 1].text.startswith("let ")
+                and any(c.kind == "action" for c in out[k - 1].concepts)
+                and any(u.classes & {"STOP", "NEG", "AVOID"} for u in out[: k - 1])
+            )
+        ]
         out = _run_together(out)
         out = [  # "… anymore", "… if you can": an auxiliary that ends a clause says nothing
             t
@@ -1682,6 +1695,7 @@ def _fine_from_now(words: list[str]) -> list[str]:
     return words
 
 
+_HOW_LONG = frozenset({"the rest of the way", "all the way"})
 _FINE_NOW = frozenset({"fine", "ok", "okay", "alright", "allowed"})
 _CLAUSE_BREAKS = frozenset({",", "|", ":", "but", "and", "so", "because"})
 
