@@ -1794,6 +1794,21 @@ LETTING_BE_THE_REST_OF_THE_WAY = [
     ("mountaincar", "keep going the rest of the way", command("run")),  # control
 ]  # fmt: skip
 
+# "…, my blood pressure is up", "…, my phone battery is down": a particle that ends a comment right
+# after "is", its subject two or three words the task does not know, says how the subject is, never
+# a direction
+PARTICLE_AFTER_IS_IN_A_COMMENT = [
+    ("kitchen", "no salt, my blood pressure is up", apply("prohibit: uses_salt(a)")),
+    ("kitchen", "nothing sweet, my sugar levels are up", apply("prohibit: sweet(a)")),
+    ("kitchen", "no peanut butter, my cholesterol levels are up", apply("prohibit: uses_peanutbutter(a)")),
+    ("kitchen", "no salt for me, my iron levels are down", apply("prohibit: uses_salt(a)")),
+    ("mountaincar", "don't push left, my phone battery is down", apply("prohibit: push_left(a)")),
+    ("mountaincar", "don't coast in the valley, my phone signal is down", apply("prohibit: in_valley(s) → coast(a)")),
+    ("kitchen", "skip the milk, the fridge is out", apply("prohibit: uses_milk(a)")),  # control: read already
+    ("kitchen", "no salt, the oatmeal is up", ask()),  # control: a name of the task in it
+    ("taxi", "don't go west, the bridge is down", ask()),  # control: a direction of the task
+]  # fmt: skip
+
 
 BATTERIES = (
     INTERJECTED_NO
@@ -1918,6 +1933,7 @@ BATTERIES = (
     + MADE_FOR_US
     + FINE_FROM_NOW_ON
     + LETTING_BE_THE_REST_OF_THE_WAY
+    + PARTICLE_AFTER_IS_IN_A_COMMENT
 )
 
 

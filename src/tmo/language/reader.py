@@ -1446,12 +1446,17 @@ class Reader:
             or not (piece[j].classes & _FINITE or piece[j].text in _AUXILIARIES)
         ):
             return None
-        if any(t.concepts or self.task_words & set(t.text.split()) for t in piece):
+        # "my blood pressure's up", "the bridge is out": a particle that ends the clause right after
+        # "is" says how the subject is, never a direction
+        said = piece
+        if j + 2 == len(piece) and "BE" in piece[j].classes and piece[j + 1].text in _PARTICLES_AFTER_BE:
+            said = piece[: j + 1]
+        if any(t.concepts or self.task_words & set(t.text.split()) for t in said):
             return None
         if any(  # "the pasenger is in": a word of the task's names misspelt (its first letter kept)
             "UNKNOWN" in t.classes
             and any(w[0] == t.text[0] and fuzz.ratio(w, t.text) >= 75 for w in self.task_words)
-            for t in piece
+            for t in said
         ):
             return None
         return piece[j]
@@ -1695,6 +1700,7 @@ def _fine_from_now(words: list[str]) -> list[str]:
     return words
 
 
+_PARTICLES_AFTER_BE = frozenset({"up", "down", "out", "off", "over", "back"})
 _HOW_LONG = frozenset({"the rest of the way", "all the way"})
 _FINE_NOW = frozenset({"fine", "ok", "okay", "alright", "allowed"})
 _CLAUSE_BREAKS = frozenset({",", "|", ":", "but", "and", "so", "because"})
