@@ -1809,6 +1809,21 @@ PARTICLE_AFTER_IS_IN_A_COMMENT = [
     ("taxi", "don't go west, the bridge is down", ask()),  # control: a direction of the task
 ]  # fmt: skip
 
+# "no X please, I had it yesterday", "we've had loads of X this week so …": a clause of the
+# speaker's own past, with a word of past time, says what happened, never what to do; after "if"
+# or "when" it may be a condition, and stays
+PAST_SAID_ASIDE = [
+    ("kitchen", "no cereal thanks, I had it yesterday", apply("prohibit: making_cereal(a)")),
+    ("kitchen", "no milk today, I had milk yesterday", apply("prohibit: uses_milk(a)")),
+    ("kitchen", "nothing with chocolate chips, we had them last night", apply("prohibit: uses_chocolatechips(a)")),
+    ("kitchen", "we've had a lot of sweet stuff this week so nothing sweet", apply("prohibit: sweet(a)")),
+    ("kitchen", "anything but oatmeal I ate oatmeal all week", apply("prohibit: making_oatmeal(a)")),
+    ("taxi", "stay out of the top row, I had a passenger up there yesterday", apply("prohibit: enters_top_row(s, a)")),
+    ("mountaincar", "keep away from the left wall, I had it stuck there yesterday", apply("prohibit: enters_left_edge(s, a)")),
+    ("kitchen", "skip the peanut butter, we had loads last night", apply("prohibit: uses_peanutbutter(a)")),  # control: read already
+    ("kitchen", "if I had cereal yesterday, no cereal", ask()),  # control: perhaps a condition
+    ("kitchen", "I had bananas yesterday", unknown()),  # control: nothing asked of the robot
+]  # fmt: skip
 
 BATTERIES = (
     INTERJECTED_NO
@@ -1934,6 +1949,7 @@ BATTERIES = (
     + FINE_FROM_NOW_ON
     + LETTING_BE_THE_REST_OF_THE_WAY
     + PARTICLE_AFTER_IS_IN_A_COMMENT
+    + PAST_SAID_ASIDE
 )
 
 

@@ -499,7 +499,10 @@ class Reader:
         # hesitations go first, so that "push um right" is "push right"; the pause stays marked
         words, paused = [], set()
         said = self._fronted_object(
-            _negative_concord(self._terse_notes(self._off_typed_of(list(normalized.words))), self._name_at)
+            _negative_concord(
+                self._terse_notes(self._off_typed_of(_past_said_dropped(list(normalized.words)))),
+                self._name_at,
+            )
         )
         for word in _particles_joined(said, self.table, self.objects, self.base_forms):
             if word in wc.HESITATIONS:
@@ -1685,6 +1688,46 @@ def _paraphrased(words: list[str]) -> list[str]:
             out.append(words[k])
             k += 1
     return out
+
+
+def _past_said_dropped(words: list[str]) -> list[str]:
+    """ "no X please, I had it yesterday", "we've had a lot of X this week so …": a clause of the
+    speaker's own past — "I/we had", "I ate", "we have had", with a word of past time in it
+    ("yesterday", "last night", "this week") — says what happened, never what to do: dropped, with
+    the word that set it off. Never after "if", "when", "unless" … (there it may be a condition)."""
+    out: list[str] = []
+    k = 0
+    while k < len(words):
+        n = next((len(o) for o in _PAST_OPENERS if words[k : k + len(o)] == list(o)), 0)
+        before = out[-1] if out else None
+        if n and before not in _CONDITION_OPENERS:
+            end = next((j for j in range(k + n, len(words)) if words[j] in _PAST_ENDS), len(words))
+            clause = words[k:end]
+            if any(" ".join(clause[i : i + m]) in _PAST_TIMES for i in range(len(clause)) for m in (1, 2, 3)):
+                if end < len(words) and not out:
+                    end += 1  # "I had one yesterday so …": the "so" goes with it
+                while out and out[-1] in _PAST_BREAKS:
+                    out.pop()  # "…, I had it yesterday": the comma that set it off
+                k = end
+                continue
+        out.append(words[k])
+        k += 1
+    return out or words
+
+
+_PAST_OPENERS = (
+    ("i", "had"), ("we", "had"), ("i", "ate"), ("we", "ate"), ("i", "have", "had"), ("we", "have", "had"),
+    ("i", "have", "been", "having"), ("we", "have", "been", "having"),
+)  # fmt: skip
+_PAST_TIMES = frozenset(
+    {"yesterday", "last night", "last week", "last time", "the other day", "last weekend", "this week",
+     "all week", "last month", "this month", "every day this week"}
+)  # fmt: skip
+_PAST_ENDS = frozenset({",", "|", ":", "so", "but", "and", "because"})
+_PAST_BREAKS = frozenset({",", "|", ":", "and", "but", "because"})
+_CONDITION_OPENERS = frozenset(
+    {"if", "when", "whenever", "once", "unless", "until", "till", "after", "before", "while", "since"}
+)
 
 
 def _fine_from_now(words: list[str]) -> list[str]:
