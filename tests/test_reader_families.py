@@ -1825,6 +1825,21 @@ PAST_SAID_ASIDE = [
     ("kitchen", "I had bananas yesterday", unknown()),  # control: nothing asked of the robot
 ]  # fmt: skip
 
+# commands and moves said short: "do five more" (steps), "next ep", "smack / bang into" a place
+COMMANDS_SAID_SHORT = [
+    ("taxi", "do three more", command("run", 3)),
+    ("mountaincar", "run two more", command("run", 2)),
+    ("kitchen", "do 4 more", command("run", 4)),
+    ("taxi", "next ep", command("next_episode")),
+    ("mountaincar", "new ep please", command("next_episode")),
+    ("mountaincar", "don't smack into the left wall again", apply("prohibit: enters_left_edge(s, a)")),
+    ("taxi", "never bang into the bottom row", apply("prohibit: enters_bottom_row(s, a)")),
+    ("taxi", "one more", command("step")),  # control
+    ("taxi", "do five more steps", command("run", 5)),  # control
+    ("kitchen", "add two more", unknown()),  # control: more of what?
+]  # fmt: skip
+
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -1950,6 +1965,7 @@ BATTERIES = (
     + LETTING_BE_THE_REST_OF_THE_WAY
     + PARTICLE_AFTER_IS_IN_A_COMMENT
     + PAST_SAID_ASIDE
+    + COMMANDS_SAID_SHORT
 )
 
 

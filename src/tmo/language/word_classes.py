@@ -197,7 +197,7 @@ CLASSES: dict[str, tuple[str, ...]] = {
               "inside", "inside of", "go inside",
               "go onto", "drive onto", "in to", "wander into", "head into", "entering", "going into",
               "driving into", "get near", "go near", "near", "go to", "drive to", "reach", "touch",
-              "hit", "bump into", "crash into", "bash into", "smash into", "slam into", "run into", "ram into",
+              "hit", "bump into", "smack into", "bang into", "crash into", "bash into", "smash into", "slam into", "run into", "ram into",
               "plough into", "plow into", "go anywhere near", "going anywhere near", "get anywhere near",
               "come anywhere near", "anywhere near", "bang into", "go back down into", "roll back down into", "go back down to",
               "head back into", "head back down into", "drive back down into", "go back into", "go back to", "get back into", "back into", "drive back into",
@@ -296,7 +296,7 @@ CLASSES: dict[str, tuple[str, ...]] = {
                  # "play out the rest of the episode", "run out the episode"
                  "out the episode", "the episode out", "out the rest of the episode", "the rest of the episode",
                  "the rest of the episode out", "out the rest of the run", "the rest of the run"),
-    "EPISODE": ("next episode", "new episode", "start over", "start again", "reset", "restart", "try again",
+    "EPISODE": ("next episode", "new episode", "next ep", "new ep", "start over", "start again", "reset", "restart", "try again",
                 "from the start", "again from the start", "try again from the start", "go again", "one more time",
                 "another go", "have another go", "another try", "once more", "start from scratch", "again from the top",
                 "take it from the top",
