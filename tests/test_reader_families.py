@@ -1839,6 +1839,21 @@ COMMANDS_SAID_SHORT = [
     ("kitchen", "add two more", unknown()),  # control: more of what?
 ]  # fmt: skip
 
+# "give it a push to the right", "give her a push left": giving it the act is doing it; Mountain
+# Car's "just about stopped", "all but stopped" are slow
+GIVE_IT_THE_ACT = [
+    ("mountaincar", "give her a push left", correct("push_left")),
+    ("mountaincar", "give it a push to the right", correct("push_right")),
+    ("mountaincar", "give her a push to the right", correct("push_right")),
+    ("mountaincar", "when she's all but stopped, give her a push right", apply("permit: slow(s) → push_right(a)")),
+    ("mountaincar", "if it's just about stopped push right", apply("permit: slow(s) → push_right(a)")),
+    ("mountaincar", "give him a push right", correct("push_right")),
+    ("mountaincar", "when it's moving left, give it a push to the left", apply("permit: moving_left(s) → push_left(a)")),  # control: read already
+    ("mountaincar", "give it a push", unknown()),  # control: which way?
+    ("taxi", "give going north a miss", apply("prohibit: north(a)")),  # control: left out
+    ("kitchen", "give me the milk", ask(["permit: uses_milk(a)"])),  # control: a thing, not an act
+]  # fmt: skip
+
 
 BATTERIES = (
     INTERJECTED_NO
@@ -1966,6 +1981,7 @@ BATTERIES = (
     + PARTICLE_AFTER_IS_IN_A_COMMENT
     + PAST_SAID_ASIDE
     + COMMANDS_SAID_SHORT
+    + GIVE_IT_THE_ACT
 )
 
 

@@ -157,7 +157,8 @@ PHRASEBOOK_CONDITIONS = {
     "slow": ("slow", "going slow", "moving slowly", "nearly still", "stopped", "stationary", "slowly",
              "nearly stopped", "almost stopped", "barely moving", "going slowly", "crawling", "speed is low",
              "low speed", "hardly moving", "the car stops", "come to a stop", "comes to a stop", "standing still", "at rest", "not much speed",
-             "no speed", "no momentum", "little speed", "moving slow"),
+             "no speed", "no momentum", "little speed", "moving slow", "about stopped", "all but stopped",
+             "has almost stopped", "has nearly stopped"),  # "just about stopped": "just" is gone
     "on_left_hill": ("on the left hill", "on the left slope", "up the left hill", "up the left slope",
                      "on the left side", "up on the left", "high on the left", "on the left incline",
                      "on the left hillside", "climbing the left hill", "going up the left hill"),

@@ -564,6 +564,19 @@ class Reader:
             if "COLON" not in t.classes or (k and out[k - 1].classes & {"YOU", "I"})
         ]
         out = _for_whom_dropped(out)
+        out = [  # "give it a push to the right", "give her a push left": giving it the act is doing it
+            # (never "give the left pushes a miss": that leaves them out)
+            t
+            for k, t in enumerate(out)
+            if not (
+                (
+                    (t.text in _GIVE and _acted_on(out, k + 1) and _names_an_act(out, k + 2))
+                    or (t.text in _GIVE and _names_an_act(out, k + 1))  # "give her a push": "her" is gone
+                    or (t.text in _ACTED_ON and k and out[k - 1].text in _GIVE and _names_an_act(out, k + 1))
+                )
+                and not any("MISS" in u.classes for u in out[k:])
+            )
+        ]
         out = self._person_reached(out)
         out = self._elliptical(_corrections_marked(_finishing_said_done(out)))
         out = _without_stutters(out)
@@ -1688,6 +1701,23 @@ def _paraphrased(words: list[str]) -> list[str]:
             out.append(words[k])
             k += 1
     return out
+
+
+def _acted_on(tokens: list[Tagged], k: int) -> bool:
+    return k < len(tokens) and tokens[k].text in _ACTED_ON
+
+
+def _names_an_act(tokens: list[Tagged], k: int) -> bool:
+    return (
+        k < len(tokens)
+        and bool(tokens[k].concepts)
+        and all(c.kind == "action" for c in tokens[k].concepts)
+        and "NAME" in tokens[k].classes
+    )
+
+
+_GIVE = frozenset({"give", "gie"})
+_ACTED_ON = frozenset({"it", "her", "him"})
 
 
 def _past_said_dropped(words: list[str]) -> list[str]:
