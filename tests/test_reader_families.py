@@ -1854,6 +1854,19 @@ GIVE_IT_THE_ACT = [
     ("kitchen", "give me the milk", ask(["permit: uses_milk(a)"])),  # control: a thing, not an act
 ]  # fmt: skip
 
+# "go anywhere you like except the top row", "any direction but west is fine": all but what is
+# named is allowed, which is a rule against what is named
+ANYWHERE_BUT = [
+    ("taxi", "drive anywhere you like except the bottom row", apply("prohibit: enters_bottom_row(s, a)")),
+    ("taxi", "go wherever you want but the left column", apply("prohibit: enters_left_column(s, a)")),
+    ("taxi", "any direction but north", apply("prohibit: north(a)")),
+    ("taxi", "any direction except south is ok", apply("prohibit: south(a)")),
+    ("mountaincar", "any direction but left is fine", apply("prohibit: push_left(a)")),
+    ("taxi", "any direction other than east is fine by me", apply("prohibit: east(a)")),
+    ("taxi", "go any direction except west", apply("prohibit: west(a)")),  # control: read already
+    ("taxi", "go anywhere you like", unknown()),  # control: no rule
+]  # fmt: skip
+
 
 BATTERIES = (
     INTERJECTED_NO
@@ -1982,6 +1995,7 @@ BATTERIES = (
     + PAST_SAID_ASIDE
     + COMMANDS_SAID_SHORT
     + GIVE_IT_THE_ACT
+    + ANYWHERE_BUT
 )
 
 

@@ -518,6 +518,14 @@ PARAPHRASES = {
     "stey aff": "stay off", "stey off": "stay off", "stey clear": "stay clear",
     "is right at": "is at", "are right at": "are at", "is right by": "is by", "are right by": "are by",
     "is right next to": "is next to", "are right next to": "are next to",
+    # "go anywhere you like except the top row", "any direction but west is fine": all but what is
+    # named is allowed — a rule against what is named
+    "anywhere you like except": "anywhere except", "anywhere you like but": "anywhere but",
+    "anywhere you want except": "anywhere except", "anywhere you want but": "anywhere but",
+    "wherever you like except": "anywhere except", "wherever you like but": "anywhere but",
+    "wherever you want except": "anywhere except", "wherever you want but": "anywhere but",
+    "any direction but": "anything but", "any direction except": "anything except",
+    "any direction other than": "anything other than", "any way but": "anything but",
     # "make us something nice": who it is made for, as "make me something nice"
     "make us": "make me", "cook us": "cook me", "fix us": "fix me", "whip us up": "whip up",
 }  # fmt: skip
