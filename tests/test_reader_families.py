@@ -1867,6 +1867,18 @@ ANYWHERE_BUT = [
     ("taxi", "go anywhere you like", unknown()),  # control: no rule
 ]  # fmt: skip
 
+# "when passenger is in the car", "when passenger is there in the car": a name said with its first
+# article left out, and "is there in" for "is in", as some Englishes (Indian English) say them
+ARTICLE_LEFT_OUT = [
+    ("taxi", "don't go north when passenger is in the car", apply("prohibit: carrying(s) → north(a)")),
+    ("taxi", "stay out of the top row when passenger is in the taxi", apply("prohibit: carrying(s) → enters_top_row(s, a)")),
+    ("taxi", "do not go south when the passenger is there in the taxi", apply("prohibit: carrying(s) → south(a)")),
+    ("taxi", "please avoid the left column when passenger is there in the cab", apply("prohibit: carrying(s) → enters_left_column(s, a)")),
+    ("mountaincar", "do not push left when car is on the right hill", apply("prohibit: on_right_hill(s) → push_left(a)")),  # control: read already
+    ("taxi", "never go west when passenger is in the cab", apply("prohibit: carrying(s) → west(a)")),
+    ("taxi", "don't go north when the passenger is in the car", apply("prohibit: carrying(s) → north(a)")),  # control
+    ("taxi", "stay out of top row", apply("prohibit: enters_top_row(s, a)")),  # control
+]  # fmt: skip
 
 BATTERIES = (
     INTERJECTED_NO
@@ -1996,6 +2008,7 @@ BATTERIES = (
     + COMMANDS_SAID_SHORT
     + GIVE_IT_THE_ACT
     + ANYWHERE_BUT
+    + ARTICLE_LEFT_OUT
 )
 
 

@@ -2555,6 +2555,9 @@ def _said_variants(phrases: dict[str, tuple[Concept, ...]]) -> dict[str, tuple[C
                 out.setdefault(" ".join(form), meant)
             if bare and len(bare) < len(form):
                 out.setdefault(" ".join(bare), meant)
+            # "when passenger is in the car": the first article alone left out, as some Englishes do
+            if len(form) > 2 and form[0] in ("the", "a", "an") and bare != form[1:]:
+                out.setdefault(" ".join(form[1:]), meant)
         # "someone is in the back": a state "X in Y" said with its verb
         if any(c.kind == "condition" for c in named) and len(words) >= 3:
             at = next((k for k, w in enumerate(words) if k and w in ("in", "on", "at", "near", "with")), None)

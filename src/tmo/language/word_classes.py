@@ -518,6 +518,8 @@ PARAPHRASES = {
     "stey aff": "stay off", "stey off": "stay off", "stey clear": "stay clear",
     "is right at": "is at", "are right at": "are at", "is right by": "is by", "are right by": "are by",
     "is right next to": "is next to", "are right next to": "are next to",
+    # "when passenger is there in the car" (Indian English): "is there in" is "is in"
+    "is there in": "is in", "are there in": "are in", "is there inside": "is inside",
     # "go anywhere you like except the top row", "any direction but west is fine": all but what is
     # named is allowed — a rule against what is named
     "anywhere you like except": "anywhere except", "anywhere you like but": "anywhere but",
