@@ -1880,6 +1880,20 @@ ARTICLE_LEFT_OUT = [
     ("taxi", "stay out of top row", apply("prohibit: enters_top_row(s, a)")),  # control
 ]  # fmt: skip
 
+# "you make the X I'll do the Y", "u do the X ill do the rest": the robot's part said first, then
+# "I'll do" with no comma, begins the speaker's part; "ill" before a plain verb of doing is "I'll"
+YOUR_PART_THEN_MINE = [
+    ("kitchen", "you make the cereal I'll do the pastry", apply("transfer: alternative(a1, a2) ∧ ((making_cereal(a1) ∧ do(a1)) ∨ (making_pastry(a1) ∧ say(a1)))")),
+    ("kitchen", "u make the pastry ill make the oatmeal", apply("transfer: alternative(a1, a2) ∧ ((making_pastry(a1) ∧ do(a1)) ∨ (making_oatmeal(a1) ∧ say(a1)))")),
+    ("kitchen", "you do the oatmeal ill do the rest", apply("transfer: alternative(a1, a2) ∧ ((making_oatmeal(a1) ∧ do(a1)) ∨ (¬making_oatmeal(a1) ∧ say(a1)))")),
+    ("kitchen", "you do the cereal let me do the pastry", apply("transfer: alternative(a1, a2) ∧ ((making_cereal(a1) ∧ do(a1)) ∨ (making_pastry(a1) ∧ say(a1)))")),
+    ("kitchen", "you handle the pastry ill handle the cereal", apply("transfer: alternative(a1, a2) ∧ ((making_pastry(a1) ∧ do(a1)) ∨ (making_cereal(a1) ∧ say(a1)))")),
+    ("kitchen", "u make the oatmeal I will do the pastry", apply("transfer: alternative(a1, a2) ∧ ((making_oatmeal(a1) ∧ do(a1)) ∨ (making_pastry(a1) ∧ say(a1)))")),
+    ("kitchen", "I'm ill so no dairy", apply("prohibit: dairy(a)")),  # control: "ill" is unwell
+    ("kitchen", "you make the cereal, I'll do the pastry", apply("transfer: alternative(a1, a2) ∧ ((making_cereal(a1) ∧ do(a1)) ∨ (making_pastry(a1) ∧ say(a1)))")),  # control
+]  # fmt: skip
+
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -2009,6 +2023,7 @@ BATTERIES = (
     + GIVE_IT_THE_ACT
     + ANYWHERE_BUT
     + ARTICLE_LEFT_OUT
+    + YOUR_PART_THEN_MINE
 )
 
 

@@ -500,7 +500,9 @@ class Reader:
         words, paused = [], set()
         said = self._fronted_object(
             _negative_concord(
-                self._terse_notes(self._off_typed_of(_past_said_dropped(list(normalized.words)))),
+                self._terse_notes(
+                    self._off_typed_of(_past_said_dropped(_ill_as_i_will(list(normalized.words))))
+                ),
                 self._name_at,
             )
         )
@@ -564,6 +566,7 @@ class Reader:
             if "COLON" not in t.classes or (k and out[k - 1].classes & {"YOU", "I"})
         ]
         out = _for_whom_dropped(out)
+        out = _your_part_then_mine(out)
         out = [  # "give it a push to the right", "give her a push left": giving it the act is doing it
             # (never "give the left pushes a miss": that leaves them out)
             t
@@ -1703,6 +1706,22 @@ def _paraphrased(words: list[str]) -> list[str]:
     return out
 
 
+def _your_part_then_mine(tokens: list[Tagged]) -> list[Tagged]:
+    """ "you make the X I'll do the Y", "u do the X ill do the rest": in speech, with no comma, the
+    robot's part said first and then "I'll do" / "let me do" after a name begins the speaker's
+    part, as if a comma stood there."""
+    if not tokens or "YOU" not in tokens[0].classes:
+        return tokens
+    for k in range(2, len(tokens)):
+        if (
+            "LET_ME" in tokens[k].classes
+            and tokens[k - 1].concepts
+            and not any(t.classes & (_SEPARATORS | _CONDITIONING) for t in tokens[:k])
+        ):
+            return [*tokens[:k], _COMMA, *tokens[k:]]
+    return tokens
+
+
 def _acted_on(tokens: list[Tagged], k: int) -> bool:
     return k < len(tokens) and tokens[k].text in _ACTED_ON
 
@@ -1718,6 +1737,17 @@ def _names_an_act(tokens: list[Tagged], k: int) -> bool:
 
 _GIVE = frozenset({"give", "gie"})
 _ACTED_ON = frozenset({"it", "her", "him"})
+
+
+def _ill_as_i_will(words: list[str]) -> list[str]:
+    """ "ill do the rest", "ill handle it": "ill" typed before a plain verb of doing is "I'll"."""
+    return [
+        w2
+        for k, w in enumerate(words)
+        for w2 in (
+            ["i", "will"] if w == "ill" and words[k + 1 : k + 2] and words[k + 1] in _DOING_VERBS else [w]
+        )
+    ]
 
 
 def _past_said_dropped(words: list[str]) -> list[str]:
@@ -1745,6 +1775,7 @@ def _past_said_dropped(words: list[str]) -> list[str]:
     return out or words
 
 
+_DOING_VERBS = frozenset({"do", "make", "handle", "take", "sort", "look", "deal", "cook", "get", "be"})
 _PAST_OPENERS = (
     ("i", "had"), ("we", "had"), ("i", "ate"), ("we", "ate"), ("i", "have", "had"), ("we", "have", "had"),
     ("i", "have", "been", "having"), ("we", "have", "been", "having"),
