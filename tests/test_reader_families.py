@@ -1893,6 +1893,19 @@ YOUR_PART_THEN_MINE = [
     ("kitchen", "you make the cereal, I'll do the pastry", apply("transfer: alternative(a1, a2) ∧ ((making_cereal(a1) ∧ do(a1)) ∨ (making_pastry(a1) ∧ say(a1)))")),  # control
 ]  # fmt: skip
 
+# "you do the X, I'll do the rest", "you do everything and I'll make the Y": the side given every
+# step is given every step but what the other side was given by name (it had both sides make X)
+THE_REST_IS_THE_OTHER_SIDES = [
+    ("kitchen", "you do the oatmeal, I'll do the rest", apply("transfer: alternative(a1, a2) ∧ ((making_oatmeal(a1) ∧ do(a1)) ∨ (¬making_oatmeal(a1) ∧ say(a1)))")),
+    ("kitchen", "you make the pastry and I'll make the rest", apply("transfer: alternative(a1, a2) ∧ ((making_pastry(a1) ∧ do(a1)) ∨ (¬making_pastry(a1) ∧ say(a1)))")),
+    ("kitchen", "I'll do the cereal, you do the rest", apply("transfer: alternative(a1, a2) ∧ ((making_cereal(a1) ∧ say(a1)) ∨ (¬making_cereal(a1) ∧ do(a1)))")),
+    ("kitchen", "you do everything and I'll make the pastry", apply("transfer: alternative(a1, a2) ∧ ((¬making_pastry(a1) ∧ do(a1)) ∨ (making_pastry(a1) ∧ say(a1)))")),
+    ("kitchen", "let me make the oatmeal and you do everything else", apply("transfer: alternative(a1, a2) ∧ ((making_oatmeal(a1) ∧ say(a1)) ∨ (¬making_oatmeal(a1) ∧ do(a1)))")),
+    ("kitchen", "you handle the cereal, I'll handle the rest", apply("transfer: alternative(a1, a2) ∧ ((making_cereal(a1) ∧ do(a1)) ∨ (¬making_cereal(a1) ∧ say(a1)))")),
+    ("kitchen", "you do everything", apply("transfer: alternative(a1, a2) ∧ do(a1)")),  # control
+    ("kitchen", "you do everything except the pastry, and I'll do the pastry", apply("transfer: alternative(a1, a2) ∧ ((¬making_pastry(a1) ∧ do(a1)) ∨ (making_pastry(a1) ∧ say(a1)))")),  # control
+]  # fmt: skip
+
 
 BATTERIES = (
     INTERJECTED_NO
@@ -2024,6 +2037,7 @@ BATTERIES = (
     + ANYWHERE_BUT
     + ARTICLE_LEFT_OUT
     + YOUR_PART_THEN_MINE
+    + THE_REST_IS_THE_OTHER_SIDES
 )
 
 

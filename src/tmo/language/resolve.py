@@ -343,11 +343,22 @@ def _roles(lexicon: Lexicon, context: Context, clauses) -> NewOverlays:
     parts, said, keys, conditions = [], [], set(), {c.condition for c in clauses}
     if len(conditions) > 1:
         raise Unreadable("roles under different conditions")
+    # "you do the X, I'll do the rest": every step of one side is every step but what the other
+    # side was given by name
+    others = [
+        _role_concept(lexicon, context, t)
+        for clause in clauses
+        for t in clause.targets
+        if not _every(t) and not clause.exceptions
+    ]
     for clause in clauses:
         who = roles.do if clause.who == "do" else roles.say
         for target in clause.targets:
             if _every(target):
                 but = [_role_concept(lexicon, context, e) for e in clause.exceptions]
+                rest = not but and others and len(clauses) > 1
+                if rest:
+                    but = others
                 left = [
                     f"¬({c.want or c.avoid})" if " " in (c.want or c.avoid) else f"¬{c.want or c.avoid}"
                     for c in but
@@ -359,6 +370,8 @@ def _roles(lexicon: Lexicon, context: Context, clauses) -> NewOverlays:
                     ("I do every step myself" if clause.who == "do" else "I tell you how to do every step")
                     + (" but " + " and ".join(c.said for c in but) if but else "")
                 )
+                if rest:
+                    continue  # what is excepted is what the other side makes
                 named = {
                     c2.key
                     for other in clauses
