@@ -1906,6 +1906,19 @@ THE_REST_IS_THE_OTHER_SIDES = [
     ("kitchen", "you do everything except the pastry, and I'll do the pastry", apply("transfer: alternative(a1, a2) ∧ ((¬making_pastry(a1) ∧ do(a1)) ∨ (making_pastry(a1) ∧ say(a1)))")),  # control
 ]  # fmt: skip
 
+# "when you're on the right hill or near the flag": a condition of two states joined by "or" holds
+# when either does
+EITHER_STATE = [
+    ("mountaincar", "never push when you're in the valley or on the left hill", apply("prohibit: in_valley(s) ∨ on_left_hill(s) → pushing(a)")),
+    ("mountaincar", "push right when you're in the valley or on the right hill", apply("permit: in_valley(s) ∨ on_right_hill(s) → push_right(a)")),
+    ("mountaincar", "don't push left when it's on the right hill or near the flag, it wastes the climb", apply("prohibit: on_right_hill(s) ∨ near_goal(s) → push_left(a)")),
+    ("taxi", "don't go north when you're in the top row or carrying", apply("prohibit: in_top_row(s) ∨ carrying(s) → north(a)")),
+    ("taxi", "never pick up unless you're at a stand or at the passenger", apply("prohibit: ¬(at_stand(s) ∨ at_passenger(s)) → pickup(a)")),
+    ("mountaincar", "only push right when moving right or near the flag", apply("prohibit: ¬(moving_right(s) ∨ near_goal(s)) → push_right(a)")),
+    ("mountaincar", "never push when you're in the valley and moving fast", apply("prohibit: in_valley(s) ∧ fast(s) → pushing(a)")),  # control
+    ("taxi", "don't go north or south", apply("prohibit: north(a) ∨ south(a)")),  # control
+]  # fmt: skip
+
 
 BATTERIES = (
     INTERJECTED_NO
@@ -2038,6 +2051,7 @@ BATTERIES = (
     + ARTICLE_LEFT_OUT
     + YOUR_PART_THEN_MINE
     + THE_REST_IS_THE_OTHER_SIDES
+    + EITHER_STATE
 )
 
 

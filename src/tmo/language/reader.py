@@ -3351,6 +3351,13 @@ class _Semantics:
             return replace(conds[0], arrived=arrived)
         return Cond(" ∧ ".join(c.formula for c in conds), " and ".join(c.said for c in conds))
 
+    def _r_d_holds_either(self, kids):
+        """ "when you're on the right hill or near the flag": either state."""
+        conds = [self._state(k) for k in kids if isinstance(k, Tagged) and "STATE" in k.classes]
+        if len(conds) < 2 or any(c.bare or c.arrived for c in conds):
+            raise _NoReading
+        return Cond("(" + " ∨ ".join(c.formula for c in conds) + ")", " or ".join(c.said for c in conds))
+
     def _r_d_holds_not_second(self, kids):
         """ "when you're moving right and not near the flag": the first state, and the second's
         negation (only "not" or "and not": "moving right instead of …" says no condition)."""
