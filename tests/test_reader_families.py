@@ -1919,6 +1919,18 @@ EITHER_STATE = [
     ("taxi", "don't go north or south", apply("prohibit: north(a) ∨ south(a)")),  # control
 ]  # fmt: skip
 
+# Taxi's having collected the passenger ("once you've collected them", "until you've collected your
+# man": carrying), and Southern "less'n" for "unless"
+COLLECTED_AND_LESSN = [
+    ("taxi", "once you've collected the fare, stay out of the bottom row", apply("prohibit: carrying(s) → enters_bottom_row(s, a)")),
+    ("taxi", "until you have collected them, don't go west", apply("prohibit: ¬carrying(s) → west(a)")),
+    ("taxi", "after you've collected someone, never go north", apply("prohibit: carrying(s) → north(a)")),
+    ("taxi", "when you've collected your man, keep out of the top row", apply("prohibit: carrying(s) → enters_top_row(s, a)")),
+    ("taxi", "don't pick nobody up less'n you're at a stand", apply("prohibit: ¬at_stand(s) → pickup(a)")),
+    ("taxi", "never go south lessn you're carrying", apply("prohibit: ¬carrying(s) → south(a)")),
+    ("taxi", "collect the passenger", correct("pickup")),  # control: a step now
+    ("taxi", "if you haven't collected anyone, don't go north", ask()),  # control: not said so
+]  # fmt: skip
 
 BATTERIES = (
     INTERJECTED_NO
@@ -2052,6 +2064,7 @@ BATTERIES = (
     + YOUR_PART_THEN_MINE
     + THE_REST_IS_THE_OTHER_SIDES
     + EITHER_STATE
+    + COLLECTED_AND_LESSN
 )
 
 

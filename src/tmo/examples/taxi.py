@@ -192,6 +192,8 @@ PHRASEBOOK_CONDITIONS = {
         "the passenger is inside", "someone is inside", "somebody is inside",
         "somebody is in the car", "someone is in the taxi", "somebody is in the taxi", "somebody is on board",
         "a fare in the back", "a passenger in the back", "a fare in the car", "a fare in the taxi",
+        "collected the passenger", "collected them", "collected someone", "collected somebody",
+        "collected the fare", "collected your fare", "collected your man", "collected your passenger",
     ),
     "¬carrying": (
         "empty", "the taxi is empty", "the cab is empty", "the car is empty", "you're empty", "you are empty",

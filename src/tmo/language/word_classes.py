@@ -565,7 +565,7 @@ SPELLINGS = {
     "budge": "move", "budging": "moving", "wen": "when", "wot": "what", "wiv": "with", "nd": "and",
     "bc": "because", "b4": "before", "dnt": "do not", "wont": "will not", "shouldnt've": "should not have",
     "lft": "left", "rght": "right", "nxt": "next",
-    "havnae": "have not", "hasnae": "has not", "aboot": "about",
+    "havnae": "have not", "hasnae": "has not", "aboot": "about", "lessn": "unless", "less'n": "unless",
     "ah'm": "i am", "ahm": "i am", "ah'll": "i will", "ah'd": "i would", "ah've": "i have", "wantin": "wanting",
     "ma": "my", "wa": "wall", "gaun": "going", "yin": "one", "noo": "now", "oor": "our", "heid": "head",
     "cannot've": "cannot have", "y'know": "you know", "ya'll": "you will", "wanna've": "want to have",
