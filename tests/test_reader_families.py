@@ -1932,6 +1932,20 @@ COLLECTED_AND_LESSN = [
     ("taxi", "if you haven't collected anyone, don't go north", ask()),  # control: not said so
 ]  # fmt: skip
 
+# "nothing sweet, except the X", "no fruit, apart from the banana": an exception set off by a comma
+# is an exception still
+EXCEPTION_AFTER_A_COMMA = [
+    ("kitchen", "nothing salty, except the peanut butter", apply("prohibit: sodium(a) ∧ ¬uses_peanutbutter(a)")),
+    ("kitchen", "no fruit, apart from the strawberries", apply("prohibit: fruity(a) ∧ ¬uses_strawberry(a)")),
+    ("kitchen", "nothing sweet at all, except for the banana", apply("prohibit: sweet(a) ∧ ¬uses_banana(a)")),
+    ("kitchen", "avoid dairy, except the milk", apply("prohibit: dairy(a) ∧ ¬uses_milk(a)")),
+    ("kitchen", "nothing with gluten, other than the muffin, which is fine", apply("prohibit: gluten(a) ∧ ¬uses_muffin(a)")),
+    ("kitchen", "no fruit, except for the blueberries, they're fresh", apply("prohibit: fruity(a) ∧ ¬uses_blueberry(a)")),
+    ("kitchen", "no fruit, except maybe the banana", ask(["prohibit: fruity(a) ∧ ¬uses_banana(a)"], ["prohibit: fruity(a)"])),  # control
+    ("taxi", "never go north, except when carrying", apply("prohibit: ¬carrying(s) → north(a)")),  # control
+    ("taxi", "if you're in the left column, don't go west, but go north", ask()),  # control: "but" says what besides
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -2065,6 +2079,7 @@ BATTERIES = (
     + THE_REST_IS_THE_OTHER_SIDES
     + EITHER_STATE
     + COLLECTED_AND_LESSN
+    + EXCEPTION_AFTER_A_COMMA
 )
 
 

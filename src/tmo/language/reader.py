@@ -566,6 +566,23 @@ class Reader:
             if "COLON" not in t.classes or (k and out[k - 1].classes & {"YOU", "I"})
         ]
         out = _for_whom_dropped(out)
+        out = [  # "nothing sweet, except the X", "never go north, except when carrying": an exception set off
+            # by a comma after what is left out is an exception still (never "but": "don't go north,
+            # but go east" says what to do besides)
+            t
+            for k, t in enumerate(out)
+            if not (
+                t.classes == {"COMMA"}
+                and k >= 2
+                and k + 2 < len(out)
+                and "EXCEPT" in out[k + 1].classes
+                and out[k + 1].text not in ("but", "besides")  # "besides" may be "moreover"
+                and not out[k + 1].classes & {"BUT"}
+                and out[k - 1].concepts
+                and any(u.classes & {"NEG", "AVOID"} for u in out[:k])
+                and not any(u.classes & (_SEPARATORS - {"COMMA"}) for u in out[:k])
+            )
+        ]
         out = _your_part_then_mine(out)
         out = [  # "give it a push to the right", "give her a push left": giving it the act is doing it
             # (never "give the left pushes a miss": that leaves them out)
