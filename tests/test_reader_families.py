@@ -1946,6 +1946,19 @@ EXCEPTION_AFTER_A_COMMA = [
     ("taxi", "if you're in the left column, don't go west, but go north", ask()),  # control: "but" says what besides
 ]  # fmt: skip
 
+# "what's the plan for getting up the hill?": what the plan is for, said after "for", leaves the
+# question one about the plan
+PLAN_FOR_WHAT = [
+    ("mountaincar", "what's the plan for reaching the flag", question("strategy")),
+    ("mountaincar", "what's your plan for getting out of the valley?", question("strategy")),
+    ("taxi", "what's the plan for picking them up", question("strategy")),
+    ("taxi", "what's your plan for getting to the destination", question("strategy")),
+    ("kitchen", "what's the plan for getting breakfast done", question("strategy")),
+    ("mountaincar", "what's the strategy for climbing the right hill", question("strategy")),
+    ("mountaincar", "what's the plan for the hill", question("strategy")),  # control
+    ("mountaincar", "what's the plan for not pushing left", unknown()),  # control: a rule word in it
+]  # fmt: skip
+
 BATTERIES = (
     INTERJECTED_NO
     + DISH_ALONE
@@ -2080,6 +2093,7 @@ BATTERIES = (
     + EITHER_STATE
     + COLLECTED_AND_LESSN
     + EXCEPTION_AFTER_A_COMMA
+    + PLAN_FOR_WHAT
 )
 
 

@@ -566,6 +566,7 @@ class Reader:
             if "COLON" not in t.classes or (k and out[k - 1].classes & {"YOU", "I"})
         ]
         out = _for_whom_dropped(out)
+        out = _plan_topic_dropped(out)
         out = [  # "nothing sweet, except the X", "never go north, except when carrying": an exception set off
             # by a comma after what is left out is an exception still (never "but": "don't go north,
             # but go east" says what to do besides)
@@ -1721,6 +1722,21 @@ def _paraphrased(words: list[str]) -> list[str]:
             out.append(words[k])
             k += 1
     return out
+
+
+def _plan_topic_dropped(tokens: list[Tagged]) -> list[Tagged]:
+    """ "what's the plan for getting up the hill?", "what's your plan for reaching them": what the
+    plan is for, said after "for", leaves the question one about the plan (never where a rule word
+    or another clause follows: "what's the plan, don't go north")."""
+    if (
+        len(tokens) > 3
+        and "WHAT" in tokens[0].classes
+        and tokens[1].text in _PLAN_WORDS
+        and tokens[2].text in ("for", "about")
+        and not any(t.classes & (_SEPARATORS | _INSTRUCTING - {"NAME", "STATE", "ENTER"}) for t in tokens[3:])
+    ):
+        return tokens[:2]
+    return tokens
 
 
 def _your_part_then_mine(tokens: list[Tagged]) -> list[Tagged]:
