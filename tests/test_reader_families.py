@@ -1888,6 +1888,320 @@ SCOTS_SPELLINGS = [
     ("mountaincar", "jist push right", correct("push_right")),
 ]  # fmt: skip
 
+# an oath said after a question word ("what in the world", "what the heck", "in tarnation") only
+# presses the question; "what did you do that for" asks why; Scots "daein" is "doing"
+WH_INTENSIFIERS = [
+    ("taxi", "what in the world are you up to", question("strategy")),
+    ("mountaincar", "what the heck are you doing now", question("strategy")),
+    ("kitchen", "what in tarnation are you doing", question("strategy")),
+    ("mountaincar", "what the hell is the plan here", question("strategy")),
+    ("taxi", "what did you do that for", question("why")),
+    ("mountaincar", "why in the world did you do that", question("why")),
+    ("kitchen", "whit are ye daein noo", question("strategy")),
+    ("taxi", "what are the rules", question("rules")),  # control
+    ("taxi", "why did you go south", question("why")),  # control
+]  # fmt: skip
+
+# "none of that X", "none of those X rubbish": the demonstrative points at the name after it, never
+# a "something" that is wanted; a word of scorn after the name is "stuff"
+NONE_OF_THAT = [
+    ("kitchen", "none of that peanut butter", apply("prohibit: uses_peanutbutter(a)")),
+    ("kitchen", "none of that salty stuff for me", apply("prohibit: sodium(a)")),
+    ("kitchen", "none of those blueberries today", apply("prohibit: uses_blueberry(a)")),
+    ("kitchen", "none of this chocolate chips nonsense", apply("prohibit: uses_chocolatechips(a)")),
+    ("kitchen", "none of that milk junk", apply("prohibit: uses_milk(a)")),
+    ("kitchen", "none of that fruity business", apply("prohibit: fruity(a)")),
+    ("kitchen", "no salt, none of that", apply("prohibit: uses_salt(a)")),  # control
+    ("kitchen", "none of the milk", apply("prohibit: uses_milk(a)")),  # control
+]  # fmt: skip
+
+# "nothing sweet except maybe the strawberries": a "maybe" said right after the word of an
+# exception leaves the exception undecided: asked, never applied either way
+HEDGED_EXCEPTION = [
+    ("kitchen", "nothing salty except maybe the peanut butter", ask(["prohibit: sodium(a) ∧ ¬uses_peanutbutter(a)"], ["prohibit: sodium(a)"])),
+    ("kitchen", "no fruit apart from perhaps the banana", ask(["prohibit: fruity(a) ∧ ¬uses_banana(a)"], ["prohibit: fruity(a)"])),
+    ("kitchen", "nothing with dairy other than maybe the milk", ask(["prohibit: dairy(a) ∧ ¬uses_milk(a)"], ["prohibit: dairy(a)"])),
+    ("taxi", "never go north except maybe when you're carrying", ask(["prohibit: ¬carrying(s) → north(a)"], ["prohibit: north(a)"])),
+    ("mountaincar", "don't push left except perhaps on the left hill", ask(["prohibit: ¬on_left_hill(s) → push_left(a)"], ["prohibit: push_left(a)"])),
+    ("kitchen", "nothing sweet except for maybe the strawberries", ask(["prohibit: sweet(a) ∧ ¬uses_strawberry(a)"], ["prohibit: sweet(a)"])),
+    ("kitchen", "nothing sweet except the strawberries", apply("prohibit: sweet(a) ∧ ¬uses_strawberry(a)")),  # control
+    ("kitchen", "could you maybe not use the milk", apply("prohibit: uses_milk(a)")),  # control
+]  # fmt: skip
+
+# "right go north", "uh right push left": a "right" that opens the sentence right before a verb is a
+# discourse marker ("well then"), never the direction, which is said after the verb
+RIGHT_AS_A_MARKER = [
+    ("taxi", "right go west", correct("west")),
+    ("taxi", "uh right drive south", correct("south")),
+    ("taxi", "right head north", correct("north")),
+    ("mountaincar", "right push left", correct("push_left")),
+    ("mountaincar", "um right push right now", correct("push_right")),
+    ("taxi", "right go right", correct("east")),
+    ("taxi", "right turn now", unknown()),  # control: no verb after it
+    ("mountaincar", "push right", correct("push_right")),  # control
+    ("taxi", "right so don't go north", apply("prohibit: north(a)")),  # control
+]  # fmt: skip
+
+# "never mind the protein business", "forget the dairy malarkey": a rule named by what it is about
+# and a word for a matter ("business", "malarkey"), as "the protein thing" is
+MATTER_WORDS_IN_REMOVALS = [
+    ("kitchen", "never mind the dairy business", remove("position", 2)),
+    ("kitchen", "forget the protein malarkey", remove("position", 3)),
+    ("mountaincar", "never mind the flag business", remove("position", 2)),
+    ("mountaincar", "scrap the left edge business", remove("position", 3)),
+    ("taxi", "forget that stand business", remove("position", 3)),
+    ("taxi", "never mind the top row business", remove("position", 2)),
+    ("kitchen", "never mind the protein thing", remove("position", 3)),  # control
+    ("taxi", "never mind the bridge business", ask()),  # control: no rule about it
+]  # fmt: skip
+
+# Taxi's words for having nobody aboard ("you've got nobody (in the back)", "you have no one with
+# you") and for a fare in the back, said under a condition
+TAXI_HAVING_NOBODY = [
+    ("taxi", "if you've got nobody, don't go west", apply("prohibit: ¬carrying(s) → west(a)")),
+    ("taxi", "while you've got no one in the back, stay out of the top row", apply("prohibit: ¬carrying(s) → enters_top_row(s, a)")),
+    ("taxi", "as long as you've a fare in the back, never go south", apply("prohibit: carrying(s) → south(a)")),
+    ("taxi", "don't go north when you have got nobody", apply("prohibit: ¬carrying(s) → north(a)")),
+    ("taxi", "when you have nobody with you, stay out of the bottom row", apply("prohibit: ¬carrying(s) → enters_bottom_row(s, a)")),
+    ("taxi", "if you're in the left column and you've got nobody in the back, don't go south", apply("prohibit: in_left_column(s) ∧ ¬carrying(s) → south(a)")),
+    ("taxi", "once you've got to the destination, drop off", apply("permit: at_destination(s) → dropoff(a)")),  # control
+    ("taxi", "once you've got the passenger, stay out of the top row", apply("prohibit: carrying(s) → enters_top_row(s, a)")),  # control
+]  # fmt: skip
+
+# "stay away from the right hand column there", "make something fruity there": a "there" ending a
+# clause right after the name of a thing, a part or a place points at what was just named, or only
+# rounds the clause off (Irish English); after an action ("go north there") it may point at a
+# place not said: not read
+THERE_AFTER_A_NAME = [
+    ("taxi", "keep out of the left column there", apply("prohibit: enters_left_column(s, a)")),
+    ("taxi", "stay out of the bottom row there, it's flooded", apply("prohibit: enters_bottom_row(s, a)")),
+    ("mountaincar", "keep away from the left wall there", apply("prohibit: enters_left_edge(s, a)")),
+    ("kitchen", "nothing salty there", apply("prohibit: sodium(a)")),
+    ("kitchen", "let's make something with protein there", apply("permit: making_protein(a)")),
+    ("kitchen", "walk me through the oatmeal there, I want to learn", apply("transfer: alternative(a1, a2) ∧ (making_oatmeal(a1) ∧ say(a1))")),
+    ("taxi", "don't go north there", unknown()),  # control: where is there?
+    ("mountaincar", "push right there", correct("push_right")),  # control: a step now, as before
+]  # fmt: skip
+
+# "let's have the X this morning shall we": a "shall we" ending a clause after a wish of ours is a
+# tag question, and asks nothing; "shall we" before the wish still opens it
+SHALL_WE_TAG = [
+    ("kitchen", "let's have cereal this morning shall we", apply("permit: no_completed_dish(s) → making_cereal(a)")),
+    ("kitchen", "let's make something healthy shall we", apply("permit: making_healthy(a)")),
+    ("kitchen", "we'll skip the peanut butter shall we", apply("prohibit: uses_peanutbutter(a)")),
+    ("taxi", "let's stay out of the top row shall we", apply("prohibit: enters_top_row(s, a)")),
+    ("taxi", "let's not go north today shall we", apply("prohibit: north(a)")),
+    ("mountaincar", "let's not push near the flag shall we", apply("prohibit: near_goal(s) → pushing(a)")),
+    ("kitchen", "shall we make something fruity", apply("permit: making_fruity(a)")),  # control
+    ("taxi", "shall we", unknown()),  # control
+]  # fmt: skip
+
+# "make us something sweet", "cook us something healthy", "whip us up something": who it is made
+# for, as "make me something sweet" — a wish about the meal, never who does the steps
+MADE_FOR_US = [
+    ("kitchen", "make us something healthy", apply("permit: making_healthy(a)")),
+    ("kitchen", "go on, make us something fruity", apply("permit: making_fruity(a)")),
+    ("kitchen", "cook us something with protein", apply("permit: making_protein(a)")),
+    ("kitchen", "whip us up something quick", apply("permit: making_quick(a)")),
+    ("kitchen", "ah go on, make us something sweet there", apply("permit: making_sweet(a)")),
+    ("kitchen", "make us something vegan please", apply("prohibit: non_vegan(a)")),
+    ("kitchen", "make me something sweet", apply("permit: making_sweet(a)")),  # control
+    ("kitchen", "you make us the cereal", apply("transfer: alternative(a1, a2) ∧ (making_cereal(a1) ∧ do(a1))")),
+]  # fmt: skip
+
+# "the top row is fine now", "dairy's ok now, they've fixed it": what a sentence opens by saying is
+# fine from now on is fine again — the rule that left it out is taken back; after another clause
+# it is still an exception ("no fruit, bananas are fine now")
+FINE_FROM_NOW_ON = [
+    ("taxi", "the left column is fine now", ask()),  # control: no rule in force about it
+    ("taxi", "going north is fine now", remove("position", 1)),
+    ("taxi", "the top row is okay now", remove("position", 2)),
+    ("mountaincar", "pushing left is fine now", remove("position", 1)),
+    ("mountaincar", "the left wall is fine now", remove("position", 3)),
+    ("kitchen", "dairy is fine now", remove("position", 2)),
+    ("kitchen", "protein's alright now", remove("position", 3)),
+    ("kitchen", "no fruit, bananas are fine now", apply("prohibit: fruity(a) ∧ ¬uses_banana(a)")),  # control
+    ("taxi", "the top row is fine again", remove("position", 2)),  # control
+]  # fmt: skip
+
+# "stop pushing and just let it coast the rest of the way": after a letting-be said in place of
+# what was left out, "the rest of the way" / "all the way" only say for how long, never to run on
+LETTING_BE_THE_REST_OF_THE_WAY = [
+    ("mountaincar", "stop pushing near the flag and let it coast the rest of the way", apply("prohibit: near_goal(s) → pushing(a)")),
+    ("mountaincar", "when you're near the flag, stop pushing and just let it roll the rest of the way", apply("prohibit: near_goal(s) → pushing(a)")),
+    ("mountaincar", "don't push left, let it roll all the way", apply("prohibit: push_left(a)")),
+    ("mountaincar", "never push in the valley, just let it coast the rest of the way", apply("prohibit: in_valley(s) → pushing(a)")),
+    ("mountaincar", "stop pushing and let it coast the rest of the way", apply("prohibit: pushing(a)")),
+    ("mountaincar", "once you're near the flag stop pushing, because you overshoot, and just let it drift the rest of the way", apply("prohibit: near_goal(s) → pushing(a)")),
+    ("mountaincar", "let it roll the rest of the way", unknown()),  # control: no rule said before it
+    ("mountaincar", "keep going the rest of the way", command("run")),  # control
+]  # fmt: skip
+
+# "…, my blood pressure is up", "…, my phone battery is down": a particle that ends a comment right
+# after "is", its subject two or three words the task does not know, says how the subject is, never
+# a direction
+PARTICLE_AFTER_IS_IN_A_COMMENT = [
+    ("kitchen", "no salt, my blood pressure is up", apply("prohibit: uses_salt(a)")),
+    ("kitchen", "nothing sweet, my sugar levels are up", apply("prohibit: sweet(a)")),
+    ("kitchen", "no peanut butter, my cholesterol levels are up", apply("prohibit: uses_peanutbutter(a)")),
+    ("kitchen", "no salt for me, my iron levels are down", apply("prohibit: uses_salt(a)")),
+    ("mountaincar", "don't push left, my phone battery is down", apply("prohibit: push_left(a)")),
+    ("mountaincar", "don't coast in the valley, my phone signal is down", apply("prohibit: in_valley(s) → coast(a)")),
+    ("kitchen", "skip the milk, the fridge is out", apply("prohibit: uses_milk(a)")),  # control: read already
+    ("kitchen", "no salt, the oatmeal is up", ask()),  # control: a name of the task in it
+    ("taxi", "don't go west, the bridge is down", ask()),  # control: a direction of the task
+]  # fmt: skip
+
+# "no X please, I had it yesterday", "we've had loads of X this week so …": a clause of the
+# speaker's own past, with a word of past time, says what happened, never what to do; after "if"
+# or "when" it may be a condition, and stays
+PAST_SAID_ASIDE = [
+    ("kitchen", "no cereal thanks, I had it yesterday", apply("prohibit: making_cereal(a)")),
+    ("kitchen", "no milk today, I had milk yesterday", apply("prohibit: uses_milk(a)")),
+    ("kitchen", "nothing with chocolate chips, we had them last night", apply("prohibit: uses_chocolatechips(a)")),
+    ("kitchen", "we've had a lot of sweet stuff this week so nothing sweet", apply("prohibit: sweet(a)")),
+    ("kitchen", "anything but oatmeal I ate oatmeal all week", apply("prohibit: making_oatmeal(a)")),
+    ("taxi", "stay out of the top row, I had a passenger up there yesterday", apply("prohibit: enters_top_row(s, a)")),
+    ("mountaincar", "keep away from the left wall, I had it stuck there yesterday", apply("prohibit: enters_left_edge(s, a)")),
+    ("kitchen", "skip the peanut butter, we had loads last night", apply("prohibit: uses_peanutbutter(a)")),  # control: read already
+    ("kitchen", "if I had cereal yesterday, no cereal", ask()),  # control: perhaps a condition
+    ("kitchen", "I had bananas yesterday", unknown()),  # control: nothing asked of the robot
+]  # fmt: skip
+
+# commands and moves said short: "do five more" (steps), "next ep", "smack / bang into" a place
+COMMANDS_SAID_SHORT = [
+    ("taxi", "do three more", command("run", 3)),
+    ("mountaincar", "run two more", command("run", 2)),
+    ("kitchen", "do 4 more", command("run", 4)),
+    ("taxi", "next ep", command("next_episode")),
+    ("mountaincar", "new ep please", command("next_episode")),
+    ("mountaincar", "don't smack into the left wall again", apply("prohibit: enters_left_edge(s, a)")),
+    ("taxi", "never bang into the bottom row", apply("prohibit: enters_bottom_row(s, a)")),
+    ("taxi", "one more", command("step")),  # control
+    ("taxi", "do five more steps", command("run", 5)),  # control
+    ("kitchen", "add two more", unknown()),  # control: more of what?
+]  # fmt: skip
+
+# "give it a push to the right", "give her a push left": giving it the act is doing it; Mountain
+# Car's "just about stopped", "all but stopped" are slow
+GIVE_IT_THE_ACT = [
+    ("mountaincar", "give her a push left", correct("push_left")),
+    ("mountaincar", "give it a push to the right", correct("push_right")),
+    ("mountaincar", "give her a push to the right", correct("push_right")),
+    ("mountaincar", "when she's all but stopped, give her a push right", apply("permit: slow(s) → push_right(a)")),
+    ("mountaincar", "if it's just about stopped push right", apply("permit: slow(s) → push_right(a)")),
+    ("mountaincar", "give him a push right", correct("push_right")),
+    ("mountaincar", "when it's moving left, give it a push to the left", apply("permit: moving_left(s) → push_left(a)")),  # control: read already
+    ("mountaincar", "give it a push", unknown()),  # control: which way?
+    ("taxi", "give going north a miss", apply("prohibit: north(a)")),  # control: left out
+    ("kitchen", "give me the milk", ask(["permit: uses_milk(a)"])),  # control: a thing, not an act
+]  # fmt: skip
+
+# "go anywhere you like except the top row", "any direction but west is fine": all but what is
+# named is allowed, which is a rule against what is named
+ANYWHERE_BUT = [
+    ("taxi", "drive anywhere you like except the bottom row", apply("prohibit: enters_bottom_row(s, a)")),
+    ("taxi", "go wherever you want but the left column", apply("prohibit: enters_left_column(s, a)")),
+    ("taxi", "any direction but north", apply("prohibit: north(a)")),
+    ("taxi", "any direction except south is ok", apply("prohibit: south(a)")),
+    ("mountaincar", "any direction but left is fine", apply("prohibit: push_left(a)")),
+    ("taxi", "any direction other than east is fine by me", apply("prohibit: east(a)")),
+    ("taxi", "go any direction except west", apply("prohibit: west(a)")),  # control: read already
+    ("taxi", "go anywhere you like", unknown()),  # control: no rule
+]  # fmt: skip
+
+# "when passenger is in the car", "when passenger is there in the car": a name said with its first
+# article left out, and "is there in" for "is in", as some Englishes (Indian English) say them
+ARTICLE_LEFT_OUT = [
+    ("taxi", "don't go north when passenger is in the car", apply("prohibit: carrying(s) → north(a)")),
+    ("taxi", "stay out of the top row when passenger is in the taxi", apply("prohibit: carrying(s) → enters_top_row(s, a)")),
+    ("taxi", "do not go south when the passenger is there in the taxi", apply("prohibit: carrying(s) → south(a)")),
+    ("taxi", "please avoid the left column when passenger is there in the cab", apply("prohibit: carrying(s) → enters_left_column(s, a)")),
+    ("mountaincar", "do not push left when car is on the right hill", apply("prohibit: on_right_hill(s) → push_left(a)")),  # control: read already
+    ("taxi", "never go west when passenger is in the cab", apply("prohibit: carrying(s) → west(a)")),
+    ("taxi", "don't go north when the passenger is in the car", apply("prohibit: carrying(s) → north(a)")),  # control
+    ("taxi", "stay out of top row", apply("prohibit: enters_top_row(s, a)")),  # control
+]  # fmt: skip
+
+# "you make the X I'll do the Y", "u do the X ill do the rest": the robot's part said first, then
+# "I'll do" with no comma, begins the speaker's part; "ill" before a plain verb of doing is "I'll"
+YOUR_PART_THEN_MINE = [
+    ("kitchen", "you make the cereal I'll do the pastry", apply("transfer: alternative(a1, a2) ∧ ((making_cereal(a1) ∧ do(a1)) ∨ (making_pastry(a1) ∧ say(a1)))")),
+    ("kitchen", "u make the pastry ill make the oatmeal", apply("transfer: alternative(a1, a2) ∧ ((making_pastry(a1) ∧ do(a1)) ∨ (making_oatmeal(a1) ∧ say(a1)))")),
+    ("kitchen", "you do the oatmeal ill do the rest", apply("transfer: alternative(a1, a2) ∧ ((making_oatmeal(a1) ∧ do(a1)) ∨ (¬making_oatmeal(a1) ∧ say(a1)))")),
+    ("kitchen", "you do the cereal let me do the pastry", apply("transfer: alternative(a1, a2) ∧ ((making_cereal(a1) ∧ do(a1)) ∨ (making_pastry(a1) ∧ say(a1)))")),
+    ("kitchen", "you handle the pastry ill handle the cereal", apply("transfer: alternative(a1, a2) ∧ ((making_pastry(a1) ∧ do(a1)) ∨ (making_cereal(a1) ∧ say(a1)))")),
+    ("kitchen", "u make the oatmeal I will do the pastry", apply("transfer: alternative(a1, a2) ∧ ((making_oatmeal(a1) ∧ do(a1)) ∨ (making_pastry(a1) ∧ say(a1)))")),
+    ("kitchen", "I'm ill so no dairy", apply("prohibit: dairy(a)")),  # control: "ill" is unwell
+    ("kitchen", "you make the cereal, I'll do the pastry", apply("transfer: alternative(a1, a2) ∧ ((making_cereal(a1) ∧ do(a1)) ∨ (making_pastry(a1) ∧ say(a1)))")),  # control
+]  # fmt: skip
+
+# "you do the X, I'll do the rest", "you do everything and I'll make the Y": the side given every
+# step is given every step but what the other side was given by name (it had both sides make X)
+THE_REST_IS_THE_OTHER_SIDES = [
+    ("kitchen", "you do the oatmeal, I'll do the rest", apply("transfer: alternative(a1, a2) ∧ ((making_oatmeal(a1) ∧ do(a1)) ∨ (¬making_oatmeal(a1) ∧ say(a1)))")),
+    ("kitchen", "you make the pastry and I'll make the rest", apply("transfer: alternative(a1, a2) ∧ ((making_pastry(a1) ∧ do(a1)) ∨ (¬making_pastry(a1) ∧ say(a1)))")),
+    ("kitchen", "I'll do the cereal, you do the rest", apply("transfer: alternative(a1, a2) ∧ ((making_cereal(a1) ∧ say(a1)) ∨ (¬making_cereal(a1) ∧ do(a1)))")),
+    ("kitchen", "you do everything and I'll make the pastry", apply("transfer: alternative(a1, a2) ∧ ((¬making_pastry(a1) ∧ do(a1)) ∨ (making_pastry(a1) ∧ say(a1)))")),
+    ("kitchen", "let me make the oatmeal and you do everything else", apply("transfer: alternative(a1, a2) ∧ ((making_oatmeal(a1) ∧ say(a1)) ∨ (¬making_oatmeal(a1) ∧ do(a1)))")),
+    ("kitchen", "you handle the cereal, I'll handle the rest", apply("transfer: alternative(a1, a2) ∧ ((making_cereal(a1) ∧ do(a1)) ∨ (¬making_cereal(a1) ∧ say(a1)))")),
+    ("kitchen", "you do everything", apply("transfer: alternative(a1, a2) ∧ do(a1)")),  # control
+    ("kitchen", "you do everything except the pastry, and I'll do the pastry", apply("transfer: alternative(a1, a2) ∧ ((¬making_pastry(a1) ∧ do(a1)) ∨ (making_pastry(a1) ∧ say(a1)))")),  # control
+]  # fmt: skip
+
+# "when you're on the right hill or near the flag": a condition of two states joined by "or" holds
+# when either does
+EITHER_STATE = [
+    ("mountaincar", "never push when you're in the valley or on the left hill", apply("prohibit: in_valley(s) ∨ on_left_hill(s) → pushing(a)")),
+    ("mountaincar", "push right when you're in the valley or on the right hill", apply("permit: in_valley(s) ∨ on_right_hill(s) → push_right(a)")),
+    ("mountaincar", "don't push left when it's on the right hill or near the flag, it wastes the climb", apply("prohibit: on_right_hill(s) ∨ near_goal(s) → push_left(a)")),
+    ("taxi", "don't go north when you're in the top row or carrying", apply("prohibit: in_top_row(s) ∨ carrying(s) → north(a)")),
+    ("taxi", "never pick up unless you're at a stand or at the passenger", apply("prohibit: ¬(at_stand(s) ∨ at_passenger(s)) → pickup(a)")),
+    ("mountaincar", "only push right when moving right or near the flag", apply("prohibit: ¬(moving_right(s) ∨ near_goal(s)) → push_right(a)")),
+    ("mountaincar", "never push when you're in the valley and moving fast", apply("prohibit: in_valley(s) ∧ fast(s) → pushing(a)")),  # control
+    ("taxi", "don't go north or south", apply("prohibit: north(a) ∨ south(a)")),  # control
+]  # fmt: skip
+
+# Taxi's having collected the passenger ("once you've collected them", "until you've collected your
+# man": carrying), and Southern "less'n" for "unless"
+COLLECTED_AND_LESSN = [
+    ("taxi", "once you've collected the fare, stay out of the bottom row", apply("prohibit: carrying(s) → enters_bottom_row(s, a)")),
+    ("taxi", "until you have collected them, don't go west", apply("prohibit: ¬carrying(s) → west(a)")),
+    ("taxi", "after you've collected someone, never go north", apply("prohibit: carrying(s) → north(a)")),
+    ("taxi", "when you've collected your man, keep out of the top row", apply("prohibit: carrying(s) → enters_top_row(s, a)")),
+    ("taxi", "don't pick nobody up less'n you're at a stand", apply("prohibit: ¬at_stand(s) → pickup(a)")),
+    ("taxi", "never go south lessn you're carrying", apply("prohibit: ¬carrying(s) → south(a)")),
+    ("taxi", "collect the passenger", correct("pickup")),  # control: a step now
+    ("taxi", "if you haven't collected anyone, don't go north", ask()),  # control: not said so
+]  # fmt: skip
+
+# "nothing sweet, except the X", "no fruit, apart from the banana": an exception set off by a comma
+# is an exception still
+EXCEPTION_AFTER_A_COMMA = [
+    ("kitchen", "nothing salty, except the peanut butter", apply("prohibit: sodium(a) ∧ ¬uses_peanutbutter(a)")),
+    ("kitchen", "no fruit, apart from the strawberries", apply("prohibit: fruity(a) ∧ ¬uses_strawberry(a)")),
+    ("kitchen", "nothing sweet at all, except for the banana", apply("prohibit: sweet(a) ∧ ¬uses_banana(a)")),
+    ("kitchen", "avoid dairy, except the milk", apply("prohibit: dairy(a) ∧ ¬uses_milk(a)")),
+    ("kitchen", "nothing with gluten, other than the muffin, which is fine", apply("prohibit: gluten(a) ∧ ¬uses_muffin(a)")),
+    ("kitchen", "no fruit, except for the blueberries, they're fresh", apply("prohibit: fruity(a) ∧ ¬uses_blueberry(a)")),
+    ("kitchen", "no fruit, except maybe the banana", ask(["prohibit: fruity(a) ∧ ¬uses_banana(a)"], ["prohibit: fruity(a)"])),  # control
+    ("taxi", "never go north, except when carrying", apply("prohibit: ¬carrying(s) → north(a)")),  # control
+    ("taxi", "if you're in the left column, don't go west, but go north", ask()),  # control: "but" says what besides
+]  # fmt: skip
+
+# "what's the plan for getting up the hill?": what the plan is for, said after "for", leaves the
+# question one about the plan
+PLAN_FOR_WHAT = [
+    ("mountaincar", "what's the plan for reaching the flag", question("strategy")),
+    ("mountaincar", "what's your plan for getting out of the valley?", question("strategy")),
+    ("taxi", "what's the plan for picking them up", question("strategy")),
+    ("taxi", "what's your plan for getting to the destination", question("strategy")),
+    ("kitchen", "what's the plan for getting breakfast done", question("strategy")),
+    ("mountaincar", "what's the strategy for climbing the right hill", question("strategy")),
+    ("mountaincar", "what's the plan for the hill", question("strategy")),  # control
+    ("mountaincar", "what's the plan for not pushing left", unknown()),  # control: a rule word in it
+]  # fmt: skip
+
 BATTERIES = (
     HOW_HARD_IS_HOW_MUCH
     + ENTERING_SAID
@@ -2020,6 +2334,29 @@ BATTERIES = (
     + FURTHER_THAT_WAY
     + PERSON_REACHED
     + CONDITION_JOINED_BY_AND
+    + WH_INTENSIFIERS
+    + NONE_OF_THAT
+    + HEDGED_EXCEPTION
+    + RIGHT_AS_A_MARKER
+    + MATTER_WORDS_IN_REMOVALS
+    + TAXI_HAVING_NOBODY
+    + THERE_AFTER_A_NAME
+    + SHALL_WE_TAG
+    + MADE_FOR_US
+    + FINE_FROM_NOW_ON
+    + LETTING_BE_THE_REST_OF_THE_WAY
+    + PARTICLE_AFTER_IS_IN_A_COMMENT
+    + PAST_SAID_ASIDE
+    + COMMANDS_SAID_SHORT
+    + GIVE_IT_THE_ACT
+    + ANYWHERE_BUT
+    + ARTICLE_LEFT_OUT
+    + YOUR_PART_THEN_MINE
+    + THE_REST_IS_THE_OTHER_SIDES
+    + EITHER_STATE
+    + COLLECTED_AND_LESSN
+    + EXCEPTION_AFTER_A_COMMA
+    + PLAN_FOR_WHAT
 )
 
 

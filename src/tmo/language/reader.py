@@ -38,7 +38,15 @@ from tmo.language.meanings import (
     Question,
     Removal,
 )
-from tmo.language.normalize import BREAKS, IDLING, MAX_DIRECTIVE_LENGTH, inflections, normalize, quotable
+from tmo.language.normalize import (
+    BREAKS,
+    IDLING,
+    MAX_DIRECTIVE_LENGTH,
+    excepting,
+    inflections,
+    normalize,
+    quotable,
+)
 from tmo.language.resolve import PLAIN_THING_DOUBT, contradicts, merge, resolve
 from tmo.language.words import Concept, Lexicon
 
@@ -533,7 +541,12 @@ class Reader:
         # hesitations go first, so that "push um right" is "push right"; the pause stays marked
         words, paused = [], set()
         said = self._fronted_object(
-            _negative_concord(self._terse_notes(self._off_typed_of(list(normalized.words))), self._name_at)
+            _negative_concord(
+                self._terse_notes(
+                    self._off_typed_of(_past_said_dropped(_ill_as_i_will(list(normalized.words))))
+                ),
+                self._name_at,
+            )
         )
         for word in _particles_joined(said, self.table, self.objects, self.base_forms):
             if word in wc.HESITATIONS:
@@ -544,6 +557,13 @@ class Reader:
         # undecided (said before, it only softens: "could you maybe not …")
         if len(words) > 2 and words[-1] in _TENTATIVE:
             words = [*words[:-1], "not", "sure"]
+        # "never go north except maybe at a stand": a "maybe" said right after the word of an
+        # exception leaves the exception, and so the sentence, undecided
+        hedged = next(
+            (k for k in range(1, len(words)) if words[k] in _TENTATIVE and excepting(words, k)), None
+        )
+        if hedged is not None and len(words) > 2:
+            words = [*words[:hedged], *words[hedged + 1 :], "not", "sure"]
         # "there is no point …", "there's a parade on": no place, only a verb's subject
         words = [
             w
@@ -552,7 +572,9 @@ class Reader:
         ]
         words = self._aspects_dropped(_interjection_dropped(_locatives_dropped(words), self.verbs))
         words = self._done_in_time_clauses(self._way_moving(words))
-        words, paused = _words_said_once(*_restarted(_paraphrased(self._based(words)), paused))
+        words, paused = _words_said_once(
+            *_restarted(_fine_from_now(_paraphrased(self._based(words))), paused)
+        )
         out: list[Tagged] = []
         sizes = self._segmented(words)
         i, pause = 0, False
@@ -586,9 +608,54 @@ class Reader:
             if "COLON" not in t.classes or (k and out[k - 1].classes & {"YOU", "I"})
         ]
         out = _for_whom_dropped(out)
+        out = _plan_topic_dropped(out)
+        out = [  # "nothing sweet, except the X", "never go north, except when carrying": an exception set off
+            # by a comma after what is left out is an exception still (never "but": "don't go north,
+            # but go east" says what to do besides)
+            t
+            for k, t in enumerate(out)
+            if not (
+                t.classes == {"COMMA"}
+                and k >= 2
+                and k + 2 < len(out)
+                and "EXCEPT" in out[k + 1].classes
+                and out[k + 1].text not in ("but", "besides")  # "besides" may be "moreover"
+                and not out[k + 1].classes & {"BUT"}
+                and out[k - 1].concepts
+                and any(u.classes & {"NEG", "AVOID"} for u in out[:k])
+                and not any(u.classes & (_SEPARATORS - {"COMMA"}) for u in out[:k])
+            )
+        ]
+        out = _your_part_then_mine(out)
+        out = [  # "give it a push to the right", "give her a push left": giving it the act is doing it
+            # (never "give the left pushes a miss": that leaves them out)
+            t
+            for k, t in enumerate(out)
+            if not (
+                (
+                    (t.text in _GIVE and _acted_on(out, k + 1) and _names_an_act(out, k + 2))
+                    or (t.text in _GIVE and _names_an_act(out, k + 1))  # "give her a push": "her" is gone
+                    or (t.text in _ACTED_ON and k and out[k - 1].text in _GIVE and _names_an_act(out, k + 1))
+                )
+                and not any("MISS" in u.classes for u in out[k:])
+            )
+        ]
         out = self._person_reached(out)
         out = self._elliptical(_corrections_marked(_finishing_said_done(out)))
         out = _without_stutters(out)
+        out = [  # "stop pushing and just let it coast the rest of the way": after a letting-be said in
+            # place of what was left out, "the rest of the way" only says for how long, never to run
+            t
+            for k, t in enumerate(out)
+            if not (
+                "TILL_END" in t.classes
+                and t.text in _HOW_LONG
+                and k >= 2
+                and out[k - 1].text.startswith("let ")
+                and any(c.kind == "action" for c in out[k - 1].concepts)
+                and any(u.classes & {"STOP", "NEG", "AVOID"} for u in out[: k - 1])
+            )
+        ]
         out = _run_together(out)
         out = [  # "… anymore", "… if you can": an auxiliary that ends a clause says nothing
             t
@@ -659,6 +726,31 @@ class Reader:
             out.pop()
         while out and (out[0].classes <= {"COMMA", "SEMI", "AND", "BUT", "COLON"} or out[0].text == "so"):
             out.pop(0)
+        out = [  # "let's have the X this morning shall we", "we'll skip X, shall we": a "shall we" that
+            # ends a clause said with a wish of ours before it is a tag question: it asks nothing
+            t
+            for k, t in enumerate(out)
+            if not (
+                t.text == "shall we"
+                and k >= 2
+                and (k + 1 == len(out) or out[k + 1].classes <= {"COMMA", "SEMI"})
+                and any("US" in u.classes for u in out[:k])
+            )
+        ]
+        out = [  # "stay away from the right hand column there", "make us something fruity there": a
+            # "there" that ends a clause right after the name of a thing, a part or a place points at
+            # what was just named (or only rounds the clause off); after an action ("go north
+            # there") it may point at a place not said, and stays
+            t
+            for k, t in enumerate(out)
+            if not (
+                t.classes == {"THERE"}
+                and k >= 2
+                and (k + 1 == len(out) or out[k + 1].classes <= {"COMMA", "SEMI"})
+                and out[k - 1].concepts
+                and all(c.kind in ("thing", "subgoal", "region") for c in out[k - 1].concepts)
+            )
+        ]
         if (
             len(out) > 2
             and out[0].classes == {"UNKNOWN"}
@@ -1440,12 +1532,17 @@ class Reader:
             or not (piece[j].classes & _FINITE or piece[j].text in _AUXILIARIES)
         ):
             return None
-        if any(t.concepts or self.task_words & set(t.text.split()) for t in piece):
+        # "my blood pressure's up", "the bridge is out": a particle that ends the clause right after
+        # "is" says how the subject is, never a direction
+        said = piece
+        if j + 2 == len(piece) and "BE" in piece[j].classes and piece[j + 1].text in _PARTICLES_AFTER_BE:
+            said = piece[: j + 1]
+        if any(t.concepts or self.task_words & set(t.text.split()) for t in said):
             return None
         if any(  # "the pasenger is in": a word of the task's names misspelt (its first letter kept)
             "UNKNOWN" in t.classes
             and any(w[0] == t.text[0] and fuzz.ratio(w, t.text) >= 75 for w in self.task_words)
-            for t in piece
+            for t in said
         ):
             return None
         return piece[j]
@@ -1692,6 +1789,125 @@ def _paraphrased(words: list[str]) -> list[str]:
             out.append(words[k])
             k += 1
     return out
+
+
+def _plan_topic_dropped(tokens: list[Tagged]) -> list[Tagged]:
+    """ "what's the plan for getting up the hill?", "what's your plan for reaching them": what the
+    plan is for, said after "for", leaves the question one about the plan (never where a rule word
+    or another clause follows: "what's the plan, don't go north")."""
+    if (
+        len(tokens) > 3
+        and "WHAT" in tokens[0].classes
+        and tokens[1].text in _PLAN_WORDS
+        and tokens[2].text in ("for", "about")
+        and not any(t.classes & (_SEPARATORS | _INSTRUCTING - {"NAME", "STATE", "ENTER"}) for t in tokens[3:])
+    ):
+        return tokens[:2]
+    return tokens
+
+
+def _your_part_then_mine(tokens: list[Tagged]) -> list[Tagged]:
+    """ "you make the X I'll do the Y", "u do the X ill do the rest": in speech, with no comma, the
+    robot's part said first and then "I'll do" / "let me do" after a name begins the speaker's
+    part, as if a comma stood there."""
+    if not tokens or "YOU" not in tokens[0].classes:
+        return tokens
+    for k in range(2, len(tokens)):
+        if (
+            "LET_ME" in tokens[k].classes
+            and tokens[k - 1].concepts
+            and not any(t.classes & (_SEPARATORS | _CONDITIONING) for t in tokens[:k])
+        ):
+            return [*tokens[:k], _COMMA, *tokens[k:]]
+    return tokens
+
+
+def _acted_on(tokens: list[Tagged], k: int) -> bool:
+    return k < len(tokens) and tokens[k].text in _ACTED_ON
+
+
+def _names_an_act(tokens: list[Tagged], k: int) -> bool:
+    return (
+        k < len(tokens)
+        and bool(tokens[k].concepts)
+        and all(c.kind == "action" for c in tokens[k].concepts)
+        and "NAME" in tokens[k].classes
+    )
+
+
+_GIVE = frozenset({"give", "gie"})
+_ACTED_ON = frozenset({"it", "her", "him"})
+
+
+def _ill_as_i_will(words: list[str]) -> list[str]:
+    """ "ill do the rest", "ill handle it": "ill" typed before a plain verb of doing is "I'll"."""
+    return [
+        w2
+        for k, w in enumerate(words)
+        for w2 in (
+            ["i", "will"] if w == "ill" and words[k + 1 : k + 2] and words[k + 1] in _DOING_VERBS else [w]
+        )
+    ]
+
+
+def _past_said_dropped(words: list[str]) -> list[str]:
+    """ "no X please, I had it yesterday", "we've had a lot of X this week so …": a clause of the
+    speaker's own past — "I/we had", "I ate", "we have had", with a word of past time in it
+    ("yesterday", "last night", "this week") — says what happened, never what to do: dropped, with
+    the word that set it off. Never after "if", "when", "unless" … (there it may be a condition)."""
+    out: list[str] = []
+    k = 0
+    while k < len(words):
+        n = next((len(o) for o in _PAST_OPENERS if words[k : k + len(o)] == list(o)), 0)
+        before = out[-1] if out else None
+        if n and before not in _CONDITION_OPENERS:
+            end = next((j for j in range(k + n, len(words)) if words[j] in _PAST_ENDS), len(words))
+            clause = words[k:end]
+            if any(" ".join(clause[i : i + m]) in _PAST_TIMES for i in range(len(clause)) for m in (1, 2, 3)):
+                if end < len(words) and not out:
+                    end += 1  # "I had one yesterday so …": the "so" goes with it
+                while out and out[-1] in _PAST_BREAKS:
+                    out.pop()  # "…, I had it yesterday": the comma that set it off
+                k = end
+                continue
+        out.append(words[k])
+        k += 1
+    return out or words
+
+
+_DOING_VERBS = frozenset({"do", "make", "handle", "take", "sort", "look", "deal", "cook", "get", "be"})
+_PAST_OPENERS = (
+    ("i", "had"), ("we", "had"), ("i", "ate"), ("we", "ate"), ("i", "have", "had"), ("we", "have", "had"),
+    ("i", "have", "been", "having"), ("we", "have", "been", "having"),
+)  # fmt: skip
+_PAST_TIMES = frozenset(
+    {"yesterday", "last night", "last week", "last time", "the other day", "last weekend", "this week",
+     "all week", "last month", "this month", "every day this week"}
+)  # fmt: skip
+_PAST_ENDS = frozenset({",", "|", ":", "so", "but", "and", "because"})
+_PAST_BREAKS = frozenset({",", "|", ":", "and", "but", "because"})
+_CONDITION_OPENERS = frozenset(
+    {"if", "when", "whenever", "once", "unless", "until", "till", "after", "before", "while", "since"}
+)
+
+
+def _fine_from_now(words: list[str]) -> list[str]:
+    """ "the top row is fine now", "the left wall's ok now, they've fixed it": what the sentence
+    opens by saying is fine from now on is fine again — the rule that left it out is taken back.
+    Not after another clause ("stay out of the edges, the top row is fine now": there it is an
+    exception)."""
+    for k in range(1, len(words) - 2):
+        if words[k] in ("is", "are") and words[k + 1] in _FINE_NOW and words[k + 2] == "now":
+            if any(w in _CLAUSE_BREAKS for w in words[:k]):
+                return words
+            return [*words[: k + 2], "again", *words[k + 3 :]]
+    return words
+
+
+_PARTICLES_AFTER_BE = frozenset({"up", "down", "out", "off", "over", "back"})
+_HOW_LONG = frozenset({"the rest of the way", "all the way"})
+_FINE_NOW = frozenset({"fine", "ok", "okay", "alright", "allowed"})
+_CLAUSE_BREAKS = frozenset({",", "|", ":", "but", "and", "so", "because"})
 
 
 # "(push) whichever way you're already moving": a direction said as the one of the motion
@@ -2124,6 +2340,25 @@ def _negative_concord(words: list[str], names) -> list[str]:
                 out = ["no"]  # "ain't no X going in …": there is no X
             k += 1
             continue
+        elif (
+            not negated
+            and w == "none"
+            and words[k + 1 : k + 2] == ["of"]
+            and words[k + 2 : k + 3]
+            and words[k + 2] in _DEMONSTRATIVES
+            and names(words, k + 3)
+        ):
+            # "none of that sweet stuff", "none of those X rubbish": "that" points at the name
+            # after it (never "something"): none of the X; a word of scorn after the name is "stuff"
+            out += ["none", "of", "the"]
+            k += 3
+            for j in range(k + 1, min(k + 5, len(words))):
+                if words[j] in _CONCORD_ENDS:
+                    break
+                if words[j] in _SCORN:
+                    words = [*words[:j], "stuff", *words[j + 1 :]]
+                    break
+            continue
         elif w in ("not", "never"):
             negated = True
         elif negated and names(words, k):
@@ -2131,6 +2366,10 @@ def _negative_concord(words: list[str], names) -> list[str]:
         out.append(w)
         k += 1
     return out
+
+
+_DEMONSTRATIVES = frozenset({"that", "those", "this", "these"})
+_SCORN = frozenset({"rubbish", "nonsense", "junk", "muck", "crap", "garbage", "malarkey", "business"})
 
 
 _AS_LONG_AS = frozenset({"as long as", "so long as", "provided", "provided that", "providing"})
@@ -2305,6 +2544,7 @@ def _done_by_resumed(tokens: list[Tagged]) -> list[Tagged]:
 
 
 _LOCATIVE_PARTICLES = frozenset({"down", "over", "out", "up"})
+_NOT_AFTER_RIGHT = frozenset({"turn", "turns", "side", "hand", "way", "now", "there", "here", "away"})
 
 
 def _locatives_dropped(words: list[str]) -> list[str]:
@@ -2328,6 +2568,10 @@ def _interjection_dropped(words: list[str], verbs: frozenset[str] = frozenset())
     instead": a "no" that opens the sentence before a rejection of the last step, before who is
     to do something, or before what is to be done instead rejects what was done; it negates
     nothing after it."""
+    # "right, push right", "uh right go north": a "right" that opens the sentence right before a
+    # verb is a discourse marker ("well then"), never the direction (that is said after the verb)
+    if len(words) >= 3 and words[0] == "right" and words[1] in verbs and words[1] not in _NOT_AFTER_RIGHT:
+        return words[1:]
     if len(words) < 3 or words[0] not in ("no", "nope", "nah"):
         return words
     rest = words[1:]
@@ -2447,6 +2691,9 @@ def _said_variants(phrases: dict[str, tuple[Concept, ...]]) -> dict[str, tuple[C
             if len(articles) == 2:
                 for j in articles:
                     out.setdefault(" ".join(form[:j] + form[j + 1 :]), meant)
+            # "when passenger is in the car": the first article alone left out, as some Englishes do
+            if len(form) > 2 and form[0] in ("the", "a", "an") and bare != form[1:]:
+                out.setdefault(" ".join(form[1:]), meant)
         # "someone is in the back": a state "X in Y" said with its verb
         if any(c.kind == "condition" for c in named) and len(words) >= 3:
             at = next((k for k, w in enumerate(words) if k and w in ("in", "on", "at", "near", "with")), None)
@@ -3278,6 +3525,13 @@ class _Semantics:
             arrived = any(isinstance(k, Tagged) and "ARRIVE" in k.classes and _perfect(k) for k in kids)
             return replace(conds[0], arrived=arrived)
         return Cond(" ∧ ".join(c.formula for c in conds), " and ".join(c.said for c in conds))
+
+    def _r_d_holds_either(self, kids):
+        """ "when you're on the right hill or near the flag": either state."""
+        conds = [self._state(k) for k in kids if isinstance(k, Tagged) and "STATE" in k.classes]
+        if len(conds) < 2 or any(c.bare or c.arrived for c in conds):
+            raise _NoReading
+        return Cond("(" + " ∨ ".join(c.formula for c in conds) + ")", " or ".join(c.said for c in conds))
 
     def _r_d_holds_not_second(self, kids):
         """ "when you're moving right and not near the flag": the first state, and the second's

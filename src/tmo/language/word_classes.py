@@ -200,7 +200,7 @@ CLASSES: dict[str, tuple[str, ...]] = {
               "inside", "inside of", "go inside",
               "go onto", "drive onto", "in to", "wander into", "head into", "entering", "going into",
               "driving into", "get near", "go near", "near", "go to", "drive to", "reach", "touch",
-              "hit", "bump into", "crash into", "bash into", "smash into", "slam into", "run into", "ram into",
+              "hit", "bump into", "smack into", "bang into", "crash into", "bash into", "smash into", "slam into", "run into", "ram into",
               "plough into", "plow into", "go anywhere near", "going anywhere near", "get anywhere near",
               "come anywhere near", "anywhere near", "bang into", "go back down into", "roll back down into", "go back down to",
               "head back into", "head back down into", "drive back down into", "go back into", "go back to", "get back into", "back into", "drive back into",
@@ -238,7 +238,7 @@ CLASSES: dict[str, tuple[str, ...]] = {
     "SWITCH": ("switch", "turn", "flip", "flick", "knock", "switch off", "turn off", "flip off", "flick off",
                "knock off"),
     "RULE": ("rule", "rules", "one", "instruction", "instructions", "request", "bit", "part",
-             "overlay", "thing", "order", "directive", "restriction", "what i said", "what i told you",
+             "overlay", "thing", "business", "malarkey", "order", "directive", "restriction", "what i said", "what i told you",
              "what i just said", "constraint", "ones", "what i have told you", "what i have said",
              "current rules", "rules i have given you", "rules i gave you", "what i told you to do",
              "rule you have got", "rules you have got", "rule you have", "rules you have", "ones you have got",
@@ -259,6 +259,7 @@ CLASSES: dict[str, tuple[str, ...]] = {
                  "where are you going with that", "what are you at", "what are you at now", "where you headed",
                  "where you going", "where you off to", "where are we off to"),
     "WHY": ("why", "how come", "what for", "what on earth made you", "what possessed you to", "for what reason", "why on earth", "what made you", "what was that for",
+            "what did you do that for", "what did you go and do that for", "what was that in aid of",
             "what was the point of that", "what is the point of that", "why the heck", "why the hell", "why in the world",
             "what was that about", "what is that about",
             "explain that", "explain yourself", "explain why", "what is the reason", "whats the reason"),
@@ -300,7 +301,7 @@ CLASSES: dict[str, tuple[str, ...]] = {
                  # "play out the rest of the episode", "run out the episode"
                  "out the episode", "the episode out", "out the rest of the episode", "the rest of the episode",
                  "the rest of the episode out", "out the rest of the run", "the rest of the run"),
-    "EPISODE": ("next episode", "new episode", "start over", "start again", "reset", "restart", "try again",
+    "EPISODE": ("next episode", "new episode", "next ep", "new ep", "start over", "start again", "reset", "restart", "try again",
                 "start this one again", "start it again", "start this again", "start this one over", "start it over",
                 "start it all again", "start the whole thing again", "start the whole thing over",
                 "from the start", "again from the start", "try again from the start", "go again", "one more time",
@@ -381,7 +382,8 @@ IGNORED = frozenset(
         "at all costs", "at any cost", "no matter what", "whatever happens", "whatever you do",
         "under any circumstances", "in any case", "in any way", "of any kind", "of any sort", "in general",
         "by any means", "for any reason", "ever again", "one bit", "in the slightest", "at any stage",
-        "you are following", "are you following", "on earth", "over there", "over here", "so far", "ever so",
+        "you are following", "are you following", "on earth", "in the world", "in tarnation", "the hell",
+        "the heck", "over there", "over here", "so far", "ever so",
         "as hard as you can", "as hard as possible", "as fast as you can", "as fast as possible", "flat out",
         "goes in", "goes into it", "going into it", "itself", "on its own", "on it is own", "a sec", "for a sec", "a second", "for a second",
         "a moment", "for a moment", "a minute", "for a minute",
@@ -523,6 +525,18 @@ PARAPHRASES = {
     "stey aff": "stay off", "stey off": "stay off", "stey clear": "stay clear",
     "is right at": "is at", "are right at": "are at", "is right by": "is by", "are right by": "are by",
     "is right next to": "is next to", "are right next to": "are next to",
+    # "when passenger is there in the car" (Indian English): "is there in" is "is in"
+    "is there in": "is in", "are there in": "are in", "is there inside": "is inside",
+    # "go anywhere you like except the top row", "any direction but west is fine": all but what is
+    # named is allowed — a rule against what is named
+    "anywhere you like except": "anywhere except", "anywhere you like but": "anywhere but",
+    "anywhere you want except": "anywhere except", "anywhere you want but": "anywhere but",
+    "wherever you like except": "anywhere except", "wherever you like but": "anywhere but",
+    "wherever you want except": "anywhere except", "wherever you want but": "anywhere but",
+    "any direction but": "anything but", "any direction except": "anything except",
+    "any direction other than": "anything other than", "any way but": "anything but",
+    # "make us something nice": who it is made for, as "make me something nice"
+    "make us": "make me", "cook us": "cook me", "fix us": "fix me", "whip us up": "whip up",
 }  # fmt: skip
 # "don't go any further up", "push further right": "further" before a direction only says the move
 # goes on that way
@@ -562,12 +576,12 @@ SPELLINGS = {
     "goin": "going", "movin": "moving", "pushin": "pushing", "wil": "will", "em": "them",
     "rite": "right", "awya": "away", "otu": "out", "nothin": "nothing", "somethin": "something",
     "anythin": "anything", "ye've": "you have", "ye're": "you are", "ye'll": "you will",
-    "dae": "do", "gonnae": "going to", "masel": "myself", "mysel": "myself", "whit": "what",
+    "dae": "do", "daein": "doing", "gonnae": "going to", "masel": "myself", "mysel": "myself", "whit": "what",
     "wat": "what", "wut": "what", "o'": "of", "'er": "her", "tday": "today", "2day": "today", "2nite": "tonight",
     "budge": "move", "budging": "moving", "wen": "when", "wot": "what", "wiv": "with", "nd": "and",
     "bc": "because", "b4": "before", "dnt": "do not", "wont": "will not", "shouldnt've": "should not have",
     "lft": "left", "rght": "right", "nxt": "next",
-    "havnae": "have not", "hasnae": "has not", "aboot": "about",
+    "havnae": "have not", "hasnae": "has not", "aboot": "about", "lessn": "unless", "less'n": "unless",
     "ah'm": "i am", "ahm": "i am", "ah'll": "i will", "ah'd": "i would", "ah've": "i have", "wantin": "wanting",
     "ma": "my", "wa": "wall", "gaun": "going", "yin": "one", "noo": "now", "oor": "our", "heid": "head",
     "cannot've": "cannot have", "y'know": "you know", "ya'll": "you will", "wanna've": "want to have",
