@@ -2202,8 +2202,23 @@ PLAN_FOR_WHAT = [
     ("mountaincar", "what's the plan for not pushing left", unknown()),  # control: a rule word in it
 ]  # fmt: skip
 
+# a kind of thing said fine beside a kind left out ("nothing sweet, but fruit is fine"): its
+# exception, or only what is allowed? Which kinds overlap the lexicon does not say: both offered.
+# An item said fine is the exception ("…, but bananas are fine")
+KIND_SAID_FINE = [
+    ("kitchen", "nothing sweet, but fruit is fine", ask()),
+    ("kitchen", "no sugar, but fruit is ok", ask()),
+    ("kitchen", "nothing fruity, but sweet stuff is fine", ask()),
+    ("kitchen", "nothing with gluten, but bread is fine", ask()),
+    ("kitchen", "no dairy, protein is fine though", ask()),
+    ("kitchen", "nothing sweet but fruit is fine", ask()),  # as before
+    ("kitchen", "nothing sweet, but bananas are fine", apply("prohibit: sweet(a) ∧ ¬uses_banana(a)")),
+    ("taxi", "moving is fine, but not north", apply("prohibit: north(a)")),
+]  # fmt: skip
+
 BATTERIES = (
-    HOW_HARD_IS_HOW_MUCH
+    KIND_SAID_FINE
+    + HOW_HARD_IS_HOW_MUCH
     + ENTERING_SAID
     + SCOTS_SPELLINGS
     + TAKEN_BACK

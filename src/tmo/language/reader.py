@@ -1652,6 +1652,14 @@ class Reader:
             )
         ]
         acts = _simplest([r for r in resolved if not isinstance(r, Ambiguous | NotUnderstood)])
+        listed = [r for r in resolved if isinstance(r, Ambiguous) and r.options]
+        if listed and acts:
+            # a derivation that lists readings of its own ("nothing sweet but fruit is fine": an
+            # exception, or only allowed?) is never set aside for one reading of another
+            options = tuple(dict.fromkeys([o for r in listed for o in r.options] + [_meant(r) for r in acts]))
+            if len(options) > 1:
+                said = " or ".join(f"({k}) {o}" for k, o in enumerate(options, 1))
+                return Ambiguous(f"That could mean {said}. Which do you mean? Please say it again.", options)
         if len(acts) > 1 and all(isinstance(a, Question) and a.asks == acts[0].asks for a in acts):
             acts = acts[:1]  # one question, whichever words it is about first
         if len(acts) > 1:

@@ -22,6 +22,7 @@ from tmo.language.meanings import (
     Proposal,
     Question,
     Removal,
+    meant,
 )
 from tmo.language.words import Concept, Lexicon
 
@@ -61,7 +62,13 @@ def resolve(lexicon: Lexicon, context: Context, form: Any):
 
 def _clauses(lexicon: Lexicon, context: Context, clauses) -> Any:
     readings, doubts, roles = [], [], []
-    if len(clauses) > 1:  # "moving is fine, but not north": what is only allowed adds no rule
+    if len(clauses) > 1:
+        # "nothing sweet, but fruit is fine": a kind of thing said fine beside a kind left out may
+        # be its exception, or only say what is allowed — the two readings are offered
+        excepted = _kind_excepted(lexicon, context, clauses)
+        if excepted is not None:
+            return excepted
+        # "moving is fine, but not north": what is only allowed adds no rule
         clauses = [c for c in clauses if c.act != "allowed"] or clauses
     if len(clauses) == 1 and _subgoal_alone(clauses[0]):
         said = " and ".join(t.text for t in clauses[0].targets)
@@ -91,6 +98,44 @@ def _clauses(lexicon: Lexicon, context: Context, clauses) -> Any:
     if doubts:
         return Proposal(reading, " ".join(doubts) + " ")
     return reading
+
+
+def _kind_excepted(lexicon: Lexicon, context: Context, clauses) -> Ambiguous | None:
+    """ "nothing sweet, but fruit is fine": a clause leaving out kinds of things (properties) with
+    no exception, and one saying other kinds are fine: the second may be the first's exception
+    (nothing sweet but what is fruity) or only what is allowed (nothing sweet). Which kinds
+    overlap the lexicon does not say, so both are offered, never one chosen."""
+    avoided = [c for c in clauses if c.act == "avoid" and not c.exceptions and c.condition is None]
+    fine = [c for c in clauses if c.act == "allowed" and c.condition is None]
+    if len(avoided) != 1 or len(fine) != 1:
+        return None
+    kinds = [t for t in avoided[0].targets]
+    if (
+        not kinds
+        or not all(_kind_of_thing(t) for t in kinds)
+        or not all(_kind_of_thing(t) for t in fine[0].targets)
+    ):
+        return None
+    rest = [c for c in clauses if c is not fine[0]]
+    narrow = _clauses(lexicon, context, rest)
+    excepted = _clauses(
+        lexicon, context, [replace(c, exceptions=fine[0].targets) if c is avoided[0] else c for c in rest]
+    )
+    if not isinstance(narrow, NewOverlays) or not isinstance(excepted, NewOverlays):
+        return None
+    options = (meant(narrow), meant(excepted))
+    return Ambiguous(
+        f"That could mean (1) {options[0]} or (2) {options[1]}. Which do you mean? Please say it again.",
+        options,
+    )
+
+
+def _kind_of_thing(target: Any) -> bool:
+    """A property of what is used ("sweet", "fruit"): never an item, a place or a step."""
+    concepts = getattr(target, "concepts", ())
+    return bool(concepts) and all(
+        c.kind == "thing" and not c.negated and c.want is not None and c.want != c.avoid for c in concepts
+    )
 
 
 def _subgoal_alone(clause) -> bool:
