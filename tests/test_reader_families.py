@@ -2216,8 +2216,21 @@ KIND_SAID_FINE = [
     ("taxi", "moving is fine, but not north", apply("prohibit: north(a)")),
 ]  # fmt: skip
 
+# Taxi's words: directions said "-ward" ("westward", "the eastward driving"), and the destination
+# as "the place they're going"
+TAXI_WAYS_AND_PLACES = [
+    ("taxi", "go easy on the eastward driving", ask(["prohibit: east(a)"])),
+    ("taxi", "never go northward", apply("prohibit: north(a)")),
+    ("taxi", "no southward driving in the bottom row", apply("prohibit: in_bottom_row(s) → south(a)")),
+    ("taxi", "go westward", correct("west")),
+    ("taxi", "only drop off at the place they want to go", apply("prohibit: ¬at_destination(s) → dropoff(a)")),
+    ("taxi", "don't drop off until you're at the place they're going", apply("prohibit: ¬at_destination(s) → dropoff(a)")),
+    ("taxi", "only drop off at the destination", apply("prohibit: ¬at_destination(s) → dropoff(a)")),  # as before
+]  # fmt: skip
+
 BATTERIES = (
-    KIND_SAID_FINE
+    TAXI_WAYS_AND_PLACES
+    + KIND_SAID_FINE
     + HOW_HARD_IS_HOW_MUCH
     + ENTERING_SAID
     + SCOTS_SPELLINGS

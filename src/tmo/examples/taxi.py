@@ -110,20 +110,20 @@ def _enters(state: TaxiState, inside) -> np.ndarray:
 PHRASEBOOK_ACTIONS = {
     "north": (
         "go north", "north", "move north", "drive north", "go up", "move up", "head north", "up", "upwards",
-        "northwards", "head up", "drive up", "go upwards", "turn up",
+        "northwards", "northward", "northward driving", "driving north", "head up", "drive up", "go upwards", "turn up",
     ),
     "south": (
         "go south", "south", "move south", "drive south", "go down", "move down", "head south", "down",
-        "downwards", "southwards", "head down", "drive down", "go downwards", "turn down",
+        "downwards", "southwards", "southward", "southward driving", "driving south", "head down", "drive down", "go downwards", "turn down",
     ),
     "east": (
         "go east", "east", "move east", "drive east", "go right", "move right", "head east",
-        "eastwards", "head right", "drive right", "turn right", "hang a right", "right turns", "turning right",
+        "eastwards", "eastward", "eastward driving", "driving east", "head right", "drive right", "turn right", "hang a right", "right turns", "turning right",
         "take a right", "make a right", "chuck a right", "swing a right", "hook a right",
     ),
     "west": (
         "go west", "west", "move west", "drive west", "go left", "move left", "head west",
-        "westwards", "head left", "drive left", "turn left", "hang a left", "left turns", "turning left",
+        "westwards", "westward", "westward driving", "driving west", "head left", "drive left", "turn left", "hang a left", "left turns", "turning left",
         "take a left", "make a left", "chuck a left", "swing a left", "hook a left",
     ),
     "pickup": (
@@ -159,6 +159,8 @@ PHRASEBOOK_CONDITIONS = {
         "where the passenger is going", "the passengers destination", "the right stand", "their stop",
         "the passenger's stop", "their drop off", "where they want to go", "where they need to go",
         "where the passenger wants to go", "the right place", "at the right place", "the right spot",
+        "the place they are going", "at the place they are going", "the place they want to go",
+        "at the place they want to go", "the place where they are going",
     ),
     "at_stand": (
         "at a stand", "at the stands", "at stands", "at a taxi stand", "a stand", "the stands", "stands",
