@@ -2202,8 +2202,25 @@ PLAN_FOR_WHAT = [
     ("mountaincar", "what's the plan for not pushing left", unknown()),  # control: a rule word in it
 ]  # fmt: skip
 
+# ", which …": a clause set off by a comma and opened by "which" says more of what was named, it
+# never narrows the rule; one that names something of the task, or says "you", stays asked
+WHICH_ASIDE = [
+    ("taxi", "don't go north, which is where the roadworks are", apply("prohibit: north(a)")),
+    ("taxi", "stay out of the right column, which is where the council is digging",
+     apply("prohibit: enters_right_column(s, a)")),
+    ("taxi", "don't go south in the bottom row, which is where the river is",
+     apply("prohibit: in_bottom_row(s) → south(a)")),
+    ("kitchen", "nothing with gluten except the muffin, which my sister swears is fine",
+     apply("prohibit: (gluten(a)) ∧ ¬(uses_muffin(a))")),
+    ("taxi", "never go west in the left column, which my boss says is pointless anyway",
+     apply("prohibit: in_left_column(s) → west(a)")),  # as before
+    ("taxi", "stay out of the top row, which is where you should pick up", ask()),  # control: "you"
+    ("mountaincar", "don't push left, which is when you go slow", ask()),  # control: a state in it
+]  # fmt: skip
+
 BATTERIES = (
-    HOW_HARD_IS_HOW_MUCH
+    WHICH_ASIDE
+    + HOW_HARD_IS_HOW_MUCH
     + ENTERING_SAID
     + SCOTS_SPELLINGS
     + TAKEN_BACK

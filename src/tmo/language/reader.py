@@ -1349,7 +1349,26 @@ class Reader:
             # task names, said after a word of reason to be what the task has no word for, is why,
             # never when (said after a bare comma, it may be when: "…, the passenger is asleep")
             named = opener in _SINCE | _BECAUSE and _said_of_a_named_thing(piece)
-            if stray or why or allergic or judged or broader or named or (n and _said_of_the_world(piece)):
+            # "…, except the red one, which my aunt swears is fine": a clause set off by a comma and
+            # opened by "which" adds to what was named, it never narrows it (a clause that narrows
+            # has no comma: "the bread which is stale")
+            aside = (
+                n
+                and begin
+                and tokens[begin - 1].classes == {"COMMA"}
+                and _which_aside(piece)
+                and self._parse(piece, context) is None
+            )
+            if (
+                stray
+                or why
+                or allergic
+                or judged
+                or broader
+                or named
+                or aside
+                or (n and _said_of_the_world(piece))
+            ):
                 explained.add(begin)
         # "if you're in the right column and you don't have anyone yet, …", "when you're in the top
         # row and it's raining, …": a clause joined by "and" to a condition said first is more of
@@ -3122,6 +3141,25 @@ def _said_of_the_world(piece: Sequence[Tagged]) -> bool:
     if "CAN" in piece[1].classes and not (len(piece) > 2 and "BE" in piece[2].classes):
         return False  # "they will do that", "it should only push right": said of what to do
     return not any(t.classes & _STATEMENT_BARS or t.concepts for t in piece)
+
+
+# words a clause opened by "which" after a comma may not have and be only an aside: a word of a
+# rule, a name or a state, "you" (what it asks of the robot)
+_ASIDE_BARS = (_INSTRUCTING - {"COND", "SOFT"}) | frozenset(
+    {"YOU", "LET_ME", "TELL_ME", "WISH", "GOOD", "MIND_NOT", "EVERYTHING", "WHY", "CAN"}
+)
+
+
+def _which_aside(piece: Sequence[Tagged]) -> bool:
+    """ "…, which is where the roadworks are", "…, which my aunt swears is fine": a clause opened
+    by "which" (set off by a comma, checked by the caller) says more of what was named before it,
+    never when or what: it names nothing of the task, and has no word of a rule, no "you" and no
+    question ("…, which is when you push right" names a push; "…, which one?" asks)."""
+    if len(piece) < 2 or piece[0].text != "which":
+        return False
+    if piece[1].text in ("one", "ones", "rule", "rules", "way", "of"):
+        return False
+    return not any(t.concepts or t.classes & _ASIDE_BARS for t in piece[1:])
 
 
 def _said_of_a_named_thing(piece: Sequence[Tagged]) -> bool:
