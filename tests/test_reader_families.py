@@ -2218,8 +2218,26 @@ WHICH_ASIDE = [
     ("mountaincar", "don't push left, which is when you go slow", ask()),  # control: a state in it
 ]  # fmt: skip
 
+# "…, otherwise you'll overshoot and waste time": a clause joined by "and" (no comma) to one of
+# what would follow, naming nothing of the task either, is more of what would follow
+OTHERWISE_AND = [
+    ("mountaincar", "stop pushing near the flag, otherwise you'll overshoot and waste time",
+     apply("prohibit: near_goal(s) → pushing(a)")),
+    ("mountaincar", "don't push left on the left hill, otherwise it'll go too high and stall",
+     apply("prohibit: on_left_hill(s) → push_left(a)")),
+    ("mountaincar", "keep away from the left wall, otherwise it bounces off and loses everything",
+     apply("prohibit: enters_left_edge(s, a)")),
+    ("taxi", "stay out of the top row, otherwise you'll get stuck and be late", apply("prohibit: enters_top_row(s, a)")),
+    ("taxi", "don't go north in the top row, or else you'll hit the wall and lose a turn",
+     apply("prohibit: in_top_row(s) → north(a)")),
+    ("taxi", "don't go north in the top row, otherwise you'll be stuck and go east", ask()),  # control: a name
+    ("mountaincar", "stop pushing near the flag, otherwise you'll overshoot and push left", ask()),  # control
+    ("taxi", "stay out of the top row, otherwise you'll be late, and don't bother me", ask()),  # control: a comma
+]  # fmt: skip
+
 BATTERIES = (
-    WHICH_ASIDE
+    OTHERWISE_AND
+    + WHICH_ASIDE
     + HOW_HARD_IS_HOW_MUCH
     + ENTERING_SAID
     + SCOTS_SPELLINGS

@@ -1314,9 +1314,25 @@ class Reader:
         so_at = next((k for k, t in enumerate(tokens) if t.text == "so" and "REASON" in t.classes), None)
         if so_at is not None and any(t.classes & _REASON_BARS for t in tokens[:so_at]):
             so_at = None  # "once X is done and I'm gone, so …": a condition there may run on: none is why
+        otherwise = False  # in a clause of what would follow ("otherwise you'll overshoot and …")
         for n, ((begin, end), piece) in enumerate(zip(spans, pieces, strict=True)):
-            if begin and tokens[begin - 1].text == "otherwise" and not any(t.concepts for t in piece):
+            # "…, otherwise you'll overshoot and waste time": a clause joined by "and" to one of
+            # what would follow, naming nothing of the task either, is more of what would follow
+            # (no comma before the "and": "…, otherwise you'll be late, and …" may begin anew)
+            chained = (
+                otherwise
+                and opened.get(begin) == "and"
+                and tokens[begin - 1].text == "and"
+                and not tokens[begin - 2].classes <= _SEPARATORS
+            )
+            otherwise = False
+            if (
+                begin
+                and (tokens[begin - 1].text in _OTHERWISE or chained)
+                and not any(t.concepts for t in piece)
+            ):
                 explained.add(begin)
+                otherwise = True
             opener = opened.get(begin)
             stray = all(t.classes & {"BUT", "AND"} for t in piece)  # "…, but otherwise …": a lone "but"
             # a clause said first may be a rule of its own; one after "since" or "even if" never
@@ -3087,6 +3103,7 @@ _PAUSE_OPENERS = frozenset(
 _WISHED_YOU_TO = frozenset({"i would like you to"})
 _MIND_ASKED = frozenset({"would you mind", "do you mind"})
 _INTENSIFIERS = frozenset({"really", "just", "definitely", "absolutely", "honestly", "truly", "certainly"})
+_OTHERWISE = frozenset({"otherwise", "or else"})  # "…, or else it'll stall": what would follow
 _OKAYS = frozenset({"okay", "ok", "alright", "all right"})  # said between two clauses, it ends the first
 
 
