@@ -2235,8 +2235,23 @@ OTHERWISE_AND = [
     ("taxi", "stay out of the top row, otherwise you'll be late, and don't bother me", ask()),  # control: a comma
 ]  # fmt: skip
 
+# "…, you'll only hit the wall": "you will" (with "just", "only") then only words the task does not
+# know and verbs of running into something says what will happen, never what to do
+YOU_WILL_ONLY_HIT = [
+    ("taxi", "don't go north in the top row, you'll only hit the wall", apply("prohibit: in_top_row(s) → north(a)")),
+    ("taxi", "don't go east in the right column, you'll just bump into the edge",
+     apply("prohibit: in_right_column(s) → east(a)")),
+    ("mountaincar", "don't push when you're fast, you'll only waste fuel", apply("prohibit: fast(s) → pushing(a)")),
+    ("kitchen", "don't use the microwave, you'll only burn it", apply("prohibit: uses_microwave(a)")),
+    ("taxi", "don't go east in the right column, you'll only pick up at a stand",
+     apply("prohibit: in_right_column(s) → east(a)", "prohibit: ¬(at_stand(s)) → pickup(a)")),  # control: a rule
+    ("taxi", "don't go north, you'll go east when you're in the top row", ask()),  # control: a name and when
+    ("kitchen", "no sugar, you'll only use the honey", ask()),  # control: a verb of the task's
+]  # fmt: skip
+
 BATTERIES = (
-    OTHERWISE_AND
+    YOU_WILL_ONLY_HIT
+    + OTHERWISE_AND
     + WHICH_ASIDE
     + HOW_HARD_IS_HOW_MUCH
     + ENTERING_SAID

@@ -1586,6 +1586,8 @@ class Reader:
         """`_instructs`, where a clause whose subject is a noun the task does not know, said of
         the world with a finite verb and naming nothing of the task ("…, my blood pressure's up",
         "…, my dentist is very strict"), is a comment: an intensifier in it is no hedge."""
+        if _predicted(piece):
+            return False
         verb = self._noun_subject(piece)
         if (
             verb is not None
@@ -3105,6 +3107,24 @@ _MIND_ASKED = frozenset({"would you mind", "do you mind"})
 _INTENSIFIERS = frozenset({"really", "just", "definitely", "absolutely", "honestly", "truly", "certainly"})
 _OTHERWISE = frozenset({"otherwise", "or else"})  # "…, or else it'll stall": what would follow
 _OKAYS = frozenset({"okay", "ok", "alright", "all right"})  # said between two clauses, it ends the first
+
+
+# the words of a clause of what will happen: words the task does not know, a verb of running
+# into something ("hit", "bump into"), "it", "and" (never a verb of the task's: "use", "make")
+_PREDICTED_WORDS = frozenset({"UNKNOWN", "ENTER", "LAST", "SOMETHING", "AND"})
+
+
+def _predicted(piece: Sequence[Tagged]) -> bool:
+    """ "…, you'll only hit the wall", "…, you'll just bump into the edge": "you will", with at
+    most "just", "only" or "simply" before its verb, then only words the task does not know and
+    verbs of running into something, says what will happen, never what to do ("you'll only pick
+    up at a stand" names a step, "you'll only use X" a verb of the task's: a rule)."""
+    if len(piece) < 3 or piece[0].classes != {"YOU"} or piece[1].text != "will":
+        return False
+    rest = list(piece[2:])
+    while rest and rest[0].text in ("just", "only", "simply", "merely"):
+        rest = rest[1:]
+    return bool(rest) and all(not t.concepts and t.classes <= _PREDICTED_WORDS for t in rest)
 
 
 def _set_aside(piece: Sequence[Tagged], opener: str | None, before_so: bool, n: int) -> bool:
