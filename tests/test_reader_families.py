@@ -2249,8 +2249,25 @@ YOU_WILL_ONLY_HIT = [
     ("kitchen", "no sugar, you'll only use the honey", ask()),  # control: a verb of the task's
 ]  # fmt: skip
 
+# "the passenger gets carsick, so …": a thing the task names, said first and ended by "so" to be
+# what the task has no word for, is why, never when (after a bare comma it may be when: asked)
+NAMED_THING_SO = [
+    ("taxi", "the passenger gets carsick, so once they're in the car don't go up or down",
+     apply("prohibit: carrying(s) → north(a) ∨ south(a)")),
+    ("taxi", "the passenger is elderly, so once they're in the car don't go north",
+     apply("prohibit: carrying(s) → north(a)")),
+    ("taxi", "the passenger feels queasy, so don't go south", apply("prohibit: south(a)")),
+    ("taxi", "the destination gets crowded, so only drop off at the destination",
+     apply("prohibit: ¬(at_destination(s)) → dropoff(a)")),
+    ("mountaincar", "the car rattles terribly, so don't push when it's fast",
+     apply("prohibit: fast(s) → pushing(a)")),  # as before
+    ("taxi", "don't go north, the passenger gets carsick", ask()),  # control: a bare comma, perhaps when
+    ("taxi", "the passenger is in, so go north", unknown()),  # control: said in the task's words
+]  # fmt: skip
+
 BATTERIES = (
-    YOU_WILL_ONLY_HIT
+    NAMED_THING_SO
+    + YOU_WILL_ONLY_HIT
     + OTHERWISE_AND
     + WHICH_ASIDE
     + HOW_HARD_IS_HOW_MUCH

@@ -1364,7 +1364,9 @@ class Reader:
             # "since the passenger gets carsick, …", "because the top row is closed": a thing the
             # task names, said after a word of reason to be what the task has no word for, is why,
             # never when (said after a bare comma, it may be when: "…, the passenger is asleep")
-            named = opener in _SINCE | _BECAUSE and _said_of_a_named_thing(piece)
+            # …and so is one said first and ended by "so" ("the passenger gets carsick, so …")
+            ended_by_so = n == 0 and _ended_by_so(tokens, end)
+            named = (opener in _SINCE | _BECAUSE or ended_by_so) and _said_of_a_named_thing(piece)
             # "…, except the red one, which my aunt swears is fine": a clause set off by a comma and
             # opened by "which" adds to what was named, it never narrows it (a clause that narrows
             # has no comma: "the bread which is stale")
@@ -3141,6 +3143,14 @@ def _set_aside(piece: Sequence[Tagged], opener: str | None, before_so: bool, n: 
     if opener in _SINCE:  # "since I'm off to the gym after this": its "after" is the reason's
         return not any(t.classes & _SINCE_BARS for t in piece)
     return before_so and opener in (None, "and") and not any(t.classes & _REASON_BARS for t in piece)
+
+
+def _ended_by_so(tokens: Sequence[Tagged], end: int) -> bool:
+    """Whether the clause ending at `end` is followed by "so" (after commas only)."""
+    k = end
+    while k < len(tokens) and tokens[k].classes == {"COMMA"}:
+        k += 1
+    return k < len(tokens) and tokens[k].text == "so" and "REASON" in tokens[k].classes
 
 
 def _set_off_by(tokens: Sequence[Tagged], begin: int, classes: set[str]) -> bool:
