@@ -2228,9 +2228,76 @@ TAXI_WAYS_AND_PLACES = [
     ("taxi", "only drop off at the destination", apply("prohibit: ¬at_destination(s) → dropoff(a)")),  # as before
 ]  # fmt: skip
 
+# ", which …": a clause set off by a comma and opened by "which" says more of what was named, it
+# never narrows the rule; one that names something of the task, or says "you", stays asked
+WHICH_ASIDE = [
+    ("taxi", "don't go north, which is where the roadworks are", apply("prohibit: north(a)")),
+    ("taxi", "stay out of the right column, which is where the council is digging",
+     apply("prohibit: enters_right_column(s, a)")),
+    ("taxi", "don't go south in the bottom row, which is where the river is",
+     apply("prohibit: in_bottom_row(s) → south(a)")),
+    ("kitchen", "nothing with gluten except the muffin, which my sister swears is fine",
+     apply("prohibit: (gluten(a)) ∧ ¬(uses_muffin(a))")),
+    ("taxi", "never go west in the left column, which my boss says is pointless anyway",
+     apply("prohibit: in_left_column(s) → west(a)")),  # as before
+    ("taxi", "stay out of the top row, which is where you should pick up", ask()),  # control: "you"
+    ("mountaincar", "don't push left, which is when you go slow", ask()),  # control: a state in it
+]  # fmt: skip
+
+# "…, otherwise you'll overshoot and waste time": a clause joined by "and" (no comma) to one of
+# what would follow, naming nothing of the task either, is more of what would follow
+OTHERWISE_AND = [
+    ("mountaincar", "stop pushing near the flag, otherwise you'll overshoot and waste time",
+     apply("prohibit: near_goal(s) → pushing(a)")),
+    ("mountaincar", "don't push left on the left hill, otherwise it'll go too high and stall",
+     apply("prohibit: on_left_hill(s) → push_left(a)")),
+    ("mountaincar", "keep away from the left wall, otherwise it bounces off and loses everything",
+     apply("prohibit: enters_left_edge(s, a)")),
+    ("taxi", "stay out of the top row, otherwise you'll get stuck and be late", apply("prohibit: enters_top_row(s, a)")),
+    ("taxi", "don't go north in the top row, or else you'll hit the wall and lose a turn",
+     apply("prohibit: in_top_row(s) → north(a)")),
+    ("taxi", "don't go north in the top row, otherwise you'll be stuck and go east", ask()),  # control: a name
+    ("mountaincar", "stop pushing near the flag, otherwise you'll overshoot and push left", ask()),  # control
+    ("taxi", "stay out of the top row, otherwise you'll be late, and don't bother me", ask()),  # control: a comma
+]  # fmt: skip
+
+# "…, you'll only hit the wall": "you will" (with "just", "only") then only words the task does not
+# know and verbs of running into something says what will happen, never what to do
+YOU_WILL_ONLY_HIT = [
+    ("taxi", "don't go north in the top row, you'll only hit the wall", apply("prohibit: in_top_row(s) → north(a)")),
+    ("taxi", "don't go east in the right column, you'll just bump into the edge",
+     apply("prohibit: in_right_column(s) → east(a)")),
+    ("mountaincar", "don't push when you're fast, you'll only waste fuel", apply("prohibit: fast(s) → pushing(a)")),
+    ("kitchen", "don't use the microwave, you'll only burn it", apply("prohibit: uses_microwave(a)")),
+    ("taxi", "don't go east in the right column, you'll only pick up at a stand",
+     apply("prohibit: in_right_column(s) → east(a)", "prohibit: ¬(at_stand(s)) → pickup(a)")),  # control: a rule
+    ("taxi", "don't go north, you'll go east when you're in the top row", ask()),  # control: a name and when
+    ("kitchen", "no sugar, you'll only use the honey", ask()),  # control: a verb of the task's
+]  # fmt: skip
+
+# "the passenger gets carsick, so …": a thing the task names, said first and ended by "so" to be
+# what the task has no word for, is why, never when (after a bare comma it may be when: asked)
+NAMED_THING_SO = [
+    ("taxi", "the passenger gets carsick, so once they're in the car don't go up or down",
+     apply("prohibit: carrying(s) → north(a) ∨ south(a)")),
+    ("taxi", "the passenger is elderly, so once they're in the car don't go north",
+     apply("prohibit: carrying(s) → north(a)")),
+    ("taxi", "the passenger feels queasy, so don't go south", apply("prohibit: south(a)")),
+    ("taxi", "the destination gets crowded, so only drop off at the destination",
+     apply("prohibit: ¬(at_destination(s)) → dropoff(a)")),
+    ("mountaincar", "the car rattles terribly, so don't push when it's fast",
+     apply("prohibit: fast(s) → pushing(a)")),  # as before
+    ("taxi", "don't go north, the passenger gets carsick", ask()),  # control: a bare comma, perhaps when
+    ("taxi", "the passenger is in, so go north", unknown()),  # control: said in the task's words
+]  # fmt: skip
+
 BATTERIES = (
     TAXI_WAYS_AND_PLACES
     + KIND_SAID_FINE
+    + NAMED_THING_SO
+    + YOU_WILL_ONLY_HIT
+    + OTHERWISE_AND
+    + WHICH_ASIDE
     + HOW_HARD_IS_HOW_MUCH
     + ENTERING_SAID
     + SCOTS_SPELLINGS

@@ -1314,9 +1314,25 @@ class Reader:
         so_at = next((k for k, t in enumerate(tokens) if t.text == "so" and "REASON" in t.classes), None)
         if so_at is not None and any(t.classes & _REASON_BARS for t in tokens[:so_at]):
             so_at = None  # "once X is done and I'm gone, so …": a condition there may run on: none is why
+        otherwise = False  # in a clause of what would follow ("otherwise you'll overshoot and …")
         for n, ((begin, end), piece) in enumerate(zip(spans, pieces, strict=True)):
-            if begin and tokens[begin - 1].text == "otherwise" and not any(t.concepts for t in piece):
+            # "…, otherwise you'll overshoot and waste time": a clause joined by "and" to one of
+            # what would follow, naming nothing of the task either, is more of what would follow
+            # (no comma before the "and": "…, otherwise you'll be late, and …" may begin anew)
+            chained = (
+                otherwise
+                and opened.get(begin) == "and"
+                and tokens[begin - 1].text == "and"
+                and not tokens[begin - 2].classes <= _SEPARATORS
+            )
+            otherwise = False
+            if (
+                begin
+                and (tokens[begin - 1].text in _OTHERWISE or chained)
+                and not any(t.concepts for t in piece)
+            ):
                 explained.add(begin)
+                otherwise = True
             opener = opened.get(begin)
             stray = all(t.classes & {"BUT", "AND"} for t in piece)  # "…, but otherwise …": a lone "but"
             # a clause said first may be a rule of its own; one after "since" or "even if" never
@@ -1348,8 +1364,29 @@ class Reader:
             # "since the passenger gets carsick, …", "because the top row is closed": a thing the
             # task names, said after a word of reason to be what the task has no word for, is why,
             # never when (said after a bare comma, it may be when: "…, the passenger is asleep")
-            named = opener in _SINCE | _BECAUSE and _said_of_a_named_thing(piece)
-            if stray or why or allergic or judged or broader or named or (n and _said_of_the_world(piece)):
+            # …and so is one said first and ended by "so" ("the passenger gets carsick, so …")
+            ended_by_so = n == 0 and _ended_by_so(tokens, end)
+            named = (opener in _SINCE | _BECAUSE or ended_by_so) and _said_of_a_named_thing(piece)
+            # "…, except the red one, which my aunt swears is fine": a clause set off by a comma and
+            # opened by "which" adds to what was named, it never narrows it (a clause that narrows
+            # has no comma: "the bread which is stale")
+            aside = (
+                n
+                and begin
+                and tokens[begin - 1].classes == {"COMMA"}
+                and _which_aside(piece)
+                and self._parse(piece, context) is None
+            )
+            if (
+                stray
+                or why
+                or allergic
+                or judged
+                or broader
+                or named
+                or aside
+                or (n and _said_of_the_world(piece))
+            ):
                 explained.add(begin)
         # "if you're in the right column and you don't have anyone yet, …", "when you're in the top
         # row and it's raining, …": a clause joined by "and" to a condition said first is more of
@@ -1551,6 +1588,8 @@ class Reader:
         """`_instructs`, where a clause whose subject is a noun the task does not know, said of
         the world with a finite verb and naming nothing of the task ("…, my blood pressure's up",
         "…, my dentist is very strict"), is a comment: an intensifier in it is no hedge."""
+        if _predicted(piece):
+            return False
         verb = self._noun_subject(piece)
         if (
             verb is not None
@@ -3076,7 +3115,26 @@ _PAUSE_OPENERS = frozenset(
 _WISHED_YOU_TO = frozenset({"i would like you to"})
 _MIND_ASKED = frozenset({"would you mind", "do you mind"})
 _INTENSIFIERS = frozenset({"really", "just", "definitely", "absolutely", "honestly", "truly", "certainly"})
+_OTHERWISE = frozenset({"otherwise", "or else"})  # "…, or else it'll stall": what would follow
 _OKAYS = frozenset({"okay", "ok", "alright", "all right"})  # said between two clauses, it ends the first
+
+
+# the words of a clause of what will happen: words the task does not know, a verb of running
+# into something ("hit", "bump into"), "it", "and" (never a verb of the task's: "use", "make")
+_PREDICTED_WORDS = frozenset({"UNKNOWN", "ENTER", "LAST", "SOMETHING", "AND"})
+
+
+def _predicted(piece: Sequence[Tagged]) -> bool:
+    """ "…, you'll only hit the wall", "…, you'll just bump into the edge": "you will", with at
+    most "just", "only" or "simply" before its verb, then only words the task does not know and
+    verbs of running into something, says what will happen, never what to do ("you'll only pick
+    up at a stand" names a step, "you'll only use X" a verb of the task's: a rule)."""
+    if len(piece) < 3 or piece[0].classes != {"YOU"} or piece[1].text != "will":
+        return False
+    rest = list(piece[2:])
+    while rest and rest[0].text in ("just", "only", "simply", "merely"):
+        rest = rest[1:]
+    return bool(rest) and all(not t.concepts and t.classes <= _PREDICTED_WORDS for t in rest)
 
 
 def _set_aside(piece: Sequence[Tagged], opener: str | None, before_so: bool, n: int) -> bool:
@@ -3093,6 +3151,14 @@ def _set_aside(piece: Sequence[Tagged], opener: str | None, before_so: bool, n: 
     if opener in _SINCE:  # "since I'm off to the gym after this": its "after" is the reason's
         return not any(t.classes & _SINCE_BARS for t in piece)
     return before_so and opener in (None, "and") and not any(t.classes & _REASON_BARS for t in piece)
+
+
+def _ended_by_so(tokens: Sequence[Tagged], end: int) -> bool:
+    """Whether the clause ending at `end` is followed by "so" (after commas only)."""
+    k = end
+    while k < len(tokens) and tokens[k].classes == {"COMMA"}:
+        k += 1
+    return k < len(tokens) and tokens[k].text == "so" and "REASON" in tokens[k].classes
 
 
 def _set_off_by(tokens: Sequence[Tagged], begin: int, classes: set[str]) -> bool:
@@ -3130,6 +3196,25 @@ def _said_of_the_world(piece: Sequence[Tagged]) -> bool:
     if "CAN" in piece[1].classes and not (len(piece) > 2 and "BE" in piece[2].classes):
         return False  # "they will do that", "it should only push right": said of what to do
     return not any(t.classes & _STATEMENT_BARS or t.concepts for t in piece)
+
+
+# words a clause opened by "which" after a comma may not have and be only an aside: a word of a
+# rule, a name or a state, "you" (what it asks of the robot)
+_ASIDE_BARS = (_INSTRUCTING - {"COND", "SOFT"}) | frozenset(
+    {"YOU", "LET_ME", "TELL_ME", "WISH", "GOOD", "MIND_NOT", "EVERYTHING", "WHY", "CAN"}
+)
+
+
+def _which_aside(piece: Sequence[Tagged]) -> bool:
+    """ "…, which is where the roadworks are", "…, which my aunt swears is fine": a clause opened
+    by "which" (set off by a comma, checked by the caller) says more of what was named before it,
+    never when or what: it names nothing of the task, and has no word of a rule, no "you" and no
+    question ("…, which is when you push right" names a push; "…, which one?" asks)."""
+    if len(piece) < 2 or piece[0].text != "which":
+        return False
+    if piece[1].text in ("one", "ones", "rule", "rules", "way", "of"):
+        return False
+    return not any(t.concepts or t.classes & _ASIDE_BARS for t in piece[1:])
 
 
 def _said_of_a_named_thing(piece: Sequence[Tagged]) -> bool:
