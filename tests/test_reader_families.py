@@ -2291,8 +2291,23 @@ NAMED_THING_SO = [
     ("taxi", "the passenger is in, so go north", unknown()),  # control: said in the task's words
 ]  # fmt: skip
 
+# "don't go that way again", "push the other way": a way pointed at, never named — asked, never
+# read as every way (it had applied *never move*, found on probe11 as it came)
+WAY_POINTED_AT = [
+    ("taxi", "don't go that way again", ask()),
+    ("taxi", "never drive that way", ask()),
+    ("taxi", "don't go the other way", ask()),
+    ("mountaincar", "don't push that way", ask()),
+    ("mountaincar", "push the other way", ask()),
+    ("taxi", "go this way", ask()),
+    ("taxi", "don't go north that way", apply("prohibit: north(a)")),  # named: read
+    ("taxi", "go north, that way you'll get there", correct("north")),  # "that way": so
+    ("taxi", "why did you drive that way?", question("why")),  # the step just taken
+]  # fmt: skip
+
 BATTERIES = (
-    TAXI_WAYS_AND_PLACES
+    WAY_POINTED_AT
+    + TAXI_WAYS_AND_PLACES
     + KIND_SAID_FINE
     + NAMED_THING_SO
     + YOU_WILL_ONLY_HIT

@@ -310,6 +310,12 @@ class Reader:
             doubts.append("“No need to” says it is not needed, which is less than never.")
         if _nothing_negated(tokens):
             doubts.append("“Don't do nothing” may also mean: do nothing at all.")
+        if _DEICTIC_WAY.search(text.lower()) and not any("WHY" in t.classes for t in tokens):
+            # "don't go that way again": which way is pointed at, never said — it is never "any way"
+            # ("why did you go that way" asks about the step just taken: a question)
+            return Ambiguous(
+                "Which way do you mean? Please name it (for instance “don't go …” with a direction)."
+            )
         if _asked_about(text, tokens):
             said = tokens[0].concepts[0].said
             return Ambiguous(
@@ -3250,6 +3256,11 @@ def _why_left_out(piece: Sequence[Tagged], named: set[str]) -> bool:
     return all(t.text in _PRONOUNS or (t.concepts and t.text in named) for t in piece[k + 1 :])
 
 
+_DEICTIC_WAY = re.compile(
+    r"\b(?:go|going|goes|went|drive|driving|move|moving|head|heading|push|pushing|turn|turning|steer|roll)"
+    r"(?: again| back)? (?:that|this|the other|the same|which) (?:way|direction)\b"
+    r"(?! (?:you|it|as|we|they|the car|the taxi)\b)"  # "push the same way you're heading": said
+)
 _DO_NOT_JUST = re.compile(r"\b(?:don'?t|do not|dont)\s+just\s+(\w+)")
 
 
