@@ -339,8 +339,7 @@ class Reader:
         if all(_key(r) == _key(acts[0]) for r in acts):
             return acts[0]
         options = tuple(_meant(r) for r in acts)
-        listed = " or ".join(f"({k}) {o}" for k, o in enumerate(options, 1))
-        return Ambiguous(f"That could mean {listed}. Which do you mean? Please say it again.", options)
+        return _which_of(options)
 
     def _negative_question(self, text: str, tokens: list[Tagged], context: Context):
         """ "would you not put X in", "wouldn't you use X": a question said with its negation asks
@@ -352,8 +351,7 @@ class Reader:
         read = [r.reading if isinstance(r, Proposal) else r for r in said]
         options = tuple(_meant(r) for r in read if isinstance(r, NewOverlays | Correction))
         if len(options) == 2 and options[0] != options[1]:
-            listed = " or ".join(f"({k}) {o}" for k, o in enumerate(options, 1))
-            return Ambiguous(f"That could mean {listed}. Which do you mean? Please say it again.", options)
+            return _which_of(options)
         return Ambiguous("Do you want me to do that, or not to? Please say it without the question.")
 
     def _self_corrected(self, tokens: list[Tagged]) -> list[list[Tagged]]:
@@ -1703,14 +1701,12 @@ class Reader:
             # exception, or only allowed?) is never set aside for one reading of another
             options = tuple(dict.fromkeys([o for r in listed for o in r.options] + [_meant(r) for r in acts]))
             if len(options) > 1:
-                said = " or ".join(f"({k}) {o}" for k, o in enumerate(options, 1))
-                return Ambiguous(f"That could mean {said}. Which do you mean? Please say it again.", options)
+                return _which_of(options)
         if len(acts) > 1 and all(isinstance(a, Question) and a.asks == acts[0].asks for a in acts):
             acts = acts[:1]  # one question, whichever words it is about first
         if len(acts) > 1:
             options = tuple(_meant(r) for r in acts)
-            listed = " or ".join(f"({k}) {o}" for k, o in enumerate(options, 1))
-            return Ambiguous(f"That could mean {listed}. Which do you mean? Please say it again.", options)
+            return _which_of(options)
         result = acts[0] if acts else resolved[0]
         if isinstance(result, Proposal):
             return replace(result, doubt=" ".join([*doubts, result.doubt.strip()]).strip() + " ")
@@ -3498,6 +3494,12 @@ def _key(meaning: Any) -> Any:
     if isinstance(meaning, Proposal):
         return ("proposal", _key(meaning.reading))
     return meaning
+
+
+def _which_of(options: tuple[str, ...]) -> Ambiguous:
+    """Readings that mean different things, listed in the question back."""
+    listed = " or ".join(f"({k}) {o}" for k, o in enumerate(options, 1))
+    return Ambiguous(f"That could mean {listed}. Which do you mean? Please say it again.", options)
 
 
 def _meant(meaning: Any) -> str:

@@ -109,7 +109,7 @@ def _kind_excepted(lexicon: Lexicon, context: Context, clauses) -> Ambiguous | N
     fine = [c for c in clauses if c.act == "allowed" and c.condition is None]
     if len(avoided) != 1 or len(fine) != 1:
         return None
-    kinds = [t for t in avoided[0].targets]
+    kinds = avoided[0].targets
     if (
         not kinds
         or not all(_kind_of_thing(t) for t in kinds)
